@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(Sema VERSION 0.1.0 LANGUAGES CXX)
+
+option(SEMA_BUILD_GUI "Build the Qt Widgets editor (sema_ui, sema)" ON)
+option(SEMA_BUILD_TESTS "Build the tests" ON)
+option(SEMA_BUILD_BENCH "Build the benchmarks" ON)
+option(SEMA_WERROR "Treat warnings as errors (CI)" OFF)
+
+set(CMAKE_AUTOMOC ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+include(cmake/SemaCommon.cmake)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql)
+find_package(SQLite3 REQUIRED)
+if(SEMA_BUILD_GUI)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Svg SvgWidgets LinguistTools)
+endif()
+
+enable_testing()
+
+add_subdirectory(core)
+add_subdirectory(app)
+if(SEMA_BUILD_GUI)
+    add_subdirectory(ui)
+endif()
+add_subdirectory(samples)
+if(SEMA_BUILD_TESTS)
+    find_package(Qt6 REQUIRED COMPONENTS Test)
+    add_subdirectory(tests)
+endif()
+if(SEMA_BUILD_BENCH)
+    add_subdirectory(bench)
+endif()

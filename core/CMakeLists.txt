@@ -1,0 +1,19 @@
+# The shared core: QtCore + QtSql + SQLite only, no GUI (DESIGN §1).
+add_library(sema_core STATIC
+    util/result.h
+    model/types.h
+    model/model.h
+    model/model_read.cpp
+    model/model_terms.cpp
+    model/model_edit.cpp
+    model/sqlutil.h
+    store/schema.h
+    store/schema.cpp
+    store/database.h
+    store/database.cpp
+    store/changeset.h
+    store/writer.h
+    store/writer.cpp
+)
+target_include_directories(sema_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sema_core PUBLIC sema_common Qt6::Core Qt6::Sql PRIVATE SQLite::SQLite3)

@@ -1,0 +1,183 @@
+#pragma once
+
+#include "model/types.h"
+#include "store/changeset.h"
+#include "util/result.h"
+
+#include <QCoreApplication>
+#include <QHash>
+#include <QSet>
+
+#include <functional>
+#include <optional>
+
+namespace sema {
+
+class Database;
+class Writer;
+
+// One applied edit: what it did, described for the undo history, and the
+// rows it changed, so it can be reverted and re-applied exactly.
+struct Edit
+{
+    QString description;
+    ChangeSet changes;
+    Id id = 0; // the element the edit created or changed
+};
+
+struct Stats
+{
+    qint64 terms = 0, typeTerms = 0, termTypes = 0, predicates = 0, props = 0, propRows = 0,
+           groups = 0, memberships = 0, rules[RuleTypeCount] = {0, 0, 0}, scripts = 0, tasks = 0,
+           deleted = 0;
+};
+
+// The semantic model stored in one database. Reads return value types; every
+// user edit is one method that runs in one transaction, stamps RecDate and
+// RecUser, keeps TermTypes the exact transitive closure of classification,
+// and returns an Edit that undo() and redo() apply exactly.
+class Model final
+{
+    Q_DECLARE_TR_FUNCTIONS(Model)
+
+public:
+    explicit Model(Database &db, QString user = {});
+
+    Database &database() const { return m_db; }
+    const QString &user() const { return m_user; }
+    void setUser(const QString &user) { m_user = user; }
+
+    // --- reads (live rows only) ---
+    QList<Term> terms() const;
+    std::optional<Term> term(Id id) const;
+    std::optional<Id> termId(const QString &name) const;
+    QString termName(Id id) const;
+    QHash<QString, Id> termIdsByName() const;
+
+    QList<Predicate> predicates() const;
+    std::optional<Predicate> predicate(Id id) const;
+    std::optional<Id> predicateId(const QString &name) const;
+    QString predicateTypeName(int typeId) const;
+    QHash<int, QString> predicateTypes() const;
+
+    QList<Prop> props() const;
+    std::optional<Prop> prop(Id id) const;
+    std::optional<Id> findProp(Id predicateId, const QList<Id> &terms) const;
+
+    QList<Group> groups() const;
+    std::optional<Group> group(Id id) const;
+    // By name, or by numeric ID (paper-schema files have no group names).
+    std::optional<Id> groupId(const QString &nameOrId) const;
+    QString groupLabel(Id id) const; // its name, or its ID when it has none
+    QList<Membership> memberships() const;
+    QList<Membership> memberships(Id groupId) const;
+    std::optional<int> validity(Id groupId, Id propId) const;
+
+    QList<Rule> rules() const;
+    std::optional<Rule> rule(Id id) const;
+    std::optional<Id> ruleId(const QString &name) const;
+
+    QList<Script> scripts() const;
+    std::optional<Script> script(Id id) const;
+    std::optional<Id> scriptId(const QString &name) const;
+
+    QList<Task> tasks() const;
+    std::optional<Task> task(Id id) const;
+    std::optional<Id> taskId(const QString &name) const;
+
+    // Classification: edges are live props of Classification predicates.
+    QList<Id> classificationPredicates() const;
+    QList<Id> superclasses(Id term) const;
+    QList<Id> subclasses(Id term) const;
+    QList<Id> ancestors(Id term) const;   // from TermTypes
+    QList<Id> descendants(Id term) const; // from TermTypes
+    // t fits T: t = T or (T, t) in TermTypes.
+    bool fits(Id term, Id type) const;
+
+    Stats stats() const;
+
+    // --- edits ---
+    Result<Edit> createTerm(const QString &name, const QString &desc = {});
+    Result<Edit> renameTerm(Id id, const QString &name);
+    Result<Edit> describeTerm(Id id, const QString &desc);
+    // Soft-deletes the term and the props about it; refused while a predicate,
+    // rule, script or task uses it.
+    Result<Edit> deleteTerm(Id id);
+    Result<Edit> restoreTerm(Id id);
+    // child is a subclass of parent: the ЭТО prop, in a group when given.
+    Result<Edit> addSuperclass(Id child, Id parent, std::optional<Id> group = {});
+    Result<Edit> removeSuperclass(Id child, Id parent);
+
+    Result<Edit> createPredicate(const Predicate &p);
+    Result<Edit> updatePredicate(const Predicate &p); // name, desc, type, slots
+    Result<Edit> deletePredicate(Id id);
+    Result<Edit> restorePredicate(Id id);
+
+    Result<Edit> createProp(Id predicateId, const QList<Id> &terms);
+    Result<Edit> setPropTerms(Id propId, const QList<Id> &terms);
+    Result<Edit> deleteProp(Id propId);
+    Result<Edit> restoreProp(Id propId);
+
+    Result<Edit> createGroup(const QString &name, const QString &desc = {});
+    Result<Edit> updateGroup(Id id, const QString &name, const QString &desc);
+    Result<Edit> deleteGroup(Id id);
+    Result<Edit> restoreGroup(Id id);
+    Result<Edit> setValidity(Id groupId, Id propId, int validity);
+    Result<Edit> removeFromGroup(Id groupId, Id propId);
+
+    Result<Edit> createRule(const Rule &rule);
+    Result<Edit> updateRule(const Rule &rule);
+    Result<Edit> deleteRule(Id id);
+    Result<Edit> restoreRule(Id id);
+
+    Result<Edit> createScript(const Script &script);
+    Result<Edit> updateScript(const Script &script);
+    Result<Edit> deleteScript(Id id);
+    Result<Edit> restoreScript(Id id);
+
+    Result<Edit> createTask(const Task &task);
+    Result<Edit> updateTask(const Task &task);
+    Result<Edit> deleteTask(Id id);
+    Result<Edit> restoreTask(Id id);
+
+    Status undo(const Edit &edit);
+    Status redo(const Edit &edit);
+
+    // Runs body as one edit: one transaction, journalled. Bulk edits (a load,
+    // a macro of the GUI) use it to make many changes one undoable step.
+    Result<Edit> edit(const QString &description, const std::function<Result<Id>(Writer &)> &body,
+                      bool journal = true);
+
+    // --- building blocks for edits, to call inside edit() ---
+    Result<Id> insertTerm(Writer &w, const QString &name, const QString &desc);
+    Result<Id> insertProp(Writer &w, Id predicateId, const QList<Id> &terms);
+    Status insertMembership(Writer &w, Id groupId, Id propId, int validity);
+    Status writeRuleBody(Writer &w, const Rule &rule);
+    Status writeScriptBody(Writer &w, const Script &script);
+    Status writeTaskBody(Writer &w, const Task &task);
+    // Adds the edge child→parent to TermTypes (after its prop is written).
+    Status closureAddEdge(Writer &w, Id child, Id parent);
+    // Recomputes TermTypes below child after an edge child→parent went away.
+    Status closureRemoveEdge(Writer &w, Id child);
+    // Recomputes TermTypes for every term below the given ones, in memory (bulk loads).
+    Status closureRebuild(Writer &w, const QSet<Id> &changedChildren);
+    Result<Id> nextId(const QString &table, const QString &column = QStringLiteral("ID")) const;
+
+    // Validation shared by the edits and the loader.
+    Status checkName(const QString &what, const QString &name) const;
+    Status checkPropTerms(Id predicateId, const QList<Id> &terms) const;
+    Status checkRule(const Rule &rule) const;
+    Status checkScript(const Script &script) const;
+    Status checkTask(const Task &task) const;
+    QString propText(Id predicateId, const QList<Id> &terms) const;
+
+private:
+    Status requireWritable() const;
+    Result<Edit> setDeleted(const QString &table, Id id, bool deleted, const QString &what);
+    bool isClassificationPredicate(Id predicateId) const;
+
+    Database &m_db;
+    QString m_user;
+};
+
+} // namespace sema

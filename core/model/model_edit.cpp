@@ -1,0 +1,873 @@
+// Edits of predicates, props, groups, rules, scripts and tasks.
+#include "model.h"
+
+#include "model/sqlutil.h"
+#include "store/database.h"
+#include "store/schema.h"
+#include "store/writer.h"
+
+namespace sema {
+
+namespace {
+
+QString L(const char *s)
+{
+    return QString::fromUtf8(s);
+}
+
+constexpr int MaxDescLength = 255;
+
+Status checkDesc(const QString &what, const QString &name, const QString &desc)
+{
+    if (desc.size() > MaxDescLength)
+        return Error{Model::tr("the description of %1 '%2' has %3 characters (at most %4)")
+                         .arg(what, name)
+                         .arg(desc.size())
+                         .arg(MaxDescLength)};
+    return {};
+}
+
+Status checkPercent(const QString &what, const QString &name, std::optional<int> v)
+{
+    if (v && (*v < 0 || *v > 100))
+        return Error{Model::tr("%1 of '%2' is %3 (expected 0..100)").arg(what, name).arg(*v)};
+    return {};
+}
+
+} // namespace
+
+Result<Edit> Model::setDeleted(const QString &table, Id id, bool deleted, const QString &what)
+{
+    QSqlQuery q = runQuery(m_db, L("SELECT Name, Deleted FROM %1 WHERE ID = ?").arg(table), {id});
+    if (!q.next() || (q.value(1).toInt() != 0) == deleted)
+        return Error{deleted ? tr("no %1 with ID %2").arg(what).arg(id)
+                             : tr("no deleted %1 with ID %2").arg(what).arg(id)};
+    const QString name = q.value(0).toString();
+    const QString text = deleted ? tr("Delete %1 %2").arg(what, name)
+                                 : tr("Restore %1 %2").arg(what, name);
+    return edit(text, [&](Writer &w) -> Result<Id> {
+        if (!deleted) {
+            QSqlQuery other = runQuery(m_db, L("SELECT ID FROM %1 WHERE Name = ? AND Deleted = 0")
+                                                 .arg(table),
+                                       {name});
+            if (other.next())
+                return Error{tr("a %1 named '%2' already exists (ID %3); rename it first")
+                                 .arg(what, name, other.value(0).toString())};
+        }
+        if (Status s = w.update(table, {id}, {{L("Deleted"), deleted ? 1 : 0}}); !s)
+            return Error{s.error()};
+        return id;
+    });
+}
+
+// ---------------------------------------------------------------- predicates
+
+namespace {
+
+Status checkPredicate(const Model &m, const Predicate &p)
+{
+    if (Status s = m.checkName(Model::tr("Predicate"), p.name); !s)
+        return s;
+    if (Status s = checkDesc(Model::tr("predicate"), p.name, p.desc); !s)
+        return s;
+    if (!m.predicateTypes().contains(p.typeId))
+        return Error{Model::tr("predicate '%1' has unknown type %2 (expected one of the "
+                               "PredicateTypes)")
+                         .arg(p.name)
+                         .arg(p.typeId)};
+    if (p.slots.isEmpty())
+        return Error{Model::tr("predicate '%1' has no slots (expected at least one term)").arg(p.name)};
+    for (qsizetype i = 0; i < p.slots.size(); ++i) {
+        std::optional<Term> t = m.term(p.slots[i]);
+        if (!t || t->deleted)
+            return Error{Model::tr("slot %1 of predicate '%2' names no term (ID %3)")
+                             .arg(i + 1)
+                             .arg(p.name)
+                             .arg(p.slots[i])};
+    }
+    if (p.typeId == int(PredicateType::Classification) && p.slots.size() != 2)
+        return Error{Model::tr("classification predicate '%1' has %2 slots (expected 2: subclass, "
+                               "superclass)")
+                         .arg(p.name)
+                         .arg(p.slots.size())};
+    if (std::optional<Id> other = m.predicateId(p.name); other && *other != p.id)
+        return Error{Model::tr("a predicate named '%1' already exists (ID %2)").arg(p.name).arg(*other)};
+    return {};
+}
+
+Status writePredicateSlots(Writer &w, const Predicate &p)
+{
+    for (qsizetype i = 0; i < p.slots.size(); ++i)
+        if (Status s = w.insert(L("PredicateTerms"), {{L("PredicateID"), p.id},
+                                                      {L("TermNo"), int(i + 1)},
+                                                      {L("TermID"), p.slots[i]}});
+            !s)
+            return s;
+    return {};
+}
+
+} // namespace
+
+Result<Edit> Model::createPredicate(const Predicate &input)
+{
+    return edit(tr("Create predicate %1").arg(input.name), [&](Writer &w) -> Result<Id> {
+        Predicate p = input;
+        Result<Id> id = nextId(L("Predicates"));
+        if (!id)
+            return id;
+        p.id = *id;
+        if (Status s = checkPredicate(*this, p); !s)
+            return Error{s.error()};
+        if (Status s = w.insert(L("Predicates"), {{L("ID"), p.id},
+                                                  {L("Name"), p.name},
+                                                  {L("Desc"), p.desc},
+                                                  {L("TypeID"), p.typeId},
+                                                  {L("TermCount"), int(p.slots.size())}});
+            !s)
+            return Error{s.error()};
+        if (Status s = writePredicateSlots(w, p); !s)
+            return Error{s.error()};
+        return p.id;
+    });
+}
+
+Result<Edit> Model::updatePredicate(const Predicate &p)
+{
+    std::optional<Predicate> old = predicate(p.id);
+    if (!old || old->deleted)
+        return Error{tr("no predicate with ID %1").arg(p.id)};
+    return edit(tr("Change predicate %1").arg(old->name), [&](Writer &w) -> Result<Id> {
+        if (Status s = checkPredicate(*this, p); !s)
+            return Error{s.error()};
+        if (p.slots != old->slots || p.typeId != old->typeId) {
+            // Props must still fit the template after the change.
+            QSqlQuery q = runQuery(m_db, L("SELECT DISTINCT ID FROM Props WHERE PredicateID = ? AND "
+                                           "Deleted = 0"),
+                                   {p.id});
+            QList<Id> ids;
+            while (q.next())
+                ids << q.value(0).toLongLong();
+            if (p.typeId != old->typeId
+                && (p.typeId == int(PredicateType::Classification)
+                    || old->typeId == int(PredicateType::Classification))
+                && !ids.isEmpty())
+                return Error{tr("predicate '%1' has %n props; its classification type cannot "
+                                "change while it has props",
+                                nullptr, int(ids.size()))
+                                 .arg(old->name)};
+            for (Id pid : std::as_const(ids)) {
+                std::optional<Prop> pr = prop(pid);
+                if (pr->terms.size() != p.slots.size())
+                    return Error{tr("%1 has %2 terms; the predicate would have %3 slots")
+                                     .arg(propText(pr->predicateId, pr->terms))
+                                     .arg(pr->terms.size())
+                                     .arg(p.slots.size())};
+                if (p.typeId != int(PredicateType::Classification))
+                    for (qsizetype i = 0; i < p.slots.size(); ++i)
+                        if (!fits(pr->terms[i], p.slots[i]))
+                            return Error{tr("%1: '%2' would not fit slot %3 (%4)")
+                                             .arg(propText(pr->predicateId, pr->terms),
+                                                  termName(pr->terms[i]))
+                                             .arg(i + 1)
+                                             .arg(termName(p.slots[i]))};
+            }
+        }
+        if (Status s = w.update(L("Predicates"), {p.id}, {{L("Name"), p.name},
+                                                          {L("Desc"), p.desc},
+                                                          {L("TypeID"), p.typeId},
+                                                          {L("TermCount"), int(p.slots.size())}});
+            !s)
+            return Error{s.error()};
+        if (p.slots != old->slots) {
+            for (qsizetype i = 0; i < old->slots.size(); ++i)
+                if (Status s = w.remove(L("PredicateTerms"), {p.id, int(i + 1)}); !s)
+                    return Error{s.error()};
+            if (Status s = writePredicateSlots(w, p); !s)
+                return Error{s.error()};
+        }
+        return p.id;
+    });
+}
+
+Result<Edit> Model::deletePredicate(Id id)
+{
+    QSqlQuery used = runQuery(m_db, L("SELECT DISTINCT r.Name FROM RuleStatements s JOIN Rules r ON "
+                                      "r.ID = s.RuleID AND r.Deleted = 0 WHERE s.PredicateID = ?"),
+                              {id});
+    if (used.next())
+        return Error{tr("predicate %1 is used by rule %2; remove that use first")
+                         .arg(predicate(id) ? predicate(id)->name : QString::number(id),
+                              used.value(0).toString())};
+    QSqlQuery props = runQuery(m_db, L("SELECT 1 FROM Props WHERE PredicateID = ? AND Deleted = 0 "
+                                       "LIMIT 1"),
+                               {id});
+    if (props.next())
+        return Error{tr("predicate %1 still has props; delete them first")
+                         .arg(predicate(id) ? predicate(id)->name : QString::number(id))};
+    return setDeleted(L("Predicates"), id, true, tr("predicate"));
+}
+
+Result<Edit> Model::restorePredicate(Id id)
+{
+    return setDeleted(L("Predicates"), id, false, tr("predicate"));
+}
+
+// ---------------------------------------------------------------- props
+
+Status Model::checkPropTerms(Id predicateId, const QList<Id> &terms) const
+{
+    std::optional<Predicate> p = predicate(predicateId);
+    if (!p || p->deleted)
+        return Error{tr("no predicate with ID %1").arg(predicateId)};
+    if (terms.size() != p->slots.size())
+        return Error{tr("%1 takes %2 terms, not %3")
+                         .arg(p->name)
+                         .arg(p->slots.size())
+                         .arg(terms.size())};
+    for (qsizetype i = 0; i < terms.size(); ++i) {
+        std::optional<Term> t = term(terms[i]);
+        if (!t || t->deleted)
+            return Error{tr("slot %1 of %2 names no term (ID %3)").arg(i + 1).arg(p->name).arg(terms[i])};
+    }
+    // Classification props define what fits, so they are not typed by their template.
+    if (p->typeId != int(PredicateType::Classification))
+        for (qsizetype i = 0; i < terms.size(); ++i)
+            if (!fits(terms[i], p->slots[i]))
+                return Error{tr("%1: '%2' does not fit slot %3 (expected %4 or a term below it)")
+                                 .arg(propText(predicateId, terms), termName(terms[i]))
+                                 .arg(i + 1)
+                                 .arg(termName(p->slots[i]))};
+    return {};
+}
+
+Result<Id> Model::insertProp(Writer &w, Id predicateId, const QList<Id> &terms)
+{
+    if (Status s = checkPropTerms(predicateId, terms); !s)
+        return Error{s.error()};
+    if (std::optional<Id> existing = findProp(predicateId, terms))
+        return Error{tr("%1 already exists (prop %2)").arg(propText(predicateId, terms)).arg(*existing)};
+    Result<Id> id = nextId(L("Props"));
+    if (!id)
+        return id;
+    for (qsizetype i = 0; i < terms.size(); ++i)
+        if (Status s = w.insert(L("Props"), {{L("ID"), *id},
+                                             {L("TermNo"), int(i + 1)},
+                                             {L("PredicateID"), predicateId},
+                                             {L("TermID"), terms[i]}});
+            !s)
+            return Error{s.error()};
+    if (isClassificationPredicate(predicateId))
+        if (Status s = closureAddEdge(w, terms[0], terms[1]); !s)
+            return Error{s.error()};
+    return id;
+}
+
+Result<Edit> Model::createProp(Id predicateId, const QList<Id> &terms)
+{
+    return edit(tr("Create %1").arg(propText(predicateId, terms)),
+                [&](Writer &w) { return insertProp(w, predicateId, terms); });
+}
+
+Result<Edit> Model::setPropTerms(Id propId, const QList<Id> &terms)
+{
+    std::optional<Prop> old = prop(propId);
+    if (!old || old->deleted)
+        return Error{tr("no prop with ID %1").arg(propId)};
+    return edit(tr("Change %1 to %2")
+                    .arg(propText(old->predicateId, old->terms), propText(old->predicateId, terms)),
+                [&](Writer &w) -> Result<Id> {
+                    if (Status s = checkPropTerms(old->predicateId, terms); !s)
+                        return Error{s.error()};
+                    if (std::optional<Id> other = findProp(old->predicateId, terms);
+                        other && *other != propId)
+                        return Error{tr("%1 already exists (prop %2)")
+                                         .arg(propText(old->predicateId, terms))
+                                         .arg(*other)};
+                    for (qsizetype i = 0; i < terms.size(); ++i)
+                        if (Status s = w.update(L("Props"), {propId, int(i + 1)},
+                                                {{L("TermID"), terms[i]}});
+                            !s)
+                            return Error{s.error()};
+                    if (isClassificationPredicate(old->predicateId)) {
+                        if (Status s = closureRemoveEdge(w, old->terms[0]); !s)
+                            return Error{s.error()};
+                        if (Status s = closureAddEdge(w, terms[0], terms[1]); !s)
+                            return Error{s.error()};
+                    }
+                    return propId;
+                });
+}
+
+Result<Edit> Model::deleteProp(Id propId)
+{
+    std::optional<Prop> p = prop(propId);
+    if (!p || p->deleted)
+        return Error{tr("no prop with ID %1").arg(propId)};
+    return edit(tr("Delete %1").arg(propText(p->predicateId, p->terms)), [&](Writer &w) -> Result<Id> {
+        QSqlQuery used = runQuery(m_db, L("SELECT s.Name FROM ScriptConditions c JOIN Scripts s ON "
+                                          "s.ID = c.ScriptID AND s.Deleted = 0 WHERE c.FactID = ? "
+                                          "UNION SELECT t.Name FROM TaskGoals g JOIN Tasks t ON t.ID "
+                                          "= g.TaskID AND t.Deleted = 0 WHERE g.FactID = ?"),
+                                  {propId, propId});
+        if (used.next())
+            return Error{tr("%1 is used by %2; remove that use first")
+                             .arg(propText(p->predicateId, p->terms), used.value(0).toString())};
+        for (int no = 1; no <= p->terms.size(); ++no)
+            if (Status s = w.update(L("Props"), {propId, no}, {{L("Deleted"), 1}}); !s)
+                return Error{s.error()};
+        if (isClassificationPredicate(p->predicateId) && p->terms.size() == 2)
+            if (Status s = closureRemoveEdge(w, p->terms[0]); !s)
+                return Error{s.error()};
+        return propId;
+    });
+}
+
+Result<Edit> Model::restoreProp(Id propId)
+{
+    std::optional<Prop> p = prop(propId);
+    if (!p || !p->deleted)
+        return Error{tr("no deleted prop with ID %1").arg(propId)};
+    return edit(tr("Restore %1").arg(propText(p->predicateId, p->terms)), [&](Writer &w) -> Result<Id> {
+        if (Status s = checkPropTerms(p->predicateId, p->terms); !s)
+            return Error{s.error()};
+        if (std::optional<Id> other = findProp(p->predicateId, p->terms))
+            return Error{tr("%1 already exists (prop %2)")
+                             .arg(propText(p->predicateId, p->terms))
+                             .arg(*other)};
+        for (int no = 1; no <= p->terms.size(); ++no)
+            if (Status s = w.update(L("Props"), {propId, no}, {{L("Deleted"), 0}}); !s)
+                return Error{s.error()};
+        if (isClassificationPredicate(p->predicateId))
+            if (Status s = closureAddEdge(w, p->terms[0], p->terms[1]); !s)
+                return Error{s.error()};
+        return propId;
+    });
+}
+
+// ---------------------------------------------------------------- groups
+
+Result<Edit> Model::createGroup(const QString &name, const QString &desc)
+{
+    return edit(tr("Create group %1").arg(name), [&](Writer &w) -> Result<Id> {
+        if (Status s = checkName(tr("Group"), name); !s)
+            return Error{s.error()};
+        if (Status s = checkDesc(tr("group"), name, desc); !s)
+            return Error{s.error()};
+        if (std::optional<Id> other = groupId(name))
+            return Error{tr("a group named '%1' already exists (ID %2)").arg(name).arg(*other)};
+        Result<Id> id = nextId(L("Groups"));
+        if (!id)
+            return id;
+        if (Status s = w.insert(L("Groups"), {{L("ID"), *id}, {L("Name"), name}, {L("Desc"), desc}}); !s)
+            return Error{s.error()};
+        return id;
+    });
+}
+
+Result<Edit> Model::updateGroup(Id id, const QString &name, const QString &desc)
+{
+    std::optional<Group> g = group(id);
+    if (!g)
+        return Error{tr("no group with ID %1").arg(id)};
+    return edit(tr("Change group %1").arg(groupLabel(id)), [&](Writer &w) -> Result<Id> {
+        if (Status s = checkName(tr("Group"), name); !s)
+            return Error{s.error()};
+        if (Status s = checkDesc(tr("group"), name, desc); !s)
+            return Error{s.error()};
+        for (const Group &other : groups())
+            if (other.id != id && other.name == name)
+                return Error{tr("a group named '%1' already exists (ID %2)").arg(name).arg(other.id)};
+        if (Status s = w.update(L("Groups"), {id}, {{L("Name"), name}, {L("Desc"), desc}}); !s)
+            return Error{s.error()};
+        return id;
+    });
+}
+
+Result<Edit> Model::deleteGroup(Id id)
+{
+    QSqlQuery used = runQuery(m_db, L("SELECT t.Name FROM TaskGroups g JOIN Tasks t ON t.ID = "
+                                      "g.TaskID AND t.Deleted = 0 WHERE g.GroupID = ?"),
+                              {id});
+    if (used.next())
+        return Error{tr("group %1 is the context of task %2; remove that use first")
+                         .arg(groupLabel(id), used.value(0).toString())};
+    return setDeleted(L("Groups"), id, true, tr("group"));
+}
+
+Result<Edit> Model::restoreGroup(Id id)
+{
+    return setDeleted(L("Groups"), id, false, tr("group"));
+}
+
+Status Model::insertMembership(Writer &w, Id groupId, Id propId, int validity)
+{
+    if (validity < 0 || validity > 100)
+        return Error{tr("validity %1 is out of range (expected 0..100)").arg(validity)};
+    if (!group(groupId))
+        return Error{tr("no group with ID %1").arg(groupId)};
+    std::optional<Prop> p = prop(propId);
+    if (!p || p->deleted)
+        return Error{tr("no prop with ID %1").arg(propId)};
+    auto row = w.fetch(L("PropGroups"), {groupId, propId});
+    if (!row)
+        return Error{row.error()};
+    if (row.value())
+        return w.update(L("PropGroups"), {groupId, propId},
+                        {{L("PropValidity"), validity}, {L("Deleted"), 0}});
+    return w.insert(L("PropGroups"),
+                    {{L("GroupID"), groupId}, {L("PropID"), propId}, {L("PropValidity"), validity}});
+}
+
+Result<Edit> Model::setValidity(Id groupId, Id propId, int validity)
+{
+    std::optional<Prop> p = prop(propId);
+    const QString text = p ? propText(p->predicateId, p->terms) : QString::number(propId);
+    return edit(tr("Set validity of %1 in %2 to %3").arg(text, groupLabel(groupId)).arg(validity),
+                [&](Writer &w) -> Result<Id> {
+                    if (Status s = insertMembership(w, groupId, propId, validity); !s)
+                        return Error{s.error()};
+                    return propId;
+                });
+}
+
+Result<Edit> Model::removeFromGroup(Id groupId, Id propId)
+{
+    std::optional<Prop> p = prop(propId);
+    const QString text = p ? propText(p->predicateId, p->terms) : QString::number(propId);
+    return edit(tr("Remove %1 from %2").arg(text, groupLabel(groupId)), [&](Writer &w) -> Result<Id> {
+        if (!validity(groupId, propId))
+            return Error{tr("%1 is not in group %2").arg(text, groupLabel(groupId))};
+        if (Status s = w.update(L("PropGroups"), {groupId, propId}, {{L("Deleted"), 1}}); !s)
+            return Error{s.error()};
+        return propId;
+    });
+}
+
+// ---------------------------------------------------------------- rules
+
+Status Model::checkRule(const Rule &r) const
+{
+    if (Status s = checkName(tr("Rule"), r.name); !s)
+        return s;
+    if (Status s = checkDesc(tr("rule"), r.name, r.desc); !s)
+        return s;
+    if (r.typeId < 1 || r.typeId > RuleTypeCount)
+        return Error{tr("rule '%1' has unknown type %2 (expected Логика, Действие or Событие)")
+                         .arg(r.name)
+                         .arg(r.typeId)};
+    if (Status s = checkPercent(tr("the threshold"), r.name, r.threshold); !s)
+        return s;
+    if (Status s = checkPercent(tr("the probability"), r.name, r.probability); !s)
+        return s;
+    QSet<QString> vars;
+    for (qsizetype i = 0; i < r.params.size(); ++i) {
+        const RuleParam &p = r.params[i];
+        std::optional<Term> t = term(p.typeTermId);
+        if (!t || t->deleted)
+            return Error{tr("parameter %1 of rule '%2' names no term (ID %3)")
+                             .arg(i + 1)
+                             .arg(r.name)
+                             .arg(p.typeTermId)};
+        if (!p.varName.isEmpty() && vars.contains(p.varName))
+            return Error{tr("rule '%1' declares parameter %2 twice").arg(r.name, p.varName)};
+        vars.insert(p.varName);
+    }
+    for (int sec = 0; sec < SectionCount; ++sec)
+        for (const Statement &st : r.sections[sec]) {
+            std::optional<Predicate> p = predicate(st.predicateId);
+            if (!p || p->deleted)
+                return Error{tr("rule '%1' names no predicate (ID %2)").arg(r.name).arg(st.predicateId)};
+            if (st.args.size() != p->slots.size())
+                return Error{tr("rule '%1': %2 takes %3 terms, not %4")
+                                 .arg(r.name, p->name)
+                                 .arg(p->slots.size())
+                                 .arg(st.args.size())};
+            for (const Arg &a : st.args) {
+                std::optional<Term> t = term(a.termId);
+                if (!t || t->deleted)
+                    return Error{tr("rule '%1': %2 names no term (ID %3)")
+                                     .arg(r.name, p->name)
+                                     .arg(a.termId)};
+                if (a.isVar && a.varName.isEmpty())
+                    return Error{tr("rule '%1': a variable of %2 has no name").arg(r.name, p->name)};
+            }
+        }
+    if (std::optional<Id> other = ruleId(r.name); other && *other != r.id)
+        return Error{tr("a rule named '%1' already exists (ID %2)").arg(r.name).arg(*other)};
+    return {};
+}
+
+Status Model::writeRuleBody(Writer &w, const Rule &r)
+{
+    for (qsizetype i = 0; i < r.params.size(); ++i)
+        if (Status s = w.insert(L("RuleVariables"), {{L("RuleID"), r.id},
+                                                     {L("VarNo"), int(i + 1)},
+                                                     {L("VarTermID"), r.params[i].typeTermId},
+                                                     {L("VarName"), r.params[i].varName}});
+            !s)
+            return s;
+    for (int sec = 0; sec < SectionCount; ++sec)
+        for (qsizetype n = 0; n < r.sections[sec].size(); ++n) {
+            const Statement &st = r.sections[sec][n];
+            for (qsizetype a = 0; a < st.args.size(); ++a)
+                if (Status s = w.insert(L("RuleStatements"),
+                                        {{L("RuleID"), r.id},
+                                         {L("TypeID"), sec + 1},
+                                         {L("PredicateNo"), int(n + 1)},
+                                         {L("TermNo"), int(a + 1)},
+                                         {L("PredicateID"), st.predicateId},
+                                         {L("VarOrTerm"), st.args[a].isVar ? 1 : 0},
+                                         {L("VarName"), st.args[a].isVar ? st.args[a].varName
+                                                                         : QString(L(""))},
+                                         {L("TermID"), st.args[a].termId}});
+                    !s)
+                    return s;
+        }
+    return {};
+}
+
+namespace {
+
+QVariant optional(std::optional<int> v)
+{
+    return v ? QVariant(*v) : QVariant();
+}
+
+// Removes every child row of an element (rule, script, task) before its body is rewritten.
+Status removeRows(Writer &w, const Database &db, const QString &table, const QString &owner, Id id)
+{
+    const schema::Table &t = schema::table(table);
+    QSqlQuery q = runQuery(db, L("SELECT %1 FROM %2 WHERE %3 = ?").arg(t.keys.join(L(",")), table, owner),
+                           {id});
+    QList<QVariantList> keys;
+    while (q.next()) {
+        QVariantList key;
+        for (int i = 0; i < t.keys.size(); ++i)
+            key << q.value(i);
+        keys << key;
+    }
+    for (const QVariantList &key : std::as_const(keys))
+        if (Status s = w.remove(table, key); !s)
+            return s;
+    return {};
+}
+
+} // namespace
+
+Result<Edit> Model::createRule(const Rule &input)
+{
+    return edit(tr("Create rule %1").arg(input.name), [&](Writer &w) -> Result<Id> {
+        Rule r = input;
+        Result<Id> id = nextId(L("Rules"));
+        if (!id)
+            return id;
+        r.id = *id;
+        if (Status s = checkRule(r); !s)
+            return Error{s.error()};
+        if (Status s = w.insert(L("Rules"), {{L("ID"), r.id},
+                                             {L("Name"), r.name},
+                                             {L("Desc"), r.desc},
+                                             {L("TypeID"), r.typeId},
+                                             {L("ParamCount"), int(r.params.size())},
+                                             {L("Threshold"), optional(r.threshold)},
+                                             {L("Probability"), optional(r.probability)}});
+            !s)
+            return Error{s.error()};
+        if (Status s = writeRuleBody(w, r); !s)
+            return Error{s.error()};
+        return r.id;
+    });
+}
+
+Result<Edit> Model::updateRule(const Rule &r)
+{
+    std::optional<Rule> old = rule(r.id);
+    if (!old || old->deleted)
+        return Error{tr("no rule with ID %1").arg(r.id)};
+    return edit(tr("Change rule %1").arg(old->name), [&](Writer &w) -> Result<Id> {
+        if (Status s = checkRule(r); !s)
+            return Error{s.error()};
+        if (Status s = w.update(L("Rules"), {r.id}, {{L("Name"), r.name},
+                                                     {L("Desc"), r.desc},
+                                                     {L("TypeID"), r.typeId},
+                                                     {L("ParamCount"), int(r.params.size())},
+                                                     {L("Threshold"), optional(r.threshold)},
+                                                     {L("Probability"), optional(r.probability)}});
+            !s)
+            return Error{s.error()};
+        for (const char *t : {"RuleVariables", "RuleStatements"})
+            if (Status s = removeRows(w, m_db, L(t), L("RuleID"), r.id); !s)
+                return Error{s.error()};
+        if (Status s = writeRuleBody(w, r); !s)
+            return Error{s.error()};
+        return r.id;
+    });
+}
+
+Result<Edit> Model::deleteRule(Id id)
+{
+    QSqlQuery used = runQuery(m_db, L("SELECT s.Name FROM ScriptActions a JOIN Scripts s ON s.ID = "
+                                      "a.ScriptID AND s.Deleted = 0 WHERE a.RuleOrScript = 0 AND "
+                                      "a.RuleOrScriptID = ?"),
+                              {id});
+    if (used.next())
+        return Error{tr("rule %1 is a step of script %2; remove that step first")
+                         .arg(rule(id) ? rule(id)->name : QString::number(id), used.value(0).toString())};
+    return setDeleted(L("Rules"), id, true, tr("rule"));
+}
+
+Result<Edit> Model::restoreRule(Id id)
+{
+    return setDeleted(L("Rules"), id, false, tr("rule"));
+}
+
+// ---------------------------------------------------------------- scripts
+
+Status Model::checkScript(const Script &sc) const
+{
+    if (Status s = checkName(tr("Script"), sc.name); !s)
+        return s;
+    if (Status s = checkDesc(tr("script"), sc.name, sc.desc); !s)
+        return s;
+    auto checkFacts = [&](const QList<ScriptFact> &facts, int step) -> Status {
+        QSet<Id> seen;
+        for (const ScriptFact &f : facts) {
+            std::optional<Prop> p = prop(f.propId);
+            if (!p || p->deleted)
+                return Error{tr("script '%1', step %2: no prop with ID %3").arg(sc.name).arg(step).arg(f.propId)};
+            if (seen.contains(f.propId))
+                return Error{tr("script '%1', step %2: %3 is listed twice")
+                                 .arg(sc.name)
+                                 .arg(step)
+                                 .arg(propText(p->predicateId, p->terms))};
+            seen.insert(f.propId);
+        }
+        return {};
+    };
+    if (Status s = checkFacts(sc.precondition, 0); !s)
+        return s;
+    for (qsizetype i = 0; i < sc.steps.size(); ++i) {
+        const ScriptStep &st = sc.steps[i];
+        if (st.isScript) {
+            if (!script(st.ruleOrScriptId) && st.ruleOrScriptId != sc.id)
+                return Error{tr("script '%1', step %2: no script with ID %3")
+                                 .arg(sc.name)
+                                 .arg(i + 1)
+                                 .arg(st.ruleOrScriptId)};
+        } else if (!rule(st.ruleOrScriptId)) {
+            return Error{tr("script '%1', step %2: no rule with ID %3").arg(sc.name).arg(i + 1).arg(st.ruleOrScriptId)};
+        }
+        for (Id t : st.terms)
+            if (!term(t))
+                return Error{tr("script '%1', step %2: no term with ID %3").arg(sc.name).arg(i + 1).arg(t)};
+        if (Status s = checkFacts(st.facts, int(i + 1)); !s)
+            return s;
+    }
+    if (std::optional<Id> other = scriptId(sc.name); other && *other != sc.id)
+        return Error{tr("a script named '%1' already exists (ID %2)").arg(sc.name).arg(*other)};
+    return {};
+}
+
+Status Model::writeScriptBody(Writer &w, const Script &sc)
+{
+    auto writeFacts = [&](const QList<ScriptFact> &facts, int step) -> Status {
+        for (qsizetype n = 0; n < facts.size(); ++n)
+            if (Status s = w.insert(L("ScriptConditions"), {{L("ScriptID"), sc.id},
+                                                            {L("StepNo"), step},
+                                                            {L("FactID"), facts[n].propId},
+                                                            {L("Contr"), facts[n].control ? 1 : 0},
+                                                            {L("FactNo"), int(n + 1)}});
+                !s)
+                return s;
+        return {};
+    };
+    if (Status s = writeFacts(sc.precondition, 0); !s)
+        return s;
+    for (qsizetype i = 0; i < sc.steps.size(); ++i) {
+        const ScriptStep &st = sc.steps[i];
+        const int no = int(i + 1);
+        if (Status s = w.insert(L("ScriptActions"), {{L("ScriptID"), sc.id},
+                                                     {L("StepNo"), no},
+                                                     {L("RuleOrScript"), st.isScript ? 1 : 0},
+                                                     {L("RuleOrScriptID"), st.ruleOrScriptId}});
+            !s)
+            return s;
+        if (!st.isScript)
+            for (qsizetype t = 0; t < st.terms.size(); ++t)
+                if (Status s = w.insert(L("ScriptActionTerms"), {{L("ScriptID"), sc.id},
+                                                                 {L("StepNo"), no},
+                                                                 {L("TermNo"), int(t + 1)},
+                                                                 {L("TermID"), st.terms[t]}});
+                    !s)
+                    return s;
+        if (Status s = writeFacts(st.facts, no); !s)
+            return s;
+    }
+    return {};
+}
+
+Result<Edit> Model::createScript(const Script &input)
+{
+    return edit(tr("Create script %1").arg(input.name), [&](Writer &w) -> Result<Id> {
+        Script sc = input;
+        Result<Id> id = nextId(L("Scripts"));
+        if (!id)
+            return id;
+        sc.id = *id;
+        if (Status s = checkScript(sc); !s)
+            return Error{s.error()};
+        if (Status s = w.insert(L("Scripts"), {{L("ID"), sc.id},
+                                               {L("Name"), sc.name},
+                                               {L("Desc"), sc.desc},
+                                               {L("StepCount"), int(sc.steps.size())}});
+            !s)
+            return Error{s.error()};
+        if (Status s = writeScriptBody(w, sc); !s)
+            return Error{s.error()};
+        return sc.id;
+    });
+}
+
+Result<Edit> Model::updateScript(const Script &sc)
+{
+    std::optional<Script> old = script(sc.id);
+    if (!old || old->deleted)
+        return Error{tr("no script with ID %1").arg(sc.id)};
+    return edit(tr("Change script %1").arg(old->name), [&](Writer &w) -> Result<Id> {
+        if (Status s = checkScript(sc); !s)
+            return Error{s.error()};
+        if (Status s = w.update(L("Scripts"), {sc.id}, {{L("Name"), sc.name},
+                                                        {L("Desc"), sc.desc},
+                                                        {L("StepCount"), int(sc.steps.size())}});
+            !s)
+            return Error{s.error()};
+        for (const char *t : {"ScriptActions", "ScriptActionTerms", "ScriptConditions"})
+            if (Status s = removeRows(w, m_db, L(t), L("ScriptID"), sc.id); !s)
+                return Error{s.error()};
+        if (Status s = writeScriptBody(w, sc); !s)
+            return Error{s.error()};
+        return sc.id;
+    });
+}
+
+Result<Edit> Model::deleteScript(Id id)
+{
+    QSqlQuery used = runQuery(m_db, L("SELECT s.Name FROM ScriptActions a JOIN Scripts s ON s.ID = "
+                                      "a.ScriptID AND s.Deleted = 0 WHERE a.RuleOrScript = 1 AND "
+                                      "a.RuleOrScriptID = ? AND a.ScriptID <> ?"),
+                              {id, id});
+    if (used.next())
+        return Error{tr("script %1 is a step of script %2; remove that step first")
+                         .arg(script(id) ? script(id)->name : QString::number(id),
+                              used.value(0).toString())};
+    return setDeleted(L("Scripts"), id, true, tr("script"));
+}
+
+Result<Edit> Model::restoreScript(Id id)
+{
+    return setDeleted(L("Scripts"), id, false, tr("script"));
+}
+
+// ---------------------------------------------------------------- tasks
+
+Status Model::checkTask(const Task &t) const
+{
+    if (Status s = checkName(tr("Task"), t.name); !s)
+        return s;
+    if (Status s = checkDesc(tr("task"), t.name, t.desc); !s)
+        return s;
+    for (Id g : t.context)
+        if (!group(g))
+            return Error{tr("task '%1': no group with ID %2").arg(t.name).arg(g)};
+    for (Id p : t.goal)
+        if (!prop(p))
+            return Error{tr("task '%1': no prop with ID %2").arg(t.name).arg(p)};
+    if (Status s = checkPercent(tr("the minimum validity"), t.name, t.minValidity); !s)
+        return s;
+    if (Status s = checkPercent(tr("the minimum success rate"), t.name, t.minSuccess); !s)
+        return s;
+    if (t.maxSteps && *t.maxSteps < 0)
+        return Error{tr("task '%1': at most %2 steps (expected 0 or more)").arg(t.name).arg(*t.maxSteps)};
+    if (t.runs && *t.runs < 1)
+        return Error{tr("task '%1': %2 runs (expected 1 or more)").arg(t.name).arg(*t.runs)};
+    if (std::optional<Id> other = taskId(t.name); other && *other != t.id)
+        return Error{tr("a task named '%1' already exists (ID %2)").arg(t.name).arg(*other)};
+    return {};
+}
+
+Status Model::writeTaskBody(Writer &w, const Task &t)
+{
+    for (qsizetype i = 0; i < t.context.size(); ++i)
+        if (Status s = w.insert(L("TaskGroups"), {{L("TaskID"), t.id}, {L("Pos"), int(i + 1)}, {L("GroupID"), t.context[i]}}); !s)
+            return s;
+    for (qsizetype i = 0; i < t.goal.size(); ++i)
+        if (Status s = w.insert(L("TaskGoals"), {{L("TaskID"), t.id}, {L("GoalNo"), int(i + 1)}, {L("FactID"), t.goal[i]}}); !s)
+            return s;
+    return {};
+}
+
+namespace {
+
+QVariantMap taskRow(const Task &t)
+{
+    return {{L("Name"), t.name},
+            {L("Desc"), t.desc},
+            {L("Expect"), int(t.expect)},
+            {L("MaxSteps"), optional(t.maxSteps)},
+            {L("MinValidity"), optional(t.minValidity)},
+            {L("MinSuccess"), optional(t.minSuccess)},
+            {L("Runs"), optional(t.runs)}};
+}
+
+} // namespace
+
+Result<Edit> Model::createTask(const Task &input)
+{
+    return edit(tr("Create task %1").arg(input.name), [&](Writer &w) -> Result<Id> {
+        Task t = input;
+        Result<Id> id = nextId(L("Tasks"));
+        if (!id)
+            return id;
+        t.id = *id;
+        if (Status s = checkTask(t); !s)
+            return Error{s.error()};
+        QVariantMap row = taskRow(t);
+        row.insert(L("ID"), t.id);
+        if (Status s = w.insert(L("Tasks"), row); !s)
+            return Error{s.error()};
+        if (Status s = writeTaskBody(w, t); !s)
+            return Error{s.error()};
+        return t.id;
+    });
+}
+
+Result<Edit> Model::updateTask(const Task &t)
+{
+    std::optional<Task> old = task(t.id);
+    if (!old || old->deleted)
+        return Error{tr("no task with ID %1").arg(t.id)};
+    return edit(tr("Change task %1").arg(old->name), [&](Writer &w) -> Result<Id> {
+        if (Status s = checkTask(t); !s)
+            return Error{s.error()};
+        if (Status s = w.update(L("Tasks"), {t.id}, taskRow(t)); !s)
+            return Error{s.error()};
+        for (const char *table : {"TaskGroups", "TaskGoals"})
+            if (Status s = removeRows(w, m_db, L(table), L("TaskID"), t.id); !s)
+                return Error{s.error()};
+        if (Status s = writeTaskBody(w, t); !s)
+            return Error{s.error()};
+        return t.id;
+    });
+}
+
+Result<Edit> Model::deleteTask(Id id)
+{
+    return setDeleted(L("Tasks"), id, true, tr("task"));
+}
+
+Result<Edit> Model::restoreTask(Id id)
+{
+    return setDeleted(L("Tasks"), id, false, tr("task"));
+}
+
+} // namespace sema

@@ -1,0 +1,740 @@
+#include "model.h"
+
+#include "model/sqlutil.h"
+#include "store/database.h"
+
+#include <QMap>
+
+namespace sema {
+
+namespace {
+
+QString L(const char *s)
+{
+    return QString::fromUtf8(s);
+}
+
+} // namespace
+
+Model::Model(Database &db, QString user) : m_db(db), m_user(std::move(user)) {}
+
+// ---------------------------------------------------------------- terms
+
+QList<Term> Model::terms() const
+{
+    QList<Term> out;
+    QSqlQuery q = runQuery(m_db, L("SELECT ID, Name, %1 FROM Terms WHERE %2 ORDER BY ID")
+                                     .arg(column(m_db, L("Terms"), L("Desc"), L("''")),
+                                          m_db.live(L("Terms"))));
+    while (q.next())
+        out.append({q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(), false});
+    return out;
+}
+
+std::optional<Term> Model::term(Id id) const
+{
+    QSqlQuery q = runQuery(m_db,
+                           L("SELECT ID, Name, %1, %2 FROM Terms WHERE ID = ?")
+                               .arg(column(m_db, L("Terms"), L("Desc"), L("''")),
+                                    column(m_db, L("Terms"), L("Deleted"), L("0"))),
+                           {id});
+    if (!q.next())
+        return std::nullopt;
+    return Term{q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(),
+                q.value(3).toInt() != 0};
+}
+
+std::optional<Id> Model::termId(const QString &name) const
+{
+    QSqlQuery q = runQuery(m_db, L("SELECT ID FROM Terms WHERE Name = ? AND %1 ORDER BY ID")
+                                     .arg(m_db.live(L("Terms"))),
+                           {name});
+    if (!q.next())
+        return std::nullopt;
+    return q.value(0).toLongLong();
+}
+
+QString Model::termName(Id id) const
+{
+    QSqlQuery q = runQuery(m_db, L("SELECT Name FROM Terms WHERE ID = ?"), {id});
+    return q.next() ? q.value(0).toString() : QString::number(id);
+}
+
+QHash<QString, Id> Model::termIdsByName() const
+{
+    QHash<QString, Id> out;
+    QSqlQuery q = runQuery(m_db, L("SELECT Name, ID FROM Terms WHERE %1 ORDER BY ID DESC")
+                                     .arg(m_db.live(L("Terms"))));
+    while (q.next())
+        out.insert(q.value(0).toString(), q.value(1).toLongLong());
+    return out;
+}
+
+// ---------------------------------------------------------------- predicates
+
+namespace {
+
+QList<Predicate> readPredicates(const Database &db, const QString &where, const QVariantList &binds)
+{
+    QList<Predicate> out;
+    QHash<Id, qsizetype> index;
+    QSqlQuery q = runQuery(db,
+                           L("SELECT ID, Name, %1, TypeID, TermCount, %2 FROM Predicates WHERE %3 "
+                             "ORDER BY ID")
+                               .arg(column(db, L("Predicates"), L("Desc"), L("''")),
+                                    column(db, L("Predicates"), L("Deleted"), L("0")), where),
+                           binds);
+    while (q.next()) {
+        Predicate p;
+        p.id = q.value(0).toLongLong();
+        p.name = q.value(1).toString();
+        p.desc = q.value(2).toString();
+        p.typeId = q.value(3).toInt();
+        p.slots.resize(qMax(0, q.value(4).toInt()));
+        p.deleted = q.value(5).toInt() != 0;
+        index.insert(p.id, out.size());
+        out.append(p);
+    }
+    if (out.isEmpty() || !db.hasTable(L("PredicateTerms")))
+        return out;
+    const QString filter = out.size() == 1 ? L("PredicateID = %1").arg(out.first().id) : L("1");
+    QSqlQuery t = runQuery(db, L("SELECT PredicateID, TermNo, TermID FROM PredicateTerms WHERE "
+                                 "%1 AND %2 ORDER BY PredicateID, TermNo")
+                                   .arg(filter, db.live(L("PredicateTerms"))));
+    while (t.next()) {
+        auto it = index.find(t.value(0).toLongLong());
+        if (it == index.end())
+            continue;
+        Predicate &p = out[*it];
+        const int no = t.value(1).toInt();
+        if (no >= 1 && no <= p.slots.size())
+            p.slots[no - 1] = t.value(2).toLongLong();
+        else if (no > p.slots.size()) {
+            // TermCount disagrees with the slots: keep every slot the file has, so the
+            // checks can report it and nothing is lost.
+            p.slots.resize(no);
+            p.slots[no - 1] = t.value(2).toLongLong();
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+QList<Predicate> Model::predicates() const
+{
+    return readPredicates(m_db, m_db.live(L("Predicates")), {});
+}
+
+std::optional<Predicate> Model::predicate(Id id) const
+{
+    const QList<Predicate> list = readPredicates(m_db, L("ID = ?"), {id});
+    if (list.isEmpty())
+        return std::nullopt;
+    return list.first();
+}
+
+std::optional<Id> Model::predicateId(const QString &name) const
+{
+    QSqlQuery q = runQuery(m_db, L("SELECT ID FROM Predicates WHERE Name = ? AND %1 ORDER BY ID")
+                                     .arg(m_db.live(L("Predicates"))),
+                           {name});
+    if (!q.next())
+        return std::nullopt;
+    return q.value(0).toLongLong();
+}
+
+QHash<int, QString> Model::predicateTypes() const
+{
+    QHash<int, QString> out;
+    if (!m_db.hasTable(L("PredicateTypes")))
+        return out;
+    QSqlQuery q = runQuery(m_db, L("SELECT ID, Name FROM PredicateTypes"));
+    while (q.next())
+        out.insert(q.value(0).toInt(), q.value(1).toString());
+    return out;
+}
+
+QString Model::predicateTypeName(int typeId) const
+{
+    return predicateTypes().value(typeId, QString::number(typeId));
+}
+
+// ---------------------------------------------------------------- props
+
+namespace {
+
+void readProps(const Database &db, const QString &where, const QVariantList &binds,
+               const std::function<void(Prop &&)> &sink)
+{
+    QSqlQuery q = runQuery(db,
+                           L("SELECT ID, TermNo, PredicateID, TermID, %1 FROM Props WHERE %2 "
+                             "ORDER BY ID, TermNo")
+                               .arg(column(db, L("Props"), L("Deleted"), L("0")), where),
+                           binds);
+    Prop cur;
+    bool have = false;
+    while (q.next()) {
+        const Id id = q.value(0).toLongLong();
+        if (!have || id != cur.id) {
+            if (have)
+                sink(std::move(cur));
+            cur = Prop{id, q.value(2).toLongLong(), {}, q.value(4).toInt() != 0};
+            have = true;
+        }
+        const int no = q.value(1).toInt();
+        if (no >= 1) {
+            if (cur.terms.size() < no)
+                cur.terms.resize(no);
+            cur.terms[no - 1] = q.value(3).toLongLong();
+        }
+    }
+    if (have)
+        sink(std::move(cur));
+}
+
+} // namespace
+
+QList<Prop> Model::props() const
+{
+    QList<Prop> out;
+    readProps(m_db, m_db.live(L("Props")), {}, [&](Prop &&p) { out.append(std::move(p)); });
+    return out;
+}
+
+std::optional<Prop> Model::prop(Id id) const
+{
+    std::optional<Prop> out;
+    readProps(m_db, L("ID = ?"), {id}, [&](Prop &&p) { out = std::move(p); });
+    return out;
+}
+
+std::optional<Id> Model::findProp(Id predicateId, const QList<Id> &terms) const
+{
+    if (terms.isEmpty())
+        return std::nullopt;
+    // Candidates share slot 1; the rest is compared in memory.
+    QSqlQuery q = runQuery(m_db,
+                           L("SELECT ID FROM Props WHERE TermNo = 1 AND TermID = ? AND "
+                             "PredicateID = ? AND %1 ORDER BY ID")
+                               .arg(m_db.live(L("Props"))),
+                           {terms.first(), predicateId});
+    QList<Id> candidates;
+    while (q.next())
+        candidates << q.value(0).toLongLong();
+    for (Id c : std::as_const(candidates)) {
+        std::optional<Prop> p = prop(c);
+        if (p && p->terms == terms)
+            return c;
+    }
+    return std::nullopt;
+}
+
+QString Model::propText(Id predicateId, const QList<Id> &terms) const
+{
+    std::optional<Predicate> p = predicate(predicateId);
+    QStringList names;
+    for (Id t : terms)
+        names << termName(t);
+    return (p ? p->name : QString::number(predicateId)) + QLatin1Char('(')
+           + names.join(QStringLiteral(", ")) + QLatin1Char(')');
+}
+
+// ---------------------------------------------------------------- groups
+
+QList<Group> Model::groups() const
+{
+    QList<Group> out;
+    if (m_db.hasTable(L("Groups"))) {
+        QSqlQuery q = runQuery(m_db, L("SELECT ID, Name, %1 FROM Groups WHERE %2 ORDER BY ID")
+                                         .arg(column(m_db, L("Groups"), L("Desc"), L("''")),
+                                              m_db.live(L("Groups"))));
+        while (q.next())
+            out.append({q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(),
+                        false});
+    } else if (m_db.hasTable(L("PropGroups"))) {
+        QSqlQuery q = runQuery(m_db, L("SELECT DISTINCT GroupID FROM PropGroups WHERE %1 ORDER BY "
+                                       "GroupID")
+                                         .arg(m_db.live(L("PropGroups"))));
+        while (q.next())
+            out.append({q.value(0).toLongLong(), {}, {}, false});
+    }
+    return out;
+}
+
+std::optional<Group> Model::group(Id id) const
+{
+    for (const Group &g : groups())
+        if (g.id == id)
+            return g;
+    return std::nullopt;
+}
+
+std::optional<Id> Model::groupId(const QString &nameOrId) const
+{
+    const QList<Group> all = groups();
+    for (const Group &g : all)
+        if (!g.name.isEmpty() && g.name == nameOrId)
+            return g.id;
+    bool numeric = false;
+    const Id id = nameOrId.toLongLong(&numeric);
+    if (numeric)
+        for (const Group &g : all)
+            if (g.id == id)
+                return id;
+    return std::nullopt;
+}
+
+QString Model::groupLabel(Id id) const
+{
+    std::optional<Group> g = group(id);
+    return g && !g->name.isEmpty() ? g->name : QString::number(id);
+}
+
+QList<Membership> Model::memberships() const
+{
+    QList<Membership> out;
+    if (!m_db.hasTable(L("PropGroups")))
+        return out;
+    QSqlQuery q = runQuery(m_db, L("SELECT GroupID, PropID, PropValidity FROM PropGroups WHERE %1 "
+                                   "ORDER BY GroupID, PropID")
+                                     .arg(m_db.live(L("PropGroups"))));
+    while (q.next())
+        out.append({q.value(0).toLongLong(), q.value(1).toLongLong(), q.value(2).toInt()});
+    return out;
+}
+
+QList<Membership> Model::memberships(Id groupId) const
+{
+    QList<Membership> out;
+    if (!m_db.hasTable(L("PropGroups")))
+        return out;
+    QSqlQuery q = runQuery(m_db, L("SELECT GroupID, PropID, PropValidity FROM PropGroups WHERE "
+                                   "GroupID = ? AND %1 ORDER BY PropID")
+                                     .arg(m_db.live(L("PropGroups"))),
+                           {groupId});
+    while (q.next())
+        out.append({q.value(0).toLongLong(), q.value(1).toLongLong(), q.value(2).toInt()});
+    return out;
+}
+
+std::optional<int> Model::validity(Id groupId, Id propId) const
+{
+    if (!m_db.hasTable(L("PropGroups")))
+        return std::nullopt;
+    QSqlQuery q = runQuery(m_db, L("SELECT PropValidity FROM PropGroups WHERE GroupID = ? AND "
+                                   "PropID = ? AND %1")
+                                     .arg(m_db.live(L("PropGroups"))),
+                           {groupId, propId});
+    if (!q.next())
+        return std::nullopt;
+    return q.value(0).toInt();
+}
+
+// ---------------------------------------------------------------- rules
+
+namespace {
+
+QList<Rule> readRules(const Database &db, const QString &where, const QVariantList &binds)
+{
+    QList<Rule> out;
+    QHash<Id, qsizetype> index;
+    if (!db.hasTable(L("Rules")))
+        return out;
+    QSqlQuery q = runQuery(db,
+                           L("SELECT ID, Name, %1, TypeID, ParamCount, %2, %3, %4 FROM Rules WHERE "
+                             "%5 ORDER BY ID")
+                               .arg(column(db, L("Rules"), L("Desc"), L("''")),
+                                    column(db, L("Rules"), L("Threshold")),
+                                    column(db, L("Rules"), L("Probability")),
+                                    column(db, L("Rules"), L("Deleted"), L("0")), where),
+                           binds);
+    while (q.next()) {
+        Rule r;
+        r.id = q.value(0).toLongLong();
+        r.name = q.value(1).toString();
+        r.desc = q.value(2).toString();
+        r.typeId = q.value(3).toInt();
+        r.params.resize(qMax(0, q.value(4).toInt()));
+        if (!q.value(5).isNull())
+            r.threshold = q.value(5).toInt();
+        if (!q.value(6).isNull())
+            r.probability = q.value(6).toInt();
+        r.deleted = q.value(7).toInt() != 0;
+        index.insert(r.id, out.size());
+        out.append(r);
+    }
+    if (out.isEmpty())
+        return out;
+    const QString filter = out.size() == 1 ? L("RuleID = %1").arg(out.first().id) : L("1");
+    if (db.hasTable(L("RuleVariables"))) {
+        QSqlQuery v = runQuery(db, L("SELECT RuleID, VarNo, VarTermID, VarName FROM RuleVariables "
+                                     "WHERE %1 AND %2 ORDER BY RuleID, VarNo")
+                                       .arg(filter, db.live(L("RuleVariables"))));
+        while (v.next()) {
+            auto it = index.find(v.value(0).toLongLong());
+            if (it == index.end())
+                continue;
+            Rule &r = out[*it];
+            const int no = v.value(1).toInt();
+            if (no < 1)
+                continue;
+            if (no > r.params.size())
+                r.params.resize(no);
+            r.params[no - 1] = {v.value(2).toLongLong(), v.value(3).toString()};
+        }
+    }
+    if (db.hasTable(L("RuleStatements"))) {
+        QSqlQuery s = runQuery(db, L("SELECT RuleID, TypeID, PredicateNo, TermNo, PredicateID, "
+                                     "VarOrTerm, VarName, TermID FROM RuleStatements WHERE %1 AND "
+                                     "%2 ORDER BY RuleID, TypeID, PredicateNo, TermNo")
+                                       .arg(filter, db.live(L("RuleStatements"))));
+        while (s.next()) {
+            auto it = index.find(s.value(0).toLongLong());
+            const int type = s.value(1).toInt();
+            if (it == index.end() || type < 1 || type > SectionCount)
+                continue;
+            QList<Statement> &sec = out[*it].sections[type - 1];
+            const int pno = s.value(2).toInt();
+            const int tno = s.value(3).toInt();
+            if (pno < 1 || tno < 1)
+                continue;
+            if (sec.size() < pno)
+                sec.resize(pno);
+            Statement &st = sec[pno - 1];
+            st.predicateId = s.value(4).toLongLong();
+            if (st.args.size() < tno)
+                st.args.resize(tno);
+            st.args[tno - 1] = {s.value(5).toInt() == 1, s.value(6).toString(),
+                                s.value(7).toLongLong()};
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+QList<Rule> Model::rules() const
+{
+    return readRules(m_db, m_db.live(L("Rules")), {});
+}
+
+std::optional<Rule> Model::rule(Id id) const
+{
+    const QList<Rule> list = readRules(m_db, L("ID = ?"), {id});
+    if (list.isEmpty())
+        return std::nullopt;
+    return list.first();
+}
+
+std::optional<Id> Model::ruleId(const QString &name) const
+{
+    if (!m_db.hasTable(L("Rules")))
+        return std::nullopt;
+    QSqlQuery q = runQuery(m_db, L("SELECT ID FROM Rules WHERE Name = ? AND %1 ORDER BY ID")
+                                     .arg(m_db.live(L("Rules"))),
+                           {name});
+    if (!q.next())
+        return std::nullopt;
+    return q.value(0).toLongLong();
+}
+
+// ---------------------------------------------------------------- scripts
+
+namespace {
+
+QList<Script> readScripts(const Database &db, const QString &where, const QVariantList &binds)
+{
+    QList<Script> out;
+    QHash<Id, qsizetype> index;
+    if (!db.hasTable(L("Scripts")))
+        return out;
+    QSqlQuery q = runQuery(db, L("SELECT ID, Name, %1, StepCount, %2 FROM Scripts WHERE %3 "
+                                 "ORDER BY ID")
+                                   .arg(column(db, L("Scripts"), L("Desc"), L("''")),
+                                        column(db, L("Scripts"), L("Deleted"), L("0")), where),
+                           binds);
+    while (q.next()) {
+        Script s;
+        s.id = q.value(0).toLongLong();
+        s.name = q.value(1).toString();
+        s.desc = q.value(2).toString();
+        s.steps.resize(qMax(0, q.value(3).toInt()));
+        s.deleted = q.value(4).toInt() != 0;
+        index.insert(s.id, out.size());
+        out.append(s);
+    }
+    if (out.isEmpty())
+        return out;
+    const QString filter = out.size() == 1 ? L("ScriptID = %1").arg(out.first().id) : L("1");
+    auto stepOf = [&](Id scriptId, int no) -> ScriptStep * {
+        auto it = index.find(scriptId);
+        if (it == index.end() || no < 1)
+            return nullptr;
+        Script &s = out[*it];
+        if (s.steps.size() < no)
+            s.steps.resize(no);
+        return &s.steps[no - 1];
+    };
+    if (db.hasTable(L("ScriptActions"))) {
+        QSqlQuery a = runQuery(db, L("SELECT ScriptID, StepNo, RuleOrScript, RuleOrScriptID FROM "
+                                     "ScriptActions WHERE %1 AND %2")
+                                       .arg(filter, db.live(L("ScriptActions"))));
+        while (a.next())
+            if (ScriptStep *st = stepOf(a.value(0).toLongLong(), a.value(1).toInt())) {
+                st->isScript = a.value(2).toInt() == 1;
+                st->ruleOrScriptId = a.value(3).toLongLong();
+            }
+    }
+    if (db.hasTable(L("ScriptActionTerms"))) {
+        QSqlQuery t = runQuery(db, L("SELECT ScriptID, StepNo, TermNo, TermID FROM "
+                                     "ScriptActionTerms WHERE %1 AND %2 ORDER BY ScriptID, StepNo, "
+                                     "TermNo")
+                                       .arg(filter, db.live(L("ScriptActionTerms"))));
+        while (t.next())
+            if (ScriptStep *st = stepOf(t.value(0).toLongLong(), t.value(1).toInt())) {
+                const int no = t.value(2).toInt();
+                if (no < 1)
+                    continue;
+                if (st->terms.size() < no)
+                    st->terms.resize(no);
+                st->terms[no - 1] = t.value(3).toLongLong();
+            }
+    }
+    if (db.hasTable(L("ScriptConditions"))) {
+        // The paper has no order column; Sema's FactNo extension keeps the order the facts
+        // were written in, a paper-schema file is read in FactID order.
+        QSqlQuery c = runQuery(db, L("SELECT ScriptID, StepNo, FactID, Contr FROM "
+                                     "ScriptConditions WHERE %1 AND %2 ORDER BY ScriptID, StepNo, "
+                                     "%3, FactID")
+                                       .arg(filter, db.live(L("ScriptConditions")),
+                                            column(db, L("ScriptConditions"), L("FactNo"),
+                                                   L("0"))));
+        while (c.next()) {
+            const ScriptFact f{c.value(2).toLongLong(), c.value(3).toInt() != 0};
+            const int no = c.value(1).toInt();
+            if (no == 0) {
+                auto it = index.find(c.value(0).toLongLong());
+                if (it != index.end())
+                    out[*it].precondition.append(f);
+            } else if (ScriptStep *st = stepOf(c.value(0).toLongLong(), no)) {
+                st->facts.append(f);
+            }
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+QList<Script> Model::scripts() const
+{
+    return readScripts(m_db, m_db.live(L("Scripts")), {});
+}
+
+std::optional<Script> Model::script(Id id) const
+{
+    const QList<Script> list = readScripts(m_db, L("ID = ?"), {id});
+    if (list.isEmpty())
+        return std::nullopt;
+    return list.first();
+}
+
+std::optional<Id> Model::scriptId(const QString &name) const
+{
+    if (!m_db.hasTable(L("Scripts")))
+        return std::nullopt;
+    QSqlQuery q = runQuery(m_db, L("SELECT ID FROM Scripts WHERE Name = ? AND %1 ORDER BY ID")
+                                     .arg(m_db.live(L("Scripts"))),
+                           {name});
+    if (!q.next())
+        return std::nullopt;
+    return q.value(0).toLongLong();
+}
+
+// ---------------------------------------------------------------- tasks
+
+namespace {
+
+QList<Task> readTasks(const Database &db, const QString &where, const QVariantList &binds)
+{
+    QList<Task> out;
+    QHash<Id, qsizetype> index;
+    if (!db.hasTable(L("Tasks")))
+        return out;
+    QSqlQuery q = runQuery(db, L("SELECT ID, Name, \"Desc\", Expect, MaxSteps, MinValidity, "
+                                 "MinSuccess, Runs, Deleted FROM Tasks WHERE %1 ORDER BY ID")
+                                   .arg(where),
+                           binds);
+    auto opt = [](const QVariant &v) {
+        return v.isNull() ? std::optional<int>() : std::optional<int>(v.toInt());
+    };
+    while (q.next()) {
+        Task t;
+        t.id = q.value(0).toLongLong();
+        t.name = q.value(1).toString();
+        t.desc = q.value(2).toString();
+        t.expect = q.value(3).toInt() == 0 ? ExpectedOutcome::NoPlan : ExpectedOutcome::Plan;
+        t.maxSteps = opt(q.value(4));
+        t.minValidity = opt(q.value(5));
+        t.minSuccess = opt(q.value(6));
+        t.runs = opt(q.value(7));
+        t.deleted = q.value(8).toInt() != 0;
+        index.insert(t.id, out.size());
+        out.append(t);
+    }
+    if (out.isEmpty())
+        return out;
+    const QString filter = out.size() == 1 ? L("TaskID = %1").arg(out.first().id) : L("1");
+    QSqlQuery g = runQuery(db, L("SELECT TaskID, GroupID FROM TaskGroups WHERE %1 AND Deleted = 0 "
+                                 "ORDER BY TaskID, Pos")
+                                   .arg(filter));
+    while (g.next())
+        if (auto it = index.find(g.value(0).toLongLong()); it != index.end())
+            out[*it].context.append(g.value(1).toLongLong());
+    QSqlQuery f = runQuery(db, L("SELECT TaskID, FactID FROM TaskGoals WHERE %1 AND Deleted = 0 "
+                                 "ORDER BY TaskID, GoalNo")
+                                   .arg(filter));
+    while (f.next())
+        if (auto it = index.find(f.value(0).toLongLong()); it != index.end())
+            out[*it].goal.append(f.value(1).toLongLong());
+    return out;
+}
+
+} // namespace
+
+QList<Task> Model::tasks() const
+{
+    return readTasks(m_db, L("Deleted = 0"), {});
+}
+
+std::optional<Task> Model::task(Id id) const
+{
+    const QList<Task> list = readTasks(m_db, L("ID = ?"), {id});
+    if (list.isEmpty())
+        return std::nullopt;
+    return list.first();
+}
+
+std::optional<Id> Model::taskId(const QString &name) const
+{
+    if (!m_db.hasTable(L("Tasks")))
+        return std::nullopt;
+    QSqlQuery q = runQuery(m_db, L("SELECT ID FROM Tasks WHERE Name = ? AND Deleted = 0"), {name});
+    if (!q.next())
+        return std::nullopt;
+    return q.value(0).toLongLong();
+}
+
+// ---------------------------------------------------------------- classification
+
+QList<Id> Model::classificationPredicates() const
+{
+    QList<Id> out;
+    QSqlQuery q = runQuery(m_db, L("SELECT ID FROM Predicates WHERE TypeID = %1 AND %2 ORDER BY ID")
+                                     .arg(int(PredicateType::Classification))
+                                     .arg(m_db.live(L("Predicates"))));
+    while (q.next())
+        out << q.value(0).toLongLong();
+    return out;
+}
+
+bool Model::isClassificationPredicate(Id predicateId) const
+{
+    std::optional<Predicate> p = predicate(predicateId);
+    return p && p->typeId == int(PredicateType::Classification);
+}
+
+namespace {
+
+// Edges of the classification DAG: slot 1 of a live classification prop is
+// the subclass, slot 2 the superclass.
+QString edgeSql(const Database &db, const char *select, const char *given)
+{
+    return L("SELECT DISTINCT %1 FROM Props p1 JOIN Props p2 ON p2.ID = p1.ID AND p2.TermNo = 2 "
+             "AND %2 JOIN Predicates pr ON pr.ID = p1.PredicateID AND pr.TypeID = 2 AND %3 "
+             "WHERE p1.TermNo = 1 AND %4 AND %5 = ?")
+        .arg(L(select), db.live(L("Props"), L("p2")), db.live(L("Predicates"), L("pr")),
+             db.live(L("Props"), L("p1")), L(given));
+}
+
+QList<Id> ids(QSqlQuery q)
+{
+    QList<Id> out;
+    while (q.next())
+        out << q.value(0).toLongLong();
+    return out;
+}
+
+} // namespace
+
+QList<Id> Model::superclasses(Id t) const
+{
+    return ids(runQuery(m_db, edgeSql(m_db, "p2.TermID", "p1.TermID"), {t}));
+}
+
+QList<Id> Model::subclasses(Id t) const
+{
+    return ids(runQuery(m_db, edgeSql(m_db, "p1.TermID", "p2.TermID"), {t}));
+}
+
+QList<Id> Model::ancestors(Id t) const
+{
+    return ids(runQuery(m_db, L("SELECT TermTypeID FROM TermTypes WHERE TermID = ? AND %1")
+                                  .arg(m_db.live(L("TermTypes"))),
+                        {t}));
+}
+
+QList<Id> Model::descendants(Id t) const
+{
+    return ids(runQuery(m_db, L("SELECT TermID FROM TermTypes WHERE TermTypeID = ? AND %1")
+                                  .arg(m_db.live(L("TermTypes"))),
+                        {t}));
+}
+
+bool Model::fits(Id t, Id type) const
+{
+    if (t == type)
+        return true;
+    QSqlQuery q = runQuery(m_db, L("SELECT 1 FROM TermTypes WHERE TermTypeID = ? AND TermID = ? "
+                                   "AND %1")
+                                     .arg(m_db.live(L("TermTypes"))),
+                           {type, t});
+    return q.next();
+}
+
+// ---------------------------------------------------------------- stats
+
+Stats Model::stats() const
+{
+    Stats s;
+    auto count = [&](const QString &sql) -> qint64 {
+        QSqlQuery q = runQuery(m_db, sql);
+        return q.next() ? q.value(0).toLongLong() : 0;
+    };
+    auto live = [&](const char *t) { return m_db.live(L(t)); };
+    s.terms = count(L("SELECT COUNT(*) FROM Terms WHERE %1").arg(live("Terms")));
+    s.termTypes = count(L("SELECT COUNT(*) FROM TermTypes WHERE %1").arg(live("TermTypes")));
+    s.typeTerms = count(L("SELECT COUNT(DISTINCT TermTypeID) FROM TermTypes WHERE %1")
+                            .arg(live("TermTypes")));
+    s.predicates = count(L("SELECT COUNT(*) FROM Predicates WHERE %1").arg(live("Predicates")));
+    s.props = count(L("SELECT COUNT(DISTINCT ID) FROM Props WHERE %1").arg(live("Props")));
+    s.propRows = count(L("SELECT COUNT(*) FROM Props WHERE %1").arg(live("Props")));
+    s.groups = groups().size();
+    if (m_db.hasTable(L("PropGroups")))
+        s.memberships = count(L("SELECT COUNT(*) FROM PropGroups WHERE %1").arg(live("PropGroups")));
+    if (m_db.hasTable(L("Rules")))
+        for (int t = 1; t <= RuleTypeCount; ++t)
+            s.rules[t - 1] = count(L("SELECT COUNT(*) FROM Rules WHERE TypeID = %1 AND %2")
+                                       .arg(t)
+                                       .arg(live("Rules")));
+    if (m_db.hasTable(L("Scripts")))
+        s.scripts = count(L("SELECT COUNT(*) FROM Scripts WHERE %1").arg(live("Scripts")));
+    if (m_db.hasTable(L("Tasks")))
+        s.tasks = count(L("SELECT COUNT(*) FROM Tasks WHERE Deleted = 0"));
+    if (m_db.hasColumn(L("Terms"), L("Deleted")))
+        s.deleted = count(L("SELECT COUNT(*) FROM Terms WHERE Deleted <> 0"));
+    return s;
+}
+
+} // namespace sema

@@ -1,0 +1,393 @@
+#include "database.h"
+
+#include "schema.h"
+
+#include <QDateTime>
+#include <QFile>
+#include <QFileInfo>
+#include <QSqlDriver>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QVariant>
+
+#include <atomic>
+
+#include <sqlite3.h>
+
+namespace sema {
+
+namespace {
+
+std::atomic<int> connectionCounter{0};
+
+QString nativePath(const QString &path)
+{
+    return QFileInfo(path).absoluteFilePath();
+}
+
+sqlite3 *nativeHandle(const QSqlDatabase &db)
+{
+    const QVariant v = db.driver()->handle();
+    if (v.isValid() && qstrcmp(v.typeName(), "sqlite3*") == 0)
+        return *static_cast<sqlite3 *const *>(v.data());
+    return nullptr;
+}
+
+Error sqlError(const QString &path, const QSqlError &e)
+{
+    QString text = e.databaseText().isEmpty() ? e.text() : e.databaseText();
+    return Error{QStringLiteral("%1: %2").arg(path, text)};
+}
+
+} // namespace
+
+Database::Database(QString path, Mode mode)
+    : m_path(std::move(path))
+    , m_connection(QStringLiteral("sema-db-%1").arg(connectionCounter++))
+    , m_mode(mode)
+{
+}
+
+Database::~Database()
+{
+    {
+        QSqlDatabase db = sql();
+        if (db.isOpen()) {
+            if (m_inTransaction)
+                QSqlQuery(db).exec(QStringLiteral("ROLLBACK"));
+            db.close();
+        }
+    }
+    QSqlDatabase::removeDatabase(m_connection);
+}
+
+Status Database::connect()
+{
+    QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), m_connection);
+    if (!db.isValid())
+        return Error{QStringLiteral("the Qt SQLite driver (QSQLITE) is not available")};
+    db.setDatabaseName(nativePath(m_path));
+    QString options = QStringLiteral("QSQLITE_BUSY_TIMEOUT=5000");
+    if (m_mode == Mode::ReadOnly)
+        options += QStringLiteral(";QSQLITE_OPEN_READONLY");
+    db.setConnectOptions(options);
+    if (!db.open())
+        return sqlError(m_path, db.lastError());
+    return configure();
+}
+
+Status Database::configure()
+{
+    QSqlDatabase db = sql();
+    if (sqlite3 *h = nativeHandle(db)) {
+        // Nothing stored in a file from elsewhere (triggers, views, schema tricks) may run
+        // with more than plain SQL rights.
+        sqlite3_db_config(h, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr);
+        sqlite3_db_config(h, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr);
+    }
+    return exec(QStringLiteral("PRAGMA foreign_keys = OFF"));
+}
+
+Status Database::exec(const QString &statement)
+{
+    QSqlQuery q(sql());
+    if (!q.exec(statement))
+        return sqlError(m_path, q.lastError());
+    return {};
+}
+
+Result<std::unique_ptr<Database>> Database::create(const QString &path, const QString &user)
+{
+    if (QFileInfo::exists(path))
+        return Error{QStringLiteral("%1: already exists; init makes a new model and never "
+                                    "overwrites a file")
+                         .arg(path)};
+    std::unique_ptr<Database> d(new Database(path, Mode::ReadWrite));
+    if (Status s = d->connect(); !s) {
+        d.reset();
+        QFile::remove(path);
+        return Error{s.error()};
+    }
+    auto fail = [&](const QString &message) -> Result<std::unique_ptr<Database>> {
+        d.reset();
+        QFile::remove(path);
+        QFile::remove(path + QStringLiteral("-wal"));
+        QFile::remove(path + QStringLiteral("-shm"));
+        return Error{message};
+    };
+    if (Status s = d->exec(QStringLiteral("PRAGMA journal_mode = WAL")); !s)
+        return fail(s.error());
+    if (Status s = d->begin(); !s)
+        return fail(s.error());
+    QStringList statements = schema::createStatements() + schema::seedStatements();
+    statements << QStringLiteral("PRAGMA application_id = %1").arg(schema::ApplicationId)
+               << QStringLiteral("PRAGMA user_version = %1").arg(schema::Version);
+    for (const QString &s : statements) {
+        if (Status st = d->exec(s); !st)
+            return fail(st.error());
+    }
+    QSqlQuery stamp(d->sql());
+    const QString now = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+    for (const char *t : {"Terms", "Predicates", "PredicateTerms"}) {
+        stamp.prepare(QStringLiteral("UPDATE %1 SET RecDate = ?, RecUser = ?")
+                          .arg(QString::fromLatin1(t)));
+        stamp.addBindValue(now);
+        stamp.addBindValue(user);
+        if (!stamp.exec())
+            return fail(sqlError(path, stamp.lastError()).message);
+    }
+    if (Status s = d->commit(); !s)
+        return fail(s.error());
+    if (Status s = d->readSchema(); !s)
+        return fail(s.error());
+    return d;
+}
+
+Result<std::unique_ptr<Database>> Database::open(const QString &path, Mode mode)
+{
+    QFileInfo info(path);
+    if (!info.exists())
+        return Error{QStringLiteral("%1: no such file").arg(path)};
+    if (!info.isFile())
+        return Error{QStringLiteral("%1: not a file").arg(path)};
+    {
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly))
+            return Error{QStringLiteral("%1: cannot read: %2").arg(path, f.errorString())};
+        const QByteArray header = f.read(16);
+        if (header.isEmpty())
+            return Error{QStringLiteral("%1: empty file, not a Sema model").arg(path)};
+        if (header != QByteArray("SQLite format 3\0", 16))
+            return Error{QStringLiteral("%1: not an SQLite database (expected a Sema model or "
+                                        "an RB-2 robot database)")
+                             .arg(path)};
+    }
+    if (mode == Mode::ReadWrite && !info.isWritable())
+        return Error{QStringLiteral("%1: the file is read-only").arg(path)};
+    std::unique_ptr<Database> d(new Database(path, mode));
+    if (Status s = d->connect(); !s)
+        return Error{s.error()};
+    if (Status s = d->readSchema(); !s)
+        return Error{s.error()};
+    return d;
+}
+
+Status Database::readSchema()
+{
+    m_columns.clear();
+    QSqlQuery q(sql());
+    if (!q.exec(QStringLiteral("SELECT name FROM sqlite_master WHERE type = 'table'")))
+        return sqlError(m_path, q.lastError());
+    QStringList names;
+    while (q.next())
+        names << q.value(0).toString();
+    for (const QString &name : std::as_const(names)) {
+        QSqlQuery info(sql());
+        // table_info takes an identifier, not a value; the name comes from sqlite_master.
+        QString quoted = name;
+        quoted.replace(QLatin1Char('"'), QStringLiteral("\"\""));
+        if (!info.exec(QStringLiteral("PRAGMA table_info(\"%1\")").arg(quoted)))
+            return sqlError(m_path, info.lastError());
+        QStringList cols;
+        while (info.next())
+            cols << info.value(1).toString();
+        m_columns.insert(name, cols);
+    }
+    if (!m_columns.contains(QStringLiteral("Terms")))
+        return Error{QStringLiteral("%1: an SQLite database, but not a Sema model or RB-2 robot "
+                                    "database (it has no Terms table)")
+                         .arg(m_path)};
+    QSqlQuery p(sql());
+    if (!p.exec(QStringLiteral("PRAGMA application_id")) || !p.next())
+        return sqlError(m_path, p.lastError());
+    const int appId = p.value(0).toInt();
+    if (!p.exec(QStringLiteral("PRAGMA user_version")) || !p.next())
+        return sqlError(m_path, p.lastError());
+    const int version = p.value(0).toInt();
+    if (appId == schema::ApplicationId) {
+        if (version > schema::Version)
+            return Error{QStringLiteral("%1: made by a newer Sema (schema version %2; this "
+                                        "version reads up to %3)")
+                             .arg(m_path)
+                             .arg(version)
+                             .arg(schema::Version)};
+        m_flavour = version == schema::Version ? Flavour::Sema : Flavour::Paper;
+    } else if (appId == 0) {
+        m_flavour = Flavour::Paper;
+    } else {
+        return Error{QStringLiteral("%1: an SQLite database of another application "
+                                    "(application_id %2), not a Sema model")
+                         .arg(m_path)
+                         .arg(appId)};
+    }
+    return {};
+}
+
+bool Database::hasColumn(const QString &table, const QString &column) const
+{
+    return m_columns.value(table).contains(column, Qt::CaseInsensitive);
+}
+
+QString Database::live(const QString &table, const QString &alias) const
+{
+    if (!hasColumn(table, QStringLiteral("Deleted")))
+        return QStringLiteral("1");
+    return (alias.isEmpty() ? QString() : alias + QLatin1Char('.'))
+           + QStringLiteral("Deleted = 0");
+}
+
+Status Database::begin()
+{
+    if (m_inTransaction)
+        return Error{QStringLiteral("%1: a transaction is already open").arg(m_path)};
+    QSqlQuery q(sql());
+    if (!q.exec(QStringLiteral("BEGIN IMMEDIATE"))) {
+        const QSqlError e = q.lastError();
+        if (e.nativeErrorCode() == QLatin1String("5"))
+            return Error{QStringLiteral("%1: the model is in use by another program (it is "
+                                        "being written); try again")
+                             .arg(m_path)};
+        return sqlError(m_path, e);
+    }
+    m_inTransaction = true;
+    return {};
+}
+
+Status Database::commit()
+{
+    QSqlQuery q(sql());
+    if (!q.exec(QStringLiteral("COMMIT"))) {
+        Error e = sqlError(m_path, q.lastError());
+        rollback();
+        return e;
+    }
+    m_inTransaction = false;
+    return {};
+}
+
+void Database::rollback()
+{
+    if (!m_inTransaction)
+        return;
+    QSqlQuery(sql()).exec(QStringLiteral("ROLLBACK"));
+    m_inTransaction = false;
+}
+
+Status Database::backupTo(const QString &target) const
+{
+    if (QFileInfo::exists(target))
+        return Error{QStringLiteral("%1: already exists").arg(target)};
+    sqlite3 *src = nativeHandle(sql());
+    if (!src)
+        return Error{QStringLiteral("%1: no SQLite handle for a backup").arg(m_path)};
+    sqlite3 *dst = nullptr;
+    const QByteArray targetPath = QFile::encodeName(nativePath(target));
+    int rc = sqlite3_open_v2(targetPath.constData(), &dst,
+                             SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+    if (rc == SQLITE_OK) {
+        sqlite3_backup *b = sqlite3_backup_init(dst, "main", src, "main");
+        if (b) {
+            rc = sqlite3_backup_step(b, -1);
+            sqlite3_backup_finish(b);
+            rc = rc == SQLITE_DONE ? SQLITE_OK : rc;
+        } else {
+            rc = sqlite3_errcode(dst);
+        }
+    }
+    const QString message = QString::fromUtf8(sqlite3_errstr(rc));
+    sqlite3_close(dst);
+    if (rc != SQLITE_OK) {
+        QFile::remove(target);
+        return Error{QStringLiteral("%1: backup failed: %2").arg(target, message)};
+    }
+    return {};
+}
+
+qint64 Database::dataVersion() const
+{
+    QSqlQuery q(sql());
+    if (q.exec(QStringLiteral("PRAGMA data_version")) && q.next())
+        return q.value(0).toLongLong();
+    return -1;
+}
+
+Result<QString> Database::upgrade()
+{
+    if (m_mode == Mode::ReadOnly)
+        return Error{QStringLiteral("%1: opened read-only; cannot upgrade").arg(m_path)};
+    if (m_flavour == Flavour::Sema)
+        return QString();
+    const QString stamp = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMddThhmmss"));
+    const QString backup = m_path + QStringLiteral(".before-sema-") + stamp;
+    if (Status s = backupTo(backup); !s)
+        return Error{s.error()};
+    if (Status s = begin(); !s)
+        return Error{s.error()};
+    auto fail = [&](const QString &message) -> Result<QString> {
+        rollback();
+        return Error{QStringLiteral("%1 (the file is unchanged; backup: %2)").arg(message, backup)};
+    };
+    const QStringList ddl = schema::createStatements();
+    for (const schema::Table &t : schema::tables()) {
+        if (!hasTable(t.name)) {
+            const QString prefix = QStringLiteral("CREATE TABLE ") + t.name + QLatin1Char(' ');
+            for (const QString &s : ddl)
+                if (s.startsWith(prefix))
+                    if (Status st = exec(s); !st)
+                        return fail(st.error());
+            continue;
+        }
+        for (const QString &col : t.columns) {
+            if (hasColumn(t.name, col))
+                continue;
+            QString type = QStringLiteral("INTEGER");
+            if (col == QLatin1String("Deleted"))
+                type = QStringLiteral("INTEGER NOT NULL DEFAULT 0");
+            else if (col == QLatin1String("RecDate") || col == QLatin1String("RecUser")
+                     || col == QLatin1String("Name") || col == QLatin1String("VarName"))
+                type = QStringLiteral("TEXT");
+            else if (col == QLatin1String("Desc"))
+                type = QStringLiteral("TEXT NOT NULL DEFAULT ''");
+            if (Status st = exec(QStringLiteral("ALTER TABLE %1 ADD COLUMN \"%2\" %3")
+                                     .arg(t.name, col, type));
+                !st)
+                return fail(st.error());
+        }
+    }
+    // The paper has no Groups table: its groups are known only by ID.
+    if (!hasTable(QStringLiteral("Groups")) && hasTable(QStringLiteral("PropGroups"))) {
+        if (Status st = exec(QStringLiteral(
+                "INSERT INTO Groups (ID, Name) SELECT DISTINCT GroupID, CAST(GroupID AS TEXT) "
+                "FROM PropGroups"));
+            !st)
+            return fail(st.error());
+    }
+    for (const QString &s : ddl) {
+        if (!s.startsWith(QLatin1String("CREATE UNIQUE INDEX")) && !s.startsWith(QLatin1String("CREATE INDEX")))
+            continue;
+        QString ifNot = s;
+        ifNot.replace(QLatin1String("INDEX "), QLatin1String("INDEX IF NOT EXISTS "));
+        if (Status st = exec(ifNot); !st)
+            return fail(QStringLiteral("cannot make it a Sema model: %1").arg(st.error()));
+    }
+    for (const QString &s : schema::seedStatements()) {
+        if (!s.contains(QLatin1String("Types VALUES")))
+            continue;
+        QString orIgnore = s;
+        orIgnore.replace(QLatin1String("INSERT INTO"), QLatin1String("INSERT OR IGNORE INTO"));
+        if (Status st = exec(orIgnore); !st)
+            return fail(st.error());
+    }
+    for (const QString &s : {QStringLiteral("PRAGMA application_id = %1").arg(schema::ApplicationId),
+                             QStringLiteral("PRAGMA user_version = %1").arg(schema::Version)})
+        if (Status st = exec(s); !st)
+            return fail(st.error());
+    if (Status s = commit(); !s)
+        return fail(s.error());
+    exec(QStringLiteral("PRAGMA journal_mode = WAL"));
+    if (Status s = readSchema(); !s)
+        return Error{s.error()};
+    return backup;
+}
+
+} // namespace sema

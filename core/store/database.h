@@ -1,0 +1,78 @@
+#pragma once
+
+#include "util/result.h"
+
+#include <QHash>
+#include <QSqlDatabase>
+#include <QString>
+
+#include <memory>
+
+namespace sema {
+
+// One open model file. The only owner of the QtSql connection and of the
+// SQLite-native handle: every SQLite-only feature (defensive mode, the backup
+// API, data_version, BEGIN IMMEDIATE) lives in database.cpp.
+class Database final
+{
+public:
+    enum class Mode { ReadOnly, ReadWrite };
+    // Sema: made by Sema (application_id). Paper: the paper's schema written by
+    // another tool, read as it is and never modified unless upgraded.
+    enum class Flavour { Sema, Paper };
+
+    ~Database();
+    Database(const Database &) = delete;
+    Database &operator=(const Database &) = delete;
+
+    // A new empty model at a path that must not exist yet.
+    static Result<std::unique_ptr<Database>> create(const QString &path, const QString &user);
+    // An existing model; never creates a file.
+    static Result<std::unique_ptr<Database>> open(const QString &path, Mode mode);
+
+    QSqlDatabase sql() const { return QSqlDatabase::database(m_connection, false); }
+    const QString &path() const { return m_path; }
+    Flavour flavour() const { return m_flavour; }
+    bool isReadOnly() const { return m_mode == Mode::ReadOnly; }
+
+    bool hasTable(const QString &table) const { return m_columns.contains(table); }
+    bool hasColumn(const QString &table, const QString &column) const;
+    // SQL condition selecting live rows of a table, for tables without a
+    // Deleted column (paper-schema files) always true.
+    QString live(const QString &table, const QString &alias = {}) const;
+
+    // Turns a paper-schema file (or an older Sema schema) into the current
+    // Sema schema, after writing a backup copy next to it. Returns the backup path.
+    Result<QString> upgrade();
+
+    // One transaction per edit. BEGIN IMMEDIATE takes the write lock up front,
+    // so a second writer waits (busy timeout) instead of failing half-way.
+    Status begin();
+    Status commit();
+    void rollback();
+    bool inTransaction() const { return m_inTransaction; }
+
+    // Copies the whole database to a new file with SQLite's backup API.
+    Status backupTo(const QString &target) const;
+
+    // Runs one statement; on failure returns the driver's message.
+    Status exec(const QString &sql);
+
+    // SQLite's data_version: changes when another connection commits.
+    qint64 dataVersion() const;
+
+private:
+    Database(QString path, Mode mode);
+    Status connect();
+    Status readSchema();
+    Status configure();
+
+    QString m_path;
+    QString m_connection;
+    Mode m_mode;
+    Flavour m_flavour = Flavour::Sema;
+    QHash<QString, QStringList> m_columns; // table -> columns, as in the file
+    bool m_inTransaction = false;
+};
+
+} // namespace sema

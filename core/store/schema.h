@@ -1,0 +1,34 @@
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+namespace sema::schema {
+
+// 'SEMA' in PRAGMA application_id marks a Sema file.
+constexpr int ApplicationId = 0x53454D41;
+// PRAGMA user_version of the current schema. Older Sema files are migrated on open for writing.
+constexpr int Version = 1;
+
+// Column layout of a table, key columns first. The change journal uses it to
+// capture and restore whole rows, so every table Sema writes is described here.
+struct Table
+{
+    QString name;
+    QStringList keys;
+    QStringList columns; // all columns, keys included, in this order
+    bool audited = true; // has Deleted, RecDate, RecUser
+};
+
+const QList<Table> &tables();
+const Table &table(const QString &name);
+
+// The DDL of the current schema, one statement per entry.
+QStringList createStatements();
+// The service rows and the rows of a new empty model (root term, ЭТО).
+QStringList seedStatements();
+
+// The tables of the paper's schema that a database needs to be read as a model.
+const QStringList &paperTables();
+
+} // namespace sema::schema

@@ -1,0 +1,245 @@
+#include "writer.h"
+
+#include "database.h"
+#include "schema.h"
+
+#include <QDateTime>
+#include <QSqlError>
+
+namespace sema {
+
+namespace {
+
+QString quoted(const QString &column)
+{
+    return QLatin1Char('"') + column + QLatin1Char('"');
+}
+
+QString keyCondition(const schema::Table &t)
+{
+    QStringList parts;
+    for (const QString &k : t.keys)
+        parts << quoted(k) + QStringLiteral(" = ?");
+    return parts.join(QStringLiteral(" AND "));
+}
+
+QString insertSql(const schema::Table &t)
+{
+    QStringList cols, marks;
+    for (const QString &c : t.columns) {
+        cols << quoted(c);
+        marks << QStringLiteral("?");
+    }
+    return QStringLiteral("INSERT INTO %1 (%2) VALUES (%3)")
+        .arg(t.name, cols.join(QLatin1Char(',')), marks.join(QLatin1Char(',')));
+}
+
+QString updateAllSql(const schema::Table &t)
+{
+    QStringList sets;
+    for (const QString &c : t.columns)
+        sets << quoted(c) + QStringLiteral(" = ?");
+    return QStringLiteral("UPDATE %1 SET %2 WHERE %3")
+        .arg(t.name, sets.join(QLatin1Char(',')), keyCondition(t));
+}
+
+QString deleteSql(const schema::Table &t)
+{
+    return QStringLiteral("DELETE FROM %1 WHERE %2").arg(t.name, keyCondition(t));
+}
+
+Status run(QSqlQuery &q, const QVariantList &values, const Database &db)
+{
+    for (int i = 0; i < values.size(); ++i)
+        q.bindValue(i, values[i]);
+    if (!q.exec()) {
+        const QSqlError e = q.lastError();
+        return Error{QStringLiteral("%1: %2").arg(db.path(), e.databaseText().isEmpty()
+                                                                 ? e.text()
+                                                                 : e.databaseText())};
+    }
+    return {};
+}
+
+QVariantList keyOf(const schema::Table &t, const QVariantList &row)
+{
+    return row.mid(0, t.keys.size());
+}
+
+} // namespace
+
+Writer::Writer(Database &db, QString user, ChangeSet *journal)
+    : m_db(db)
+    , m_user(std::move(user))
+    , m_now(QDateTime::currentDateTimeUtc().toString(Qt::ISODate))
+    , m_journal(journal)
+{
+}
+
+QSqlQuery &Writer::prepared(const QString &key, const QString &sql)
+{
+    auto it = m_queries.find(key);
+    if (it == m_queries.end()) {
+        QSqlQuery q(m_db.sql());
+        q.prepare(sql);
+        it = m_queries.insert(key, q);
+    }
+    return *it;
+}
+
+QVariantList Writer::fullRow(const QString &tableName, const QVariantMap &values) const
+{
+    const schema::Table &t = schema::table(tableName);
+    QVariantList row;
+    row.reserve(t.columns.size());
+    for (const QString &c : t.columns) {
+        if (values.contains(c))
+            row << values.value(c);
+        else if (c == QLatin1String("Deleted"))
+            row << 0;
+        else if (c == QLatin1String("RecDate"))
+            row << m_now;
+        else if (c == QLatin1String("RecUser"))
+            row << m_user;
+        else if (c == QLatin1String("Desc") || c == QLatin1String("VarName"))
+            row << QString(QLatin1String(""));
+        else
+            row << QVariant();
+    }
+    return row;
+}
+
+Status Writer::insert(const QString &tableName, const QVariantMap &values)
+{
+    const schema::Table &t = schema::table(tableName);
+    const QVariantList row = fullRow(tableName, values);
+    if (Status s = run(prepared(QStringLiteral("i:") + t.name, insertSql(t)), row, m_db); !s)
+        return s;
+    if (m_journal)
+        m_journal->rows.append({&t, {}, row});
+    return {};
+}
+
+Status Writer::insertIfAbsent(const QString &tableName, const QVariantMap &values, bool *inserted)
+{
+    const schema::Table &t = schema::table(tableName);
+    const QVariantList row = fullRow(tableName, values);
+    QString sql = insertSql(t);
+    sql.replace(0, 6, QStringLiteral("INSERT OR IGNORE"));
+    QSqlQuery &q = prepared(QStringLiteral("I:") + t.name, sql);
+    if (Status s = run(q, row, m_db); !s)
+        return s;
+    const bool isNew = q.numRowsAffected() == 1;
+    if (inserted)
+        *inserted = isNew;
+    if (isNew && m_journal)
+        m_journal->rows.append({&t, {}, row});
+    return {};
+}
+
+Result<std::optional<QVariantList>> Writer::fetch(const QString &tableName,
+                                                  const QVariantList &key)
+{
+    const schema::Table &t = schema::table(tableName);
+    QStringList cols;
+    for (const QString &c : t.columns)
+        cols << quoted(c);
+    QSqlQuery &q = prepared(QStringLiteral("f:") + t.name,
+                            QStringLiteral("SELECT %1 FROM %2 WHERE %3")
+                                .arg(cols.join(QLatin1Char(',')), t.name, keyCondition(t)));
+    if (Status s = run(q, key, m_db); !s)
+        return Error{s.error()};
+    std::optional<QVariantList> row;
+    if (q.next()) {
+        QVariantList r;
+        for (int i = 0; i < t.columns.size(); ++i)
+            r << q.value(i);
+        row = r;
+    }
+    q.finish();
+    return row;
+}
+
+Status Writer::update(const QString &tableName, const QVariantList &key, const QVariantMap &values)
+{
+    const schema::Table &t = schema::table(tableName);
+    auto before = fetch(tableName, key);
+    if (!before)
+        return Error{before.error()};
+    if (!before.value())
+        return Error{QStringLiteral("%1: no row to change").arg(tableName)};
+    QVariantList after = *before.value();
+    for (int i = 0; i < t.columns.size(); ++i) {
+        const QString &c = t.columns[i];
+        if (values.contains(c))
+            after[i] = values.value(c);
+        else if (t.audited && c == QLatin1String("RecDate"))
+            after[i] = m_now;
+        else if (t.audited && c == QLatin1String("RecUser"))
+            after[i] = m_user;
+    }
+    if (Status s = run(prepared(QStringLiteral("u:") + t.name, updateAllSql(t)),
+                       after + key, m_db);
+        !s)
+        return s;
+    if (m_journal)
+        m_journal->rows.append({&t, *before.value(), after});
+    return {};
+}
+
+Status Writer::remove(const QString &tableName, const QVariantList &key)
+{
+    const schema::Table &t = schema::table(tableName);
+    std::optional<QVariantList> before;
+    if (m_journal) {
+        auto r = fetch(tableName, key);
+        if (!r)
+            return Error{r.error()};
+        before = r.value();
+        if (!before)
+            return {};
+    }
+    if (Status s = run(prepared(QStringLiteral("d:") + t.name, deleteSql(t)), key, m_db); !s)
+        return s;
+    if (m_journal)
+        m_journal->rows.append({&t, *before, {}});
+    return {};
+}
+
+namespace {
+
+Status applyRow(Database &db, const schema::Table &t, const QVariantList &from,
+                const QVariantList &to)
+{
+    QSqlQuery q(db.sql());
+    if (from.isEmpty()) {
+        q.prepare(insertSql(t));
+        return run(q, to, db);
+    }
+    if (to.isEmpty()) {
+        q.prepare(deleteSql(t));
+        return run(q, keyOf(t, from), db);
+    }
+    q.prepare(updateAllSql(t));
+    return run(q, to + keyOf(t, from), db);
+}
+
+} // namespace
+
+Status Writer::revert(Database &db, const ChangeSet &changes)
+{
+    for (auto it = changes.rows.crbegin(); it != changes.rows.crend(); ++it)
+        if (Status s = applyRow(db, *it->table, it->after, it->before); !s)
+            return s;
+    return {};
+}
+
+Status Writer::reapply(Database &db, const ChangeSet &changes)
+{
+    for (const RowChange &c : changes.rows)
+        if (Status s = applyRow(db, *c.table, c.before, c.after); !s)
+            return s;
+    return {};
+}
+
+} // namespace sema

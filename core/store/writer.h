@@ -1,0 +1,52 @@
+#pragma once
+
+#include "changeset.h"
+#include "util/result.h"
+
+#include <QHash>
+#include <QSqlQuery>
+#include <QString>
+#include <QVariantMap>
+
+#include <optional>
+
+namespace sema {
+
+class Database;
+
+// Every write of a model edit goes through a Writer: values always through
+// bound parameters, audit columns stamped, and (with a journal) the rows
+// before and after recorded so the edit can be reverted exactly.
+class Writer final
+{
+public:
+    Writer(Database &db, QString user, ChangeSet *journal);
+
+    // values: column -> value; audit columns are filled in when absent.
+    Status insert(const QString &table, const QVariantMap &values);
+    // INSERT OR IGNORE: sets inserted to whether the row was new (derived rows: TermTypes).
+    Status insertIfAbsent(const QString &table, const QVariantMap &values, bool *inserted = nullptr);
+    // Changes the given columns of the row with this key; stamps RecDate/RecUser.
+    Status update(const QString &table, const QVariantList &key, const QVariantMap &values);
+    Status remove(const QString &table, const QVariantList &key);
+    Result<std::optional<QVariantList>> fetch(const QString &table, const QVariantList &key);
+
+    const QString &now() const { return m_now; }
+    const QString &user() const { return m_user; }
+
+    // Undo and redo of a recorded edit, inside the caller's transaction.
+    static Status revert(Database &db, const ChangeSet &changes);
+    static Status reapply(Database &db, const ChangeSet &changes);
+
+private:
+    QSqlQuery &prepared(const QString &key, const QString &sql);
+    QVariantList fullRow(const QString &table, const QVariantMap &values) const;
+
+    Database &m_db;
+    QString m_user;
+    QString m_now;
+    ChangeSet *m_journal;
+    QHash<QString, QSqlQuery> m_queries;
+};
+
+} // namespace sema
