@@ -14,6 +14,19 @@ add_library(sema_core STATIC
     store/changeset.h
     store/writer.h
     store/writer.cpp
+    notation/ast.h
+    notation/keywords.h
+    notation/keywords.cpp
+    notation/lexer.h
+    notation/lexer.cpp
+    notation/parser.h
+    notation/parser.cpp
+    notation/printer.h
+    notation/printer.cpp
+    notation/loader.h
+    notation/loader.cpp
+    export/robotexport.h
+    export/robotexport.cpp
 )
 target_include_directories(sema_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sema_core PUBLIC sema_common Qt6::Core Qt6::Sql PRIVATE SQLite::SQLite3)

@@ -1,1 +1,239 @@
-int main() { return 0; }
+// sema-cli: the headless contract of DESIGN §5. Exit codes: 0 success,
+// 1 errors found in the input, 2 bad usage / unreadable file / not a model.
+#include "export/robotexport.h"
+#include "model/model.h"
+#include "notation/loader.h"
+#include "notation/printer.h"
+#include "store/database.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QTextStream>
+
+#include <cstdio>
+
+using namespace sema;
+
+namespace {
+
+enum Exit { Ok = 0, InputErrors = 1, Usage = 2 };
+
+QTextStream &err()
+{
+    static QTextStream s(stderr);
+    return s;
+}
+
+QTextStream &out()
+{
+    static QTextStream s(stdout);
+    return s;
+}
+
+int fail(int code, const QString &message)
+{
+    err() << "sema-cli: " << message << Qt::endl;
+    return code;
+}
+
+QString userName()
+{
+    for (const char *var : {"SEMA_USER", "USER", "USERNAME"})
+        if (qEnvironmentVariableIsSet(var) && !qEnvironmentVariable(var).isEmpty())
+            return qEnvironmentVariable(var);
+    return QStringLiteral("sema");
+}
+
+const char *usageText =
+    "Usage: sema-cli COMMAND MODEL.db [ARGS]\n"
+    "\n"
+    "  init   MODEL.db                 new empty model (schema, service rows, root term, ЭТО)\n"
+    "  load   MODEL.db FILE.txt        add a text-notation file to a model (all or nothing)\n"
+    "  dump   MODEL.db [--lang en]     the whole model in text notation, to stdout\n"
+    "  stats  MODEL.db                 counts of the model's elements\n"
+    "  export MODEL.db --robot OUT.db  the database for the robot (live rows, TermTypes recomputed)\n"
+    "  export MODEL.db --text FILE     the model in text notation, to a file\n"
+    "\n"
+    "Exit codes: 0 success, 1 errors in the input, 2 bad usage or a file that is not a model.\n";
+
+int cmdInit(const QStringList &args)
+{
+    if (args.size() != 1)
+        return fail(Usage, QStringLiteral("init takes one argument: MODEL.db"));
+    auto db = Database::create(args[0], userName());
+    if (!db)
+        return fail(Usage, db.error());
+    return Ok;
+}
+
+int cmdLoad(const QStringList &args)
+{
+    if (args.size() != 2)
+        return fail(Usage, QStringLiteral("load takes two arguments: MODEL.db FILE.txt"));
+    if (!QFileInfo(args[1]).isFile())
+        return fail(Usage, QStringLiteral("%1: no such file").arg(args[1]));
+    auto db = Database::open(args[0], Database::Mode::ReadWrite);
+    if (!db)
+        return fail(Usage, db.error());
+    if (db.value()->flavour() == Database::Flavour::Paper) {
+        Result<QString> backup = db.value()->upgrade();
+        if (!backup)
+            return fail(Usage, backup.error());
+        err() << "sema-cli: " << args[0] << ": upgraded to a Sema model; the original is kept as "
+              << backup.value() << Qt::endl;
+    }
+    Model model(*db.value(), userName());
+    auto report = notation::loadFile(model, args[1]);
+    if (!report)
+        return fail(InputErrors, report.error());
+    for (const QString &w : report->warnings)
+        err() << "warning: " << w << Qt::endl;
+    out() << QStringLiteral("%1: added %2 terms, %3 predicates, %4 groups, %5 props, %6 "
+                            "memberships, %7 rules, %8 scripts, %9 tasks")
+                 .arg(args[1])
+                 .arg(report->terms)
+                 .arg(report->predicates)
+                 .arg(report->groups)
+                 .arg(report->props)
+                 .arg(report->memberships)
+                 .arg(report->rules)
+                 .arg(report->scripts)
+                 .arg(report->tasks)
+          << Qt::endl;
+    return Ok;
+}
+
+Result<std::unique_ptr<Database>> openForReading(const QString &path)
+{
+    return Database::open(path, Database::Mode::ReadOnly);
+}
+
+int cmdDump(const QStringList &args, const QString &lang)
+{
+    if (args.size() != 1)
+        return fail(Usage, QStringLiteral("dump takes one argument: MODEL.db"));
+    auto db = openForReading(args[0]);
+    if (!db)
+        return fail(Usage, db.error());
+    Model model(*db.value(), userName());
+    out() << notation::Printer(model, lang == QLatin1String("en") ? notation::Language::English
+                                                                 : notation::Language::Russian)
+                 .model();
+    out().flush();
+    return Ok;
+}
+
+int cmdStats(const QStringList &args)
+{
+    if (args.size() != 1)
+        return fail(Usage, QStringLiteral("stats takes one argument: MODEL.db"));
+    auto db = openForReading(args[0]);
+    if (!db)
+        return fail(Usage, db.error());
+    Model model(*db.value(), userName());
+    const Stats s = model.stats();
+    out() << "schema:        "
+          << (db.value()->flavour() == Database::Flavour::Sema ? "Sema" : "paper (another tool)")
+          << "\n"
+          << "terms:         " << s.terms << " (" << s.typeTerms << " type-terms)\n"
+          << "TermTypes:     " << s.termTypes << "\n"
+          << "predicates:    " << s.predicates << "\n"
+          << "props:         " << s.props << " (" << s.propRows << " rows)\n"
+          << "groups:        " << s.groups << " (" << s.memberships << " memberships)\n"
+          << "rules:         " << (s.rules[0] + s.rules[1] + s.rules[2]) << " (logic " << s.rules[0]
+          << ", action " << s.rules[1] << ", event " << s.rules[2] << ")\n"
+          << "scripts:       " << s.scripts << "\n"
+          << "tasks:         " << s.tasks << "\n"
+          << "deleted terms: " << s.deleted << Qt::endl;
+    return Ok;
+}
+
+int cmdExport(const QStringList &args, const QCommandLineParser &p)
+{
+    if (args.size() != 1)
+        return fail(Usage, QStringLiteral("export takes one model: MODEL.db (--robot OUT.db | --text FILE)"));
+    const bool robot = p.isSet(QStringLiteral("robot")), text = p.isSet(QStringLiteral("text"));
+    if (robot == text)
+        return fail(Usage, QStringLiteral("export needs exactly one of --robot OUT.db or --text FILE"));
+    auto db = openForReading(args[0]);
+    if (!db)
+        return fail(Usage, db.error());
+    Model model(*db.value(), userName());
+    if (text) {
+        const QString target = p.value(QStringLiteral("text"));
+        if (QFileInfo(target).exists()
+            && QFileInfo(target).canonicalFilePath() == QFileInfo(args[0]).canonicalFilePath())
+            return fail(Usage, QStringLiteral("%1: is the model being exported; choose another file").arg(target));
+        if (Status s = writeTextFile(target, notation::Printer(model).model()); !s)
+            return fail(Usage, s.error());
+        return Ok;
+    }
+    auto report = exportRobotDatabase(model, p.value(QStringLiteral("robot")), userName());
+    if (!report)
+        return fail(Usage, report.error());
+    out() << QStringLiteral("%1: %2 terms, %3 TermTypes rows, %4 predicates, %5 prop rows, %6 "
+                            "memberships, %7 rules, %8 scripts, %9 tasks")
+                 .arg(p.value(QStringLiteral("robot")))
+                 .arg(report->terms)
+                 .arg(report->termTypes)
+                 .arg(report->predicates)
+                 .arg(report->propRows)
+                 .arg(report->memberships)
+                 .arg(report->rules)
+                 .arg(report->scripts)
+                 .arg(report->tasks)
+          << Qt::endl;
+    return Ok;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("sema-cli"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(SEMA_VERSION));
+    out().setEncoding(QStringConverter::Utf8);
+    err().setEncoding(QStringConverter::Utf8);
+
+    QCommandLineParser p;
+    p.setApplicationDescription(QString::fromUtf8(usageText));
+    p.addHelpOption();
+    p.addVersionOption();
+    p.addPositionalArgument(QStringLiteral("command"), QStringLiteral("init, load, dump, stats, export"));
+    p.addOption({QStringLiteral("robot"), QStringLiteral("Export the robot database to FILE."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("text"), QStringLiteral("Export the text notation to FILE."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("lang"), QStringLiteral("Keywords of dump: ru (default) or en."), QStringLiteral("LANG"),
+                 QStringLiteral("ru")});
+    if (!p.parse(QCoreApplication::arguments()))
+        return fail(Usage, p.errorText());
+    if (p.isSet(QStringLiteral("help"))) {
+        out() << QString::fromUtf8(usageText);
+        return Ok;
+    }
+    if (p.isSet(QStringLiteral("version"))) {
+        out() << "sema-cli " << SEMA_VERSION << Qt::endl;
+        return Ok;
+    }
+    QStringList args = p.positionalArguments();
+    if (args.isEmpty()) {
+        err() << QString::fromUtf8(usageText);
+        return Usage;
+    }
+    const QString command = args.takeFirst();
+    const QString lang = p.value(QStringLiteral("lang"));
+    if (lang != QLatin1String("ru") && lang != QLatin1String("en"))
+        return fail(Usage, QStringLiteral("--lang takes ru or en, not '%1'").arg(lang));
+    if (command == QLatin1String("init"))
+        return cmdInit(args);
+    if (command == QLatin1String("load"))
+        return cmdLoad(args);
+    if (command == QLatin1String("dump"))
+        return cmdDump(args, lang);
+    if (command == QLatin1String("stats"))
+        return cmdStats(args);
+    if (command == QLatin1String("export"))
+        return cmdExport(args, p);
+    return fail(Usage, QStringLiteral("unknown command '%1' (expected init, load, dump, stats or export; see --help)").arg(command));
+}

@@ -96,7 +96,8 @@ Status Database::exec(const QString &statement)
     return {};
 }
 
-Result<std::unique_ptr<Database>> Database::create(const QString &path, const QString &user)
+Result<std::unique_ptr<Database>> Database::create(const QString &path, const QString &user,
+                                                   Seed seed, Journal journal)
 {
     if (QFileInfo::exists(path))
         return Error{QStringLiteral("%1: already exists; init makes a new model and never "
@@ -115,11 +116,16 @@ Result<std::unique_ptr<Database>> Database::create(const QString &path, const QS
         QFile::remove(path + QStringLiteral("-shm"));
         return Error{message};
     };
-    if (Status s = d->exec(QStringLiteral("PRAGMA journal_mode = WAL")); !s)
+    if (Status s = d->exec(journal == Journal::Wal ? QStringLiteral("PRAGMA journal_mode = WAL")
+                                                   : QStringLiteral("PRAGMA journal_mode = DELETE"));
+        !s)
         return fail(s.error());
     if (Status s = d->begin(); !s)
         return fail(s.error());
-    QStringList statements = schema::createStatements() + schema::seedStatements();
+    QStringList statements = schema::createStatements();
+    for (const QString &row : schema::seedStatements())
+        if (seed == Seed::EmptyModel || row.contains(QLatin1String("Types VALUES")))
+            statements << row;
     statements << QStringLiteral("PRAGMA application_id = %1").arg(schema::ApplicationId)
                << QStringLiteral("PRAGMA user_version = %1").arg(schema::Version);
     for (const QString &s : statements) {

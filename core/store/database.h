@@ -25,8 +25,15 @@ public:
     Database(const Database &) = delete;
     Database &operator=(const Database &) = delete;
 
-    // A new empty model at a path that must not exist yet.
-    static Result<std::unique_ptr<Database>> create(const QString &path, const QString &user);
+    enum class Seed { EmptyModel, ServiceRowsOnly };
+    enum class Journal { Wal, Rollback };
+    // A new empty model at a path that must not exist yet: the schema, the
+    // service rows and (EmptyModel) the root term Терм and the predicate ЭТО.
+    // A robot export asks for the service rows only and a rollback journal, so
+    // the robot gets one self-contained file.
+    static Result<std::unique_ptr<Database>> create(const QString &path, const QString &user,
+                                                    Seed seed = Seed::EmptyModel,
+                                                    Journal journal = Journal::Wal);
     // An existing model; never creates a file.
     static Result<std::unique_ptr<Database>> open(const QString &path, Mode mode);
 

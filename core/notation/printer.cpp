@@ -1,0 +1,330 @@
+#include "printer.h"
+
+#include "model/model.h"
+#include "notation/lexer.h"
+
+#include <algorithm>
+
+namespace sema::notation {
+
+NameTable::NameTable(const Model &m)
+{
+    // Deleted elements keep their names, so a reference to one still prints readably.
+    for (const Term &t : m.terms())
+        m_terms.insert(t.id, t.name);
+    for (const Predicate &p : m.predicates())
+        m_predicates.insert(p.id, p.name);
+    for (const Rule &r : m.rules())
+        m_rules.insert(r.id, r.name);
+    for (const Script &s : m.scripts())
+        m_scripts.insert(s.id, s.name);
+    for (const Group &g : m.groups())
+        m_groups.insert(g.id, g.name.isEmpty() ? QString::number(g.id) : g.name);
+    m_types = m.predicateTypes();
+    for (Prop &p : m.props())
+        m_props.insert(p.id, std::move(p));
+    const QList<Id> cls = m.classificationPredicates();
+    m_classification = cls.contains(ClassificationPredicateId) ? ClassificationPredicateId
+                       : cls.isEmpty()                         ? 0
+                                                               : cls.first();
+}
+
+namespace {
+
+QString lookup(const QHash<Id, QString> &h, Id id, const Model *m = nullptr)
+{
+    auto it = h.find(id);
+    if (it != h.end())
+        return *it;
+    return m ? m->termName(id) : QString::number(id);
+}
+
+} // namespace
+
+QString NameTable::term(Id id) const
+{
+    return lookup(m_terms, id);
+}
+QString NameTable::predicate(Id id) const
+{
+    return lookup(m_predicates, id);
+}
+QString NameTable::rule(Id id) const
+{
+    return lookup(m_rules, id);
+}
+QString NameTable::script(Id id) const
+{
+    return lookup(m_scripts, id);
+}
+QString NameTable::group(Id id) const
+{
+    return lookup(m_groups, id);
+}
+QString NameTable::predicateType(int typeId) const
+{
+    return m_types.value(typeId, QString::number(typeId));
+}
+const Prop *NameTable::prop(Id id) const
+{
+    auto it = m_props.find(id);
+    return it == m_props.end() ? nullptr : &*it;
+}
+
+QString NameTable::fact(Id predicateId, const QList<Id> &terms) const
+{
+    QStringList names;
+    for (Id t : terms)
+        names << Lexer::quoteIfNeeded(term(t));
+    return Lexer::quoteIfNeeded(predicate(predicateId)) + QLatin1Char('(')
+           + names.join(QStringLiteral(", ")) + QLatin1Char(')');
+}
+
+QString NameTable::fact(Id propId) const
+{
+    const Prop *p = prop(propId);
+    return p ? fact(p->predicateId, p->terms) : QStringLiteral("?%1").arg(propId);
+}
+
+Printer::Printer(const Model &model, Language lang) : m_model(model), m_lang(lang), m_names(model) {}
+
+QString Printer::name(const QString &n) const
+{
+    return Lexer::quoteIfNeeded(n);
+}
+
+QString Printer::section(Keyword k, const QStringList &items) const
+{
+    const QString open = QLatin1Char('(') + kw(k) + QLatin1Char(':');
+    if (items.isEmpty())
+        return open + QStringLiteral(" )");
+    if (items.size() == 1)
+        return open + QLatin1Char(' ') + items.first() + QLatin1Char(')');
+    return open + QStringLiteral("\n  ") + items.join(QStringLiteral("\n  ")) + QLatin1Char(')');
+}
+
+QString Printer::statement(const Statement &st) const
+{
+    QStringList args;
+    for (const Arg &a : st.args)
+        args << (a.isVar ? name(m_names.term(a.termId)) + QLatin1Char(' ') + a.varName
+                         : name(m_names.term(a.termId)));
+    return name(m_names.predicate(st.predicateId)) + QLatin1Char('(')
+           + args.join(QStringLiteral(", ")) + QLatin1Char(')');
+}
+
+QString Printer::rule(const Rule &r) const
+{
+    const Keyword header = r.typeId == int(RuleType::Logic)   ? Keyword::Logic
+                           : r.typeId == int(RuleType::Event) ? Keyword::Event
+                                                              : Keyword::Action;
+    QStringList lines;
+    lines << kw(header) + QStringLiteral(": ") + name(r.name);
+    QStringList params;
+    for (const RuleParam &p : r.params)
+        params << (p.isConstant() ? name(m_names.term(p.typeTermId))
+                                  : name(m_names.term(p.typeTermId)) + QLatin1Char(' ') + p.varName);
+    lines << QLatin1Char('(') + kw(Keyword::Parameters) + QStringLiteral(": ")
+                 + params.join(QStringLiteral(", ")) + QLatin1Char(')');
+    const Keyword sections[] = {Keyword::Precondition, Keyword::EffectAdd, Keyword::EffectDel};
+    for (int s = 0; s < SectionCount; ++s) {
+        QStringList items;
+        for (const Statement &st : r.sections[s])
+            items << statement(st);
+        lines << section(sections[s], items);
+    }
+    if (r.threshold)
+        lines << section(Keyword::Threshold, {QString::number(*r.threshold)});
+    if (r.probability)
+        lines << section(Keyword::Probability, {QString::number(*r.probability)});
+    if (!r.desc.isEmpty())
+        lines << section(Keyword::Description, {Lexer::quoted(r.desc)});
+    return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
+}
+
+QString Printer::facts(const QList<ScriptFact> &facts) const
+{
+    QStringList out;
+    for (const ScriptFact &f : facts)
+        out << m_names.fact(f.propId) + (f.control ? QStringLiteral("*") : QString());
+    return out.join(QStringLiteral("\n  "));
+}
+
+QString Printer::script(const Script &s) const
+{
+    QStringList lines;
+    lines << kw(Keyword::Plan) + QStringLiteral(": ") + name(s.name);
+    if (!s.desc.isEmpty())
+        lines << section(Keyword::Description, {Lexer::quoted(s.desc)});
+    QStringList pre;
+    for (const ScriptFact &f : s.precondition)
+        pre << m_names.fact(f.propId) + (f.control ? QStringLiteral("*") : QString());
+    lines << section(Keyword::Precondition, pre);
+    for (qsizetype i = 0; i < s.steps.size(); ++i) {
+        const ScriptStep &st = s.steps[i];
+        QString action;
+        if (st.isScript) {
+            action = kw(Keyword::Plan) + QStringLiteral(": ") + name(m_names.script(st.ruleOrScriptId));
+        } else {
+            QStringList terms;
+            for (Id t : st.terms)
+                terms << name(m_names.term(t));
+            action = name(m_names.rule(st.ruleOrScriptId)) + QLatin1Char('(')
+                     + terms.join(QStringLiteral(", ")) + QLatin1Char(')');
+        }
+        QString line = QStringLiteral("(%1: ").arg(i + 1) + action;
+        if (!st.facts.isEmpty())
+            line += QStringLiteral("\n  ") + facts(st.facts);
+        lines << line + QLatin1Char(')');
+    }
+    return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
+}
+
+QString Printer::task(const Task &t) const
+{
+    QStringList lines;
+    QString head = kw(Keyword::Task) + QStringLiteral(": ") + name(t.name);
+    if (!t.desc.isEmpty())
+        head += QLatin1Char(' ') + Lexer::quoted(t.desc);
+    lines << head;
+    QStringList groups;
+    for (Id g : t.context)
+        groups << name(m_names.group(g));
+    lines << QLatin1Char('(') + kw(Keyword::Context) + QStringLiteral(": ")
+                 + groups.join(QStringLiteral(", ")) + QLatin1Char(')');
+    QStringList goal;
+    for (Id p : t.goal)
+        goal << m_names.fact(p);
+    lines << section(Keyword::Goal, goal);
+    lines << section(Keyword::Expect, {kw(t.expect == ExpectedOutcome::Plan ? Keyword::ExpectPlan
+                                                                            : Keyword::ExpectNoPlan)});
+    const std::pair<Keyword, std::optional<int>> numbers[] = {{Keyword::MaxSteps, t.maxSteps},
+                                                              {Keyword::MinValidity, t.minValidity},
+                                                              {Keyword::MinSuccess, t.minSuccess},
+                                                              {Keyword::Runs, t.runs}};
+    for (const auto &[k, v] : numbers)
+        if (v)
+            lines << section(k, {QString::number(*v)});
+    return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
+}
+
+QString Printer::model() const
+{
+    QStringList out;
+    out << (m_lang == Language::Russian
+                ? QStringLiteral("# Семантическая модель Sema (нотация: docs/notation.md)\n")
+                : QStringLiteral("# Sema semantic model (notation: docs/notation.md)\n"));
+
+    const QList<Predicate> predicates = m_model.predicates();
+    if (!predicates.isEmpty()) {
+        QStringList lines{kw(Keyword::Predicates) + QLatin1Char(':')};
+        for (const Predicate &p : predicates) {
+            QStringList slots;
+            for (Id s : p.slots)
+                slots << name(m_names.term(s));
+            QString line = QStringLiteral("  ") + name(m_names.predicateType(p.typeId)) + QLatin1Char(' ')
+                           + name(p.name) + QLatin1Char('(') + slots.join(QStringLiteral(", "))
+                           + QLatin1Char(')');
+            if (!p.desc.isEmpty())
+                line += QLatin1Char(' ') + Lexer::quoted(p.desc);
+            lines << line;
+        }
+        out << lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
+    }
+
+    // Props by group; a prop in no group is printed once, outside the groups.
+    const QList<Group> groups = m_model.groups();
+    QSet<Id> liveGroups;
+    for (const Group &g : groups)
+        liveGroups.insert(g.id);
+    QHash<Id, QList<Membership>> byGroup;
+    QSet<Id> grouped;
+    for (const Membership &mb : m_model.memberships()) {
+        if (!liveGroups.contains(mb.groupId) || !m_names.prop(mb.propId))
+            continue;
+        byGroup[mb.groupId] << mb;
+        grouped.insert(mb.propId);
+    }
+    auto propLess = [&](Id a, Id b) {
+        const Prop *pa = m_names.prop(a), *pb = m_names.prop(b);
+        if (pa->predicateId != pb->predicateId)
+            return pa->predicateId < pb->predicateId;
+        if (pa->terms != pb->terms)
+            return std::lexicographical_compare(pa->terms.cbegin(), pa->terms.cend(),
+                                                pb->terms.cbegin(), pb->terms.cend());
+        return a < b;
+    };
+    const Id cls = m_names.defaultClassification();
+    auto isEdge = [&](const Prop *p) { return p->predicateId == cls && cls != 0 && p->terms.size() == 2; };
+    auto factText = [&](Id propId) -> QString {
+        const Prop *p = m_names.prop(propId);
+        if (isEdge(p))
+            return name(m_names.term(p->terms[0])) + QLatin1Char(' ') + kw(Keyword::Is)
+                   + QLatin1Char(' ') + name(m_names.term(p->terms[1]));
+        return m_names.fact(propId);
+    };
+
+    QHash<Id, QStringList> ungroupedParents;
+    QList<Id> ungrouped;
+    {
+        QList<Id> all;
+        for (const Prop &p : m_model.props())
+            if (!grouped.contains(p.id))
+                all << p.id;
+        std::sort(all.begin(), all.end(), propLess);
+        for (Id id : all) {
+            const Prop *p = m_names.prop(id);
+            if (isEdge(p))
+                ungroupedParents[p->terms[0]] << name(m_names.term(p->terms[1]));
+            else
+                ungrouped << id;
+        }
+    }
+
+    const QList<Term> terms = m_model.terms();
+    if (!terms.isEmpty()) {
+        QStringList lines{kw(Keyword::Terms) + QLatin1Char(':')};
+        for (const Term &t : terms) {
+            QString line = QStringLiteral("  ") + name(t.name);
+            if (auto it = ungroupedParents.find(t.id); it != ungroupedParents.end())
+                line += QLatin1Char(' ') + kw(Keyword::Is) + QLatin1Char(' ')
+                        + it->join(QStringLiteral(", "));
+            if (!t.desc.isEmpty())
+                line += QLatin1Char(' ') + Lexer::quoted(t.desc);
+            lines << line;
+        }
+        out << lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
+    }
+
+    for (const Group &g : groups) {
+        QString head = kw(Keyword::Group) + QStringLiteral(": ")
+                       + name(g.name.isEmpty() ? QString::number(g.id) : g.name);
+        if (!g.desc.isEmpty())
+            head += QLatin1Char(' ') + Lexer::quoted(g.desc);
+        QStringList lines{head};
+        QList<Membership> members = byGroup.value(g.id);
+        std::sort(members.begin(), members.end(),
+                  [&](const Membership &a, const Membership &b) { return propLess(a.propId, b.propId); });
+        for (const Membership &mb : std::as_const(members))
+            lines << QStringLiteral("  ") + factText(mb.propId)
+                         + (mb.validity == 100 ? QString() : QStringLiteral(" : %1").arg(mb.validity));
+        out << lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
+    }
+
+    if (!ungrouped.isEmpty()) {
+        QStringList lines{kw(Keyword::Props) + QLatin1Char(':')};
+        for (Id id : std::as_const(ungrouped))
+            lines << QStringLiteral("  ") + m_names.fact(id);
+        out << lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
+    }
+
+    for (const Rule &r : m_model.rules())
+        out << rule(r);
+    for (const Script &s : m_model.scripts())
+        out << script(s);
+    for (const Task &t : m_model.tasks())
+        out << task(t);
+    return out.join(QLatin1Char('\n'));
+}
+
+} // namespace sema::notation

@@ -1,0 +1,62 @@
+#pragma once
+
+#include "model/types.h"
+#include "notation/keywords.h"
+
+#include <QHash>
+#include <QString>
+
+namespace sema {
+class Model;
+}
+
+namespace sema::notation {
+
+// Names of everything a printed element refers to, read once per print.
+class NameTable final
+{
+public:
+    explicit NameTable(const Model &model);
+
+    QString term(Id id) const;
+    QString predicate(Id id) const;
+    QString rule(Id id) const;
+    QString script(Id id) const;
+    QString group(Id id) const;
+    QString predicateType(int typeId) const;
+    QString fact(Id propId) const;
+    QString fact(Id predicateId, const QList<Id> &terms) const;
+    const Prop *prop(Id id) const;
+    Id defaultClassification() const { return m_classification; }
+
+private:
+    QHash<Id, QString> m_terms, m_predicates, m_rules, m_scripts, m_groups;
+    QHash<int, QString> m_types;
+    QHash<Id, Prop> m_props;
+    Id m_classification = 0;
+};
+
+class Printer final
+{
+public:
+    Printer(const Model &model, Language lang = Language::Russian);
+
+    // The whole model, in the order of docs/notation.md; dump → load → dump is identical.
+    QString model() const;
+    QString rule(const Rule &r) const;
+    QString script(const Script &s) const;
+    QString task(const Task &t) const;
+
+private:
+    QString kw(Keyword k) const { return spelling(k, m_lang); }
+    QString name(const QString &n) const;
+    QString statement(const Statement &st) const;
+    QString section(Keyword k, const QStringList &items) const;
+    QString facts(const QList<ScriptFact> &facts) const;
+
+    const Model &m_model;
+    Language m_lang;
+    NameTable m_names;
+};
+
+} // namespace sema::notation
