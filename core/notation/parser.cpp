@@ -46,6 +46,12 @@ private:
                && peek(2).kind == Token::Colon;
     }
     bool atEnd() const { return peek().kind == Token::End; }
+    // Any `word:` ends a block of entries: a known header starts the next
+    // element, an unknown one is reported as such by document().
+    bool atBlockEnd() const
+    {
+        return atEnd() || (peek().kind == Token::Word && peek(1).kind == Token::Colon);
+    }
 
     QString where(const Pos &p) const
     {
@@ -209,7 +215,7 @@ QList<Name> Parser::nameList(const QString &expected)
 
 void Parser::terms()
 {
-    while (!atHeader() && !atEnd()) {
+    while (!atBlockEnd()) {
         TermAst t;
         t.name = name(tr("a term name"));
         if (peek().kind == Token::Word && keyword(peek().text) == Keyword::Is) {
@@ -228,7 +234,7 @@ void Parser::terms()
 
 void Parser::predicates()
 {
-    while (!atHeader() && !atEnd()) {
+    while (!atBlockEnd()) {
         PredicateAst p;
         p.type = name(tr("a predicate type (Свойство, Классификация, Состояние, Позиция, "
                          "Принадлежность)"));
@@ -246,14 +252,14 @@ void Parser::group()
     GroupAst g;
     g.name = name(tr("a group name"));
     g.desc = sameLineDesc();
-    while (!atHeader() && !atEnd())
+    while (!atBlockEnd())
         g.facts << fact(true, false);
     m_doc.groups << g;
 }
 
 void Parser::props()
 {
-    while (!atHeader() && !atEnd()) {
+    while (!atBlockEnd()) {
         const Token t = peek();
         FactAst f = fact(true, false);
         if (f.validity)
@@ -497,7 +503,10 @@ Result<Document> Parser::document()
                 break;
             }
             if (!atHeader() && !atEnd())
-                fail(peek(), tr("the next section header or the end of the file"));
+                fail(peek(), peek(1).kind == Token::Colon
+                                 ? tr("a section header (Термы:, Предикаты:, Группа:, Высказывания:, "
+                                      "Логика:, Действие:, Событие:, План:, Задача:)")
+                                 : tr("the next section header or the end of the file"));
         }
     } catch (const Failure &f) {
         return Error{f.message};

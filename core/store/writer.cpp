@@ -61,6 +61,14 @@ Status run(QSqlQuery &q, const QVariantList &values, const Database &db)
     return {};
 }
 
+// A null QString binds as SQL NULL; text columns hold '' instead.
+QVariant textOrEmpty(const QVariant &v)
+{
+    if (v.typeId() == QMetaType::QString && v.toString().isNull())
+        return QString(QLatin1String(""));
+    return v;
+}
+
 QVariantList keyOf(const schema::Table &t, const QVariantList &row)
 {
     return row.mid(0, t.keys.size());
@@ -94,7 +102,7 @@ QVariantList Writer::fullRow(const QString &tableName, const QVariantMap &values
     row.reserve(t.columns.size());
     for (const QString &c : t.columns) {
         if (values.contains(c))
-            row << values.value(c);
+            row << textOrEmpty(values.value(c));
         else if (c == QLatin1String("Deleted"))
             row << 0;
         else if (c == QLatin1String("RecDate"))
@@ -172,7 +180,7 @@ Status Writer::update(const QString &tableName, const QVariantList &key, const Q
     for (int i = 0; i < t.columns.size(); ++i) {
         const QString &c = t.columns[i];
         if (values.contains(c))
-            after[i] = values.value(c);
+            after[i] = textOrEmpty(values.value(c));
         else if (t.audited && c == QLatin1String("RecDate"))
             after[i] = m_now;
         else if (t.audited && c == QLatin1String("RecUser"))

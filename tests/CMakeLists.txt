@@ -1,0 +1,19 @@
+# One test executable per component; core tests link only sema_core (DESIGN §1).
+function(sema_core_test name)
+    add_executable(${name} core/${name}.cpp core/testutil.h core/testutil.cpp)
+    target_link_libraries(${name} PRIVATE sema_core Qt6::Test SQLite::SQLite3)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
+    target_compile_definitions(${name} PRIVATE
+        SEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        SEMA_CLI="$<TARGET_FILE:sema-cli>"
+        SEMA_SAMPLE_DB="${PROJECT_BINARY_DIR}/samples/apartment.db")
+    add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+sema_core_test(tst_store)
+sema_core_test(tst_model)
+sema_core_test(tst_closure)
+sema_core_test(tst_notation)
+sema_core_test(tst_cli)
+add_dependencies(tst_cli sema-cli)
+add_dependencies(tst_notation sample_db)

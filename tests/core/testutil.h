@@ -1,0 +1,42 @@
+#pragma once
+
+#include "model/model.h"
+#include "store/database.h"
+
+#include <QString>
+#include <QTemporaryDir>
+
+#include <memory>
+
+namespace sema::test {
+
+// Every row of every table, sorted: two equal snapshots mean two equal databases.
+QString snapshot(const Database &db);
+// The snapshot of a database file, opened read-only.
+QString snapshotFile(const QString &path);
+
+// A new empty model in a temporary directory.
+struct Fixture
+{
+    QTemporaryDir dir;
+    std::unique_ptr<Database> db;
+    std::unique_ptr<Model> model;
+    QString path;
+
+    Fixture();
+    // Loads notation text; fails the test on an error.
+    bool load(const QString &text);
+};
+
+QString sourcePath(const QString &relative);
+QString readText(const QString &path);
+QByteArray readBytes(const QString &path);
+
+// Runs sema-cli; returns the exit code, filling stdout and stderr.
+int runCli(const QStringList &args, QString *out = nullptr, QString *err = nullptr);
+
+// Writes a database in the paper's schema as another tool would: the paper's
+// tables and columns, no Sema extensions, no constraints, no Groups table.
+void writePaperSchemaDatabase(const QString &path);
+
+} // namespace sema::test
