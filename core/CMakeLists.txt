@@ -1,6 +1,7 @@
 # The shared core: QtCore + QtSql + SQLite only, no GUI (DESIGN §1).
 add_library(sema_core STATIC
     util/result.h
+    util/text.h
     model/types.h
     model/model.h
     model/model_read.cpp

@@ -4,6 +4,7 @@
 #include "model/sqlutil.h"
 #include "store/database.h"
 #include "store/writer.h"
+#include "util/text.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -15,11 +16,6 @@
 namespace sema {
 
 namespace {
-
-QString L(const char *s)
-{
-    return QString::fromUtf8(s);
-}
 
 QVariant opt(std::optional<int> v)
 {
@@ -39,16 +35,17 @@ Status writeTextFile(const QString &path, const QString &text)
     return {};
 }
 
-Result<RobotExportReport> exportRobotDatabase(const Model &model, const QString &target,
-                                              const QString &user)
+Result<RobotExportReport>
+exportRobotDatabase(const Model &model, const QString &target, const QString &user)
 {
     const QFileInfo out(target), in(model.database().path());
     if (out.exists() && out.canonicalFilePath() == in.canonicalFilePath())
-        return Error{QStringLiteral("%1: is the model being exported; choose another file").arg(target)};
+        return Error{
+            QStringLiteral("%1: is the model being exported; choose another file").arg(target)};
     if (!out.absoluteDir().exists())
         return Error{QStringLiteral("%1: no such directory").arg(out.absolutePath())};
-    const QString temp = out.absoluteFilePath() + QStringLiteral(".tmp-")
-                         + QUuid::createUuid().toString(QUuid::Id128).left(12);
+    const QString temp = out.absoluteFilePath() + QStringLiteral(".tmp-") +
+                         QUuid::createUuid().toString(QUuid::Id128).left(12);
     RobotExportReport report;
     Status status = [&]() -> Status {
         auto created = Database::create(temp, user, Database::Seed::ServiceRowsOnly,
@@ -59,103 +56,129 @@ Result<RobotExportReport> exportRobotDatabase(const Model &model, const QString 
         Model target(db, user);
         // Types the source defines beyond the paper's five travel with it.
         for (auto [id, name] : model.predicateTypes().asKeyValueRange()) {
-            QSqlQuery q = runQuery(db, L("INSERT OR IGNORE INTO PredicateTypes VALUES (?, ?)"), {id, name});
+            QSqlQuery q =
+                runQuery(db, L("INSERT OR IGNORE INTO PredicateTypes VALUES (?, ?)"), {id, name});
             if (q.lastError().isValid())
                 return Error{QStringLiteral("%1: %2").arg(temp, q.lastError().text())};
         }
-        Result<Edit> e = target.edit(QString(), [&](Writer &w) -> Result<Id> {
-            QSet<Id> liveTerms, livePredicates, liveProps, liveGroups, classification;
-            for (const Term &t : model.terms()) {
-                if (Status s = w.insert(L("Terms"), {{L("ID"), t.id}, {L("Name"), t.name}, {L("Desc"), t.desc}}); !s)
-                    return Error{s.error()};
-                liveTerms.insert(t.id);
-                ++report.terms;
-            }
-            for (const Predicate &p : model.predicates()) {
-                if (Status s = w.insert(L("Predicates"), {{L("ID"), p.id}, {L("Name"), p.name}, {L("Desc"), p.desc},
-                                                         {L("TypeID"), p.typeId}, {L("TermCount"), int(p.slots.size())}});
-                    !s)
-                    return Error{s.error()};
-                for (qsizetype i = 0; i < p.slots.size(); ++i)
-                    if (Status s = w.insert(L("PredicateTerms"), {{L("PredicateID"), p.id}, {L("TermNo"), int(i + 1)},
-                                                                  {L("TermID"), p.slots[i]}});
+        Result<Edit> e = target.edit(
+            QString(),
+            [&](Writer &w) -> Result<Id> {
+                QSet<Id> liveTerms, livePredicates, liveProps, liveGroups, classification;
+                for (const Term &t : model.terms()) {
+                    if (Status s =
+                            w.insert(L("Terms"),
+                                     {{L("ID"), t.id}, {L("Name"), t.name}, {L("Desc"), t.desc}});
                         !s)
                         return Error{s.error()};
-                livePredicates.insert(p.id);
-                if (p.typeId == int(PredicateType::Classification))
-                    classification.insert(p.id);
-                ++report.predicates;
-            }
-            QSet<Id> children;
-            for (const Prop &p : model.props()) {
-                bool live = livePredicates.contains(p.predicateId);
-                for (Id t : p.terms)
-                    live = live && liveTerms.contains(t);
-                if (!live)
-                    continue;
-                for (qsizetype i = 0; i < p.terms.size(); ++i)
-                    if (Status s = w.insert(L("Props"), {{L("ID"), p.id}, {L("TermNo"), int(i + 1)},
-                                                         {L("PredicateID"), p.predicateId}, {L("TermID"), p.terms[i]}});
+                    liveTerms.insert(t.id);
+                    ++report.terms;
+                }
+                for (const Predicate &p : model.predicates()) {
+                    if (Status s =
+                            w.insert(L("Predicates"), {{L("ID"), p.id},
+                                                       {L("Name"), p.name},
+                                                       {L("Desc"), p.desc},
+                                                       {L("TypeID"), p.typeId},
+                                                       {L("TermCount"), int(p.slots.size())}});
                         !s)
                         return Error{s.error()};
-                report.propRows += p.terms.size();
-                liveProps.insert(p.id);
-                if (classification.contains(p.predicateId) && p.terms.size() == 2)
-                    children.insert(p.terms[0]);
-            }
-            for (const Group &g : model.groups()) {
-                if (Status s = w.insert(L("Groups"), {{L("ID"), g.id},
-                                                      {L("Name"), g.name.isEmpty() ? QString::number(g.id) : g.name},
-                                                      {L("Desc"), g.desc}});
-                    !s)
+                    for (qsizetype i = 0; i < p.slots.size(); ++i)
+                        if (Status s = w.insert(L("PredicateTerms"), {{L("PredicateID"), p.id},
+                                                                      {L("TermNo"), int(i + 1)},
+                                                                      {L("TermID"), p.slots[i]}});
+                            !s)
+                            return Error{s.error()};
+                    livePredicates.insert(p.id);
+                    if (p.typeId == int(PredicateType::Classification))
+                        classification.insert(p.id);
+                    ++report.predicates;
+                }
+                QSet<Id> children;
+                for (const Prop &p : model.props()) {
+                    bool live = livePredicates.contains(p.predicateId);
+                    for (Id t : p.terms)
+                        live = live && liveTerms.contains(t);
+                    if (!live)
+                        continue;
+                    for (qsizetype i = 0; i < p.terms.size(); ++i)
+                        if (Status s = w.insert(L("Props"), {{L("ID"), p.id},
+                                                             {L("TermNo"), int(i + 1)},
+                                                             {L("PredicateID"), p.predicateId},
+                                                             {L("TermID"), p.terms[i]}});
+                            !s)
+                            return Error{s.error()};
+                    report.propRows += p.terms.size();
+                    liveProps.insert(p.id);
+                    if (classification.contains(p.predicateId) && p.terms.size() == 2)
+                        children.insert(p.terms[0]);
+                }
+                for (const Group &g : model.groups()) {
+                    if (Status s = w.insert(
+                            L("Groups"),
+                            {{L("ID"), g.id},
+                             {L("Name"), g.name.isEmpty() ? QString::number(g.id) : g.name},
+                             {L("Desc"), g.desc}});
+                        !s)
+                        return Error{s.error()};
+                    liveGroups.insert(g.id);
+                }
+                for (const Membership &m : model.memberships()) {
+                    if (!liveGroups.contains(m.groupId) || !liveProps.contains(m.propId))
+                        continue;
+                    if (Status s = w.insert(L("PropGroups"), {{L("GroupID"), m.groupId},
+                                                              {L("PropID"), m.propId},
+                                                              {L("PropValidity"), m.validity}});
+                        !s)
+                        return Error{s.error()};
+                    ++report.memberships;
+                }
+                for (const Rule &r : model.rules()) {
+                    if (Status s = w.insert(L("Rules"), {{L("ID"), r.id},
+                                                         {L("Name"), r.name},
+                                                         {L("Desc"), r.desc},
+                                                         {L("TypeID"), r.typeId},
+                                                         {L("ParamCount"), int(r.params.size())},
+                                                         {L("Threshold"), opt(r.threshold)},
+                                                         {L("Probability"), opt(r.probability)}});
+                        !s)
+                        return Error{s.error()};
+                    if (Status s = target.writeRuleBody(w, r); !s)
+                        return Error{s.error()};
+                    ++report.rules;
+                }
+                for (const Script &sc : model.scripts()) {
+                    if (Status s = w.insert(L("Scripts"), {{L("ID"), sc.id},
+                                                           {L("Name"), sc.name},
+                                                           {L("Desc"), sc.desc},
+                                                           {L("StepCount"), int(sc.steps.size())}});
+                        !s)
+                        return Error{s.error()};
+                    if (Status s = target.writeScriptBody(w, sc); !s)
+                        return Error{s.error()};
+                    ++report.scripts;
+                }
+                for (const Task &t : model.tasks()) {
+                    if (Status s = w.insert(L("Tasks"), {{L("ID"), t.id},
+                                                         {L("Name"), t.name},
+                                                         {L("Desc"), t.desc},
+                                                         {L("Expect"), int(t.expect)},
+                                                         {L("MaxSteps"), opt(t.maxSteps)},
+                                                         {L("MinValidity"), opt(t.minValidity)},
+                                                         {L("MinSuccess"), opt(t.minSuccess)},
+                                                         {L("Runs"), opt(t.runs)}});
+                        !s)
+                        return Error{s.error()};
+                    if (Status s = target.writeTaskBody(w, t); !s)
+                        return Error{s.error()};
+                    ++report.tasks;
+                }
+                // The robot reads TermTypes: recompute it rather than trust the source's.
+                if (Status s = target.closureRebuild(w, children); !s)
                     return Error{s.error()};
-                liveGroups.insert(g.id);
-            }
-            for (const Membership &m : model.memberships()) {
-                if (!liveGroups.contains(m.groupId) || !liveProps.contains(m.propId))
-                    continue;
-                if (Status s = w.insert(L("PropGroups"), {{L("GroupID"), m.groupId}, {L("PropID"), m.propId},
-                                                          {L("PropValidity"), m.validity}});
-                    !s)
-                    return Error{s.error()};
-                ++report.memberships;
-            }
-            for (const Rule &r : model.rules()) {
-                if (Status s = w.insert(L("Rules"), {{L("ID"), r.id}, {L("Name"), r.name}, {L("Desc"), r.desc},
-                                                     {L("TypeID"), r.typeId}, {L("ParamCount"), int(r.params.size())},
-                                                     {L("Threshold"), opt(r.threshold)},
-                                                     {L("Probability"), opt(r.probability)}});
-                    !s)
-                    return Error{s.error()};
-                if (Status s = target.writeRuleBody(w, r); !s)
-                    return Error{s.error()};
-                ++report.rules;
-            }
-            for (const Script &sc : model.scripts()) {
-                if (Status s = w.insert(L("Scripts"), {{L("ID"), sc.id}, {L("Name"), sc.name}, {L("Desc"), sc.desc},
-                                                       {L("StepCount"), int(sc.steps.size())}});
-                    !s)
-                    return Error{s.error()};
-                if (Status s = target.writeScriptBody(w, sc); !s)
-                    return Error{s.error()};
-                ++report.scripts;
-            }
-            for (const Task &t : model.tasks()) {
-                if (Status s = w.insert(L("Tasks"), {{L("ID"), t.id}, {L("Name"), t.name}, {L("Desc"), t.desc},
-                                                     {L("Expect"), int(t.expect)}, {L("MaxSteps"), opt(t.maxSteps)},
-                                                     {L("MinValidity"), opt(t.minValidity)},
-                                                     {L("MinSuccess"), opt(t.minSuccess)}, {L("Runs"), opt(t.runs)}});
-                    !s)
-                    return Error{s.error()};
-                if (Status s = target.writeTaskBody(w, t); !s)
-                    return Error{s.error()};
-                ++report.tasks;
-            }
-            // The robot reads TermTypes: recompute it rather than trust the source's.
-            if (Status s = target.closureRebuild(w, children); !s)
-                return Error{s.error()};
-            return Id(0);
-        }, false);
+                return Id(0);
+            },
+            false);
         if (!e)
             return Error{e.error()};
         report.termTypes = target.stats().termTypes;
@@ -167,9 +190,11 @@ Result<RobotExportReport> exportRobotDatabase(const Model &model, const QString 
         return Error{status.error()};
     }
     // rename(2) replaces the target atomically; QFile::rename would refuse an existing file.
-    if (std::rename(QFile::encodeName(temp).constData(), QFile::encodeName(out.absoluteFilePath()).constData()) != 0) {
+    if (std::rename(QFile::encodeName(temp).constData(),
+                    QFile::encodeName(out.absoluteFilePath()).constData()) != 0) {
         QFile::remove(temp);
-        return Error{QStringLiteral("%1: cannot write: %2").arg(target, QString::fromLocal8Bit(strerror(errno)))};
+        return Error{QStringLiteral("%1: cannot write: %2")
+                         .arg(target, QString::fromLocal8Bit(strerror(errno)))};
     }
     return report;
 }

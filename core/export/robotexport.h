@@ -18,8 +18,8 @@ struct RobotExportReport
 // extensions, live rows only (IDs kept, since the robot refers by ID),
 // TermTypes recomputed from the classification. Written to a temporary file
 // next to the target and renamed over it, so a reader never sees half a file.
-Result<RobotExportReport> exportRobotDatabase(const Model &model, const QString &target,
-                                              const QString &user);
+Result<RobotExportReport>
+exportRobotDatabase(const Model &model, const QString &target, const QString &user);
 
 // Writes text atomically (QSaveFile): the old file stays until the new one is complete.
 Status writeTextFile(const QString &path, const QString &text);

@@ -145,7 +145,8 @@ public:
 
     // Runs body as one edit: one transaction, journalled. Bulk edits (a load,
     // a macro of the GUI) use it to make many changes one undoable step.
-    Result<Edit> edit(const QString &description, const std::function<Result<Id>(Writer &)> &body,
+    Result<Edit> edit(const QString &description,
+                      const std::function<Result<Id>(Writer &)> &body,
                       bool journal = true);
 
     // --- building blocks for edits, to call inside edit() ---

@@ -1,19 +1,14 @@
 // Edits of predicates, props, groups, rules, scripts and tasks.
 #include "model.h"
-
 #include "model/sqlutil.h"
 #include "store/database.h"
 #include "store/schema.h"
 #include "store/writer.h"
+#include "util/text.h"
 
 namespace sema {
 
 namespace {
-
-QString L(const char *s)
-{
-    return QString::fromUtf8(s);
-}
 
 constexpr int MaxDescLength = 255;
 
@@ -43,13 +38,12 @@ Result<Edit> Model::setDeleted(const QString &table, Id id, bool deleted, const 
         return Error{deleted ? tr("no %1 with ID %2").arg(what).arg(id)
                              : tr("no deleted %1 with ID %2").arg(what).arg(id)};
     const QString name = q.value(0).toString();
-    const QString text = deleted ? tr("Delete %1 %2").arg(what, name)
-                                 : tr("Restore %1 %2").arg(what, name);
+    const QString text =
+        deleted ? tr("Delete %1 %2").arg(what, name) : tr("Restore %1 %2").arg(what, name);
     return edit(text, [&](Writer &w) -> Result<Id> {
         if (!deleted) {
-            QSqlQuery other = runQuery(m_db, L("SELECT ID FROM %1 WHERE Name = ? AND Deleted = 0")
-                                                 .arg(table),
-                                       {name});
+            QSqlQuery other = runQuery(
+                m_db, L("SELECT ID FROM %1 WHERE Name = ? AND Deleted = 0").arg(table), {name});
             if (other.next())
                 return Error{tr("a %1 named '%2' already exists (ID %3); rename it first")
                                  .arg(what, name, other.value(0).toString())};
@@ -76,7 +70,8 @@ Status checkPredicate(const Model &m, const Predicate &p)
                          .arg(p.name)
                          .arg(p.typeId)};
     if (p.slots.isEmpty())
-        return Error{Model::tr("predicate '%1' has no slots (expected at least one term)").arg(p.name)};
+        return Error{
+            Model::tr("predicate '%1' has no slots (expected at least one term)").arg(p.name)};
     for (qsizetype i = 0; i < p.slots.size(); ++i) {
         std::optional<Term> t = m.term(p.slots[i]);
         if (!t || t->deleted)
@@ -91,16 +86,17 @@ Status checkPredicate(const Model &m, const Predicate &p)
                          .arg(p.name)
                          .arg(p.slots.size())};
     if (std::optional<Id> other = m.predicateId(p.name); other && *other != p.id)
-        return Error{Model::tr("a predicate named '%1' already exists (ID %2)").arg(p.name).arg(*other)};
+        return Error{
+            Model::tr("a predicate named '%1' already exists (ID %2)").arg(p.name).arg(*other)};
     return {};
 }
 
 Status writePredicateSlots(Writer &w, const Predicate &p)
 {
     for (qsizetype i = 0; i < p.slots.size(); ++i)
-        if (Status s = w.insert(L("PredicateTerms"), {{L("PredicateID"), p.id},
-                                                      {L("TermNo"), int(i + 1)},
-                                                      {L("TermID"), p.slots[i]}});
+        if (Status s = w.insert(
+                L("PredicateTerms"),
+                {{L("PredicateID"), p.id}, {L("TermNo"), int(i + 1)}, {L("TermID"), p.slots[i]}});
             !s)
             return s;
     return {};
@@ -141,16 +137,17 @@ Result<Edit> Model::updatePredicate(const Predicate &p)
             return Error{s.error()};
         if (p.slots != old->slots || p.typeId != old->typeId) {
             // Props must still fit the template after the change.
-            QSqlQuery q = runQuery(m_db, L("SELECT DISTINCT ID FROM Props WHERE PredicateID = ? AND "
-                                           "Deleted = 0"),
+            QSqlQuery q = runQuery(m_db,
+                                   L("SELECT DISTINCT ID FROM Props WHERE PredicateID = ? AND "
+                                     "Deleted = 0"),
                                    {p.id});
             QList<Id> ids;
             while (q.next())
                 ids << q.value(0).toLongLong();
-            if (p.typeId != old->typeId
-                && (p.typeId == int(PredicateType::Classification)
-                    || old->typeId == int(PredicateType::Classification))
-                && !ids.isEmpty())
+            if (p.typeId != old->typeId &&
+                (p.typeId == int(PredicateType::Classification) ||
+                 old->typeId == int(PredicateType::Classification)) &&
+                !ids.isEmpty())
                 return Error{tr("predicate '%1' has %n props; its classification type cannot "
                                 "change while it has props",
                                 nullptr, int(ids.size()))
@@ -172,10 +169,11 @@ Result<Edit> Model::updatePredicate(const Predicate &p)
                                              .arg(termName(p.slots[i]))};
             }
         }
-        if (Status s = w.update(L("Predicates"), {p.id}, {{L("Name"), p.name},
-                                                          {L("Desc"), p.desc},
-                                                          {L("TypeID"), p.typeId},
-                                                          {L("TermCount"), int(p.slots.size())}});
+        if (Status s = w.update(L("Predicates"), {p.id},
+                                {{L("Name"), p.name},
+                                 {L("Desc"), p.desc},
+                                 {L("TypeID"), p.typeId},
+                                 {L("TermCount"), int(p.slots.size())}});
             !s)
             return Error{s.error()};
         if (p.slots != old->slots) {
@@ -191,15 +189,17 @@ Result<Edit> Model::updatePredicate(const Predicate &p)
 
 Result<Edit> Model::deletePredicate(Id id)
 {
-    QSqlQuery used = runQuery(m_db, L("SELECT DISTINCT r.Name FROM RuleStatements s JOIN Rules r ON "
-                                      "r.ID = s.RuleID AND r.Deleted = 0 WHERE s.PredicateID = ?"),
+    QSqlQuery used = runQuery(m_db,
+                              L("SELECT DISTINCT r.Name FROM RuleStatements s JOIN Rules r ON "
+                                "r.ID = s.RuleID AND r.Deleted = 0 WHERE s.PredicateID = ?"),
                               {id});
     if (used.next())
         return Error{tr("predicate %1 is used by rule %2; remove that use first")
                          .arg(predicate(id) ? predicate(id)->name : QString::number(id),
                               used.value(0).toString())};
-    QSqlQuery props = runQuery(m_db, L("SELECT 1 FROM Props WHERE PredicateID = ? AND Deleted = 0 "
-                                       "LIMIT 1"),
+    QSqlQuery props = runQuery(m_db,
+                               L("SELECT 1 FROM Props WHERE PredicateID = ? AND Deleted = 0 "
+                                 "LIMIT 1"),
                                {id});
     if (props.next())
         return Error{tr("predicate %1 still has props; delete them first")
@@ -220,14 +220,13 @@ Status Model::checkPropTerms(Id predicateId, const QList<Id> &terms) const
     if (!p || p->deleted)
         return Error{tr("no predicate with ID %1").arg(predicateId)};
     if (terms.size() != p->slots.size())
-        return Error{tr("%1 takes %2 terms, not %3")
-                         .arg(p->name)
-                         .arg(p->slots.size())
-                         .arg(terms.size())};
+        return Error{
+            tr("%1 takes %2 terms, not %3").arg(p->name).arg(p->slots.size()).arg(terms.size())};
     for (qsizetype i = 0; i < terms.size(); ++i) {
         std::optional<Term> t = term(terms[i]);
         if (!t || t->deleted)
-            return Error{tr("slot %1 of %2 names no term (ID %3)").arg(i + 1).arg(p->name).arg(terms[i])};
+            return Error{
+                tr("slot %1 of %2 names no term (ID %3)").arg(i + 1).arg(p->name).arg(terms[i])};
     }
     // Classification props define what fits, so they are not typed by their template.
     if (p->typeId != int(PredicateType::Classification))
@@ -245,7 +244,8 @@ Result<Id> Model::insertProp(Writer &w, Id predicateId, const QList<Id> &terms)
     if (Status s = checkPropTerms(predicateId, terms); !s)
         return Error{s.error()};
     if (std::optional<Id> existing = findProp(predicateId, terms))
-        return Error{tr("%1 already exists (prop %2)").arg(propText(predicateId, terms)).arg(*existing)};
+        return Error{
+            tr("%1 already exists (prop %2)").arg(propText(predicateId, terms)).arg(*existing)};
     Result<Id> id = nextId(L("Props"));
     if (!id)
         return id;
@@ -303,23 +303,26 @@ Result<Edit> Model::deleteProp(Id propId)
     std::optional<Prop> p = prop(propId);
     if (!p || p->deleted)
         return Error{tr("no prop with ID %1").arg(propId)};
-    return edit(tr("Delete %1").arg(propText(p->predicateId, p->terms)), [&](Writer &w) -> Result<Id> {
-        QSqlQuery used = runQuery(m_db, L("SELECT s.Name FROM ScriptConditions c JOIN Scripts s ON "
-                                          "s.ID = c.ScriptID AND s.Deleted = 0 WHERE c.FactID = ? "
-                                          "UNION SELECT t.Name FROM TaskGoals g JOIN Tasks t ON t.ID "
-                                          "= g.TaskID AND t.Deleted = 0 WHERE g.FactID = ?"),
-                                  {propId, propId});
-        if (used.next())
-            return Error{tr("%1 is used by %2; remove that use first")
-                             .arg(propText(p->predicateId, p->terms), used.value(0).toString())};
-        for (int no = 1; no <= p->terms.size(); ++no)
-            if (Status s = w.update(L("Props"), {propId, no}, {{L("Deleted"), 1}}); !s)
-                return Error{s.error()};
-        if (isClassificationPredicate(p->predicateId) && p->terms.size() == 2)
-            if (Status s = closureRemoveEdge(w, p->terms[0]); !s)
-                return Error{s.error()};
-        return propId;
-    });
+    return edit(
+        tr("Delete %1").arg(propText(p->predicateId, p->terms)), [&](Writer &w) -> Result<Id> {
+            QSqlQuery used = runQuery(m_db,
+                                      L("SELECT s.Name FROM ScriptConditions c JOIN Scripts s ON "
+                                        "s.ID = c.ScriptID AND s.Deleted = 0 WHERE c.FactID = ? "
+                                        "UNION SELECT t.Name FROM TaskGoals g JOIN Tasks t ON t.ID "
+                                        "= g.TaskID AND t.Deleted = 0 WHERE g.FactID = ?"),
+                                      {propId, propId});
+            if (used.next())
+                return Error{
+                    tr("%1 is used by %2; remove that use first")
+                        .arg(propText(p->predicateId, p->terms), used.value(0).toString())};
+            for (int no = 1; no <= p->terms.size(); ++no)
+                if (Status s = w.update(L("Props"), {propId, no}, {{L("Deleted"), 1}}); !s)
+                    return Error{s.error()};
+            if (isClassificationPredicate(p->predicateId) && p->terms.size() == 2)
+                if (Status s = closureRemoveEdge(w, p->terms[0]); !s)
+                    return Error{s.error()};
+            return propId;
+        });
 }
 
 Result<Edit> Model::restoreProp(Id propId)
@@ -327,21 +330,22 @@ Result<Edit> Model::restoreProp(Id propId)
     std::optional<Prop> p = prop(propId);
     if (!p || !p->deleted)
         return Error{tr("no deleted prop with ID %1").arg(propId)};
-    return edit(tr("Restore %1").arg(propText(p->predicateId, p->terms)), [&](Writer &w) -> Result<Id> {
-        if (Status s = checkPropTerms(p->predicateId, p->terms); !s)
-            return Error{s.error()};
-        if (std::optional<Id> other = findProp(p->predicateId, p->terms))
-            return Error{tr("%1 already exists (prop %2)")
-                             .arg(propText(p->predicateId, p->terms))
-                             .arg(*other)};
-        for (int no = 1; no <= p->terms.size(); ++no)
-            if (Status s = w.update(L("Props"), {propId, no}, {{L("Deleted"), 0}}); !s)
-                return Error{s.error()};
-        if (isClassificationPredicate(p->predicateId))
-            if (Status s = closureAddEdge(w, p->terms[0], p->terms[1]); !s)
-                return Error{s.error()};
-        return propId;
-    });
+    return edit(tr("Restore %1").arg(propText(p->predicateId, p->terms)),
+                [&](Writer &w) -> Result<Id> {
+                    if (Status s = checkPropTerms(p->predicateId, p->terms); !s)
+                        return Error{s.error()};
+                    if (std::optional<Id> other = findProp(p->predicateId, p->terms))
+                        return Error{tr("%1 already exists (prop %2)")
+                                         .arg(propText(p->predicateId, p->terms))
+                                         .arg(*other)};
+                    for (int no = 1; no <= p->terms.size(); ++no)
+                        if (Status s = w.update(L("Props"), {propId, no}, {{L("Deleted"), 0}}); !s)
+                            return Error{s.error()};
+                    if (isClassificationPredicate(p->predicateId))
+                        if (Status s = closureAddEdge(w, p->terms[0], p->terms[1]); !s)
+                            return Error{s.error()};
+                    return propId;
+                });
 }
 
 // ---------------------------------------------------------------- groups
@@ -358,7 +362,9 @@ Result<Edit> Model::createGroup(const QString &name, const QString &desc)
         Result<Id> id = nextId(L("Groups"));
         if (!id)
             return id;
-        if (Status s = w.insert(L("Groups"), {{L("ID"), *id}, {L("Name"), name}, {L("Desc"), desc}}); !s)
+        if (Status s =
+                w.insert(L("Groups"), {{L("ID"), *id}, {L("Name"), name}, {L("Desc"), desc}});
+            !s)
             return Error{s.error()};
         return id;
     });
@@ -376,7 +382,8 @@ Result<Edit> Model::updateGroup(Id id, const QString &name, const QString &desc)
             return Error{s.error()};
         for (const Group &other : groups())
             if (other.id != id && other.name == name)
-                return Error{tr("a group named '%1' already exists (ID %2)").arg(name).arg(other.id)};
+                return Error{
+                    tr("a group named '%1' already exists (ID %2)").arg(name).arg(other.id)};
         if (Status s = w.update(L("Groups"), {id}, {{L("Name"), name}, {L("Desc"), desc}}); !s)
             return Error{s.error()};
         return id;
@@ -385,8 +392,9 @@ Result<Edit> Model::updateGroup(Id id, const QString &name, const QString &desc)
 
 Result<Edit> Model::deleteGroup(Id id)
 {
-    QSqlQuery used = runQuery(m_db, L("SELECT t.Name FROM TaskGroups g JOIN Tasks t ON t.ID = "
-                                      "g.TaskID AND t.Deleted = 0 WHERE g.GroupID = ?"),
+    QSqlQuery used = runQuery(m_db,
+                              L("SELECT t.Name FROM TaskGroups g JOIN Tasks t ON t.ID = "
+                                "g.TaskID AND t.Deleted = 0 WHERE g.GroupID = ?"),
                               {id});
     if (used.next())
         return Error{tr("group %1 is the context of task %2; remove that use first")
@@ -414,8 +422,9 @@ Status Model::insertMembership(Writer &w, Id groupId, Id propId, int validity)
     if (row.value())
         return w.update(L("PropGroups"), {groupId, propId},
                         {{L("PropValidity"), validity}, {L("Deleted"), 0}});
-    return w.insert(L("PropGroups"),
-                    {{L("GroupID"), groupId}, {L("PropID"), propId}, {L("PropValidity"), validity}});
+    return w.insert(
+        L("PropGroups"),
+        {{L("GroupID"), groupId}, {L("PropID"), propId}, {L("PropValidity"), validity}});
 }
 
 Result<Edit> Model::setValidity(Id groupId, Id propId, int validity)
@@ -434,13 +443,14 @@ Result<Edit> Model::removeFromGroup(Id groupId, Id propId)
 {
     std::optional<Prop> p = prop(propId);
     const QString text = p ? propText(p->predicateId, p->terms) : QString::number(propId);
-    return edit(tr("Remove %1 from %2").arg(text, groupLabel(groupId)), [&](Writer &w) -> Result<Id> {
-        if (!validity(groupId, propId))
-            return Error{tr("%1 is not in group %2").arg(text, groupLabel(groupId))};
-        if (Status s = w.update(L("PropGroups"), {groupId, propId}, {{L("Deleted"), 1}}); !s)
-            return Error{s.error()};
-        return propId;
-    });
+    return edit(
+        tr("Remove %1 from %2").arg(text, groupLabel(groupId)), [&](Writer &w) -> Result<Id> {
+            if (!validity(groupId, propId))
+                return Error{tr("%1 is not in group %2").arg(text, groupLabel(groupId))};
+            if (Status s = w.update(L("PropGroups"), {groupId, propId}, {{L("Deleted"), 1}}); !s)
+                return Error{s.error()};
+            return propId;
+        });
 }
 
 // ---------------------------------------------------------------- rules
@@ -476,7 +486,8 @@ Status Model::checkRule(const Rule &r) const
         for (const Statement &st : r.sections[sec]) {
             std::optional<Predicate> p = predicate(st.predicateId);
             if (!p || p->deleted)
-                return Error{tr("rule '%1' names no predicate (ID %2)").arg(r.name).arg(st.predicateId)};
+                return Error{
+                    tr("rule '%1' names no predicate (ID %2)").arg(r.name).arg(st.predicateId)};
             if (st.args.size() != p->slots.size())
                 return Error{tr("rule '%1': %2 takes %3 terms, not %4")
                                  .arg(r.name, p->name)
@@ -489,7 +500,8 @@ Status Model::checkRule(const Rule &r) const
                                      .arg(r.name, p->name)
                                      .arg(a.termId)};
                 if (a.isVar && a.varName.isEmpty())
-                    return Error{tr("rule '%1': a variable of %2 has no name").arg(r.name, p->name)};
+                    return Error{
+                        tr("rule '%1': a variable of %2 has no name").arg(r.name, p->name)};
             }
         }
     if (std::optional<Id> other = ruleId(r.name); other && *other != r.id)
@@ -510,16 +522,16 @@ Status Model::writeRuleBody(Writer &w, const Rule &r)
         for (qsizetype n = 0; n < r.sections[sec].size(); ++n) {
             const Statement &st = r.sections[sec][n];
             for (qsizetype a = 0; a < st.args.size(); ++a)
-                if (Status s = w.insert(L("RuleStatements"),
-                                        {{L("RuleID"), r.id},
-                                         {L("TypeID"), sec + 1},
-                                         {L("PredicateNo"), int(n + 1)},
-                                         {L("TermNo"), int(a + 1)},
-                                         {L("PredicateID"), st.predicateId},
-                                         {L("VarOrTerm"), st.args[a].isVar ? 1 : 0},
-                                         {L("VarName"), st.args[a].isVar ? st.args[a].varName
-                                                                         : QString(L(""))},
-                                         {L("TermID"), st.args[a].termId}});
+                if (Status s = w.insert(
+                        L("RuleStatements"),
+                        {{L("RuleID"), r.id},
+                         {L("TypeID"), sec + 1},
+                         {L("PredicateNo"), int(n + 1)},
+                         {L("TermNo"), int(a + 1)},
+                         {L("PredicateID"), st.predicateId},
+                         {L("VarOrTerm"), st.args[a].isVar ? 1 : 0},
+                         {L("VarName"), st.args[a].isVar ? st.args[a].varName : QString(L(""))},
+                         {L("TermID"), st.args[a].termId}});
                     !s)
                     return s;
         }
@@ -537,8 +549,8 @@ QVariant optional(std::optional<int> v)
 Status removeRows(Writer &w, const Database &db, const QString &table, const QString &owner, Id id)
 {
     const schema::Table &t = schema::table(table);
-    QSqlQuery q = runQuery(db, L("SELECT %1 FROM %2 WHERE %3 = ?").arg(t.keys.join(L(",")), table, owner),
-                           {id});
+    QSqlQuery q = runQuery(
+        db, L("SELECT %1 FROM %2 WHERE %3 = ?").arg(t.keys.join(L(",")), table, owner), {id});
     QList<QVariantList> keys;
     while (q.next()) {
         QVariantList key;
@@ -587,12 +599,13 @@ Result<Edit> Model::updateRule(const Rule &r)
     return edit(tr("Change rule %1").arg(old->name), [&](Writer &w) -> Result<Id> {
         if (Status s = checkRule(r); !s)
             return Error{s.error()};
-        if (Status s = w.update(L("Rules"), {r.id}, {{L("Name"), r.name},
-                                                     {L("Desc"), r.desc},
-                                                     {L("TypeID"), r.typeId},
-                                                     {L("ParamCount"), int(r.params.size())},
-                                                     {L("Threshold"), optional(r.threshold)},
-                                                     {L("Probability"), optional(r.probability)}});
+        if (Status s = w.update(L("Rules"), {r.id},
+                                {{L("Name"), r.name},
+                                 {L("Desc"), r.desc},
+                                 {L("TypeID"), r.typeId},
+                                 {L("ParamCount"), int(r.params.size())},
+                                 {L("Threshold"), optional(r.threshold)},
+                                 {L("Probability"), optional(r.probability)}});
             !s)
             return Error{s.error()};
         for (const char *t : {"RuleVariables", "RuleStatements"})
@@ -606,13 +619,15 @@ Result<Edit> Model::updateRule(const Rule &r)
 
 Result<Edit> Model::deleteRule(Id id)
 {
-    QSqlQuery used = runQuery(m_db, L("SELECT s.Name FROM ScriptActions a JOIN Scripts s ON s.ID = "
-                                      "a.ScriptID AND s.Deleted = 0 WHERE a.RuleOrScript = 0 AND "
-                                      "a.RuleOrScriptID = ?"),
+    QSqlQuery used = runQuery(m_db,
+                              L("SELECT s.Name FROM ScriptActions a JOIN Scripts s ON s.ID = "
+                                "a.ScriptID AND s.Deleted = 0 WHERE a.RuleOrScript = 0 AND "
+                                "a.RuleOrScriptID = ?"),
                               {id});
     if (used.next())
-        return Error{tr("rule %1 is a step of script %2; remove that step first")
-                         .arg(rule(id) ? rule(id)->name : QString::number(id), used.value(0).toString())};
+        return Error{
+            tr("rule %1 is a step of script %2; remove that step first")
+                .arg(rule(id) ? rule(id)->name : QString::number(id), used.value(0).toString())};
     return setDeleted(L("Rules"), id, true, tr("rule"));
 }
 
@@ -634,7 +649,10 @@ Status Model::checkScript(const Script &sc) const
         for (const ScriptFact &f : facts) {
             std::optional<Prop> p = prop(f.propId);
             if (!p || p->deleted)
-                return Error{tr("script '%1', step %2: no prop with ID %3").arg(sc.name).arg(step).arg(f.propId)};
+                return Error{tr("script '%1', step %2: no prop with ID %3")
+                                 .arg(sc.name)
+                                 .arg(step)
+                                 .arg(f.propId)};
             if (seen.contains(f.propId))
                 return Error{tr("script '%1', step %2: %3 is listed twice")
                                  .arg(sc.name)
@@ -655,11 +673,15 @@ Status Model::checkScript(const Script &sc) const
                                  .arg(i + 1)
                                  .arg(st.ruleOrScriptId)};
         } else if (!rule(st.ruleOrScriptId)) {
-            return Error{tr("script '%1', step %2: no rule with ID %3").arg(sc.name).arg(i + 1).arg(st.ruleOrScriptId)};
+            return Error{tr("script '%1', step %2: no rule with ID %3")
+                             .arg(sc.name)
+                             .arg(i + 1)
+                             .arg(st.ruleOrScriptId)};
         }
         for (Id t : st.terms)
             if (!term(t))
-                return Error{tr("script '%1', step %2: no term with ID %3").arg(sc.name).arg(i + 1).arg(t)};
+                return Error{
+                    tr("script '%1', step %2: no term with ID %3").arg(sc.name).arg(i + 1).arg(t)};
         if (Status s = checkFacts(st.facts, int(i + 1)); !s)
             return s;
     }
@@ -736,9 +758,10 @@ Result<Edit> Model::updateScript(const Script &sc)
     return edit(tr("Change script %1").arg(old->name), [&](Writer &w) -> Result<Id> {
         if (Status s = checkScript(sc); !s)
             return Error{s.error()};
-        if (Status s = w.update(L("Scripts"), {sc.id}, {{L("Name"), sc.name},
-                                                        {L("Desc"), sc.desc},
-                                                        {L("StepCount"), int(sc.steps.size())}});
+        if (Status s = w.update(L("Scripts"), {sc.id},
+                                {{L("Name"), sc.name},
+                                 {L("Desc"), sc.desc},
+                                 {L("StepCount"), int(sc.steps.size())}});
             !s)
             return Error{s.error()};
         for (const char *t : {"ScriptActions", "ScriptActionTerms", "ScriptConditions"})
@@ -752,9 +775,10 @@ Result<Edit> Model::updateScript(const Script &sc)
 
 Result<Edit> Model::deleteScript(Id id)
 {
-    QSqlQuery used = runQuery(m_db, L("SELECT s.Name FROM ScriptActions a JOIN Scripts s ON s.ID = "
-                                      "a.ScriptID AND s.Deleted = 0 WHERE a.RuleOrScript = 1 AND "
-                                      "a.RuleOrScriptID = ? AND a.ScriptID <> ?"),
+    QSqlQuery used = runQuery(m_db,
+                              L("SELECT s.Name FROM ScriptActions a JOIN Scripts s ON s.ID = "
+                                "a.ScriptID AND s.Deleted = 0 WHERE a.RuleOrScript = 1 AND "
+                                "a.RuleOrScriptID = ? AND a.ScriptID <> ?"),
                               {id, id});
     if (used.next())
         return Error{tr("script %1 is a step of script %2; remove that step first")
@@ -787,7 +811,8 @@ Status Model::checkTask(const Task &t) const
     if (Status s = checkPercent(tr("the minimum success rate"), t.name, t.minSuccess); !s)
         return s;
     if (t.maxSteps && *t.maxSteps < 0)
-        return Error{tr("task '%1': at most %2 steps (expected 0 or more)").arg(t.name).arg(*t.maxSteps)};
+        return Error{
+            tr("task '%1': at most %2 steps (expected 0 or more)").arg(t.name).arg(*t.maxSteps)};
     if (t.runs && *t.runs < 1)
         return Error{tr("task '%1': %2 runs (expected 1 or more)").arg(t.name).arg(*t.runs)};
     if (std::optional<Id> other = taskId(t.name); other && *other != t.id)
@@ -798,10 +823,16 @@ Status Model::checkTask(const Task &t) const
 Status Model::writeTaskBody(Writer &w, const Task &t)
 {
     for (qsizetype i = 0; i < t.context.size(); ++i)
-        if (Status s = w.insert(L("TaskGroups"), {{L("TaskID"), t.id}, {L("Pos"), int(i + 1)}, {L("GroupID"), t.context[i]}}); !s)
+        if (Status s = w.insert(
+                L("TaskGroups"),
+                {{L("TaskID"), t.id}, {L("Pos"), int(i + 1)}, {L("GroupID"), t.context[i]}});
+            !s)
             return s;
     for (qsizetype i = 0; i < t.goal.size(); ++i)
-        if (Status s = w.insert(L("TaskGoals"), {{L("TaskID"), t.id}, {L("GoalNo"), int(i + 1)}, {L("FactID"), t.goal[i]}}); !s)
+        if (Status s = w.insert(
+                L("TaskGoals"),
+                {{L("TaskID"), t.id}, {L("GoalNo"), int(i + 1)}, {L("FactID"), t.goal[i]}});
+            !s)
             return s;
     return {};
 }

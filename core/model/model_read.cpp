@@ -1,31 +1,25 @@
 #include "model.h"
-
 #include "model/sqlutil.h"
 #include "store/database.h"
+#include "util/text.h"
 
 #include <QMap>
 
 namespace sema {
 
-namespace {
-
-QString L(const char *s)
-{
-    return QString::fromUtf8(s);
-}
-
-} // namespace
-
-Model::Model(Database &db, QString user) : m_db(db), m_user(std::move(user)) {}
+Model::Model(Database &db, QString user)
+    : m_db(db)
+    , m_user(std::move(user))
+{}
 
 // ---------------------------------------------------------------- terms
 
 QList<Term> Model::terms() const
 {
     QList<Term> out;
-    QSqlQuery q = runQuery(m_db, L("SELECT ID, Name, %1 FROM Terms WHERE %2 ORDER BY ID")
-                                     .arg(column(m_db, L("Terms"), L("Desc"), L("''")),
-                                          m_db.live(L("Terms"))));
+    QSqlQuery q = runQuery(
+        m_db, L("SELECT ID, Name, %1 FROM Terms WHERE %2 ORDER BY ID")
+                  .arg(column(m_db, L("Terms"), L("Desc"), L("''")), m_db.live(L("Terms"))));
     while (q.next())
         out.append({q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(), false});
     return out;
@@ -46,9 +40,10 @@ std::optional<Term> Model::term(Id id) const
 
 std::optional<Id> Model::termId(const QString &name) const
 {
-    QSqlQuery q = runQuery(m_db, L("SELECT ID FROM Terms WHERE Name = ? AND %1 ORDER BY ID")
-                                     .arg(m_db.live(L("Terms"))),
-                           {name});
+    QSqlQuery q = runQuery(
+        m_db,
+        L("SELECT ID FROM Terms WHERE Name = ? AND %1 ORDER BY ID").arg(m_db.live(L("Terms"))),
+        {name});
     if (!q.next())
         return std::nullopt;
     return q.value(0).toLongLong();
@@ -63,8 +58,8 @@ QString Model::termName(Id id) const
 QHash<QString, Id> Model::termIdsByName() const
 {
     QHash<QString, Id> out;
-    QSqlQuery q = runQuery(m_db, L("SELECT Name, ID FROM Terms WHERE %1 ORDER BY ID DESC")
-                                     .arg(m_db.live(L("Terms"))));
+    QSqlQuery q = runQuery(
+        m_db, L("SELECT Name, ID FROM Terms WHERE %1 ORDER BY ID DESC").arg(m_db.live(L("Terms"))));
     while (q.next())
         out.insert(q.value(0).toString(), q.value(1).toLongLong());
     return out;
@@ -136,8 +131,9 @@ std::optional<Predicate> Model::predicate(Id id) const
 
 std::optional<Id> Model::predicateId(const QString &name) const
 {
-    QSqlQuery q = runQuery(m_db, L("SELECT ID FROM Predicates WHERE Name = ? AND %1 ORDER BY ID")
-                                     .arg(m_db.live(L("Predicates"))),
+    QSqlQuery q = runQuery(m_db,
+                           L("SELECT ID FROM Predicates WHERE Name = ? AND %1 ORDER BY ID")
+                               .arg(m_db.live(L("Predicates"))),
                            {name});
     if (!q.next())
         return std::nullopt;
@@ -164,7 +160,9 @@ QString Model::predicateTypeName(int typeId) const
 
 namespace {
 
-void readProps(const Database &db, const QString &where, const QVariantList &binds,
+void readProps(const Database &db,
+               const QString &where,
+               const QVariantList &binds,
                const std::function<void(Prop &&)> &sink)
 {
     QSqlQuery q = runQuery(db,
@@ -236,8 +234,8 @@ QString Model::propText(Id predicateId, const QList<Id> &terms) const
     QStringList names;
     for (Id t : terms)
         names << termName(t);
-    return (p ? p->name : QString::number(predicateId)) + QLatin1Char('(')
-           + names.join(QStringLiteral(", ")) + QLatin1Char(')');
+    return (p ? p->name : QString::number(predicateId)) + QLatin1Char('(') +
+           names.join(QStringLiteral(", ")) + QLatin1Char(')');
 }
 
 // ---------------------------------------------------------------- groups
@@ -246,12 +244,12 @@ QList<Group> Model::groups() const
 {
     QList<Group> out;
     if (m_db.hasTable(L("Groups"))) {
-        QSqlQuery q = runQuery(m_db, L("SELECT ID, Name, %1 FROM Groups WHERE %2 ORDER BY ID")
-                                         .arg(column(m_db, L("Groups"), L("Desc"), L("''")),
-                                              m_db.live(L("Groups"))));
+        QSqlQuery q = runQuery(
+            m_db, L("SELECT ID, Name, %1 FROM Groups WHERE %2 ORDER BY ID")
+                      .arg(column(m_db, L("Groups"), L("Desc"), L("''")), m_db.live(L("Groups"))));
         while (q.next())
-            out.append({q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(),
-                        false});
+            out.append(
+                {q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString(), false});
     } else if (m_db.hasTable(L("PropGroups"))) {
         QSqlQuery q = runQuery(m_db, L("SELECT DISTINCT GroupID FROM PropGroups WHERE %1 ORDER BY "
                                        "GroupID")
@@ -309,9 +307,10 @@ QList<Membership> Model::memberships(Id groupId) const
     QList<Membership> out;
     if (!m_db.hasTable(L("PropGroups")))
         return out;
-    QSqlQuery q = runQuery(m_db, L("SELECT GroupID, PropID, PropValidity FROM PropGroups WHERE "
-                                   "GroupID = ? AND %1 ORDER BY PropID")
-                                     .arg(m_db.live(L("PropGroups"))),
+    QSqlQuery q = runQuery(m_db,
+                           L("SELECT GroupID, PropID, PropValidity FROM PropGroups WHERE "
+                             "GroupID = ? AND %1 ORDER BY PropID")
+                               .arg(m_db.live(L("PropGroups"))),
                            {groupId});
     while (q.next())
         out.append({q.value(0).toLongLong(), q.value(1).toLongLong(), q.value(2).toInt()});
@@ -322,9 +321,10 @@ std::optional<int> Model::validity(Id groupId, Id propId) const
 {
     if (!m_db.hasTable(L("PropGroups")))
         return std::nullopt;
-    QSqlQuery q = runQuery(m_db, L("SELECT PropValidity FROM PropGroups WHERE GroupID = ? AND "
-                                   "PropID = ? AND %1")
-                                     .arg(m_db.live(L("PropGroups"))),
+    QSqlQuery q = runQuery(m_db,
+                           L("SELECT PropValidity FROM PropGroups WHERE GroupID = ? AND "
+                             "PropID = ? AND %1")
+                               .arg(m_db.live(L("PropGroups"))),
                            {groupId, propId});
     if (!q.next())
         return std::nullopt;
@@ -431,9 +431,10 @@ std::optional<Id> Model::ruleId(const QString &name) const
 {
     if (!m_db.hasTable(L("Rules")))
         return std::nullopt;
-    QSqlQuery q = runQuery(m_db, L("SELECT ID FROM Rules WHERE Name = ? AND %1 ORDER BY ID")
-                                     .arg(m_db.live(L("Rules"))),
-                           {name});
+    QSqlQuery q = runQuery(
+        m_db,
+        L("SELECT ID FROM Rules WHERE Name = ? AND %1 ORDER BY ID").arg(m_db.live(L("Rules"))),
+        {name});
     if (!q.next())
         return std::nullopt;
     return q.value(0).toLongLong();
@@ -449,10 +450,11 @@ QList<Script> readScripts(const Database &db, const QString &where, const QVaria
     QHash<Id, qsizetype> index;
     if (!db.hasTable(L("Scripts")))
         return out;
-    QSqlQuery q = runQuery(db, L("SELECT ID, Name, %1, StepCount, %2 FROM Scripts WHERE %3 "
-                                 "ORDER BY ID")
-                                   .arg(column(db, L("Scripts"), L("Desc"), L("''")),
-                                        column(db, L("Scripts"), L("Deleted"), L("0")), where),
+    QSqlQuery q = runQuery(db,
+                           L("SELECT ID, Name, %1, StepCount, %2 FROM Scripts WHERE %3 "
+                             "ORDER BY ID")
+                               .arg(column(db, L("Scripts"), L("Desc"), L("''")),
+                                    column(db, L("Scripts"), L("Deleted"), L("0")), where),
                            binds);
     while (q.next()) {
         Script s;
@@ -504,12 +506,12 @@ QList<Script> readScripts(const Database &db, const QString &where, const QVaria
     if (db.hasTable(L("ScriptConditions"))) {
         // The paper has no order column; Sema's FactNo extension keeps the order the facts
         // were written in, a paper-schema file is read in FactID order.
-        QSqlQuery c = runQuery(db, L("SELECT ScriptID, StepNo, FactID, Contr FROM "
-                                     "ScriptConditions WHERE %1 AND %2 ORDER BY ScriptID, StepNo, "
-                                     "%3, FactID")
-                                       .arg(filter, db.live(L("ScriptConditions")),
-                                            column(db, L("ScriptConditions"), L("FactNo"),
-                                                   L("0"))));
+        QSqlQuery c =
+            runQuery(db, L("SELECT ScriptID, StepNo, FactID, Contr FROM "
+                           "ScriptConditions WHERE %1 AND %2 ORDER BY ScriptID, StepNo, "
+                           "%3, FactID")
+                             .arg(filter, db.live(L("ScriptConditions")),
+                                  column(db, L("ScriptConditions"), L("FactNo"), L("0"))));
         while (c.next()) {
             const ScriptFact f{c.value(2).toLongLong(), c.value(3).toInt() != 0};
             const int no = c.value(1).toInt();
@@ -544,9 +546,10 @@ std::optional<Id> Model::scriptId(const QString &name) const
 {
     if (!m_db.hasTable(L("Scripts")))
         return std::nullopt;
-    QSqlQuery q = runQuery(m_db, L("SELECT ID FROM Scripts WHERE Name = ? AND %1 ORDER BY ID")
-                                     .arg(m_db.live(L("Scripts"))),
-                           {name});
+    QSqlQuery q = runQuery(
+        m_db,
+        L("SELECT ID FROM Scripts WHERE Name = ? AND %1 ORDER BY ID").arg(m_db.live(L("Scripts"))),
+        {name});
     if (!q.next())
         return std::nullopt;
     return q.value(0).toLongLong();
@@ -562,9 +565,10 @@ QList<Task> readTasks(const Database &db, const QString &where, const QVariantLi
     QHash<Id, qsizetype> index;
     if (!db.hasTable(L("Tasks")))
         return out;
-    QSqlQuery q = runQuery(db, L("SELECT ID, Name, \"Desc\", Expect, MaxSteps, MinValidity, "
-                                 "MinSuccess, Runs, Deleted FROM Tasks WHERE %1 ORDER BY ID")
-                                   .arg(where),
+    QSqlQuery q = runQuery(db,
+                           L("SELECT ID, Name, \"Desc\", Expect, MaxSteps, MinValidity, "
+                             "MinSuccess, Runs, Deleted FROM Tasks WHERE %1 ORDER BY ID")
+                               .arg(where),
                            binds);
     auto opt = [](const QVariant &v) {
         return v.isNull() ? std::optional<int>() : std::optional<int>(v.toInt());
@@ -680,15 +684,17 @@ QList<Id> Model::subclasses(Id t) const
 
 QList<Id> Model::ancestors(Id t) const
 {
-    return ids(runQuery(m_db, L("SELECT TermTypeID FROM TermTypes WHERE TermID = ? AND %1")
-                                  .arg(m_db.live(L("TermTypes"))),
+    return ids(runQuery(m_db,
+                        L("SELECT TermTypeID FROM TermTypes WHERE TermID = ? AND %1")
+                            .arg(m_db.live(L("TermTypes"))),
                         {t}));
 }
 
 QList<Id> Model::descendants(Id t) const
 {
-    return ids(runQuery(m_db, L("SELECT TermID FROM TermTypes WHERE TermTypeID = ? AND %1")
-                                  .arg(m_db.live(L("TermTypes"))),
+    return ids(runQuery(m_db,
+                        L("SELECT TermID FROM TermTypes WHERE TermTypeID = ? AND %1")
+                            .arg(m_db.live(L("TermTypes"))),
                         {t}));
 }
 
@@ -696,9 +702,10 @@ bool Model::fits(Id t, Id type) const
 {
     if (t == type)
         return true;
-    QSqlQuery q = runQuery(m_db, L("SELECT 1 FROM TermTypes WHERE TermTypeID = ? AND TermID = ? "
-                                   "AND %1")
-                                     .arg(m_db.live(L("TermTypes"))),
+    QSqlQuery q = runQuery(m_db,
+                           L("SELECT 1 FROM TermTypes WHERE TermTypeID = ? AND TermID = ? "
+                             "AND %1")
+                               .arg(m_db.live(L("TermTypes"))),
                            {type, t});
     return q.next();
 }
@@ -712,22 +719,24 @@ Stats Model::stats() const
         QSqlQuery q = runQuery(m_db, sql);
         return q.next() ? q.value(0).toLongLong() : 0;
     };
-    auto live = [&](const char *t) { return m_db.live(L(t)); };
+    auto live = [&](const char *t) {
+        return m_db.live(L(t));
+    };
     s.terms = count(L("SELECT COUNT(*) FROM Terms WHERE %1").arg(live("Terms")));
     s.termTypes = count(L("SELECT COUNT(*) FROM TermTypes WHERE %1").arg(live("TermTypes")));
-    s.typeTerms = count(L("SELECT COUNT(DISTINCT TermTypeID) FROM TermTypes WHERE %1")
-                            .arg(live("TermTypes")));
+    s.typeTerms = count(
+        L("SELECT COUNT(DISTINCT TermTypeID) FROM TermTypes WHERE %1").arg(live("TermTypes")));
     s.predicates = count(L("SELECT COUNT(*) FROM Predicates WHERE %1").arg(live("Predicates")));
     s.props = count(L("SELECT COUNT(DISTINCT ID) FROM Props WHERE %1").arg(live("Props")));
     s.propRows = count(L("SELECT COUNT(*) FROM Props WHERE %1").arg(live("Props")));
     s.groups = groups().size();
     if (m_db.hasTable(L("PropGroups")))
-        s.memberships = count(L("SELECT COUNT(*) FROM PropGroups WHERE %1").arg(live("PropGroups")));
+        s.memberships =
+            count(L("SELECT COUNT(*) FROM PropGroups WHERE %1").arg(live("PropGroups")));
     if (m_db.hasTable(L("Rules")))
         for (int t = 1; t <= RuleTypeCount; ++t)
-            s.rules[t - 1] = count(L("SELECT COUNT(*) FROM Rules WHERE TypeID = %1 AND %2")
-                                       .arg(t)
-                                       .arg(live("Rules")));
+            s.rules[t - 1] = count(
+                L("SELECT COUNT(*) FROM Rules WHERE TypeID = %1 AND %2").arg(t).arg(live("Rules")));
     if (m_db.hasTable(L("Scripts")))
         s.scripts = count(L("SELECT COUNT(*) FROM Scripts WHERE %1").arg(live("Scripts")));
     if (m_db.hasTable(L("Tasks")))

@@ -1,9 +1,9 @@
 // Edits of terms and of the classification, and the TermTypes closure they maintain.
 #include "model.h"
-
 #include "model/sqlutil.h"
 #include "store/database.h"
 #include "store/writer.h"
+#include "util/text.h"
 
 #include <QHash>
 
@@ -12,11 +12,6 @@
 namespace sema {
 
 namespace {
-
-QString L(const char *s)
-{
-    return QString::fromUtf8(s);
-}
 
 constexpr int MaxDescLength = 255;
 
@@ -34,7 +29,8 @@ Status Model::requireWritable() const
 }
 
 Result<Edit> Model::edit(const QString &description,
-                         const std::function<Result<Id>(Writer &)> &body, bool journal)
+                         const std::function<Result<Id>(Writer &)> &body,
+                         bool journal)
 {
     if (Status s = requireWritable(); !s)
         return Error{s.error()};
@@ -84,7 +80,8 @@ Status Model::redo(const Edit &e)
 
 Result<Id> Model::nextId(const QString &table, const QString &column) const
 {
-    QSqlQuery q = runQuery(m_db, L("SELECT COALESCE(MAX(\"%1\"), 0) + 1 FROM %2").arg(column, table));
+    QSqlQuery q =
+        runQuery(m_db, L("SELECT COALESCE(MAX(\"%1\"), 0) + 1 FROM %2").arg(column, table));
     if (!q.next())
         return Error{tr("%1: cannot read table %2").arg(m_db.path(), table)};
     return q.value(0).toLongLong();
@@ -165,20 +162,24 @@ namespace {
 QStringList termUses(const Database &db, const Model &m, Id id)
 {
     QStringList uses;
-    QSqlQuery p = runQuery(db, L("SELECT DISTINCT pr.Name, pt.TermNo FROM PredicateTerms pt JOIN "
-                                 "Predicates pr ON pr.ID = pt.PredicateID AND pr.Deleted = 0 WHERE "
-                                 "pt.TermID = ?"),
+    QSqlQuery p = runQuery(db,
+                           L("SELECT DISTINCT pr.Name, pt.TermNo FROM PredicateTerms pt JOIN "
+                             "Predicates pr ON pr.ID = pt.PredicateID AND pr.Deleted = 0 WHERE "
+                             "pt.TermID = ?"),
                            {id});
     while (p.next())
-        uses << Model::tr("predicate %1 (slot %2)").arg(p.value(0).toString(), p.value(1).toString());
-    QSqlQuery r = runQuery(db, L("SELECT DISTINCT r.Name FROM Rules r WHERE r.Deleted = 0 AND "
-                                 "(r.ID IN (SELECT RuleID FROM RuleVariables WHERE VarTermID = ?) "
-                                 "OR r.ID IN (SELECT RuleID FROM RuleStatements WHERE TermID = ?))"),
+        uses << Model::tr("predicate %1 (slot %2)")
+                    .arg(p.value(0).toString(), p.value(1).toString());
+    QSqlQuery r = runQuery(db,
+                           L("SELECT DISTINCT r.Name FROM Rules r WHERE r.Deleted = 0 AND "
+                             "(r.ID IN (SELECT RuleID FROM RuleVariables WHERE VarTermID = ?) "
+                             "OR r.ID IN (SELECT RuleID FROM RuleStatements WHERE TermID = ?))"),
                            {id, id});
     while (r.next())
         uses << Model::tr("rule %1").arg(r.value(0).toString());
-    QSqlQuery s = runQuery(db, L("SELECT DISTINCT s.Name FROM Scripts s JOIN ScriptActionTerms t "
-                                 "ON t.ScriptID = s.ID WHERE s.Deleted = 0 AND t.TermID = ?"),
+    QSqlQuery s = runQuery(db,
+                           L("SELECT DISTINCT s.Name FROM Scripts s JOIN ScriptActionTerms t "
+                             "ON t.ScriptID = s.ID WHERE s.Deleted = 0 AND t.TermID = ?"),
                            {id});
     while (s.next())
         uses << Model::tr("script %1").arg(s.value(0).toString());
@@ -190,8 +191,9 @@ QStringList termUses(const Database &db, const Model &m, Id id)
 QList<Id> propsWithTerm(const Database &db, Id term, bool deleted)
 {
     QList<Id> out;
-    QSqlQuery q = runQuery(db, L("SELECT DISTINCT ID FROM Props WHERE TermID = ? AND Deleted = ? "
-                                 "ORDER BY ID"),
+    QSqlQuery q = runQuery(db,
+                           L("SELECT DISTINCT ID FROM Props WHERE TermID = ? AND Deleted = ? "
+                             "ORDER BY ID"),
                            {term, deleted ? 1 : 0});
     while (q.next())
         out << q.value(0).toLongLong();
@@ -202,14 +204,16 @@ QList<Id> propsWithTerm(const Database &db, Id term, bool deleted)
 QStringList propUses(const Database &db, Id propId)
 {
     QStringList uses;
-    QSqlQuery s = runQuery(db, L("SELECT DISTINCT s.Name, c.StepNo FROM ScriptConditions c JOIN "
-                                 "Scripts s ON s.ID = c.ScriptID AND s.Deleted = 0 WHERE c.FactID "
-                                 "= ?"),
+    QSqlQuery s = runQuery(db,
+                           L("SELECT DISTINCT s.Name, c.StepNo FROM ScriptConditions c JOIN "
+                             "Scripts s ON s.ID = c.ScriptID AND s.Deleted = 0 WHERE c.FactID "
+                             "= ?"),
                            {propId});
     while (s.next())
         uses << Model::tr("script %1 (step %2)").arg(s.value(0).toString(), s.value(1).toString());
-    QSqlQuery t = runQuery(db, L("SELECT DISTINCT t.Name FROM TaskGoals g JOIN Tasks t ON t.ID = "
-                                 "g.TaskID AND t.Deleted = 0 WHERE g.FactID = ?"),
+    QSqlQuery t = runQuery(db,
+                           L("SELECT DISTINCT t.Name FROM TaskGoals g JOIN Tasks t ON t.ID = "
+                             "g.TaskID AND t.Deleted = 0 WHERE g.FactID = ?"),
                            {propId});
     while (t.next())
         uses << Model::tr("task %1").arg(t.value(0).toString());
@@ -241,7 +245,8 @@ Result<Edit> Model::deleteTerm(Id id)
     if (!t || t->deleted)
         return Error{tr("no term with ID %1").arg(id)};
     if (id == RootTermId)
-        return Error{tr("'%1' is the root of the classification and cannot be deleted").arg(t->name)};
+        return Error{
+            tr("'%1' is the root of the classification and cannot be deleted").arg(t->name)};
     return edit(tr("Delete term %1").arg(t->name), [&](Writer &w) -> Result<Id> {
         if (const QStringList uses = termUses(m_db, *this, id); !uses.isEmpty())
             return Error{tr("term '%1' is used by %2; remove those uses first")
@@ -285,8 +290,8 @@ Result<Edit> Model::restoreTerm(Id id)
         if (Status s = w.update(L("Terms"), {id}, {{L("Deleted"), 0}}); !s)
             return Error{s.error()};
         for (Id pid : propsWithTerm(m_db, id, true)) {
-            QSqlQuery d = runQuery(m_db, L("SELECT RecDate FROM Props WHERE ID = ? AND TermNo = 1"),
-                                   {pid});
+            QSqlQuery d =
+                runQuery(m_db, L("SELECT RecDate FROM Props WHERE ID = ? AND TermNo = 1"), {pid});
             if (!d.next() || d.value(0).toString() != deletedAt)
                 continue;
             std::optional<Prop> p = prop(pid);
@@ -368,24 +373,25 @@ Result<Edit> Model::removeSuperclass(Id child, Id parent)
     std::optional<Term> c = term(child), p = term(parent);
     if (!c || !p)
         return Error{tr("no such terms: %1, %2").arg(child).arg(parent)};
-    return edit(tr("Remove superclass %1 → %2").arg(c->name, p->name), [&](Writer &w) -> Result<Id> {
-        bool found = false;
-        for (Id pred : classificationPredicates()) {
-            while (std::optional<Id> pid = findProp(pred, {child, parent})) {
-                if (const QStringList uses = propUses(m_db, *pid); !uses.isEmpty())
-                    return Error{tr("%1 is used by %2; remove those uses first")
-                                     .arg(propText(pred, {child, parent}), usesText(uses))};
-                if (Status s = setPropDeleted(w, *prop(*pid), true); !s)
-                    return Error{s.error()};
-                found = true;
+    return edit(
+        tr("Remove superclass %1 → %2").arg(c->name, p->name), [&](Writer &w) -> Result<Id> {
+            bool found = false;
+            for (Id pred : classificationPredicates()) {
+                while (std::optional<Id> pid = findProp(pred, {child, parent})) {
+                    if (const QStringList uses = propUses(m_db, *pid); !uses.isEmpty())
+                        return Error{tr("%1 is used by %2; remove those uses first")
+                                         .arg(propText(pred, {child, parent}), usesText(uses))};
+                    if (Status s = setPropDeleted(w, *prop(*pid), true); !s)
+                        return Error{s.error()};
+                    found = true;
+                }
             }
-        }
-        if (!found)
-            return Error{tr("'%1' is not a direct superclass of '%2'").arg(p->name, c->name)};
-        if (Status s = closureRemoveEdge(w, child); !s)
-            return Error{s.error()};
-        return child;
-    });
+            if (!found)
+                return Error{tr("'%1' is not a direct superclass of '%2'").arg(p->name, c->name)};
+            if (Status s = closureRemoveEdge(w, child); !s)
+                return Error{s.error()};
+            return child;
+        });
 }
 
 Status Model::closureAddEdge(Writer &w, Id child, Id parent)
@@ -395,9 +401,9 @@ Status Model::closureAddEdge(Writer &w, Id child, Id parent)
         for (Id t : pathDown(*this, child, parent))
             names << termName(t);
         names << termName(child);
-        return Error{tr("'%1' это '%2' would make a classification cycle: %3")
-                         .arg(termName(child), termName(parent),
-                              names.join(QStringLiteral(" → ")))};
+        return Error{
+            tr("'%1' это '%2' would make a classification cycle: %3")
+                .arg(termName(child), termName(parent), names.join(QStringLiteral(" → ")))};
     }
     QList<Id> above = ancestors(parent);
     above.prepend(parent);
@@ -405,7 +411,8 @@ Status Model::closureAddEdge(Writer &w, Id child, Id parent)
     below.prepend(child);
     for (Id a : std::as_const(above))
         for (Id d : std::as_const(below))
-            if (Status s = w.insertIfAbsent(L("TermTypes"), {{L("TermTypeID"), a}, {L("TermID"), d}});
+            if (Status s =
+                    w.insertIfAbsent(L("TermTypes"), {{L("TermTypeID"), a}, {L("TermID"), d}});
                 !s)
                 return s;
     return {};
@@ -513,7 +520,8 @@ Status Model::closureRebuild(Writer &w, const QSet<Id> &changedChildren)
     for (Id n : std::as_const(affected))
         for (Id a : anc.value(n))
             if (!existing.contains({a, n}))
-                if (Status s = w.insert(L("TermTypes"), {{L("TermTypeID"), a}, {L("TermID"), n}}); !s)
+                if (Status s = w.insert(L("TermTypes"), {{L("TermTypeID"), a}, {L("TermID"), n}});
+                    !s)
                     return s;
     return {};
 }

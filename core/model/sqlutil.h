@@ -23,7 +23,9 @@ inline QSqlQuery runQuery(const Database &db, const QString &sql, const QVariant
 }
 
 // A column of a table, or a stand-in when a paper-schema file lacks it.
-inline QString column(const Database &db, const QString &table, const QString &name,
+inline QString column(const Database &db,
+                      const QString &table,
+                      const QString &name,
                       const QString &fallback = QStringLiteral("NULL"))
 {
     return db.hasColumn(table, name) ? QLatin1Char('"') + name + QLatin1Char('"') : fallback;

@@ -21,9 +21,12 @@ enum class RuleType : int { Logic = 1, Action = 2, Event = 3 };
 enum class Section : int { Precondition = 1, EffectAdd = 2, EffectDel = 3 };
 constexpr int SectionCount = 3;
 constexpr int RuleTypeCount = 3;
-inline int sectionIndex(Section s) { return static_cast<int>(s) - 1; }
+inline int sectionIndex(Section s)
+{
+    return static_cast<int>(s) - 1;
+}
 
-constexpr Id RootTermId = 1;            // Терм
+constexpr Id RootTermId = 1;                // Терм
 constexpr Id ClassificationPredicateId = 1; // ЭТО(Терм, Терм)
 constexpr int DefaultThreshold = 50;
 
@@ -115,11 +118,10 @@ struct Rule
     int effectiveThreshold() const { return threshold.value_or(DefaultThreshold); }
     bool operator==(const Rule &o) const
     {
-        return id == o.id && name == o.name && desc == o.desc && typeId == o.typeId
-               && params == o.params && sections[0] == o.sections[0]
-               && sections[1] == o.sections[1] && sections[2] == o.sections[2]
-               && threshold == o.threshold && probability == o.probability
-               && deleted == o.deleted;
+        return id == o.id && name == o.name && desc == o.desc && typeId == o.typeId &&
+               params == o.params && sections[0] == o.sections[0] && sections[1] == o.sections[1] &&
+               sections[2] == o.sections[2] && threshold == o.threshold &&
+               probability == o.probability && deleted == o.deleted;
     }
 };
 
@@ -134,7 +136,7 @@ struct ScriptStep
 {
     bool isScript = false; // RuleOrScript: 0 an Action rule, 1 a Script
     Id ruleOrScriptId = 0;
-    QList<Id> terms; // rule steps only (ScriptActionTerms)
+    QList<Id> terms;         // rule steps only (ScriptActionTerms)
     QList<ScriptFact> facts; // checked after the step
     friend bool operator==(const ScriptStep &, const ScriptStep &) = default;
 };

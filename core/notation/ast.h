@@ -27,8 +27,8 @@ struct FactAst
     Name predicate;
     QList<Name> terms;
     bool isClassification = false;
-    bool control = false;          // '*' in a plan
-    std::optional<int> validity;   // ': N' in a group
+    bool control = false;        // '*' in a plan
+    std::optional<int> validity; // ': N' in a group
     Pos pos;
 };
 

@@ -8,13 +8,35 @@ namespace sema::notation {
 enum class Keyword {
     None,
     // headers
-    Terms, Predicates, Group, Props, Logic, Action, Event, Plan, Task,
+    Terms,
+    Predicates,
+    Group,
+    Props,
+    Logic,
+    Action,
+    Event,
+    Plan,
+    Task,
     // rule sections
-    Parameters, Precondition, EffectAdd, EffectDel, Threshold, Probability, Description,
+    Parameters,
+    Precondition,
+    EffectAdd,
+    EffectDel,
+    Threshold,
+    Probability,
+    Description,
     // task sections
-    Context, Goal, Expect, MaxSteps, MinValidity, MinSuccess, Runs,
+    Context,
+    Goal,
+    Expect,
+    MaxSteps,
+    MinValidity,
+    MinSuccess,
+    Runs,
     // words
-    Is, ExpectPlan, ExpectNoPlan,
+    Is,
+    ExpectPlan,
+    ExpectNoPlan,
 };
 
 enum class Language { Russian, English };

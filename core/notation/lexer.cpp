@@ -4,12 +4,14 @@
 
 namespace sema::notation {
 
-Lexer::Lexer(const QString &text) : m_text(text) {}
+Lexer::Lexer(const QString &text)
+    : m_text(text)
+{}
 
 bool Lexer::isNameChar(QChar c)
 {
-    return !c.isSpace() && c != QLatin1Char('(') && c != QLatin1Char(')')
-           && c != QLatin1Char(',') && c != QLatin1Char(':');
+    return !c.isSpace() && c != QLatin1Char('(') && c != QLatin1Char(')') &&
+           c != QLatin1Char(',') && c != QLatin1Char(':');
 }
 
 QList<Token> Lexer::tokens()
@@ -48,8 +50,8 @@ QList<Token> Lexer::tokens()
             lineStart = true;
             continue;
         }
-        if (c == QLatin1Char('(') || c == QLatin1Char(')') || c == QLatin1Char(',')
-            || c == QLatin1Char(':')) {
+        if (c == QLatin1Char('(') || c == QLatin1Char(')') || c == QLatin1Char(',') ||
+            c == QLatin1Char(':')) {
             t.kind = c == QLatin1Char('(')   ? Token::LParen
                      : c == QLatin1Char(')') ? Token::RParen
                      : c == QLatin1Char(',') ? Token::Comma
@@ -121,9 +123,8 @@ QString Lexer::quoted(const QString &text)
 
 QString Lexer::quoteIfNeeded(const QString &name)
 {
-    bool plain = !name.isEmpty() && name[0] != QLatin1Char('"') && name[0] != QLatin1Char('#')
-                 && name[0] != QLatin1Char('?') && !isReservedWord(name)
-                 && name != QLatin1String("*");
+    bool plain = !name.isEmpty() && name[0] != QLatin1Char('"') && name[0] != QLatin1Char('#') &&
+                 name[0] != QLatin1Char('?') && !isReservedWord(name) && name != QLatin1String("*");
     for (QChar c : name)
         plain = plain && isNameChar(c);
     return plain ? name : quoted(name);

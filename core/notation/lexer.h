@@ -10,7 +10,7 @@ namespace sema::notation {
 struct Token
 {
     enum Kind { Word, String, LParen, RParen, Comma, Colon, End } kind = End;
-    QString text;      // Word: the name; String: the unescaped text
+    QString text; // Word: the name; String: the unescaped text
     Pos pos;
     bool lineStart = false; // first token on its line
 };

@@ -4,6 +4,7 @@
 #include "notation/parser.h"
 #include "store/database.h"
 #include "store/writer.h"
+#include "util/text.h"
 
 #include <QFile>
 #include <QStringDecoder>
@@ -11,11 +12,6 @@
 namespace sema::notation {
 
 namespace {
-
-QString L(const char *s)
-{
-    return QString::fromUtf8(s);
-}
 
 QString tr(const char *text)
 {
@@ -37,14 +33,19 @@ struct Seen
 class Loader
 {
 public:
-    Loader(Model &m, const Document &doc) : m_model(m), m_db(m.database()), m_doc(doc) {}
+    Loader(Model &m, const Document &doc)
+        : m_model(m)
+        , m_db(m.database())
+        , m_doc(doc)
+    {}
     Result<Id> run(Writer &w);
     LoadReport report;
 
 private:
     [[noreturn]] void fail(const Pos &p, const QString &message) const
     {
-        throw Failure{QStringLiteral("%1:%2:%3: %4").arg(m_doc.file).arg(p.line).arg(p.column).arg(message)};
+        throw Failure{
+            QStringLiteral("%1:%2:%3: %4").arg(m_doc.file).arg(p.line).arg(p.column).arg(message)};
     }
     void check(const Pos &p, const Status &s) const
     {
@@ -70,14 +71,18 @@ private:
     {
         auto it = m_terms.find(n.text);
         if (it == m_terms.end())
-            fail(n.pos, tr("unknown term '%1' (expected a term defined in the model or in this file)").arg(n.text));
+            fail(n.pos,
+                 tr("unknown term '%1' (expected a term defined in the model or in this file)")
+                     .arg(n.text));
         return *it;
     }
     Id predicateId(const Name &n) const
     {
         auto it = m_predicates.find(n.text);
         if (it == m_predicates.end())
-            fail(n.pos, tr("unknown predicate '%1' (expected a predicate defined in the model or in this file)").arg(n.text));
+            fail(n.pos, tr("unknown predicate '%1' (expected a predicate defined in the model or "
+                           "in this file)")
+                            .arg(n.text));
         return *it;
     }
     QString propKey(Id predicate, const QList<Id> &terms) const
@@ -124,7 +129,8 @@ void Loader::loadTerms(Writer &w)
         const QString key = L("term:") + t.name.text;
         if (auto s = m_seen.find(key); s != m_seen.end()) {
             if (t.desc && s->definition != *t.desc && !s->definition.isNull())
-                fail(t.name.pos, tr("term '%1' is described differently at %2").arg(t.name.text, here(s->pos)));
+                fail(t.name.pos,
+                     tr("term '%1' is described differently at %2").arg(t.name.text, here(s->pos)));
             if (t.desc)
                 s->definition = *t.desc;
             continue;
@@ -132,16 +138,20 @@ void Loader::loadTerms(Writer &w)
         m_seen.insert(key, {t.name.pos, t.desc ? *t.desc : QString()});
         if (auto e = existing.find(t.name.text); e != existing.end()) {
             if (t.desc && *t.desc != e->desc)
-                fail(t.name.pos, tr("term '%1' is already defined differently: here \"%2\", %3 \"%4\"")
-                                     .arg(t.name.text, *t.desc, inModel(tr("term"), e->id), e->desc));
+                fail(t.name.pos,
+                     tr("term '%1' is already defined differently: here \"%2\", %3 \"%4\"")
+                         .arg(t.name.text, *t.desc, inModel(tr("term"), e->id), e->desc));
             continue;
         }
         check(t.name.pos, m_model.checkName(tr("Term"), t.name.text));
         const QString desc = t.desc.value_or(QString());
         if (desc.size() > 255)
-            fail(t.name.pos, tr("the description of term '%1' has %2 characters (at most 255)").arg(t.name.text).arg(desc.size()));
+            fail(t.name.pos, tr("the description of term '%1' has %2 characters (at most 255)")
+                                 .arg(t.name.text)
+                                 .arg(desc.size()));
         const Id id = nextId(L("Terms"));
-        check(t.name.pos, w.insert(L("Terms"), {{L("ID"), id}, {L("Name"), t.name.text}, {L("Desc"), desc}}));
+        check(t.name.pos,
+              w.insert(L("Terms"), {{L("ID"), id}, {L("Name"), t.name.text}, {L("Desc"), desc}}));
         m_terms.insert(t.name.text, id);
         m_new.insert(key);
         ++report.terms;
@@ -172,17 +182,20 @@ void Loader::loadPredicates(Writer &w)
         else if (types.contains(p.type.text))
             def.typeId = types.value(p.type.text);
         else
-            fail(p.type.pos, tr("unknown predicate type '%1' (expected Свойство, Классификация, Состояние, Позиция or Принадлежность)").arg(p.type.text));
+            fail(p.type.pos, tr("unknown predicate type '%1' (expected Свойство, Классификация, "
+                                "Состояние, Позиция or Принадлежность)")
+                                 .arg(p.type.text));
         for (const Name &s : p.slots)
             def.slots << termId(s);
         const QString key = L("predicate:") + def.name;
         auto same = [&](const Predicate &other) {
-            return other.typeId == def.typeId && other.slots == def.slots
-                   && (!p.desc || other.desc == def.desc);
+            return other.typeId == def.typeId && other.slots == def.slots &&
+                   (!p.desc || other.desc == def.desc);
         };
         if (auto s = m_seen.find(key); s != m_seen.end()) {
             if (!same(m_predicateDefs.value(m_predicates.value(def.name))))
-                fail(p.name.pos, tr("predicate '%1' is defined differently at %2").arg(def.name, here(s->pos)));
+                fail(p.name.pos,
+                     tr("predicate '%1' is defined differently at %2").arg(def.name, here(s->pos)));
             continue;
         }
         m_seen.insert(key, {p.name.pos, {}});
@@ -194,16 +207,24 @@ void Loader::loadPredicates(Writer &w)
         }
         check(p.name.pos, m_model.checkName(tr("Predicate"), def.name));
         if (def.slots.isEmpty())
-            fail(p.name.pos, tr("predicate '%1' has no slots (expected at least one type-term)").arg(def.name));
+            fail(p.name.pos,
+                 tr("predicate '%1' has no slots (expected at least one type-term)").arg(def.name));
         if (def.typeId == int(PredicateType::Classification) && def.slots.size() != 2)
-            fail(p.name.pos, tr("classification predicate '%1' has %2 slots (expected 2)").arg(def.name).arg(def.slots.size()));
+            fail(p.name.pos, tr("classification predicate '%1' has %2 slots (expected 2)")
+                                 .arg(def.name)
+                                 .arg(def.slots.size()));
         if (def.desc.size() > 255)
-            fail(p.name.pos, tr("the description of predicate '%1' is longer than 255 characters").arg(def.name));
+            fail(p.name.pos, tr("the description of predicate '%1' is longer than 255 characters")
+                                 .arg(def.name));
         def.id = nextId(L("Predicates"));
-        check(p.name.pos, w.insert(L("Predicates"), {{L("ID"), def.id}, {L("Name"), def.name}, {L("Desc"), def.desc},
-                                                     {L("TypeID"), def.typeId}, {L("TermCount"), int(def.slots.size())}}));
+        check(p.name.pos, w.insert(L("Predicates"), {{L("ID"), def.id},
+                                                     {L("Name"), def.name},
+                                                     {L("Desc"), def.desc},
+                                                     {L("TypeID"), def.typeId},
+                                                     {L("TermCount"), int(def.slots.size())}}));
         for (qsizetype i = 0; i < def.slots.size(); ++i)
-            check(p.name.pos, w.insert(L("PredicateTerms"), {{L("PredicateID"), def.id}, {L("TermNo"), int(i + 1)},
+            check(p.name.pos, w.insert(L("PredicateTerms"), {{L("PredicateID"), def.id},
+                                                             {L("TermNo"), int(i + 1)},
                                                              {L("TermID"), def.slots[i]}}));
         m_predicates.insert(def.name, def.id);
         m_predicateDefs.insert(def.id, def);
@@ -224,20 +245,25 @@ void Loader::loadGroups(Writer &w)
         const QString key = L("group:") + g.name.text;
         if (auto s = m_seen.find(key); s != m_seen.end()) {
             if (g.desc && !s->definition.isNull() && *g.desc != s->definition)
-                fail(g.name.pos, tr("group '%1' is described differently at %2").arg(g.name.text, here(s->pos)));
+                fail(
+                    g.name.pos,
+                    tr("group '%1' is described differently at %2").arg(g.name.text, here(s->pos)));
             continue;
         }
         m_seen.insert(key, {g.name.pos, g.desc ? *g.desc : QString()});
         if (auto e = existing.find(g.name.text); e != existing.end()) {
             if (g.desc && *g.desc != e->desc)
-                fail(g.name.pos, tr("group '%1' is already described differently: here \"%2\", %3 \"%4\"")
-                                     .arg(g.name.text, *g.desc, inModel(tr("group"), e->id), e->desc));
+                fail(g.name.pos,
+                     tr("group '%1' is already described differently: here \"%2\", %3 \"%4\"")
+                         .arg(g.name.text, *g.desc, inModel(tr("group"), e->id), e->desc));
             m_groups.insert(g.name.text, e->id);
             continue;
         }
         check(g.name.pos, m_model.checkName(tr("Group"), g.name.text));
         const Id id = nextId(L("Groups"));
-        check(g.name.pos, w.insert(L("Groups"), {{L("ID"), id}, {L("Name"), g.name.text}, {L("Desc"), g.desc.value_or(QString())}}));
+        check(g.name.pos, w.insert(L("Groups"), {{L("ID"), id},
+                                                 {L("Name"), g.name.text},
+                                                 {L("Desc"), g.desc.value_or(QString())}}));
         m_groups.insert(g.name.text, id);
         ++report.groups;
     }
@@ -255,7 +281,10 @@ std::pair<Id, QList<Id>> Loader::resolveFact(const FactAst &f) const
     }
     const Predicate &def = m_predicateDefs[predicate];
     if (f.terms.size() != def.slots.size())
-        fail(f.pos, tr("%1 takes %2 terms, found %3").arg(def.name).arg(def.slots.size()).arg(f.terms.size()));
+        fail(f.pos, tr("%1 takes %2 terms, found %3")
+                        .arg(def.name)
+                        .arg(def.slots.size())
+                        .arg(f.terms.size()));
     QList<Id> terms;
     for (const Name &n : f.terms)
         terms << termId(n);
@@ -266,7 +295,9 @@ Id Loader::insertProp(Writer &w, Id predicate, const QList<Id> &terms)
 {
     const Id id = nextId(L("Props"));
     for (qsizetype i = 0; i < terms.size(); ++i)
-        if (Status s = w.insert(L("Props"), {{L("ID"), id}, {L("TermNo"), int(i + 1)}, {L("PredicateID"), predicate},
+        if (Status s = w.insert(L("Props"), {{L("ID"), id},
+                                             {L("TermNo"), int(i + 1)},
+                                             {L("PredicateID"), predicate},
                                              {L("TermID"), terms[i]}});
             !s)
             throw Failure{s.error()};
@@ -287,10 +318,11 @@ Id Loader::prop(Writer &w, const FactAst &f)
         fail(f.pos, tr("internal: classification prop %1 was not created first").arg(def.name));
     for (qsizetype i = 0; i < terms.size(); ++i)
         if (!fits(terms[i], def.slots[i]))
-            fail(f.terms[i].pos, tr("'%1' does not fit slot %2 of %3 (expected %4 or a term below it)")
-                                     .arg(f.terms[i].text)
-                                     .arg(i + 1)
-                                     .arg(def.name, m_model.termName(def.slots[i])));
+            fail(f.terms[i].pos,
+                 tr("'%1' does not fit slot %2 of %3 (expected %4 or a term below it)")
+                     .arg(f.terms[i].text)
+                     .arg(i + 1)
+                     .arg(def.name, m_model.termName(def.slots[i])));
     return insertProp(w, predicate, terms);
 }
 
@@ -348,9 +380,11 @@ void Loader::loadProps(Writer &w)
     };
     QHash<QPair<Id, Id>, Row> rows;
     {
-        QSqlQuery r = runQuery(m_db, L("SELECT GroupID, PropID, PropValidity, Deleted FROM PropGroups"));
+        QSqlQuery r =
+            runQuery(m_db, L("SELECT GroupID, PropID, PropValidity, Deleted FROM PropGroups"));
         while (r.next())
-            rows.insert({r.value(0).toLongLong(), r.value(1).toLongLong()}, {r.value(2).toInt(), r.value(3).toInt() != 0});
+            rows.insert({r.value(0).toLongLong(), r.value(1).toLongLong()},
+                        {r.value(2).toInt(), r.value(3).toInt() != 0});
     }
     QHash<QPair<Id, Id>, Pos> placed;
     for (const GroupAst &g : m_doc.groups) {
@@ -377,9 +411,12 @@ void Loader::loadProps(Writer &w)
                 continue;
             }
             if (it != rows.end())
-                check(f.pos, w.update(L("PropGroups"), {group, p}, {{L("PropValidity"), v}, {L("Deleted"), 0}}));
+                check(f.pos, w.update(L("PropGroups"), {group, p},
+                                      {{L("PropValidity"), v}, {L("Deleted"), 0}}));
             else
-                check(f.pos, w.insert(L("PropGroups"), {{L("GroupID"), group}, {L("PropID"), p}, {L("PropValidity"), v}}));
+                check(f.pos,
+                      w.insert(L("PropGroups"),
+                               {{L("GroupID"), group}, {L("PropID"), p}, {L("PropValidity"), v}}));
             rows.insert(key, {v, false});
             ++report.memberships;
         }
@@ -405,7 +442,8 @@ void Loader::loadRules(Writer &w)
             r.params << RuleParam{termId(p.type), p.var};
             if (!p.var.isEmpty()) {
                 if (varTypes.contains(p.var))
-                    fail(p.type.pos, tr("parameter %1 is declared twice in rule '%2'").arg(p.var, r.name));
+                    fail(p.type.pos,
+                         tr("parameter %1 is declared twice in rule '%2'").arg(p.var, r.name));
                 varTypes.insert(p.var, r.params.last().typeTermId);
             }
         }
@@ -415,7 +453,10 @@ void Loader::loadRules(Writer &w)
                 out.predicateId = predicateId(st.predicate);
                 const Predicate &def = m_predicateDefs[out.predicateId];
                 if (st.args.size() != def.slots.size())
-                    fail(st.predicate.pos, tr("%1 takes %2 terms, found %3").arg(def.name).arg(def.slots.size()).arg(st.args.size()));
+                    fail(st.predicate.pos, tr("%1 takes %2 terms, found %3")
+                                               .arg(def.name)
+                                               .arg(def.slots.size())
+                                               .arg(st.args.size()));
                 for (const ArgAst &a : st.args) {
                     Arg arg;
                     if (!a.var.isEmpty()) {
@@ -426,7 +467,8 @@ void Loader::loadRules(Writer &w)
                         else if (varTypes.contains(a.var))
                             arg.termId = varTypes.value(a.var);
                         else
-                            fail(a.pos, tr("variable %1 is not a parameter of rule '%2' and has no type here (expected Type %1)")
+                            fail(a.pos, tr("variable %1 is not a parameter of rule '%2' and has no "
+                                           "type here (expected Type %1)")
                                             .arg(a.var, r.name));
                     } else {
                         arg.termId = termId(*a.term);
@@ -442,7 +484,8 @@ void Loader::loadRules(Writer &w)
             if (!ast.desc)
                 r.desc = first.desc;
             if (!(first == r))
-                fail(ast.name.pos, tr("rule '%1' is defined differently at %2").arg(r.name, here(s->pos)));
+                fail(ast.name.pos,
+                     tr("rule '%1' is defined differently at %2").arg(r.name, here(s->pos)));
             continue;
         }
         m_seen.insert(key, {ast.name.pos, {}});
@@ -452,16 +495,23 @@ void Loader::loadRules(Writer &w)
             if (!ast.desc)
                 r.desc = old->desc;
             if (!(*old == r))
-                fail(ast.name.pos, tr("rule '%1' is already defined differently (%2)").arg(r.name, inModel(tr("rule"), *e)));
+                fail(ast.name.pos, tr("rule '%1' is already defined differently (%2)")
+                                       .arg(r.name, inModel(tr("rule"), *e)));
             defined.insert(r.name, r);
             continue;
         }
         r.id = nextId(L("Rules"));
         check(ast.name.pos, m_model.checkRule(r));
-        check(ast.name.pos, w.insert(L("Rules"), {{L("ID"), r.id}, {L("Name"), r.name}, {L("Desc"), r.desc},
-                                                  {L("TypeID"), r.typeId}, {L("ParamCount"), int(r.params.size())},
-                                                  {L("Threshold"), r.threshold ? QVariant(*r.threshold) : QVariant()},
-                                                  {L("Probability"), r.probability ? QVariant(*r.probability) : QVariant()}}));
+        check(
+            ast.name.pos,
+            w.insert(L("Rules"),
+                     {{L("ID"), r.id},
+                      {L("Name"), r.name},
+                      {L("Desc"), r.desc},
+                      {L("TypeID"), r.typeId},
+                      {L("ParamCount"), int(r.params.size())},
+                      {L("Threshold"), r.threshold ? QVariant(*r.threshold) : QVariant()},
+                      {L("Probability"), r.probability ? QVariant(*r.probability) : QVariant()}}));
         check(ast.name.pos, m_model.writeRuleBody(w, r));
         m_rules.insert(r.name, r.id);
         defined.insert(r.name, r);
@@ -480,7 +530,8 @@ void Loader::loadScripts(Writer &w)
             continue;
         check(ast.name.pos, m_model.checkName(tr("Script"), ast.name.text));
         const Id id = nextId(L("Scripts"));
-        check(ast.name.pos, w.insert(L("Scripts"), {{L("ID"), id}, {L("Name"), ast.name.text},
+        check(ast.name.pos, w.insert(L("Scripts"), {{L("ID"), id},
+                                                    {L("Name"), ast.name.text},
                                                     {L("Desc"), ast.desc.value_or(QString())},
                                                     {L("StepCount"), int(ast.steps.size())}}));
         m_scripts.insert(ast.name.text, id);
@@ -497,18 +548,25 @@ void Loader::loadScripts(Writer &w)
         for (qsizetype i = 0; i < ast.steps.size(); ++i) {
             const StepAst &st = ast.steps[i];
             if (st.no != i + 1)
-                fail(st.pos, tr("step %1 found where step %2 was expected (steps are numbered 1, 2, …)").arg(st.no).arg(i + 1));
+                fail(st.pos,
+                     tr("step %1 found where step %2 was expected (steps are numbered 1, 2, …)")
+                         .arg(st.no)
+                         .arg(i + 1));
             ScriptStep out;
             out.isScript = st.isScript;
             if (st.isScript) {
                 auto it = m_scripts.find(st.action.text);
                 if (it == m_scripts.end())
-                    fail(st.action.pos, tr("unknown plan '%1' (expected a plan defined in the model or in this file)").arg(st.action.text));
+                    fail(st.action.pos, tr("unknown plan '%1' (expected a plan defined in the "
+                                           "model or in this file)")
+                                            .arg(st.action.text));
                 out.ruleOrScriptId = *it;
             } else {
                 auto it = m_rules.find(st.action.text);
                 if (it == m_rules.end())
-                    fail(st.action.pos, tr("unknown action '%1' (expected an Action rule defined in the model or in this file)").arg(st.action.text));
+                    fail(st.action.pos, tr("unknown action '%1' (expected an Action rule defined "
+                                           "in the model or in this file)")
+                                            .arg(st.action.text));
                 out.ruleOrScriptId = *it;
                 for (const Name &n : st.terms)
                     out.terms << termId(n);
@@ -523,7 +581,8 @@ void Loader::loadScripts(Writer &w)
             if (!ast.desc)
                 sc.desc = first.desc;
             if (!(first == sc))
-                fail(ast.name.pos, tr("plan '%1' is defined differently at %2").arg(sc.name, here(s->pos)));
+                fail(ast.name.pos,
+                     tr("plan '%1' is defined differently at %2").arg(sc.name, here(s->pos)));
             continue;
         }
         m_seen.insert(key, {ast.name.pos, {}});
@@ -533,7 +592,8 @@ void Loader::loadScripts(Writer &w)
             if (!ast.desc)
                 sc.desc = old->desc;
             if (!(*old == sc))
-                fail(ast.name.pos, tr("plan '%1' is already defined differently (%2)").arg(sc.name, inModel(tr("script"), sc.id)));
+                fail(ast.name.pos, tr("plan '%1' is already defined differently (%2)")
+                                       .arg(sc.name, inModel(tr("script"), sc.id)));
             continue;
         }
         check(ast.name.pos, m_model.checkScript(sc));
@@ -554,7 +614,9 @@ void Loader::loadTasks(Writer &w)
             if (!id) {
                 std::optional<Id> existing = m_model.groupId(g.text);
                 if (!existing)
-                    fail(g.pos, tr("unknown group '%1' (expected a group defined in the model or in this file)").arg(g.text));
+                    fail(g.pos, tr("unknown group '%1' (expected a group defined in the model or "
+                                   "in this file)")
+                                    .arg(g.text));
                 id = *existing;
             }
             t.context << id;
@@ -573,7 +635,8 @@ void Loader::loadTasks(Writer &w)
             if (!ast.desc)
                 t.desc = first.desc;
             if (!(first == t))
-                fail(ast.name.pos, tr("task '%1' is defined differently at %2").arg(t.name, here(s->pos)));
+                fail(ast.name.pos,
+                     tr("task '%1' is defined differently at %2").arg(t.name, here(s->pos)));
             continue;
         }
         m_seen.insert(key, {ast.name.pos, {}});
@@ -583,18 +646,23 @@ void Loader::loadTasks(Writer &w)
             if (!ast.desc)
                 t.desc = old->desc;
             if (!(*old == t))
-                fail(ast.name.pos, tr("task '%1' is already defined differently (%2)").arg(t.name, inModel(tr("task"), *e)));
+                fail(ast.name.pos, tr("task '%1' is already defined differently (%2)")
+                                       .arg(t.name, inModel(tr("task"), *e)));
             defined.insert(t.name, t);
             continue;
         }
         t.id = nextId(L("Tasks"));
         check(ast.name.pos, m_model.checkTask(t));
-        check(ast.name.pos, w.insert(L("Tasks"), {{L("ID"), t.id}, {L("Name"), t.name}, {L("Desc"), t.desc},
-                                                  {L("Expect"), int(t.expect)},
-                                                  {L("MaxSteps"), t.maxSteps ? QVariant(*t.maxSteps) : QVariant()},
-                                                  {L("MinValidity"), t.minValidity ? QVariant(*t.minValidity) : QVariant()},
-                                                  {L("MinSuccess"), t.minSuccess ? QVariant(*t.minSuccess) : QVariant()},
-                                                  {L("Runs"), t.runs ? QVariant(*t.runs) : QVariant()}}));
+        check(ast.name.pos,
+              w.insert(L("Tasks"),
+                       {{L("ID"), t.id},
+                        {L("Name"), t.name},
+                        {L("Desc"), t.desc},
+                        {L("Expect"), int(t.expect)},
+                        {L("MaxSteps"), t.maxSteps ? QVariant(*t.maxSteps) : QVariant()},
+                        {L("MinValidity"), t.minValidity ? QVariant(*t.minValidity) : QVariant()},
+                        {L("MinSuccess"), t.minSuccess ? QVariant(*t.minSuccess) : QVariant()},
+                        {L("Runs"), t.runs ? QVariant(*t.runs) : QVariant()}}));
         check(ast.name.pos, m_model.writeTaskBody(w, t));
         defined.insert(t.name, t);
         ++report.tasks;
@@ -622,8 +690,9 @@ Result<Id> Loader::run(Writer &w)
 Result<LoadReport> load(Model &model, const Document &doc, bool journal)
 {
     Loader loader(model, doc);
-    Result<Edit> e = model.edit(QCoreApplication::translate("Loader", "Import %1").arg(doc.file),
-                                [&](Writer &w) { return loader.run(w); }, journal);
+    Result<Edit> e = model.edit(
+        QCoreApplication::translate("Loader", "Import %1").arg(doc.file),
+        [&](Writer &w) { return loader.run(w); }, journal);
     if (!e)
         return Error{e.error()};
     loader.report.warnings = doc.warnings;
@@ -640,7 +709,9 @@ Result<LoadReport> loadFile(Model &model, const QString &path, bool journal)
     QStringDecoder decoder(QStringDecoder::Utf8);
     const QString text = decoder(bytes);
     if (decoder.hasError())
-        return Error{QCoreApplication::translate("Loader", "%1: not valid UTF-8 text (the notation is UTF-8)").arg(path)};
+        return Error{QCoreApplication::translate("Loader",
+                                                 "%1: not valid UTF-8 text (the notation is UTF-8)")
+                         .arg(path)};
     Result<Document> doc = parse(text, path);
     if (!doc)
         return Error{doc.error()};

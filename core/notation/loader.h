@@ -7,8 +7,8 @@ namespace sema::notation {
 
 struct LoadReport
 {
-    int terms = 0, predicates = 0, groups = 0, props = 0, memberships = 0, rules = 0,
-        scripts = 0, tasks = 0;
+    int terms = 0, predicates = 0, groups = 0, props = 0, memberships = 0, rules = 0, scripts = 0,
+        tasks = 0;
     QStringList warnings;
     Edit edit; // the changes, when journalled (an undoable import)
 };

@@ -17,7 +17,10 @@ QString tr(const char *text)
 class Parser
 {
 public:
-    Parser(QList<Token> tokens, QString file) : m_tokens(std::move(tokens)), m_file(std::move(file)) {}
+    Parser(QList<Token> tokens, QString file)
+        : m_tokens(std::move(tokens))
+        , m_file(std::move(file))
+    {}
 
     Result<Document> document();
     Result<FactAst> singleFact();
@@ -36,14 +39,14 @@ private:
     Token take() { return m_tokens[qMin(m_pos++, m_tokens.size() - 1)]; }
     bool atHeader() const
     {
-        return peek().kind == Token::Word && peek(1).kind == Token::Colon
-               && isHeader(keyword(peek().text));
+        return peek().kind == Token::Word && peek(1).kind == Token::Colon &&
+               isHeader(keyword(peek().text));
     }
     // `(` Keyword `:` — the start of a section of a rule, plan or task.
     bool atSection() const
     {
-        return peek().kind == Token::LParen && peek(1).kind == Token::Word
-               && peek(2).kind == Token::Colon;
+        return peek().kind == Token::LParen && peek(1).kind == Token::Word &&
+               peek(2).kind == Token::Colon;
     }
     bool atEnd() const { return peek().kind == Token::End; }
     // Any `word:` ends a block of entries: a known header starts the next
@@ -72,8 +75,8 @@ private:
     }
     [[noreturn]] void fail(const Token &t, const QString &expected) const
     {
-        throw Failure{QStringLiteral("%1: %2").arg(where(t.pos),
-                                                   tr("found %1, expected %2").arg(describe(t), expected))};
+        throw Failure{QStringLiteral("%1: %2").arg(
+            where(t.pos), tr("found %1, expected %2").arg(describe(t), expected))};
     }
     void warn(const Pos &p, const QString &message)
     {
@@ -314,7 +317,8 @@ void Parser::rule(int type)
             const int sec = k == Keyword::Precondition ? 0 : k == Keyword::EffectAdd ? 1 : 2;
             while (!sectionEnds()) {
                 StatementAst st;
-                st.predicate = name(tr("a statement such as _НАХОДИТСЯ-В_(Объект ?r, Помещение ?x)"));
+                st.predicate =
+                    name(tr("a statement such as _НАХОДИТСЯ-В_(Объект ?r, Помещение ?x)"));
                 expect(Token::LParen, tr("'(' after %1").arg(st.predicate.text));
                 if (peek().kind != Token::RParen) {
                     for (;;) {
@@ -375,8 +379,8 @@ void Parser::plan()
             StepAst st;
             st.no = no;
             st.pos = kwToken.pos;
-            if (peek().kind == Token::Word && keyword(peek().text) == Keyword::Plan
-                && peek(1).kind == Token::Colon) {
+            if (peek().kind == Token::Word && keyword(peek().text) == Keyword::Plan &&
+                peek(1).kind == Token::Colon) {
                 take();
                 take();
                 st.isScript = true;
@@ -503,10 +507,11 @@ Result<Document> Parser::document()
                 break;
             }
             if (!atHeader() && !atEnd())
-                fail(peek(), peek(1).kind == Token::Colon
-                                 ? tr("a section header (Термы:, Предикаты:, Группа:, Высказывания:, "
-                                      "Логика:, Действие:, Событие:, План:, Задача:)")
-                                 : tr("the next section header or the end of the file"));
+                fail(peek(),
+                     peek(1).kind == Token::Colon
+                         ? tr("a section header (Термы:, Предикаты:, Группа:, Высказывания:, "
+                              "Логика:, Действие:, Событие:, План:, Задача:)")
+                         : tr("the next section header or the end of the file"));
         }
     } catch (const Failure &f) {
         return Error{f.message};
@@ -546,7 +551,8 @@ Result<FactAst> parseFact(const QString &text)
     Lexer lexer(text);
     QList<Token> tokens = lexer.tokens();
     if (!lexer.error().isEmpty())
-        return Error{QStringLiteral("column %1: %2").arg(lexer.errorPos().column).arg(lexer.error())};
+        return Error{
+            QStringLiteral("column %1: %2").arg(lexer.errorPos().column).arg(lexer.error())};
     Result<FactAst> r = Parser(std::move(tokens), QStringLiteral("goal")).singleFact();
     return r;
 }

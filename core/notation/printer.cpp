@@ -76,8 +76,8 @@ QString NameTable::fact(Id predicateId, const QList<Id> &terms) const
     QStringList names;
     for (Id t : terms)
         names << Lexer::quoteIfNeeded(term(t));
-    return Lexer::quoteIfNeeded(predicate(predicateId)) + QLatin1Char('(')
-           + names.join(QStringLiteral(", ")) + QLatin1Char(')');
+    return Lexer::quoteIfNeeded(predicate(predicateId)) + QLatin1Char('(') +
+           names.join(QStringLiteral(", ")) + QLatin1Char(')');
 }
 
 QString NameTable::fact(Id propId) const
@@ -86,7 +86,11 @@ QString NameTable::fact(Id propId) const
     return p ? fact(p->predicateId, p->terms) : QStringLiteral("?%1").arg(propId);
 }
 
-Printer::Printer(const Model &model, Language lang) : m_model(model), m_lang(lang), m_names(model) {}
+Printer::Printer(const Model &model, Language lang)
+    : m_model(model)
+    , m_lang(lang)
+    , m_names(model)
+{}
 
 QString Printer::name(const QString &n) const
 {
@@ -109,8 +113,8 @@ QString Printer::statement(const Statement &st) const
     for (const Arg &a : st.args)
         args << (a.isVar ? name(m_names.term(a.termId)) + QLatin1Char(' ') + a.varName
                          : name(m_names.term(a.termId)));
-    return name(m_names.predicate(st.predicateId)) + QLatin1Char('(')
-           + args.join(QStringLiteral(", ")) + QLatin1Char(')');
+    return name(m_names.predicate(st.predicateId)) + QLatin1Char('(') +
+           args.join(QStringLiteral(", ")) + QLatin1Char(')');
 }
 
 QString Printer::rule(const Rule &r) const
@@ -122,10 +126,11 @@ QString Printer::rule(const Rule &r) const
     lines << kw(header) + QStringLiteral(": ") + name(r.name);
     QStringList params;
     for (const RuleParam &p : r.params)
-        params << (p.isConstant() ? name(m_names.term(p.typeTermId))
-                                  : name(m_names.term(p.typeTermId)) + QLatin1Char(' ') + p.varName);
-    lines << QLatin1Char('(') + kw(Keyword::Parameters) + QStringLiteral(": ")
-                 + params.join(QStringLiteral(", ")) + QLatin1Char(')');
+        params << (p.isConstant()
+                       ? name(m_names.term(p.typeTermId))
+                       : name(m_names.term(p.typeTermId)) + QLatin1Char(' ') + p.varName);
+    lines << QLatin1Char('(') + kw(Keyword::Parameters) + QStringLiteral(": ") +
+                 params.join(QStringLiteral(", ")) + QLatin1Char(')');
     const Keyword sections[] = {Keyword::Precondition, Keyword::EffectAdd, Keyword::EffectDel};
     for (int s = 0; s < SectionCount; ++s) {
         QStringList items;
@@ -164,13 +169,14 @@ QString Printer::script(const Script &s) const
         const ScriptStep &st = s.steps[i];
         QString action;
         if (st.isScript) {
-            action = kw(Keyword::Plan) + QStringLiteral(": ") + name(m_names.script(st.ruleOrScriptId));
+            action =
+                kw(Keyword::Plan) + QStringLiteral(": ") + name(m_names.script(st.ruleOrScriptId));
         } else {
             QStringList terms;
             for (Id t : st.terms)
                 terms << name(m_names.term(t));
-            action = name(m_names.rule(st.ruleOrScriptId)) + QLatin1Char('(')
-                     + terms.join(QStringLiteral(", ")) + QLatin1Char(')');
+            action = name(m_names.rule(st.ruleOrScriptId)) + QLatin1Char('(') +
+                     terms.join(QStringLiteral(", ")) + QLatin1Char(')');
         }
         QString line = QStringLiteral("(%1: ").arg(i + 1) + action;
         if (!st.facts.isEmpty())
@@ -190,14 +196,15 @@ QString Printer::task(const Task &t) const
     QStringList groups;
     for (Id g : t.context)
         groups << name(m_names.group(g));
-    lines << QLatin1Char('(') + kw(Keyword::Context) + QStringLiteral(": ")
-                 + groups.join(QStringLiteral(", ")) + QLatin1Char(')');
+    lines << QLatin1Char('(') + kw(Keyword::Context) + QStringLiteral(": ") +
+                 groups.join(QStringLiteral(", ")) + QLatin1Char(')');
     QStringList goal;
     for (Id p : t.goal)
         goal << m_names.fact(p);
     lines << section(Keyword::Goal, goal);
-    lines << section(Keyword::Expect, {kw(t.expect == ExpectedOutcome::Plan ? Keyword::ExpectPlan
-                                                                            : Keyword::ExpectNoPlan)});
+    lines << section(
+        Keyword::Expect,
+        {kw(t.expect == ExpectedOutcome::Plan ? Keyword::ExpectPlan : Keyword::ExpectNoPlan)});
     const std::pair<Keyword, std::optional<int>> numbers[] = {{Keyword::MaxSteps, t.maxSteps},
                                                               {Keyword::MinValidity, t.minValidity},
                                                               {Keyword::MinSuccess, t.minSuccess},
@@ -222,9 +229,9 @@ QString Printer::model() const
             QStringList slots;
             for (Id s : p.slots)
                 slots << name(m_names.term(s));
-            QString line = QStringLiteral("  ") + name(m_names.predicateType(p.typeId)) + QLatin1Char(' ')
-                           + name(p.name) + QLatin1Char('(') + slots.join(QStringLiteral(", "))
-                           + QLatin1Char(')');
+            QString line = QStringLiteral("  ") + name(m_names.predicateType(p.typeId)) +
+                           QLatin1Char(' ') + name(p.name) + QLatin1Char('(') +
+                           slots.join(QStringLiteral(", ")) + QLatin1Char(')');
             if (!p.desc.isEmpty())
                 line += QLatin1Char(' ') + Lexer::quoted(p.desc);
             lines << line;
@@ -255,12 +262,14 @@ QString Printer::model() const
         return a < b;
     };
     const Id cls = m_names.defaultClassification();
-    auto isEdge = [&](const Prop *p) { return p->predicateId == cls && cls != 0 && p->terms.size() == 2; };
+    auto isEdge = [&](const Prop *p) {
+        return p->predicateId == cls && cls != 0 && p->terms.size() == 2;
+    };
     auto factText = [&](Id propId) -> QString {
         const Prop *p = m_names.prop(propId);
         if (isEdge(p))
-            return name(m_names.term(p->terms[0])) + QLatin1Char(' ') + kw(Keyword::Is)
-                   + QLatin1Char(' ') + name(m_names.term(p->terms[1]));
+            return name(m_names.term(p->terms[0])) + QLatin1Char(' ') + kw(Keyword::Is) +
+                   QLatin1Char(' ') + name(m_names.term(p->terms[1]));
         return m_names.fact(propId);
     };
 
@@ -287,8 +296,8 @@ QString Printer::model() const
         for (const Term &t : terms) {
             QString line = QStringLiteral("  ") + name(t.name);
             if (auto it = ungroupedParents.find(t.id); it != ungroupedParents.end())
-                line += QLatin1Char(' ') + kw(Keyword::Is) + QLatin1Char(' ')
-                        + it->join(QStringLiteral(", "));
+                line += QLatin1Char(' ') + kw(Keyword::Is) + QLatin1Char(' ') +
+                        it->join(QStringLiteral(", "));
             if (!t.desc.isEmpty())
                 line += QLatin1Char(' ') + Lexer::quoted(t.desc);
             lines << line;
@@ -297,17 +306,19 @@ QString Printer::model() const
     }
 
     for (const Group &g : groups) {
-        QString head = kw(Keyword::Group) + QStringLiteral(": ")
-                       + name(g.name.isEmpty() ? QString::number(g.id) : g.name);
+        QString head = kw(Keyword::Group) + QStringLiteral(": ") +
+                       name(g.name.isEmpty() ? QString::number(g.id) : g.name);
         if (!g.desc.isEmpty())
             head += QLatin1Char(' ') + Lexer::quoted(g.desc);
         QStringList lines{head};
         QList<Membership> members = byGroup.value(g.id);
-        std::sort(members.begin(), members.end(),
-                  [&](const Membership &a, const Membership &b) { return propLess(a.propId, b.propId); });
+        std::sort(members.begin(), members.end(), [&](const Membership &a, const Membership &b) {
+            return propLess(a.propId, b.propId);
+        });
         for (const Membership &mb : std::as_const(members))
-            lines << QStringLiteral("  ") + factText(mb.propId)
-                         + (mb.validity == 100 ? QString() : QStringLiteral(" : %1").arg(mb.validity));
+            lines << QStringLiteral("  ") + factText(mb.propId) +
+                         (mb.validity == 100 ? QString()
+                                             : QStringLiteral(" : %1").arg(mb.validity));
         out << lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
     }
 

@@ -11,7 +11,6 @@
 #include <QVariant>
 
 #include <atomic>
-
 #include <sqlite3.h>
 
 namespace sema {
@@ -45,8 +44,7 @@ Database::Database(QString path, Mode mode)
     : m_path(std::move(path))
     , m_connection(QStringLiteral("sema-db-%1").arg(connectionCounter++))
     , m_mode(mode)
-{
-}
+{}
 
 Database::~Database()
 {
@@ -96,8 +94,8 @@ Status Database::exec(const QString &statement)
     return {};
 }
 
-Result<std::unique_ptr<Database>> Database::create(const QString &path, const QString &user,
-                                                   Seed seed, Journal journal)
+Result<std::unique_ptr<Database>>
+Database::create(const QString &path, const QString &user, Seed seed, Journal journal)
 {
     if (QFileInfo::exists(path))
         return Error{QStringLiteral("%1: already exists; init makes a new model and never "
@@ -116,8 +114,9 @@ Result<std::unique_ptr<Database>> Database::create(const QString &path, const QS
         QFile::remove(path + QStringLiteral("-shm"));
         return Error{message};
     };
-    if (Status s = d->exec(journal == Journal::Wal ? QStringLiteral("PRAGMA journal_mode = WAL")
-                                                   : QStringLiteral("PRAGMA journal_mode = DELETE"));
+    if (Status s =
+            d->exec(journal == Journal::Wal ? QStringLiteral("PRAGMA journal_mode = WAL")
+                                            : QStringLiteral("PRAGMA journal_mode = DELETE"));
         !s)
         return fail(s.error());
     if (Status s = d->begin(); !s)
@@ -135,8 +134,8 @@ Result<std::unique_ptr<Database>> Database::create(const QString &path, const QS
     QSqlQuery stamp(d->sql());
     const QString now = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
     for (const char *t : {"Terms", "Predicates", "PredicateTerms"}) {
-        stamp.prepare(QStringLiteral("UPDATE %1 SET RecDate = ?, RecUser = ?")
-                          .arg(QString::fromLatin1(t)));
+        stamp.prepare(
+            QStringLiteral("UPDATE %1 SET RecDate = ?, RecUser = ?").arg(QString::fromLatin1(t)));
         stamp.addBindValue(now);
         stamp.addBindValue(user);
         if (!stamp.exec())
@@ -238,8 +237,7 @@ QString Database::live(const QString &table, const QString &alias) const
 {
     if (!hasColumn(table, QStringLiteral("Deleted")))
         return QStringLiteral("1");
-    return (alias.isEmpty() ? QString() : alias + QLatin1Char('.'))
-           + QStringLiteral("Deleted = 0");
+    return (alias.isEmpty() ? QString() : alias + QLatin1Char('.')) + QStringLiteral("Deleted = 0");
 }
 
 Status Database::begin()
@@ -323,7 +321,8 @@ Result<QString> Database::upgrade()
         return Error{QStringLiteral("%1: opened read-only; cannot upgrade").arg(m_path)};
     if (m_flavour == Flavour::Sema)
         return QString();
-    const QString stamp = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMddThhmmss"));
+    const QString stamp =
+        QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMddThhmmss"));
     const QString backup = m_path + QStringLiteral(".before-sema-") + stamp;
     if (Status s = backupTo(backup); !s)
         return Error{s.error()};
@@ -349,13 +348,13 @@ Result<QString> Database::upgrade()
             QString type = QStringLiteral("INTEGER");
             if (col == QLatin1String("Deleted"))
                 type = QStringLiteral("INTEGER NOT NULL DEFAULT 0");
-            else if (col == QLatin1String("RecDate") || col == QLatin1String("RecUser")
-                     || col == QLatin1String("Name") || col == QLatin1String("VarName"))
+            else if (col == QLatin1String("RecDate") || col == QLatin1String("RecUser") ||
+                     col == QLatin1String("Name") || col == QLatin1String("VarName"))
                 type = QStringLiteral("TEXT");
             else if (col == QLatin1String("Desc"))
                 type = QStringLiteral("TEXT NOT NULL DEFAULT ''");
-            if (Status st = exec(QStringLiteral("ALTER TABLE %1 ADD COLUMN \"%2\" %3")
-                                     .arg(t.name, col, type));
+            if (Status st = exec(
+                    QStringLiteral("ALTER TABLE %1 ADD COLUMN \"%2\" %3").arg(t.name, col, type));
                 !st)
                 return fail(st.error());
         }
@@ -369,7 +368,8 @@ Result<QString> Database::upgrade()
             return fail(st.error());
     }
     for (const QString &s : ddl) {
-        if (!s.startsWith(QLatin1String("CREATE UNIQUE INDEX")) && !s.startsWith(QLatin1String("CREATE INDEX")))
+        if (!s.startsWith(QLatin1String("CREATE UNIQUE INDEX")) &&
+            !s.startsWith(QLatin1String("CREATE INDEX")))
             continue;
         QString ifNot = s;
         ifNot.replace(QLatin1String("INDEX "), QLatin1String("INDEX IF NOT EXISTS "));
@@ -384,8 +384,9 @@ Result<QString> Database::upgrade()
         if (Status st = exec(orIgnore); !st)
             return fail(st.error());
     }
-    for (const QString &s : {QStringLiteral("PRAGMA application_id = %1").arg(schema::ApplicationId),
-                             QStringLiteral("PRAGMA user_version = %1").arg(schema::Version)})
+    for (const QString &s :
+         {QStringLiteral("PRAGMA application_id = %1").arg(schema::ApplicationId),
+          QStringLiteral("PRAGMA user_version = %1").arg(schema::Version)})
         if (Status st = exec(s); !st)
             return fail(st.error());
     if (Status s = commit(); !s)

@@ -31,7 +31,8 @@ public:
     // service rows and (EmptyModel) the root term Терм and the predicate ЭТО.
     // A robot export asks for the service rows only and a rollback journal, so
     // the robot gets one self-contained file.
-    static Result<std::unique_ptr<Database>> create(const QString &path, const QString &user,
+    static Result<std::unique_ptr<Database>> create(const QString &path,
+                                                    const QString &user,
                                                     Seed seed = Seed::EmptyModel,
                                                     Journal journal = Journal::Wal);
     // An existing model; never creates a file.

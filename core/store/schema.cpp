@@ -71,14 +71,22 @@ const Table &table(const QString &name)
 const QStringList &paperTables()
 {
     static const QStringList names{
-        QStringLiteral("Terms"),          QStringLiteral("TermTypes"),
-        QStringLiteral("PredicateTypes"), QStringLiteral("Predicates"),
-        QStringLiteral("PredicateTerms"), QStringLiteral("Props"),
-        QStringLiteral("PropGroups"),     QStringLiteral("RuleTypes"),
-        QStringLiteral("Rules"),          QStringLiteral("RuleVariables"),
-        QStringLiteral("RuleStatementTypes"), QStringLiteral("RuleStatements"),
-        QStringLiteral("Scripts"),        QStringLiteral("ScriptActions"),
-        QStringLiteral("ScriptActionTerms"), QStringLiteral("ScriptConditions"),
+        QStringLiteral("Terms"),
+        QStringLiteral("TermTypes"),
+        QStringLiteral("PredicateTypes"),
+        QStringLiteral("Predicates"),
+        QStringLiteral("PredicateTerms"),
+        QStringLiteral("Props"),
+        QStringLiteral("PropGroups"),
+        QStringLiteral("RuleTypes"),
+        QStringLiteral("Rules"),
+        QStringLiteral("RuleVariables"),
+        QStringLiteral("RuleStatementTypes"),
+        QStringLiteral("RuleStatements"),
+        QStringLiteral("Scripts"),
+        QStringLiteral("ScriptActions"),
+        QStringLiteral("ScriptActionTerms"),
+        QStringLiteral("ScriptConditions"),
     };
     return names;
 }
@@ -126,8 +134,8 @@ QStringList createStatements()
         "CREATE TABLE RuleStatementTypes (ID INTEGER PRIMARY KEY, Name TEXT NOT NULL UNIQUE)",
         "CREATE TABLE RuleStatements (RuleID INTEGER NOT NULL, TypeID INTEGER NOT NULL, "
         "PredicateNo INTEGER NOT NULL, TermNo INTEGER NOT NULL, PredicateID INTEGER NOT NULL, "
-        "VarOrTerm INTEGER NOT NULL, VarName TEXT NOT NULL DEFAULT '', TermID INTEGER NOT NULL, "
-        AUDIT ", PRIMARY KEY (RuleID, TypeID, PredicateNo, TermNo)) WITHOUT ROWID",
+        "VarOrTerm INTEGER NOT NULL, VarName TEXT NOT NULL DEFAULT '', TermID INTEGER NOT "
+        "NULL, " AUDIT ", PRIMARY KEY (RuleID, TypeID, PredicateNo, TermNo)) WITHOUT ROWID",
         "CREATE INDEX RuleStatements_Term ON RuleStatements(TermID)",
         "CREATE INDEX RuleStatements_Predicate ON RuleStatements(PredicateID)",
         "CREATE TABLE Scripts (ID INTEGER PRIMARY KEY, Name TEXT NOT NULL, \"Desc\" TEXT NOT NULL "

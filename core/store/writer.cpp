@@ -54,9 +54,8 @@ Status run(QSqlQuery &q, const QVariantList &values, const Database &db)
         q.bindValue(i, values[i]);
     if (!q.exec()) {
         const QSqlError e = q.lastError();
-        return Error{QStringLiteral("%1: %2").arg(db.path(), e.databaseText().isEmpty()
-                                                                 ? e.text()
-                                                                 : e.databaseText())};
+        return Error{QStringLiteral("%1: %2").arg(
+            db.path(), e.databaseText().isEmpty() ? e.text() : e.databaseText())};
     }
     return {};
 }
@@ -81,8 +80,7 @@ Writer::Writer(Database &db, QString user, ChangeSet *journal)
     , m_user(std::move(user))
     , m_now(QDateTime::currentDateTimeUtc().toString(Qt::ISODate))
     , m_journal(journal)
-{
-}
+{}
 
 QSqlQuery &Writer::prepared(const QString &key, const QString &sql)
 {
@@ -145,8 +143,7 @@ Status Writer::insertIfAbsent(const QString &tableName, const QVariantMap &value
     return {};
 }
 
-Result<std::optional<QVariantList>> Writer::fetch(const QString &tableName,
-                                                  const QVariantList &key)
+Result<std::optional<QVariantList>> Writer::fetch(const QString &tableName, const QVariantList &key)
 {
     const schema::Table &t = schema::table(tableName);
     QStringList cols;
@@ -186,8 +183,7 @@ Status Writer::update(const QString &tableName, const QVariantList &key, const Q
         else if (t.audited && c == QLatin1String("RecUser"))
             after[i] = m_user;
     }
-    if (Status s = run(prepared(QStringLiteral("u:") + t.name, updateAllSql(t)),
-                       after + key, m_db);
+    if (Status s = run(prepared(QStringLiteral("u:") + t.name, updateAllSql(t)), after + key, m_db);
         !s)
         return s;
     if (m_journal)
@@ -216,8 +212,8 @@ Status Writer::remove(const QString &tableName, const QVariantList &key)
 
 namespace {
 
-Status applyRow(Database &db, const schema::Table &t, const QVariantList &from,
-                const QVariantList &to)
+Status
+applyRow(Database &db, const schema::Table &t, const QVariantList &from, const QVariantList &to)
 {
     QSqlQuery q(db.sql());
     if (from.isEmpty()) {

@@ -25,7 +25,8 @@ public:
     // values: column -> value; audit columns are filled in when absent.
     Status insert(const QString &table, const QVariantMap &values);
     // INSERT OR IGNORE: sets inserted to whether the row was new (derived rows: TermTypes).
-    Status insertIfAbsent(const QString &table, const QVariantMap &values, bool *inserted = nullptr);
+    Status
+    insertIfAbsent(const QString &table, const QVariantMap &values, bool *inserted = nullptr);
     // Changes the given columns of the row with this key; stamps RecDate/RecUser.
     Status update(const QString &table, const QVariantList &key, const QVariantMap &values);
     Status remove(const QString &table, const QVariantList &key);

@@ -15,12 +15,15 @@ struct Error
 
 // The outcome of an operation that may fail with a user-facing message
 // (std::expected is C++23; this is the small subset Sema needs).
-template<class T>
-class Result
+template<class T> class Result
 {
 public:
-    Result(T value) : m_value(std::move(value)) {}
-    Result(Error error) : m_error(std::move(error.message)) {}
+    Result(T value)
+        : m_value(std::move(value))
+    {}
+    Result(Error error)
+        : m_error(std::move(error.message))
+    {}
 
     bool ok() const { return m_value.has_value(); }
     explicit operator bool() const { return ok(); }
@@ -36,12 +39,14 @@ private:
     QString m_error;
 };
 
-template<>
-class Result<void>
+template<> class Result<void>
 {
 public:
     Result() = default;
-    Result(Error error) : m_ok(false), m_error(std::move(error.message)) {}
+    Result(Error error)
+        : m_ok(false)
+        , m_error(std::move(error.message))
+    {}
 
     bool ok() const { return m_ok; }
     explicit operator bool() const { return m_ok; }

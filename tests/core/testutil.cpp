@@ -17,7 +17,8 @@ QString snapshot(const Database &db)
 {
     QStringList out;
     QSqlQuery tables(db.sql());
-    tables.exec(QStringLiteral("SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name"));
+    tables.exec(
+        QStringLiteral("SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name"));
     QStringList names;
     while (tables.next())
         names << tables.value(0).toString();

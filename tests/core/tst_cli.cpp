@@ -63,9 +63,14 @@ void TestCli::initLoadDumpStatsExport()
     QCOMPARE(again, out);
     QCOMPARE(test::runCli({QStringLiteral("stats"), db}, &out), 0);
     QVERIFY(out.contains(QStringLiteral("terms:")));
-    QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--text"), path("export.txt")}), 0);
+    QCOMPARE(
+        test::runCli({QStringLiteral("export"), db, QStringLiteral("--text"), path("export.txt")}),
+        0);
     QCOMPARE(test::readText(path("export.txt")), again);
-    QCOMPARE(test::runCli({QStringLiteral("dump"), db, QStringLiteral("--lang"), QStringLiteral("en")}, &out), 0);
+    QCOMPARE(
+        test::runCli({QStringLiteral("dump"), db, QStringLiteral("--lang"), QStringLiteral("en")},
+                     &out),
+        0);
     QVERIFY(out.contains(QStringLiteral("Group: Стационарная-модель")));
 }
 
@@ -73,11 +78,18 @@ void TestCli::badUsage_data()
 {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("message");
-    QTest::newRow("unknown command") << QStringList{QStringLiteral("frobnicate")} << QStringLiteral("unknown command 'frobnicate'");
-    QTest::newRow("missing argument") << QStringList{QStringLiteral("load"), QStringLiteral("x.db")} << QStringLiteral("load takes two arguments");
-    QTest::newRow("unknown option") << QStringList{QStringLiteral("dump"), QStringLiteral("--bogus")} << QStringLiteral("bogus");
-    QTest::newRow("export target") << QStringList{QStringLiteral("export"), QStringLiteral("x.db")} << QStringLiteral("exactly one of --robot");
-    QTest::newRow("language") << QStringList{QStringLiteral("dump"), QStringLiteral("x.db"), QStringLiteral("--lang"), QStringLiteral("fr")} << QStringLiteral("--lang takes ru or en");
+    QTest::newRow("unknown command") << QStringList{QStringLiteral("frobnicate")}
+                                     << QStringLiteral("unknown command 'frobnicate'");
+    QTest::newRow("missing argument") << QStringList{QStringLiteral("load"), QStringLiteral("x.db")}
+                                      << QStringLiteral("load takes two arguments");
+    QTest::newRow("unknown option")
+        << QStringList{QStringLiteral("dump"), QStringLiteral("--bogus")}
+        << QStringLiteral("bogus");
+    QTest::newRow("export target") << QStringList{QStringLiteral("export"), QStringLiteral("x.db")}
+                                   << QStringLiteral("exactly one of --robot");
+    QTest::newRow("language") << QStringList{QStringLiteral("dump"), QStringLiteral("x.db"),
+                                             QStringLiteral("--lang"), QStringLiteral("fr")}
+                              << QStringLiteral("--lang takes ru or en");
 }
 
 void TestCli::badUsage()
@@ -94,7 +106,8 @@ void TestCli::badModels_data()
     QTest::addColumn<QByteArray>("content");
     QTest::addColumn<QString>("message");
     QTest::newRow("missing") << QByteArray("-") << QStringLiteral("no such file");
-    QTest::newRow("not sqlite") << QByteArray("hello, robot\n") << QStringLiteral("not an SQLite database");
+    QTest::newRow("not sqlite") << QByteArray("hello, robot\n")
+                                << QStringLiteral("not an SQLite database");
     QTest::newRow("empty") << QByteArray() << QStringLiteral("empty file");
 }
 
@@ -112,7 +125,10 @@ void TestCli::badModels()
         oneLine(err, message);
     }
     QString err;
-    QCOMPARE(test::runCli({QStringLiteral("load"), file, test::sourcePath(QStringLiteral("samples/apartment.txt"))}, nullptr, &err), 2);
+    QCOMPARE(test::runCli({QStringLiteral("load"), file,
+                           test::sourcePath(QStringLiteral("samples/apartment.txt"))},
+                          nullptr, &err),
+             2);
     oneLine(err, message);
     if (content == "-")
         QVERIFY(!QFile::exists(file));
@@ -153,12 +169,17 @@ void TestCli::readingCommandsNeverChangeTheFile()
 {
     const QString db = path("ro.db");
     QCOMPARE(test::runCli({QStringLiteral("init"), db}), 0);
-    QCOMPARE(test::runCli({QStringLiteral("load"), db, test::sourcePath(QStringLiteral("samples/apartment.txt"))}), 0);
+    QCOMPARE(test::runCli({QStringLiteral("load"), db,
+                           test::sourcePath(QStringLiteral("samples/apartment.txt"))}),
+             0);
     const QByteArray before = test::readBytes(db);
     QCOMPARE(test::runCli({QStringLiteral("dump"), db}), 0);
     QCOMPARE(test::runCli({QStringLiteral("stats"), db}), 0);
-    QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), path("ro-robot.db")}), 0);
-    QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--text"), path("ro.txt")}), 0);
+    QCOMPARE(test::runCli(
+                 {QStringLiteral("export"), db, QStringLiteral("--robot"), path("ro-robot.db")}),
+             0);
+    QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--text"), path("ro.txt")}),
+             0);
     QCOMPARE(test::readBytes(db), before);
 }
 
@@ -177,12 +198,17 @@ void TestCli::paperSchemaFileIsReadAndUpgradedOnLoad()
     QVERIFY(!out.contains(QStringLiteral("Старый-стул"))); // deleted
     QCOMPARE(test::runCli({QStringLiteral("stats"), db}, &out), 0);
     QVERIFY(out.contains(QStringLiteral("paper")));
-    QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), path("paper-robot.db")}), 0);
+    QCOMPARE(test::runCli(
+                 {QStringLiteral("export"), db, QStringLiteral("--robot"), path("paper-robot.db")}),
+             0);
     QCOMPARE(test::readBytes(db), before);
     // The dump loads into a fresh Sema model.
-    write(path("paper.txt"), test::runCli({QStringLiteral("dump"), db}, &out) == 0 ? out.toUtf8() : QByteArray());
+    write(path("paper.txt"),
+          test::runCli({QStringLiteral("dump"), db}, &out) == 0 ? out.toUtf8() : QByteArray());
     QCOMPARE(test::runCli({QStringLiteral("init"), path("from-paper.db")}), 0);
-    QCOMPARE(test::runCli({QStringLiteral("load"), path("from-paper.db"), path("paper.txt")}, nullptr, &err), 0);
+    QCOMPARE(test::runCli({QStringLiteral("load"), path("from-paper.db"), path("paper.txt")},
+                          nullptr, &err),
+             0);
     // load into the paper file itself makes it a Sema model, after a backup.
     write(path("more.txt"), "Термы:\n  Стул это Мебель\n");
     QCOMPARE(test::runCli({QStringLiteral("load"), db, path("more.txt")}, &out, &err), 0);
@@ -197,7 +223,9 @@ void TestCli::robotExportIsCleanAndAtomic()
 {
     const QString db = path("e.db"), robot = path("robot.db");
     QCOMPARE(test::runCli({QStringLiteral("init"), db}), 0);
-    QCOMPARE(test::runCli({QStringLiteral("load"), db, test::sourcePath(QStringLiteral("samples/apartment.txt"))}), 0);
+    QCOMPARE(test::runCli({QStringLiteral("load"), db,
+                           test::sourcePath(QStringLiteral("samples/apartment.txt"))}),
+             0);
     QString original;
     QCOMPARE(test::runCli({QStringLiteral("dump"), db}, &original), 0);
     {
@@ -212,12 +240,15 @@ void TestCli::robotExportIsCleanAndAtomic()
     }
     write(robot, "old export");
     QString out, err;
-    QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), robot}, &out, &err), 0);
+    QCOMPARE(
+        test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), robot}, &out, &err),
+        0);
     auto exported = Database::open(robot, Database::Mode::ReadOnly);
     QVERIFY2(exported, qPrintable(exported.error()));
     QSqlQuery q(exported.value()->sql());
     for (const char *t : {"Terms", "Props", "PropGroups", "Rules", "Predicates", "Scripts"}) {
-        q.exec(QStringLiteral("SELECT COUNT(*) FROM %1 WHERE Deleted <> 0").arg(QString::fromLatin1(t)));
+        q.exec(QStringLiteral("SELECT COUNT(*) FROM %1 WHERE Deleted <> 0")
+                   .arg(QString::fromLatin1(t)));
         QVERIFY(q.next());
         QCOMPARE(q.value(0).toInt(), 0);
     }
@@ -234,7 +265,10 @@ void TestCli::robotExportIsCleanAndAtomic()
     auto source = Database::open(db, Database::Mode::ReadOnly);
     QCOMPARE(Model(*source.value()).stats().termTypes, Model(*exported.value()).stats().termTypes);
     // A failed export leaves the old file in place and no temporary file behind.
-    QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), path("no-dir/robot.db")}, nullptr, &err), 2);
+    QCOMPARE(test::runCli(
+                 {QStringLiteral("export"), db, QStringLiteral("--robot"), path("no-dir/robot.db")},
+                 nullptr, &err),
+             2);
     oneLine(err, QStringLiteral("no such directory"));
     const QStringList leftovers = QDir(m_dir.path()).entryList({QStringLiteral("*.tmp-*")});
     QVERIFY2(leftovers.isEmpty(), qPrintable(leftovers.join(QLatin1Char(' '))));
@@ -246,9 +280,13 @@ void TestCli::robotExportRefusesItsOwnInput()
     QCOMPARE(test::runCli({QStringLiteral("init"), db}), 0);
     const QByteArray before = test::readBytes(db);
     QString err;
-    QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), db}, nullptr, &err), 2);
+    QCOMPARE(
+        test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), db}, nullptr, &err),
+        2);
     oneLine(err, QStringLiteral("is the model being exported"));
-    QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--text"), db}, nullptr, &err), 2);
+    QCOMPARE(
+        test::runCli({QStringLiteral("export"), db, QStringLiteral("--text"), db}, nullptr, &err),
+        2);
     QCOMPARE(test::readBytes(db), before);
 }
 

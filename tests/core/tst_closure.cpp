@@ -105,7 +105,8 @@ void TestClosure::bulkLoadBuildsTheClosure()
     QString text = QStringLiteral("Термы:\n");
     for (int i = 0; i < 300; ++i) {
         text += QStringLiteral("  Т-%1 это ").arg(i);
-        QStringList parents{i == 0 ? QStringLiteral("Терм") : QStringLiteral("Т-%1").arg(rng.bounded(i))};
+        QStringList parents{i == 0 ? QStringLiteral("Терм")
+                                   : QStringLiteral("Т-%1").arg(rng.bounded(i))};
         if (i > 5 && rng.bounded(4) == 0)
             parents << QStringLiteral("Т-%1").arg(rng.bounded(i));
         parents.removeDuplicates();

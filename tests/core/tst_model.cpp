@@ -91,11 +91,15 @@ void TestModel::revertsExactly(const std::function<Result<Edit>()> &op)
 
 void TestModel::termEdits()
 {
-    revertsExactly([&] { return f->model->createTerm(QStringLiteral("Кресло"), QStringLiteral("Мягкое")); });
+    revertsExactly(
+        [&] { return f->model->createTerm(QStringLiteral("Кресло"), QStringLiteral("Мягкое")); });
     QCOMPARE(f->model->term(id("Кресло"))->desc, QStringLiteral("Мягкое"));
-    revertsExactly([&] { return f->model->renameTerm(id("Кресло"), QStringLiteral("Кресло-офисное")); });
+    revertsExactly(
+        [&] { return f->model->renameTerm(id("Кресло"), QStringLiteral("Кресло-офисное")); });
     QVERIFY(f->model->termId(QStringLiteral("Кресло-офисное")));
-    revertsExactly([&] { return f->model->describeTerm(id("Кресло-офисное"), QStringLiteral("Офисное кресло")); });
+    revertsExactly([&] {
+        return f->model->describeTerm(id("Кресло-офисное"), QStringLiteral("Офисное кресло"));
+    });
     auto tooLong = f->model->describeTerm(id("Стол"), QString(256, QLatin1Char('x')));
     QVERIFY(!tooLong);
     QVERIFY(tooLong.error().contains(QStringLiteral("255")));
@@ -207,17 +211,22 @@ void TestModel::propSlotsMustFit()
 
 void TestModel::groupEdits()
 {
-    revertsExactly([&] { return f->model->createGroup(QStringLiteral("Вечер"), QStringLiteral("После 18:00")); });
+    revertsExactly([&] {
+        return f->model->createGroup(QStringLiteral("Вечер"), QStringLiteral("После 18:00"));
+    });
     const Id evening = *f->model->groupId(QStringLiteral("Вечер"));
-    const Id open = *f->model->findProp(pred("_НАХОДИТСЯ-В-СОСТОЯНИИ_"), {id("Дверь-Кабинет"), id("Открыта")});
+    const Id open =
+        *f->model->findProp(pred("_НАХОДИТСЯ-В-СОСТОЯНИИ_"), {id("Дверь-Кабинет"), id("Открыта")});
     revertsExactly([&] { return f->model->setValidity(evening, open, 30); });
     QCOMPARE(f->model->validity(evening, open), std::optional<int>(30));
     revertsExactly([&] { return f->model->setValidity(evening, open, 80); });
     revertsExactly([&] { return f->model->removeFromGroup(evening, open); });
     QCOMPARE(f->model->validity(evening, open), std::nullopt);
-    revertsExactly([&] { return f->model->setValidity(evening, open, 10); }); // back after a soft delete
+    revertsExactly(
+        [&] { return f->model->setValidity(evening, open, 10); }); // back after a soft delete
     QVERIFY(!f->model->setValidity(evening, open, 101));
-    revertsExactly([&] { return f->model->updateGroup(evening, QStringLiteral("Ночь"), QString()); });
+    revertsExactly(
+        [&] { return f->model->updateGroup(evening, QStringLiteral("Ночь"), QString()); });
     revertsExactly([&] { return f->model->deleteGroup(evening); });
     revertsExactly([&] { return f->model->restoreGroup(evening); });
 }
@@ -262,8 +271,10 @@ void TestModel::scriptEdits()
     move.params = {{id("Объект"), QStringLiteral("?o")}};
     QVERIFY(f->model->createRule(move));
     const Id ruleId = *f->model->ruleId(move.name);
-    const Id open = *f->model->findProp(pred("_НАХОДИТСЯ-В-СОСТОЯНИИ_"), {id("Дверь-Кабинет"), id("Открыта")});
-    const Id table = *f->model->findProp(pred("_НАХОДИТСЯ-В_"), {id("Стол-письменный"), id("Кабинет")});
+    const Id open =
+        *f->model->findProp(pred("_НАХОДИТСЯ-В-СОСТОЯНИИ_"), {id("Дверь-Кабинет"), id("Открыта")});
+    const Id table =
+        *f->model->findProp(pred("_НАХОДИТСЯ-В_"), {id("Стол-письменный"), id("Кабинет")});
     Script s;
     s.name = QStringLiteral("Сценарий-1");
     s.precondition = {{open, true}, {table, false}};
@@ -288,15 +299,18 @@ void TestModel::scriptEdits()
     QCOMPARE(f->model->script(stored.id)->steps.size(), 2);
     QVERIFY(!f->model->deleteScript(stored.id)); // a step of Сценарий-2
     QVERIFY(!f->model->deleteProp(open));        // a fact of both scripts
-    revertsExactly([&] { return f->model->deleteScript(*f->model->scriptId(QStringLiteral("Сценарий-2"))); });
+    revertsExactly(
+        [&] { return f->model->deleteScript(*f->model->scriptId(QStringLiteral("Сценарий-2"))); });
 }
 
 void TestModel::taskEdits()
 {
-    const Id open = *f->model->findProp(pred("_НАХОДИТСЯ-В-СОСТОЯНИИ_"), {id("Дверь-Кабинет"), id("Открыта")});
+    const Id open =
+        *f->model->findProp(pred("_НАХОДИТСЯ-В-СОСТОЯНИИ_"), {id("Дверь-Кабинет"), id("Открыта")});
     Task t;
     t.name = QStringLiteral("Дверь-открыта");
-    t.context = {*f->model->groupId(QStringLiteral("Стационарная-модель")), *f->model->groupId(QStringLiteral("Утро"))};
+    t.context = {*f->model->groupId(QStringLiteral("Стационарная-модель")),
+                 *f->model->groupId(QStringLiteral("Утро"))};
     t.goal = {open};
     t.maxSteps = 3;
     t.minSuccess = 90;

@@ -18,11 +18,15 @@ class TestNotation : public QObject
     Q_OBJECT
 
 private:
-    static QString paper(const char *file) { return test::sourcePath(QStringLiteral("tests/data/paper/") + QString::fromLatin1(file)); }
+    static QString paper(const char *file)
+    {
+        return test::sourcePath(QStringLiteral("tests/data/paper/") + QString::fromLatin1(file));
+    }
     static QStringList paperExamples()
     {
         QStringList out;
-        for (const QString &f : QDir(test::sourcePath(QStringLiteral("tests/data/paper"))).entryList({QStringLiteral("*.txt")}, QDir::Files, QDir::Name))
+        for (const QString &f : QDir(test::sourcePath(QStringLiteral("tests/data/paper")))
+                                    .entryList({QStringLiteral("*.txt")}, QDir::Files, QDir::Name))
             if (f != QLatin1String("vocabulary.txt"))
                 out << f;
         return out;
@@ -81,8 +85,8 @@ void TestNotation::everyPaperExampleLoadsVerbatim_data()
     QTest::addColumn<bool>("warns");
     for (const QString &f : paperExamples())
         QTest::newRow(qPrintable(f)) << f
-                                     << (f == QLatin1String("action_door_to_position.txt")
-                                         || f == QLatin1String("event_chair.txt"));
+                                     << (f == QLatin1String("action_door_to_position.txt") ||
+                                         f == QLatin1String("event_chair.txt"));
 }
 
 void TestNotation::everyPaperExampleLoadsVerbatim()
@@ -104,7 +108,8 @@ void TestNotation::paperRulesReadAsPrinted()
 {
     test::Fixture f;
     QVERIFY(loadFile(*f.model, paper("vocabulary.txt")));
-    for (const char *file : {"reflex_stop.txt", "event_door_closed.txt", "action_door_to_position.txt", "inheritance_props.txt"})
+    for (const char *file : {"reflex_stop.txt", "event_door_closed.txt",
+                             "action_door_to_position.txt", "inheritance_props.txt"})
         QVERIFY(loadFile(*f.model, paper(file)));
     const Model &m = *f.model;
     const Rule stop = *m.rule(*m.ruleId(QStringLiteral("Остановка-из-за-близости-препятствия")));
@@ -124,8 +129,10 @@ void TestNotation::paperRulesReadAsPrinted()
     QCOMPARE(closed.typeId, int(RuleType::Event));
     QCOMPARE(closed.params.size(), 1); // "(Параметры: Дверь-Х,)": the trailing comma adds nothing
     QVERIFY(closed.params[0].isConstant());
-    QCOMPARE(m.predicate(closed.section(Section::EffectAdd)[0].predicateId)->name, QStringLiteral("НАХОДИТСЯ-В-СОСТОЯНИИ_"));
-    QCOMPARE(m.termName(closed.section(Section::EffectDel)[0].args[1].termId), QStringLiteral("Открота"));
+    QCOMPARE(m.predicate(closed.section(Section::EffectAdd)[0].predicateId)->name,
+             QStringLiteral("НАХОДИТСЯ-В-СОСТОЯНИИ_"));
+    QCOMPARE(m.termName(closed.section(Section::EffectDel)[0].args[1].termId),
+             QStringLiteral("Открота"));
 
     const Rule move = *m.rule(*m.ruleId(QStringLiteral("Движение-в_от-двери_до-позиции_объекта_")));
     QCOMPARE(move.params.size(), 4);
@@ -162,7 +169,8 @@ void TestNotation::paperPlanReadsAsPrinted()
     QCOMPARE(plan.steps[1].facts.size(), 2);
     QVERIFY(!plan.steps[1].facts[0].control);
     QVERIFY(plan.steps[2].isScript);
-    QCOMPARE(m.script(plan.steps[2].ruleOrScriptId)->name, QStringLiteral("Движение-в-Комната-В-до-Объект-Z"));
+    QCOMPARE(m.script(plan.steps[2].ruleOrScriptId)->name,
+             QStringLiteral("Движение-в-Комната-В-до-Объект-Z"));
     // The control fact of the precondition and of step 1 is one prop.
     QCOMPARE(plan.precondition[3].propId, plan.steps[0].facts[2].propId);
 }
@@ -172,7 +180,8 @@ void TestNotation::classificationExampleGivesThePapersTermTypes()
     test::Fixture f;
     QVERIFY(loadFile(*f.model, paper("classification.txt")));
     const Model &m = *f.model;
-    const Id furniture = *m.termId(QStringLiteral("Мебель")), wardrobe = *m.termId(QStringLiteral("Шкаф")),
+    const Id furniture = *m.termId(QStringLiteral("Мебель")),
+             wardrobe = *m.termId(QStringLiteral("Шкаф")),
              clothes = *m.termId(QStringLiteral("Шкаф-Платяной"));
     QSet<QPair<Id, Id>> rows;
     QSqlQuery q(f.db->sql());
@@ -180,7 +189,8 @@ void TestNotation::classificationExampleGivesThePapersTermTypes()
     while (q.next())
         rows.insert({q.value(0).toLongLong(), q.value(1).toLongLong()});
     // Exactly the paper's three rows (besides those of the root Терм).
-    const QSet<QPair<Id, Id>> expected{{furniture, wardrobe}, {furniture, clothes}, {wardrobe, clothes}};
+    const QSet<QPair<Id, Id>> expected{
+        {furniture, wardrobe}, {furniture, clothes}, {wardrobe, clothes}};
     QCOMPARE(rows, expected);
     QVERIFY(m.fits(clothes, RootTermId));
 }
@@ -233,7 +243,8 @@ void TestNotation::oddNamesRoundTrip()
     test::Fixture f;
     QVERIFY(f.load(text));
     QVERIFY(f.model->termId(QStringLiteral("Стол (старый)")));
-    QCOMPARE(f.model->term(*f.model->termId(QStringLiteral("Стол (старый)")))->desc, QStringLiteral("строка 1\nстрока 2"));
+    QCOMPARE(f.model->term(*f.model->termId(QStringLiteral("Стол (старый)")))->desc,
+             QStringLiteral("строка 1\nстрока 2"));
     QVERIFY(f.model->termId(QStringLiteral("');")));
     roundTrip(Printer(*f.model).model(), Language::Russian);
 }
@@ -242,15 +253,30 @@ void TestNotation::parseErrorsNameLineAndColumn_data()
 {
     QTest::addColumn<QString>("text");
     QTest::addColumn<QString>("expected");
-    QTest::newRow("no header") << QStringLiteral("Стол\n") << QStringLiteral("bad.txt:1:1: found 'Стол', expected a section header");
-    QTest::newRow("unknown header") << QStringLiteral("Термы: А\nМебел: Б\n") << QStringLiteral("bad.txt:2:1: found 'Мебел', expected a section header");
-    QTest::newRow("unclosed fact") << QStringLiteral("Группа: Г\n  _НАХОДИТСЯ-В_(Стол, Кабинет\nГруппа: Д\n")
-                                   << QStringLiteral("bad.txt:3:1: found 'Группа', expected ',' or ')' in the terms of _НАХОДИТСЯ-В_");
-    QTest::newRow("validity range") << QStringLiteral("Группа: Г\n  Ф(А) : 120\n") << QStringLiteral("bad.txt:2:10: found '120', expected a validity 0..100");
-    QTest::newRow("string") << QStringLiteral("Термы:\n  А \"нет конца\n") << QStringLiteral("bad.txt:2:5: unterminated string");
-    QTest::newRow("rule section") << QStringLiteral("Действие: Д\n(Условие: Ф(А))\n") << QStringLiteral("bad.txt:2:2: found 'Условие', expected a rule section");
-    QTest::newRow("parameter") << QStringLiteral("Логика: Л\n(Параметры: ?x)\n") << QStringLiteral("bad.txt:2:13: found '?x', expected the parameter's type before ?x");
-    QTest::newRow("task") << QStringLiteral("Задача: З\n(Ожидание: может-быть)\n") << QStringLiteral("bad.txt:2:12: found 'может-быть', expected план or нет-плана");
+    QTest::newRow("no header") << QStringLiteral("Стол\n")
+                               << QStringLiteral(
+                                      "bad.txt:1:1: found 'Стол', expected a section header");
+    QTest::newRow("unknown header")
+        << QStringLiteral("Термы: А\nМебел: Б\n")
+        << QStringLiteral("bad.txt:2:1: found 'Мебел', expected a section header");
+    QTest::newRow("unclosed fact")
+        << QStringLiteral("Группа: Г\n  _НАХОДИТСЯ-В_(Стол, Кабинет\nГруппа: Д\n")
+        << QStringLiteral(
+               "bad.txt:3:1: found 'Группа', expected ',' or ')' in the terms of _НАХОДИТСЯ-В_");
+    QTest::newRow("validity range")
+        << QStringLiteral("Группа: Г\n  Ф(А) : 120\n")
+        << QStringLiteral("bad.txt:2:10: found '120', expected a validity 0..100");
+    QTest::newRow("string") << QStringLiteral("Термы:\n  А \"нет конца\n")
+                            << QStringLiteral("bad.txt:2:5: unterminated string");
+    QTest::newRow("rule section") << QStringLiteral("Действие: Д\n(Условие: Ф(А))\n")
+                                  << QStringLiteral(
+                                         "bad.txt:2:2: found 'Условие', expected a rule section");
+    QTest::newRow("parameter")
+        << QStringLiteral("Логика: Л\n(Параметры: ?x)\n")
+        << QStringLiteral("bad.txt:2:13: found '?x', expected the parameter's type before ?x");
+    QTest::newRow("task") << QStringLiteral("Задача: З\n(Ожидание: может-быть)\n")
+                          << QStringLiteral(
+                                 "bad.txt:2:12: found 'может-быть', expected план or нет-плана");
 }
 
 void TestNotation::parseErrorsNameLineAndColumn()
@@ -267,13 +293,15 @@ void TestNotation::loadErrorsLoadNothing()
     test::Fixture f;
     const QString before = test::snapshot(*f.db);
     // Everything before the last line is fine; the last names a term that does not exist.
-    auto doc = parse(QStringLiteral("Предикаты:\n  Позиция П(Терм, Терм)\nТермы:\n  А это Терм\n  Б это Терм\n"
-                                    "Группа: Г\n  П(А, Б)\n  П(А, Бэ)\n"),
-                     QStringLiteral("late.txt"));
+    auto doc = parse(
+        QStringLiteral("Предикаты:\n  Позиция П(Терм, Терм)\nТермы:\n  А это Терм\n  Б это Терм\n"
+                       "Группа: Г\n  П(А, Б)\n  П(А, Бэ)\n"),
+        QStringLiteral("late.txt"));
     QVERIFY(doc);
     auto r = load(*f.model, doc.value());
     QVERIFY(!r);
-    QCOMPARE(r.error(), QStringLiteral("late.txt:8:8: unknown term 'Бэ' (expected a term defined in the model or in this file)"));
+    QCOMPARE(r.error(), QStringLiteral("late.txt:8:8: unknown term 'Бэ' (expected a term defined "
+                                       "in the model or in this file)"));
     QCOMPARE(test::snapshot(*f.db), before);
 }
 
@@ -284,22 +312,32 @@ void TestNotation::conflictsNameBothPlaces()
     auto doc = parse(QStringLiteral("Термы:\n  Стол \"обеденный\"\n"), QStringLiteral("b.txt"));
     auto r = load(*f.model, doc.value());
     QVERIFY(!r);
-    QVERIFY2(r.error().startsWith(QStringLiteral("b.txt:2:3: term 'Стол' is already defined differently")), qPrintable(r.error()));
+    QVERIFY2(r.error().startsWith(
+                 QStringLiteral("b.txt:2:3: term 'Стол' is already defined differently")),
+             qPrintable(r.error()));
     QVERIFY2(r.error().contains(f.path), qPrintable(r.error()));
-    auto twice = parse(QStringLiteral("Логика: Л\n(Параметры: Терм ?x)\nЛогика: Л\n(Параметры: Терм ?y)\n"), QStringLiteral("c.txt"));
+    auto twice =
+        parse(QStringLiteral("Логика: Л\n(Параметры: Терм ?x)\nЛогика: Л\n(Параметры: Терм ?y)\n"),
+              QStringLiteral("c.txt"));
     auto r2 = load(*f.model, twice.value());
     QVERIFY(!r2);
-    QVERIFY2(r2.error().contains(QStringLiteral("c.txt:3:9: rule 'Л' is defined differently at line 1")), qPrintable(r2.error()));
-    auto validity = parse(QStringLiteral("Группа: Г\n  Стол это Терм : 50\n  Стол это Терм : 60\n"), QStringLiteral("d.txt"));
+    QVERIFY2(
+        r2.error().contains(QStringLiteral("c.txt:3:9: rule 'Л' is defined differently at line 1")),
+        qPrintable(r2.error()));
+    auto validity = parse(QStringLiteral("Группа: Г\n  Стол это Терм : 50\n  Стол это Терм : 60\n"),
+                          QStringLiteral("d.txt"));
     auto r3 = load(*f.model, validity.value());
     QVERIFY(!r3);
-    QVERIFY2(r3.error().contains(QStringLiteral("d.txt:3:3")) && r3.error().contains(QStringLiteral("line 2")), qPrintable(r3.error()));
+    QVERIFY2(r3.error().contains(QStringLiteral("d.txt:3:3")) &&
+                 r3.error().contains(QStringLiteral("line 2")),
+             qPrintable(r3.error()));
 }
 
 void TestNotation::sameDefinitionIsLeftAlone()
 {
     test::Fixture f;
-    const QString sample = test::readText(test::sourcePath(QStringLiteral("samples/apartment.txt")));
+    const QString sample =
+        test::readText(test::sourcePath(QStringLiteral("samples/apartment.txt")));
     QVERIFY(f.load(sample));
     const QString before = test::snapshot(*f.db);
     auto doc = parse(sample, QStringLiteral("apartment.txt"));

@@ -21,6 +21,7 @@ private Q_SLOTS:
     void openRejectsWhatIsNotAModel();
     void newerSchemaIsRefused();
     void liveNamesAreUnique();
+    void reopenKeepsEveryEdit();
     void paperSchemaIsReadAsItIs();
     void paperSchemaUpgradeKeepsABackup();
     void readOnlyOpenRefusesEdits();
@@ -56,12 +57,14 @@ void TestStore::createHasThePaperSchema()
     QStringList ruleTypes;
     while (q.next())
         ruleTypes << q.value(0).toString();
-    QCOMPARE(ruleTypes, (QStringList{QStringLiteral("Логика"), QStringLiteral("Действие"), QStringLiteral("Событие")}));
+    QCOMPARE(ruleTypes, (QStringList{QStringLiteral("Логика"), QStringLiteral("Действие"),
+                                     QStringLiteral("Событие")}));
     q.exec(QStringLiteral("SELECT Name FROM RuleStatementTypes ORDER BY ID"));
     QStringList sections;
     while (q.next())
         sections << q.value(0).toString();
-    QCOMPARE(sections, (QStringList{QStringLiteral("Предусловие"), QStringLiteral("Эффект+"), QStringLiteral("Эффект-")}));
+    QCOMPARE(sections, (QStringList{QStringLiteral("Предусловие"), QStringLiteral("Эффект+"),
+                                    QStringLiteral("Эффект-")}));
     // The root term and ЭТО(Терм, Терм).
     QCOMPARE(f.model->term(RootTermId)->name, QStringLiteral("Терм"));
     const Predicate eto = *f.model->predicate(ClassificationPredicateId);
@@ -98,7 +101,8 @@ void TestStore::openRejectsWhatIsNotAModel_data()
     QTest::addColumn<QByteArray>("content");
     QTest::addColumn<QString>("message");
     QTest::newRow("empty") << QByteArray() << QStringLiteral("empty file");
-    QTest::newRow("text") << QByteArray("Термы: Стол\n") << QStringLiteral("not an SQLite database");
+    QTest::newRow("text") << QByteArray("Термы: Стол\n")
+                          << QStringLiteral("not an SQLite database");
     QTest::newRow("random") << QByteArray(4096, '\x7f') << QStringLiteral("not an SQLite database");
 }
 
@@ -145,6 +149,21 @@ void TestStore::liveNamesAreUnique()
     QVERIFY(f.model->createTerm(QStringLiteral("Стол")));
     QSqlQuery q(f.db->sql());
     QVERIFY(!q.exec(QStringLiteral("UPDATE Terms SET Deleted = 0 WHERE ID = %1").arg(id)));
+}
+
+void TestStore::reopenKeepsEveryEdit()
+{
+    test::Fixture f;
+    QVERIFY(f.model->createTerm(QStringLiteral("Комната"), QStringLiteral("Жилая комната")));
+    const QString before = test::snapshot(*f.db);
+    f.model.reset();
+    f.db.reset();
+    auto db = Database::open(f.path, Database::Mode::ReadWrite);
+    QVERIFY2(db, qPrintable(db.error()));
+    QCOMPARE(db.value()->flavour(), Database::Flavour::Sema);
+    QCOMPARE(test::snapshot(*db.value()), before);
+    Model m(*db.value());
+    QCOMPARE(m.term(*m.termId(QStringLiteral("Комната")))->desc, QStringLiteral("Жилая комната"));
 }
 
 void TestStore::paperSchemaIsReadAsItIs()
@@ -197,7 +216,8 @@ void TestStore::paperSchemaUpgradeKeepsABackup()
     Model m(*db.value(), QStringLiteral("tester"));
     QCOMPARE(m.groupLabel(7), QStringLiteral("7"));
     QVERIFY(m.createTerm(QStringLiteral("Стул")));
-    QVERIFY(m.addSuperclass(*m.termId(QStringLiteral("Стул")), *m.termId(QStringLiteral("Мебель"))));
+    QVERIFY(
+        m.addSuperclass(*m.termId(QStringLiteral("Стул")), *m.termId(QStringLiteral("Мебель"))));
     QVERIFY(m.fits(*m.termId(QStringLiteral("Стул")), 10));
     QCOMPARE(pragma(*db.value(), "application_id"), schema::ApplicationId);
 }

@@ -1,0 +1,431 @@
+// The main window over a real model, offscreen: the navigator's trees, the
+// filter, the details, errors for a file that is not a model, settings, and a
+// screenshot of the window in English and in Russian.
+#include "detailsview.h"
+#include "document.h"
+#include "grouppropsmodel.h"
+#include "mainwindow.h"
+#include "navigator.h"
+#include "navigatorpage.h"
+#include "summaryview.h"
+#include "termtreemodel.h"
+
+#include "model/model.h"
+#include "notation/loader.h"
+#include "store/database.h"
+
+#include <QAbstractItemModelTester>
+#include <QApplication>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QSettings>
+#include <QSortFilterProxyModel>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QTranslator>
+#include <QTreeView>
+#include <QUrl>
+
+#include <functional>
+#include <memory>
+
+using namespace sema;
+using namespace sema::ui;
+
+namespace {
+
+QString L(const char *s)
+{
+    return QString::fromUtf8(s);
+}
+
+// Every row of a model, depth first, reading lazy children as it goes.
+void visit(QAbstractItemModel *m, const QModelIndex &parent,
+           const std::function<void(const QModelIndex &)> &f, bool fetch)
+{
+    if (fetch && m->canFetchMore(parent))
+        m->fetchMore(parent);
+    for (int r = 0; r < m->rowCount(parent); ++r) {
+        const QModelIndex i = m->index(r, 0, parent);
+        f(i);
+        visit(m, i, f, fetch);
+    }
+}
+
+QStringList names(QAbstractItemModel *m, bool fetch = false)
+{
+    QStringList out;
+    visit(
+        m, {}, [&](const QModelIndex &i) { out << i.data(ElementNameRole).toString(); }, fetch);
+    out.removeAll(QString());
+    return out;
+}
+
+QModelIndex findName(QAbstractItemModel *m, const QString &name)
+{
+    QModelIndex found;
+    visit(
+        m, {},
+        [&](const QModelIndex &i) {
+            if (!found.isValid() && i.data(ElementNameRole).toString() == name)
+                found = i;
+        },
+        false);
+    return found;
+}
+
+} // namespace
+
+class TestMainWindow final : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase();
+    void init();
+    void cleanup();
+
+    void opensModel();
+    void termTreeIsLazy();
+    void termWithTwoParentsAppearsTwice();
+    void filterIgnoresCase();
+    void everyModelPassesTester();
+    void selectionShowsNotation();
+    void groupShowsPropsTable();
+    void notAModelIsAnError();
+    void dropOpensModel();
+    void settingsPersist();
+    void screenshots();
+
+private:
+    void select(Navigator::Page page, const QString &name);
+
+    QTemporaryDir m_dir;
+    QString m_modelPath;
+    Stats m_stats;
+    std::unique_ptr<MainWindow> m_window;
+};
+
+void TestMainWindow::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("SemaTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_mainwindow"));
+    QSettings().clear();
+
+    QVERIFY(m_dir.isValid());
+    m_modelPath = m_dir.filePath(QStringLiteral("apartment.db"));
+    Result<std::unique_ptr<Database>> db = Database::create(m_modelPath, QStringLiteral("test"));
+    QVERIFY2(db.ok(), qPrintable(db.error()));
+    Model model(*db.value(), QStringLiteral("test"));
+    const QString data = QStringLiteral(SEMA_PAPER_DATA_DIR);
+    for (const char *file : {"vocabulary.txt", "classification.txt", "facts.txt",
+                             "inheritance_type.txt", "action_door_to_position.txt",
+                             "event_door_closed.txt", "plan_room_a_to_b.txt"}) {
+        Result<notation::LoadReport> r =
+            notation::loadFile(model, data + QLatin1Char('/') + QLatin1String(file));
+        QVERIFY2(r.ok(), qPrintable(r.error()));
+    }
+    m_stats = model.stats();
+}
+
+void TestMainWindow::init()
+{
+    m_window = std::make_unique<MainWindow>();
+    m_window->resize(1280, 800);
+    m_window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+}
+
+void TestMainWindow::cleanup()
+{
+    m_window.reset();
+}
+
+void TestMainWindow::select(Navigator::Page page, const QString &name)
+{
+    Navigator *nav = m_window->navigator();
+    nav->setCurrentPage(page);
+    NavigatorPage *p = nav->page(page);
+    const QModelIndex i = findName(p->proxy(), name);
+    QVERIFY2(i.isValid(), qPrintable(name));
+    p->view()->setCurrentIndex(i);
+}
+
+void TestMainWindow::opensModel()
+{
+    QCOMPARE(m_window->windowTitle(), QStringLiteral("Sema"));
+    const Status s = m_window->loadFile(m_modelPath);
+    QVERIFY2(s.ok(), qPrintable(s.error()));
+    QVERIFY(m_window->document());
+    QVERIFY(m_window->document()->isReadOnly());
+    QCOMPARE(m_window->windowTitle(), QStringLiteral("apartment.db[*] — Sema"));
+    QCOMPARE(m_window->windowFilePath(), m_modelPath);
+    const QStringList rows = m_window->summaryView()->rows();
+    QVERIFY2(rows.first().startsWith(QStringLiteral("Terms: %1").arg(m_stats.terms)),
+             qPrintable(rows.join(QLatin1Char('\n'))));
+    QCOMPARE(m_window->recentFiles().value(0), QFileInfo(m_modelPath).canonicalFilePath());
+}
+
+void TestMainWindow::termTreeIsLazy()
+{
+    QVERIFY(m_window->loadFile(m_modelPath).ok());
+    TermTreeModel *terms = m_window->navigator()->termModel();
+    QVERIFY(terms);
+    // The root Терм is the only top-level term of a Sema model; it is open, so its
+    // children are read, but nothing deeper is until it is expanded.
+    QCOMPARE(terms->rowCount(), 1);
+    QCOMPARE(terms->index(0, 0).data(ElementNameRole).toString(), L("Терм"));
+    const std::optional<Id> wardrobe = m_window->document()->model().termId(L("Шкаф-Платяной"));
+    QVERIFY(wardrobe);
+    QVERIFY(terms->indexesOf(*wardrobe).isEmpty());
+    QVERIFY(terms->canFetchMore(terms->indexesOf(*m_window->document()->model().termId(
+                                                     L("Элемент-среды")))
+                                    .value(0)));
+    // Counts are shown, and Type- and Constant-terms are told apart.
+    const QModelIndex root = terms->index(0, 0);
+    QVERIFY(root.data().toString().startsWith(L("Терм (")));
+    QVERIFY(root.data(TermTreeModel::IsTypeRole).toBool());
+}
+
+void TestMainWindow::termWithTwoParentsAppearsTwice()
+{
+    QVERIFY(m_window->loadFile(m_modelPath).ok());
+    TermTreeModel *terms = m_window->navigator()->termModel();
+    QAbstractItemModelTester tester(terms, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    const QStringList all = names(terms, true);
+    // Черный это Цвет, Значение: one term, two places in the tree.
+    QCOMPARE(all.count(L("Черный")), 2);
+    QCOMPARE(all.count(L("4-метра")), 2);
+    QCOMPARE(all.count(L("Шкаф-Платяной")), 1);
+    const std::optional<Id> black = m_window->document()->model().termId(L("Черный"));
+    QVERIFY(black);
+    QStringList parents;
+    for (const QModelIndex &i : terms->indexesOf(*black)) {
+        parents << i.parent().data(ElementNameRole).toString();
+        QVERIFY(!i.data(TermTreeModel::IsTypeRole).toBool());
+        QCOMPARE(i.data(), QVariant(L("Черный"))); // a constant: no count
+    }
+    parents.sort();
+    QCOMPARE(parents, (QStringList{L("Значение"), L("Цвет")}));
+}
+
+void TestMainWindow::filterIgnoresCase()
+{
+    QVERIFY(m_window->loadFile(m_modelPath).ok());
+    NavigatorPage *page = m_window->navigator()->page(Navigator::Terms);
+    QAbstractItemModelTester tester(page->proxy(),
+                                    QAbstractItemModelTester::FailureReportingMode::QtTest);
+    // The filter reads the paths to its matches: Шкаф-Платяной is three levels below
+    // anything read when the model opened.
+    page->filterEdit()->setText(L("шкаф"));
+    page->applyFilter();
+    const QStringList shown = names(page->proxy());
+    QVERIFY2(shown.contains(L("Шкаф-Платяной")), qPrintable(shown.join(QLatin1Char(' '))));
+    QVERIFY(shown.contains(L("Шкаф")));
+    QVERIFY(shown.contains(L("Мебель"))); // a parent of a match stays
+    QVERIFY(!shown.contains(L("Стол")));
+    QVERIFY(page->view()->isExpanded(findName(page->proxy(), L("Мебель"))));
+
+    // Upper case typed, lower case in the model; Latin and Cyrillic in one name.
+    page->filterEdit()->setText(L("ОБЪЕКТ-z"));
+    page->applyFilter();
+    QVERIFY(names(page->proxy()).contains(L("Объект-Z")));
+
+    page->filterEdit()->clear();
+    page->applyFilter();
+    QCOMPARE(page->proxy()->rowCount(), 1);
+}
+
+void TestMainWindow::everyModelPassesTester()
+{
+    QVERIFY(m_window->loadFile(m_modelPath).ok());
+    Navigator *nav = m_window->navigator();
+    std::vector<std::unique_ptr<QAbstractItemModelTester>> testers;
+    auto test = [&](QAbstractItemModel *m) {
+        QVERIFY(m);
+        testers.push_back(std::make_unique<QAbstractItemModelTester>(
+            m, QAbstractItemModelTester::FailureReportingMode::QtTest));
+    };
+    for (int p = 0; p < Navigator::PageCount; ++p) {
+        test(nav->model(Navigator::Page(p)));
+        test(nav->page(Navigator::Page(p))->proxy());
+    }
+    test(m_window->detailsView()->propsModel());
+    test(m_window->detailsView()->propsTable()->model());
+    // Exercise them: read everything, filter, select a group.
+    for (int p = 0; p < Navigator::PageCount; ++p) {
+        NavigatorPage *page = nav->page(Navigator::Page(p));
+        names(page->proxy(), true);
+        page->filterEdit()->setText(L("а"));
+        page->applyFilter();
+        names(page->proxy(), true);
+        page->filterEdit()->clear();
+        page->applyFilter();
+    }
+    select(Navigator::Groups, L("Стационарная-модель"));
+    QVERIFY(m_window->detailsView()->propsModel()->rowCount() > 0);
+    m_window->detailsView()->propsTable()->sortByColumn(GroupPropsModel::ValidityColumn,
+                                                         Qt::DescendingOrder);
+}
+
+void TestMainWindow::selectionShowsNotation()
+{
+    QVERIFY(m_window->loadFile(m_modelPath).ok());
+    QPlainTextEdit *text = m_window->detailsView()->textEdit();
+    QVERIFY(text->isReadOnly());
+    QVERIFY(text->font().fixedPitch() || QFontInfo(text->font()).fixedPitch());
+
+    select(Navigator::Rules, L("Движение-РБ-из_в_через_"));
+    QVERIFY(m_window->detailsView()->isVisible());
+    const QString rule = text->toPlainText();
+    QVERIFY2(rule.startsWith(L("Действие: Движение-РБ-из_в_через_\n(Параметры: ")),
+             qPrintable(rule));
+    QVERIFY(rule.contains(L("(Эффект+: РБ-НАХОДИТСЯ-В_(Помещение ?y))")));
+
+    select(Navigator::Terms, L("Терм"));
+    m_window->navigator()->page(Navigator::Terms)->filterEdit()->setText(L("Шкаф-Платяной"));
+    m_window->navigator()->page(Navigator::Terms)->applyFilter();
+    select(Navigator::Terms, L("Шкаф-Платяной"));
+    const QString term = text->toPlainText();
+    QVERIFY2(term.contains(L("Шкаф-Платяной это Шкаф")), qPrintable(term));
+    QVERIFY(term.contains(QStringLiteral("Superclasses (1):")));
+    QVERIFY(term.contains(QStringLiteral("Subclasses: —")));
+    QVERIFY(term.contains(L("ЭТО(Шкаф-Платяной, Шкаф)")));
+
+    select(Navigator::Predicates, L("_НАХОДИТСЯ-В_"));
+    QVERIFY(text->toPlainText().contains(
+        L("Позиция _НАХОДИТСЯ-В_(Элемент-среды, Помещение) \"§5.2, §6")));
+
+    select(Navigator::Scripts, L("Движение-в-Комната-В-до-Объект-Z"));
+    QVERIFY(text->toPlainText().startsWith(L("План: Движение-в-Комната-В-до-Объект-Z")));
+
+    // Selecting nothing shows the summary again.
+    m_window->navigator()->page(Navigator::Scripts)->clearSelection();
+    QVERIFY(m_window->summaryView()->isVisible());
+}
+
+void TestMainWindow::groupShowsPropsTable()
+{
+    QVERIFY(m_window->loadFile(m_modelPath).ok());
+    select(Navigator::Groups, L("Стационарная-модель"));
+    QTableView *table = m_window->detailsView()->propsTable();
+    QVERIFY(table->isVisible());
+    const std::optional<Id> g = m_window->document()->model().groupId(L("Стационарная-модель"));
+    QVERIFY(g);
+    QCOMPARE(table->model()->rowCount(),
+             int(m_window->document()->model().memberships(*g).size()));
+    QCOMPARE(table->model()->columnCount(), int(GroupPropsModel::ColumnCount));
+    QVERIFY(m_window->detailsView()->textEdit()->toPlainText().startsWith(
+        L("Группа: Стационарная-модель")));
+}
+
+void TestMainWindow::notAModelIsAnError()
+{
+    QVERIFY(m_window->loadFile(m_modelPath).ok());
+    const QString bogus = m_dir.filePath(QStringLiteral("notes.db"));
+    {
+        QFile f(bogus);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("Термы:\n  Шкаф\n");
+    }
+    QString shown;
+    QTimer closer;
+    closer.setInterval(20);
+    connect(&closer, &QTimer::timeout, this, [&] {
+        auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+        if (!box)
+            return;
+        shown = box->text() + QLatin1Char('\n') + box->informativeText();
+        box->accept();
+        closer.stop();
+    });
+    closer.start();
+    QVERIFY(!m_window->openFile(bogus));
+    QVERIFY2(shown.contains(QStringLiteral("not an SQLite database")), qPrintable(shown));
+    // The model that was open stays open.
+    QVERIFY(m_window->document());
+    QCOMPARE(m_window->document()->path(), m_modelPath);
+
+    const Status missing = m_window->loadFile(m_dir.filePath(QStringLiteral("missing.db")));
+    QVERIFY(!missing.ok());
+    QVERIFY(missing.error().contains(QStringLiteral("no such file")));
+}
+
+void TestMainWindow::dropOpensModel()
+{
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(m_modelPath)});
+    const QPoint at(640, 400);
+    QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(m_window.get(), &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(m_window.get(), &drop);
+    QTRY_VERIFY(m_window->document());
+    QCOMPARE(m_window->document()->path(), m_modelPath);
+
+    QMimeData text;
+    text.setUrls({QUrl::fromLocalFile(m_dir.filePath(QStringLiteral("notes.txt")))});
+    QDragEnterEvent refused(at, Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+    refused.ignore();
+    QApplication::sendEvent(m_window.get(), &refused);
+    QVERIFY(!refused.isAccepted());
+}
+
+void TestMainWindow::settingsPersist()
+{
+    QVERIFY(m_window->loadFile(m_modelPath).ok());
+    m_window->resize(1100, 700);
+    QVERIFY(m_window->close());
+    m_window = std::make_unique<MainWindow>();
+    QCOMPARE(m_window->size(), QSize(1100, 700));
+    QVERIFY(m_window->recentFiles().contains(QFileInfo(m_modelPath).canonicalFilePath()));
+    QVERIFY(m_window->openLastFile());
+    QCOMPARE(m_window->document()->path(), m_modelPath);
+}
+
+void TestMainWindow::screenshots()
+{
+    const QString dir = QStringLiteral(SEMA_SCREENSHOT_DIR);
+    auto shoot = [&](MainWindow &w, const QString &name) {
+        w.resize(1280, 800);
+        QApplication::processEvents();
+        const QString file = dir + QLatin1Char('/') + name;
+        QVERIFY2(w.grab().save(file), qPrintable(file));
+        qInfo("screenshot: %s", qPrintable(file));
+    };
+
+    m_window->resize(1280, 800);
+    QVERIFY(m_window->loadFile(m_modelPath).ok());
+    shoot(*m_window, QStringLiteral("mainwindow_summary.png"));
+    select(Navigator::Rules, L("Движение-РБ-из_в_через_"));
+    shoot(*m_window, QStringLiteral("mainwindow.png"));
+
+    // The same window in Russian, when the translations are built.
+    QTranslator ru;
+    if (!ru.load(QStringLiteral(SEMA_QM_DIR "/sema_ru.qm")))
+        QSKIP("sema_ru.qm is not built");
+    QApplication::installTranslator(&ru);
+    m_window = std::make_unique<MainWindow>();
+    m_window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QVERIFY(m_window->loadFile(m_modelPath).ok());
+    m_window->navigator()->page(Navigator::Terms)->filterEdit()->setText(L("шкаф"));
+    m_window->navigator()->page(Navigator::Terms)->applyFilter();
+    select(Navigator::Terms, L("Шкаф"));
+    QVERIFY(m_window->detailsView()->textEdit()->toPlainText().contains(L("Подклассы")));
+    shoot(*m_window, QStringLiteral("mainwindow_ru.png"));
+    select(Navigator::Groups, L("Стационарная-модель"));
+    shoot(*m_window, QStringLiteral("mainwindow_ru_group.png"));
+    m_window.reset();
+    QApplication::removeTranslator(&ru);
+}
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_mainwindow.moc"
