@@ -52,7 +52,8 @@ const char *usageText =
     "  load   MODEL.db FILE.txt        add a text-notation file to a model (all or nothing)\n"
     "  dump   MODEL.db [--lang en]     the whole model in text notation, to stdout\n"
     "  stats  MODEL.db                 counts of the model's elements\n"
-    "  export MODEL.db --robot OUT.db  the database for the robot (live rows, TermTypes recomputed)\n"
+    "  export MODEL.db --robot OUT.db  the database for the robot (live rows, TermTypes "
+    "recomputed)\n"
     "  export MODEL.db --text FILE     the model in text notation, to a file\n"
     "\n"
     "Exit codes: 0 success, 1 errors in the input, 2 bad usage or a file that is not a model.\n";
@@ -118,7 +119,7 @@ int cmdDump(const QStringList &args, const QString &lang)
         return fail(Usage, db.error());
     Model model(*db.value(), userName());
     out() << notation::Printer(model, lang == QLatin1String("en") ? notation::Language::English
-                                                                 : notation::Language::Russian)
+                                                                  : notation::Language::Russian)
                  .model();
     out().flush();
     return Ok;
@@ -152,19 +153,23 @@ int cmdStats(const QStringList &args)
 int cmdExport(const QStringList &args, const QCommandLineParser &p)
 {
     if (args.size() != 1)
-        return fail(Usage, QStringLiteral("export takes one model: MODEL.db (--robot OUT.db | --text FILE)"));
+        return fail(Usage, QStringLiteral(
+                               "export takes one model: MODEL.db (--robot OUT.db | --text FILE)"));
     const bool robot = p.isSet(QStringLiteral("robot")), text = p.isSet(QStringLiteral("text"));
     if (robot == text)
-        return fail(Usage, QStringLiteral("export needs exactly one of --robot OUT.db or --text FILE"));
+        return fail(Usage,
+                    QStringLiteral("export needs exactly one of --robot OUT.db or --text FILE"));
     auto db = openForReading(args[0]);
     if (!db)
         return fail(Usage, db.error());
     Model model(*db.value(), userName());
     if (text) {
         const QString target = p.value(QStringLiteral("text"));
-        if (QFileInfo(target).exists()
-            && QFileInfo(target).canonicalFilePath() == QFileInfo(args[0]).canonicalFilePath())
-            return fail(Usage, QStringLiteral("%1: is the model being exported; choose another file").arg(target));
+        if (QFileInfo(target).exists() &&
+            QFileInfo(target).canonicalFilePath() == QFileInfo(args[0]).canonicalFilePath())
+            return fail(
+                Usage,
+                QStringLiteral("%1: is the model being exported; choose another file").arg(target));
         if (Status s = writeTextFile(target, notation::Printer(model).model()); !s)
             return fail(Usage, s.error());
         return Ok;
@@ -201,11 +206,14 @@ int main(int argc, char **argv)
     p.setApplicationDescription(QString::fromUtf8(usageText));
     p.addHelpOption();
     p.addVersionOption();
-    p.addPositionalArgument(QStringLiteral("command"), QStringLiteral("init, load, dump, stats, export"));
-    p.addOption({QStringLiteral("robot"), QStringLiteral("Export the robot database to FILE."), QStringLiteral("FILE")});
-    p.addOption({QStringLiteral("text"), QStringLiteral("Export the text notation to FILE."), QStringLiteral("FILE")});
-    p.addOption({QStringLiteral("lang"), QStringLiteral("Keywords of dump: ru (default) or en."), QStringLiteral("LANG"),
-                 QStringLiteral("ru")});
+    p.addPositionalArgument(QStringLiteral("command"),
+                            QStringLiteral("init, load, dump, stats, export"));
+    p.addOption({QStringLiteral("robot"), QStringLiteral("Export the robot database to FILE."),
+                 QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("text"), QStringLiteral("Export the text notation to FILE."),
+                 QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("lang"), QStringLiteral("Keywords of dump: ru (default) or en."),
+                 QStringLiteral("LANG"), QStringLiteral("ru")});
     if (!p.parse(QCoreApplication::arguments()))
         return fail(Usage, p.errorText());
     if (p.isSet(QStringLiteral("help"))) {
@@ -235,5 +243,8 @@ int main(int argc, char **argv)
         return cmdStats(args);
     if (command == QLatin1String("export"))
         return cmdExport(args, p);
-    return fail(Usage, QStringLiteral("unknown command '%1' (expected init, load, dump, stats or export; see --help)").arg(command));
+    return fail(Usage,
+                QStringLiteral(
+                    "unknown command '%1' (expected init, load, dump, stats or export; see --help)")
+                    .arg(command));
 }
