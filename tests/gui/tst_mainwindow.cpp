@@ -5,16 +5,16 @@
 #include "document.h"
 #include "grouppropsmodel.h"
 #include "mainwindow.h"
+#include "model/model.h"
 #include "navigator.h"
 #include "navigatorpage.h"
+#include "notation/loader.h"
+#include "store/database.h"
 #include "summaryview.h"
 #include "termtreemodel.h"
 
-#include "model/model.h"
-#include "notation/loader.h"
-#include "store/database.h"
-
 #include <QAbstractItemModelTester>
+#include <QAction>
 #include <QApplication>
 #include <QLineEdit>
 #include <QMessageBox>
@@ -22,6 +22,9 @@
 #include <QPlainTextEdit>
 #include <QSettings>
 #include <QSortFilterProxyModel>
+#include <QSqlDatabase>
+#include <QSqlError>
+#include <QSqlQuery>
 #include <QStandardPaths>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -45,8 +48,10 @@ QString L(const char *s)
 }
 
 // Every row of a model, depth first, reading lazy children as it goes.
-void visit(QAbstractItemModel *m, const QModelIndex &parent,
-           const std::function<void(const QModelIndex &)> &f, bool fetch)
+void visit(QAbstractItemModel *m,
+           const QModelIndex &parent,
+           const std::function<void(const QModelIndex &)> &f,
+           bool fetch)
 {
     if (fetch && m->canFetchMore(parent))
         m->fetchMore(parent);
@@ -98,8 +103,10 @@ private Q_SLOTS:
     void selectionShowsNotation();
     void groupShowsPropsTable();
     void notAModelIsAnError();
+    void opensPaperSchemaFile();
     void dropOpensModel();
     void settingsPersist();
+    void englishNotation();
     void screenshots();
 
 private:
@@ -124,9 +131,9 @@ void TestMainWindow::initTestCase()
     QVERIFY2(db.ok(), qPrintable(db.error()));
     Model model(*db.value(), QStringLiteral("test"));
     const QString data = QStringLiteral(SEMA_PAPER_DATA_DIR);
-    for (const char *file : {"vocabulary.txt", "classification.txt", "facts.txt",
-                             "inheritance_type.txt", "action_door_to_position.txt",
-                             "event_door_closed.txt", "plan_room_a_to_b.txt"}) {
+    for (const char *file :
+         {"vocabulary.txt", "classification.txt", "facts.txt", "inheritance_type.txt",
+          "action_door_to_position.txt", "event_door_closed.txt", "plan_room_a_to_b.txt"}) {
         Result<notation::LoadReport> r =
             notation::loadFile(model, data + QLatin1Char('/') + QLatin1String(file));
         QVERIFY2(r.ok(), qPrintable(r.error()));
@@ -180,15 +187,20 @@ void TestMainWindow::termTreeIsLazy()
     // The root Терм is the only top-level term of a Sema model; it is open, so its
     // children are read, but nothing deeper is until it is expanded.
     QCOMPARE(terms->rowCount(), 1);
-    QCOMPARE(terms->index(0, 0).data(ElementNameRole).toString(), L("Терм"));
-    const std::optional<Id> wardrobe = m_window->document()->model().termId(L("Шкаф-Платяной"));
+    const QModelIndex root = terms->index(0, 0);
+    QCOMPARE(root.data(ElementNameRole).toString(), L("Терм"));
+    if (terms->canFetchMore(root))
+        terms->fetchMore(root);
+    const Model &model = m_window->document()->model();
+    const std::optional<Id> wardrobe = model.termId(L("Шкаф-Платяной"));
     QVERIFY(wardrobe);
     QVERIFY(terms->indexesOf(*wardrobe).isEmpty());
-    QVERIFY(terms->canFetchMore(terms->indexesOf(*m_window->document()->model().termId(
-                                                     L("Элемент-среды")))
-                                    .value(0)));
+    const QModelIndexList environment = terms->indexesOf(*model.termId(L("Элемент-среды")));
+    QCOMPARE(environment.size(), 1);
+    QVERIFY(terms->hasChildren(environment.first()));
+    QVERIFY(terms->canFetchMore(environment.first()));
+    QCOMPARE(terms->rowCount(environment.first()), 0);
     // Counts are shown, and Type- and Constant-terms are told apart.
-    const QModelIndex root = terms->index(0, 0);
     QVERIFY(root.data().toString().startsWith(L("Терм (")));
     QVERIFY(root.data(TermTreeModel::IsTypeRole).toBool());
 }
@@ -202,7 +214,10 @@ void TestMainWindow::termWithTwoParentsAppearsTwice()
     // Черный это Цвет, Значение: one term, two places in the tree.
     QCOMPARE(all.count(L("Черный")), 2);
     QCOMPARE(all.count(L("4-метра")), 2);
-    QCOMPARE(all.count(L("Шкаф-Платяной")), 1);
+    // Мебель это Препятствие (vocabulary) and Мебель это Терм (classification.txt):
+    // everything below Мебель is shown under both.
+    QCOMPARE(all.count(L("Мебель")), 2);
+    QCOMPARE(all.count(L("Шкаф-Платяной")), 2);
     const std::optional<Id> black = m_window->document()->model().termId(L("Черный"));
     QVERIFY(black);
     QStringList parents;
@@ -271,7 +286,7 @@ void TestMainWindow::everyModelPassesTester()
     select(Navigator::Groups, L("Стационарная-модель"));
     QVERIFY(m_window->detailsView()->propsModel()->rowCount() > 0);
     m_window->detailsView()->propsTable()->sortByColumn(GroupPropsModel::ValidityColumn,
-                                                         Qt::DescendingOrder);
+                                                        Qt::DescendingOrder);
 }
 
 void TestMainWindow::selectionShowsNotation()
@@ -318,8 +333,7 @@ void TestMainWindow::groupShowsPropsTable()
     QVERIFY(table->isVisible());
     const std::optional<Id> g = m_window->document()->model().groupId(L("Стационарная-модель"));
     QVERIFY(g);
-    QCOMPARE(table->model()->rowCount(),
-             int(m_window->document()->model().memberships(*g).size()));
+    QCOMPARE(table->model()->rowCount(), int(m_window->document()->model().memberships(*g).size()));
     QCOMPARE(table->model()->columnCount(), int(GroupPropsModel::ColumnCount));
     QVERIFY(m_window->detailsView()->textEdit()->toPlainText().startsWith(
         L("Группа: Стационарная-модель")));
@@ -357,6 +371,62 @@ void TestMainWindow::notAModelIsAnError()
     QVERIFY(missing.error().contains(QStringLiteral("no such file")));
 }
 
+void TestMainWindow::opensPaperSchemaFile()
+{
+    // A file in the paper's schema from another tool: no audit columns, no group
+    // names, no scripts, and the root term is not ID 1.
+    const QString path = m_dir.filePath(QStringLiteral("robot.db"));
+    {
+        QSqlDatabase db =
+            QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("paper"));
+        db.setDatabaseName(path);
+        QVERIFY(db.open());
+        const char *statements[] = {
+            "CREATE TABLE Terms (ID INTEGER, Name TEXT, \"Desc\" TEXT)",
+            "CREATE TABLE TermTypes (TermTypeID INTEGER, TermID INTEGER)",
+            "CREATE TABLE PredicateTypes (ID INTEGER, Name TEXT)",
+            "CREATE TABLE Predicates (ID INTEGER, Name TEXT, \"Desc\" TEXT, TypeID INTEGER, "
+            "TermCount INTEGER)",
+            "CREATE TABLE PredicateTerms (PredicateID INTEGER, TermNo INTEGER, TermID INTEGER)",
+            "CREATE TABLE Props (ID INTEGER, PredicateID INTEGER, TermNo INTEGER, TermID INTEGER)",
+            "CREATE TABLE PropGroups (GroupID INTEGER, PropID INTEGER, PropValidity INTEGER)",
+            "INSERT INTO PredicateTypes VALUES (2, 'Классификация'), (4, 'Позиция')",
+            "INSERT INTO Terms VALUES (10, 'Терм', ''), (11, 'Мебель', ''), (12, 'Шкаф', ''), "
+            "(14, 'Кабинет', ''), (15, 'Помещение', ''), (16, 'Сам-по-себе', '')",
+            "INSERT INTO Predicates VALUES (20, 'ЭТО', '', 2, 2), (21, '_НАХОДИТСЯ-В_', '', 4, 2)",
+            "INSERT INTO PredicateTerms VALUES (20, 1, 10), (20, 2, 10), (21, 1, 11), (21, 2, 15)",
+            "INSERT INTO Props VALUES (30, 20, 1, 11), (30, 20, 2, 10), (31, 20, 1, 12), "
+            "(31, 20, 2, 11), (33, 20, 1, 15), (33, 20, 2, 10), (34, 20, 1, 14), (34, 20, 2, 15), "
+            "(35, 21, 1, 12), (35, 21, 2, 14)",
+            "INSERT INTO TermTypes VALUES (10, 11), (10, 12), (11, 12), (10, 15), (10, 14), (15, "
+            "14)",
+            "INSERT INTO PropGroups VALUES (7, 35, 60)",
+        };
+        for (const char *sql : statements) {
+            QSqlQuery q(db);
+            QVERIFY2(q.exec(QString::fromUtf8(sql)), qPrintable(q.lastError().text()));
+        }
+        db.close();
+    }
+    QSqlDatabase::removeDatabase(QStringLiteral("paper"));
+
+    const Status s = m_window->loadFile(path);
+    QVERIFY2(s.ok(), qPrintable(s.error()));
+    Navigator *nav = m_window->navigator();
+    QAbstractItemModelTester tester(nav->termModel(),
+                                    QAbstractItemModelTester::FailureReportingMode::QtTest);
+    // Two roots: the classification's Терм and a term nobody classified.
+    QCOMPARE(nav->termModel()->rowCount(), 2);
+    const QStringList all = names(nav->termModel(), true);
+    QVERIFY(all.contains(L("Шкаф")));
+    QVERIFY(all.contains(L("Сам-по-себе")));
+    for (int p = 0; p < Navigator::PageCount; ++p)
+        QVERIFY(nav->model(Navigator::Page(p)));
+    select(Navigator::Groups, QStringLiteral("7")); // a group with no name is named by its ID
+    QCOMPARE(m_window->detailsView()->propsModel()->rowCount(), 1);
+    QVERIFY(m_window->summaryView()->isHidden());
+}
+
 void TestMainWindow::dropOpensModel()
 {
     QMimeData mime;
@@ -388,6 +458,20 @@ void TestMainWindow::settingsPersist()
     QVERIFY(m_window->recentFiles().contains(QFileInfo(m_modelPath).canonicalFilePath()));
     QVERIFY(m_window->openLastFile());
     QCOMPARE(m_window->document()->path(), m_modelPath);
+}
+
+void TestMainWindow::englishNotation()
+{
+    QVERIFY(m_window->loadFile(m_modelPath).ok());
+    select(Navigator::Rules, L("Движение-РБ-из_в_через_"));
+    auto *english = m_window->findChild<QAction *>(QStringLiteral("englishNotationAction"));
+    QVERIFY(english);
+    english->setChecked(true);
+    QPlainTextEdit *text = m_window->detailsView()->textEdit();
+    QVERIFY2(text->toPlainText().startsWith(L("Action: Движение-РБ-из_в_через_\n(Parameters: ")),
+             qPrintable(text->toPlainText()));
+    english->setChecked(false);
+    QVERIFY(text->toPlainText().startsWith(L("Действие: ")));
 }
 
 void TestMainWindow::screenshots()
@@ -422,6 +506,7 @@ void TestMainWindow::screenshots()
     QVERIFY(m_window->detailsView()->textEdit()->toPlainText().contains(L("Подклассы")));
     shoot(*m_window, QStringLiteral("mainwindow_ru.png"));
     select(Navigator::Groups, L("Стационарная-модель"));
+    QVERIFY(m_window->detailsView()->propsTable()->isVisible());
     shoot(*m_window, QStringLiteral("mainwindow_ru_group.png"));
     m_window.reset();
     QApplication::removeTranslator(&ru);

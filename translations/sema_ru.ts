@@ -1,0 +1,1007 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ru_RU" sourcelanguage="en_US">
+<context>
+    <name>Document</name>
+    <message>
+        <source>Sema model</source>
+        <translation>модель Sema</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s robot schema (from another tool, or an older Sema)</source>
+        <translation>схема робота из статьи (файл другой программы или старой версии Sema)</translation>
+    </message>
+</context>
+<context>
+    <name>ElementText</name>
+    <message numerus="yes">
+        <source>and %n more</source>
+        <translation>
+            <numerusform>и ещё %n</numerusform>
+            <numerusform>и ещё %n</numerusform>
+            <numerusform>и ещё %n</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>in no group</source>
+        <translation>вне групп</translation>
+    </message>
+    <message>
+        <source>(this element is no longer in the model)</source>
+        <translation>(этого элемента больше нет в модели)</translation>
+    </message>
+    <message>
+        <source>Superclasses</source>
+        <translation>Надклассы</translation>
+    </message>
+    <message>
+        <source>Subclasses</source>
+        <translation>Подклассы</translation>
+    </message>
+    <message>
+        <source>All types it fits (TermTypes)</source>
+        <translation>Все его типы (TermTypes)</translation>
+    </message>
+    <message>
+        <source>Props it takes part in</source>
+        <translation>Высказывания с его участием</translation>
+    </message>
+    <message>
+        <source>Props</source>
+        <translation>Высказывания</translation>
+    </message>
+    <message>
+        <source>ID %1</source>
+        <translation>ID %1</translation>
+    </message>
+    <message>
+        <source>Type-term</source>
+        <translation>Терм-Тип</translation>
+    </message>
+    <message>
+        <source>Constant-term</source>
+        <translation>Терм-Константа</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n subclass(es)</source>
+        <translation>
+            <numerusform>%n подкласс</numerusform>
+            <numerusform>%n подкласса</numerusform>
+            <numerusform>%n подклассов</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Predicate</source>
+        <translation>Предикат</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n slot(s)</source>
+        <translation>
+            <numerusform>%n слот</numerusform>
+            <numerusform>%n слота</numerusform>
+            <numerusform>%n слотов</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Group of props</source>
+        <translation>Группа высказываний</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n prop(s)</source>
+        <translation>
+            <numerusform>%n высказывание</numerusform>
+            <numerusform>%n высказывания</numerusform>
+            <numerusform>%n высказываний</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Logic rule</source>
+        <translation>Правило логики</translation>
+    </message>
+    <message>
+        <source>Event rule</source>
+        <translation>Событие</translation>
+    </message>
+    <message>
+        <source>Action rule</source>
+        <translation>Действие</translation>
+    </message>
+    <message>
+        <source>Reflex (an action with no effects)</source>
+        <translation>Рефлекс (действие без эффектов)</translation>
+    </message>
+    <message>
+        <source>threshold %1</source>
+        <translation>порог %1</translation>
+    </message>
+    <message>
+        <source>probability %1</source>
+        <translation>вероятность %1</translation>
+    </message>
+    <message>
+        <source>Script (stored plan)</source>
+        <translation>Сценарий (сохранённый план)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n step(s)</source>
+        <translation>
+            <numerusform>%n шаг</numerusform>
+            <numerusform>%n шага</numerusform>
+            <numerusform>%n шагов</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Task</source>
+        <translation>Задача</translation>
+    </message>
+    <message>
+        <source>expects a plan</source>
+        <translation>ожидается план</translation>
+    </message>
+    <message>
+        <source>expects no plan</source>
+        <translation>ожидается, что плана нет</translation>
+    </message>
+</context>
+<context>
+    <name>Model</name>
+    <message>
+        <source>the description of %1 &apos;%2&apos; has %3 characters (at most %4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of &apos;%2&apos; is %3 (expected 0..100)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no %1 with ID %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no deleted %1 with ID %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete %1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Restore %1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a %1 named &apos;%2&apos; already exists (ID %3); rename it first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicate</source>
+        <translation type="unfinished">Предикат</translation>
+    </message>
+    <message>
+        <source>predicate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicate &apos;%1&apos; has unknown type %2 (expected one of the PredicateTypes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicate &apos;%1&apos; has no slots (expected at least one term)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slot %1 of predicate &apos;%2&apos; names no term (ID %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classification predicate &apos;%1&apos; has %2 slots (expected 2: subclass, superclass)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a predicate named &apos;%1&apos; already exists (ID %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create predicate %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no predicate with ID %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change predicate %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>predicate &apos;%1&apos; has %n props; its classification type cannot change while it has props</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 has %2 terms; the predicate would have %3 slots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: &apos;%2&apos; would not fit slot %3 (%4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicate %1 is used by rule %2; remove that use first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicate %1 still has props; delete them first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 takes %2 terms, not %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slot %1 of %2 names no term (ID %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: &apos;%2&apos; does not fit slot %3 (expected %4 or a term below it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 already exists (prop %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no prop with ID %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change %1 to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is used by %2; remove that use first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no deleted prop with ID %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Restore %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create group %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a group named &apos;%1&apos; already exists (ID %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no group with ID %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change group %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>group %1 is the context of task %2; remove that use first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>validity %1 is out of range (expected 0..100)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set validity of %1 in %2 to %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove %1 from %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not in group %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule &apos;%1&apos; has unknown type %2 (expected Логика, Действие or Событие)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the probability</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>parameter %1 of rule &apos;%2&apos; names no term (ID %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule &apos;%1&apos; declares parameter %2 twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule &apos;%1&apos; names no predicate (ID %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule &apos;%1&apos;: %2 takes %3 terms, not %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule &apos;%1&apos;: %2 names no term (ID %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule &apos;%1&apos;: a variable of %2 has no name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a rule named &apos;%1&apos; already exists (ID %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create rule %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no rule with ID %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change rule %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule %1 is a step of script %2; remove that step first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script &apos;%1&apos;, step %2: no prop with ID %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script &apos;%1&apos;, step %2: %3 is listed twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script &apos;%1&apos;, step %2: no script with ID %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script &apos;%1&apos;, step %2: no rule with ID %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script &apos;%1&apos;, step %2: no term with ID %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a script named &apos;%1&apos; already exists (ID %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create script %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no script with ID %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change script %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script %1 is a step of script %2; remove that step first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Task</source>
+        <translation type="unfinished">Задача</translation>
+    </message>
+    <message>
+        <source>task</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>task &apos;%1&apos;: no group with ID %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>task &apos;%1&apos;: no prop with ID %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the minimum validity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the minimum success rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>task &apos;%1&apos;: at most %2 steps (expected 0 or more)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>task &apos;%1&apos;: %2 runs (expected 1 or more)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a task named &apos;%1&apos; already exists (ID %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create task %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no task with ID %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change task %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the model is open read-only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a database in the paper&apos;s schema from another tool; save it as a Sema model before editing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot read table %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 name is empty (expected a name such as Шкаф-Платяной)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 name &apos;%2&apos; contains a line break</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation type="unfinished">Терм</translation>
+    </message>
+    <message>
+        <source>the description of term &apos;%1&apos; has %2 characters (at most %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a term named &apos;%1&apos; already exists (ID %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create term %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no term with ID %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename term %1 to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Describe term %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicate %1 (slot %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script %1 (step %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>task %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source> and %n more</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is the root of the classification and cannot be deleted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete term %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>term &apos;%1&apos; is used by %2; remove those uses first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>term &apos;%1&apos; appears in %2, used by %3; remove those uses first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no deleted term with ID %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Restore term %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a term named &apos;%1&apos; already exists (ID %2); rename it first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the model has no classification predicate (such as ЭТО)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add superclass %1 → %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no such terms: %1, %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove superclass %1 → %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is used by %2; remove those uses first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a direct superclass of &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; это &apos;%2&apos; would make a classification cycle: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classification cycle: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>The editor of the RB-2 robot&apos;s semantic model.</source>
+        <translation>Редактор семантической модели робота РБ-2.</translation>
+    </message>
+    <message>
+        <source>The model file to open.</source>
+        <translation>Файл модели, который нужно открыть.</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::GroupPropsModel</name>
+    <message>
+        <source>fact</source>
+        <translation>факт</translation>
+    </message>
+    <message>
+        <source>false</source>
+        <translation>ложно</translation>
+    </message>
+    <message>
+        <source>assumption</source>
+        <translation>предположение</translation>
+    </message>
+    <message>
+        <source>Prop</source>
+        <translation>Высказывание</translation>
+    </message>
+    <message>
+        <source>Validity</source>
+        <translation>Достоверность</translation>
+    </message>
+    <message>
+        <source>Meaning</source>
+        <translation>Смысл</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::MainWindow</name>
+    <message>
+        <source>Navigator</source>
+        <translation>Навигатор</translation>
+    </message>
+    <message>
+        <source>Read-only</source>
+        <translation>Только чтение</translation>
+    </message>
+    <message>
+        <source>This version of Sema shows a model without changing it; editing comes in a later version.</source>
+        <translation>Эта версия Sema показывает модель, не изменяя её; редактирование появится в следующей версии.</translation>
+    </message>
+    <message>
+        <source>Open a model with File ▸ Open… or drop a .db file here.</source>
+        <translation>Откройте модель: Файл ▸ Открыть… или перетащите сюда файл .db.</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Открыть…</translation>
+    </message>
+    <message>
+        <source>Open a model file</source>
+        <translation>Открыть файл модели</translation>
+    </message>
+    <message>
+        <source>&amp;Close Model</source>
+        <translation>&amp;Закрыть модель</translation>
+    </message>
+    <message>
+        <source>Close the open model</source>
+        <translation>Закрыть открытую модель</translation>
+    </message>
+    <message>
+        <source>&amp;Reload</source>
+        <translation>Пере&amp;читать</translation>
+    </message>
+    <message>
+        <source>Read the model file again (after sema-cli changed it)</source>
+        <translation>Прочитать файл модели заново (после изменений через sema-cli)</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Выход</translation>
+    </message>
+    <message>
+        <source>Quit Sema</source>
+        <translation>Выйти из Sema</translation>
+    </message>
+    <message>
+        <source>&amp;Clear Recent Files</source>
+        <translation>О&amp;чистить список</translation>
+    </message>
+    <message>
+        <source>&amp;English Notation Keywords</source>
+        <translation>&amp;Английские ключевые слова нотации</translation>
+    </message>
+    <message>
+        <source>Print the notation with English keywords (Action:, Precondition:) instead of the paper&apos;s Russian ones</source>
+        <translation>Печатать нотацию с английскими ключевыми словами (Action:, Precondition:) вместо русских, как в статье</translation>
+    </message>
+    <message>
+        <source>&amp;About Sema</source>
+        <translation>&amp;О программе Sema</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>О &amp;Qt</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Файл</translation>
+    </message>
+    <message>
+        <source>Recent &amp;Files</source>
+        <translation>&amp;Недавние файлы</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Вид</translation>
+    </message>
+    <message>
+        <source>&amp;Navigator</source>
+        <translation>&amp;Навигатор</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Справка</translation>
+    </message>
+    <message>
+        <source>Main Toolbar</source>
+        <translation>Основная панель</translation>
+    </message>
+    <message>
+        <source>No Recent Files</source>
+        <translation>Нет недавних файлов</translation>
+    </message>
+    <message>
+        <source>Opened %1 read-only.</source>
+        <translation>Файл %1 открыт только для чтения.</translation>
+    </message>
+    <message>
+        <source>Cannot Open Model</source>
+        <translation>Не удалось открыть модель</translation>
+    </message>
+    <message>
+        <source>“%1” could not be opened as a model.</source>
+        <translation>Файл «%1» не удалось открыть как модель.</translation>
+    </message>
+    <message>
+        <source>Open Model</source>
+        <translation>Открыть модель</translation>
+    </message>
+    <message>
+        <source>Sema models (*.db *.sqlite *.sqlite3 *.sema);;All files (*)</source>
+        <translation>Модели Sema (*.db *.sqlite *.sqlite3 *.sema);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>%1[*] — Sema</source>
+        <translation>%1[*] — Sema</translation>
+    </message>
+    <message>
+        <source>About Sema</source>
+        <translation>О программе Sema</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Sema %1&lt;/h3&gt;&lt;p&gt;An editor for the semantic model of the RB-2 service robot: its terms, predicates, facts, rules and plans.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Sema %1&lt;/h3&gt;&lt;p&gt;Редактор семантической модели сервисного робота РБ-2: термов, предикатов, фактов, правил и планов.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;The model, its database and its notation follow Davydov and Platonov, Keldysh Institute of Applied Mathematics, preprint 2017-7.&lt;/p&gt;&lt;p&gt;Built with Qt %1.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Модель, её база данных и нотация следуют препринту О.И. Давыдова и А.К. Платонова, ИПМ им. М.В. Келдыша, препринт № 7, 2017.&lt;/p&gt;&lt;p&gt;Собрано с Qt %1.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::Navigator</name>
+    <message>
+        <source>Property</source>
+        <translation>Свойство</translation>
+    </message>
+    <message>
+        <source>Classification</source>
+        <translation>Классификация</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Состояние</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Позиция</translation>
+    </message>
+    <message>
+        <source>Part of</source>
+        <translation>Принадлежность</translation>
+    </message>
+    <message>
+        <source>Type %1</source>
+        <translation>Тип %1</translation>
+    </message>
+    <message>
+        <source>Logic</source>
+        <translation>Логика</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Действие</translation>
+    </message>
+    <message>
+        <source>Event</source>
+        <translation>Событие</translation>
+    </message>
+    <message>
+        <source>Filter terms</source>
+        <translation>Фильтр термов</translation>
+    </message>
+    <message>
+        <source>Filter predicates</source>
+        <translation>Фильтр предикатов</translation>
+    </message>
+    <message>
+        <source>Filter groups</source>
+        <translation>Фильтр групп</translation>
+    </message>
+    <message>
+        <source>Filter rules</source>
+        <translation>Фильтр правил</translation>
+    </message>
+    <message>
+        <source>Filter scripts</source>
+        <translation>Фильтр сценариев</translation>
+    </message>
+    <message>
+        <source>Filter tasks</source>
+        <translation>Фильтр задач</translation>
+    </message>
+    <message>
+        <source>Terms</source>
+        <translation>Термы</translation>
+    </message>
+    <message>
+        <source>Predicates</source>
+        <translation>Предикаты</translation>
+    </message>
+    <message>
+        <source>Groups</source>
+        <translation>Группы</translation>
+    </message>
+    <message>
+        <source>Rules</source>
+        <translation>Правила</translation>
+    </message>
+    <message>
+        <source>Scripts</source>
+        <translation>Сценарии</translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation>Задачи</translation>
+    </message>
+    <message>
+        <source>No term matches “%1”.</source>
+        <translation>Нет термов, содержащих «%1».</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n term(s) match.</source>
+        <translation>
+            <numerusform>Подходит %n терм.</numerusform>
+            <numerusform>Подходят %n терма.</numerusform>
+            <numerusform>Подходят %n термов.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n terms match; the tree shows %1 of them. Type more to narrow it.</source>
+        <translation>
+            <numerusform>Подходит %n терм; в дереве показаны %1 из них. Уточните фильтр.</numerusform>
+            <numerusform>Подходят %n терма; в дереве показаны %1 из них. Уточните фильтр.</numerusform>
+            <numerusform>Подходят %n термов; в дереве показаны %1 из них. Уточните фильтр.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::SummaryView</name>
+    <message>
+        <source>Open Model…</source>
+        <translation>Открыть модель…</translation>
+    </message>
+    <message>
+        <source>No model open</source>
+        <translation>Модель не открыта</translation>
+    </message>
+    <message>
+        <source>Sema shows the semantic model of the RB-2 service robot.</source>
+        <translation>Sema показывает семантическую модель сервисного робота РБ-2.</translation>
+    </message>
+    <message>
+        <source>Open a model file (File ▸ Open…, Ctrl+O), pick one from File ▸ Recent Files, or drop a .db file onto this window.</source>
+        <translation>Откройте файл модели (Файл ▸ Открыть…, Ctrl+O), выберите его в меню Файл ▸ Недавние файлы или перетащите файл .db в это окно.</translation>
+    </message>
+    <message>
+        <source>Schema: %1. Opened read-only: this version of Sema shows a model; editing comes later.</source>
+        <translation>Схема: %1. Открыта только для чтения: эта версия Sema показывает модель, редактирование появится позже.</translation>
+    </message>
+    <message>
+        <source>Terms</source>
+        <translation>Термы</translation>
+    </message>
+    <message>
+        <source>%1 type-terms, %2 constant-terms</source>
+        <translation>типов: %1, констант: %2</translation>
+    </message>
+    <message>
+        <source>Classification pairs</source>
+        <translation>Пары классификации</translation>
+    </message>
+    <message>
+        <source>TermTypes: ancestor and descendant</source>
+        <translation>TermTypes: предок и потомок</translation>
+    </message>
+    <message>
+        <source>Predicates</source>
+        <translation>Предикаты</translation>
+    </message>
+    <message>
+        <source>Props</source>
+        <translation>Высказывания</translation>
+    </message>
+    <message>
+        <source>%1 slot rows</source>
+        <translation>строк слотов: %1</translation>
+    </message>
+    <message>
+        <source>Groups</source>
+        <translation>Группы</translation>
+    </message>
+    <message>
+        <source>%1 props with a validity</source>
+        <translation>высказываний с достоверностью: %1</translation>
+    </message>
+    <message>
+        <source>Rules</source>
+        <translation>Правила</translation>
+    </message>
+    <message>
+        <source>%1 logic, %2 action, %3 event</source>
+        <translation>логика: %1, действия: %2, события: %3</translation>
+    </message>
+    <message>
+        <source>Scripts</source>
+        <translation>Сценарии</translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation>Задачи</translation>
+    </message>
+    <message>
+        <source>Deleted terms</source>
+        <translation>Удалённые термы</translation>
+    </message>
+    <message>
+        <source>kept for the history</source>
+        <translation>хранятся для истории</translation>
+    </message>
+    <message>
+        <source>Select an element in the navigator to see it in the paper&apos;s notation.</source>
+        <translation>Выберите элемент в навигаторе, чтобы увидеть его в нотации статьи.</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::TermTreeModel</name>
+    <message>
+        <source>type-term</source>
+        <translation>Терм-Тип</translation>
+    </message>
+    <message>
+        <source>constant-term</source>
+        <translation>Терм-Константа</translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation>Терм</translation>
+    </message>
+</context>
+</TS>

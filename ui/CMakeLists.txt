@@ -1,0 +1,48 @@
+# The editor's widgets and item models, a library over the core (DESIGN §1):
+# the `sema` executable is a thin main.cpp over it, and the GUI tests link it.
+add_library(sema_ui STATIC
+    elementref.h
+    document.h
+    document.cpp
+    icons.h
+    icons.cpp
+    termtreemodel.h
+    termtreemodel.cpp
+    grouppropsmodel.h
+    grouppropsmodel.cpp
+    elementtext.h
+    elementtext.cpp
+    navigatorpage.h
+    navigatorpage.cpp
+    navigator.h
+    navigator.cpp
+    summaryview.h
+    summaryview.cpp
+    detailsview.h
+    detailsview.cpp
+    mainwindow.h
+    mainwindow.cpp
+)
+target_include_directories(sema_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Qt6::Svg: the icons are SVG, drawn by the SVG icon engine plugin that Qt6::Svg backs.
+target_link_libraries(sema_ui PUBLIC sema_core sema_common Qt6::Widgets PRIVATE Qt6::Svg)
+
+set(sema_icons
+    sema.svg
+    icons/term-type.svg
+    icons/term-constant.svg
+    icons/predicate.svg
+    icons/group.svg
+    icons/rule.svg
+    icons/rule-logic.svg
+    icons/rule-action.svg
+    icons/rule-event.svg
+    icons/script.svg
+    icons/task.svg
+)
+list(TRANSFORM sema_icons PREPEND ${PROJECT_SOURCE_DIR}/resources/)
+qt_add_resources(sema_ui sema_icons
+    PREFIX /
+    BASE ${PROJECT_SOURCE_DIR}/resources
+    FILES ${sema_icons}
+)

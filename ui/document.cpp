@@ -1,0 +1,235 @@
+#include "document.h"
+
+#include "notation/printer.h"
+#include "store/database.h"
+
+#include <QFileInfo>
+#include <QLocale>
+#include <QSet>
+
+#include <algorithm>
+
+namespace sema::ui {
+
+Document::Document(std::unique_ptr<Database> db)
+    : m_db(std::move(db))
+    , m_model(std::make_unique<Model>(*m_db))
+{}
+
+Document::~Document()
+{
+    // The printer and the model refer to the database: release them first.
+    m_printer.reset();
+    m_names.reset();
+    m_model.reset();
+    m_db.reset();
+}
+
+Result<std::unique_ptr<Document>> Document::open(const QString &path)
+{
+    Result<std::unique_ptr<Database>> db = Database::open(path, Database::Mode::ReadOnly);
+    if (!db)
+        return Error{db.error()};
+    return std::unique_ptr<Document>(new Document(std::move(db.value())));
+}
+
+QString Document::path() const
+{
+    return m_db->path();
+}
+
+QString Document::fileName() const
+{
+    return QFileInfo(m_db->path()).fileName();
+}
+
+bool Document::isReadOnly() const
+{
+    return m_db->isReadOnly();
+}
+
+QString Document::flavourText() const
+{
+    return m_db->flavour() == Database::Flavour::Sema
+               ? tr("Sema model")
+               : tr("the paper's robot schema (from another tool, or an older Sema)");
+}
+
+// ---------------------------------------------------------------- terms
+
+const QHash<Id, QString> &Document::termNames() const
+{
+    if (!m_termNames) {
+        QHash<Id, QString> names;
+        const QList<Term> terms = m_model->terms();
+        names.reserve(terms.size());
+        for (const Term &t : terms)
+            names.insert(t.id, t.name);
+        m_termNames = std::move(names);
+    }
+    return *m_termNames;
+}
+
+QString Document::termName(Id id) const
+{
+    const QHash<Id, QString> &names = termNames();
+    auto it = names.find(id);
+    return it != names.end() ? *it : m_model->termName(id);
+}
+
+QCollator Document::nameCollator()
+{
+    // The C locale (no LANG, as in a test or a service) would compare code points
+    // and ignore the numeric mode: sort as in English then, which orders Cyrillic too.
+    const QLocale system;
+    QCollator collator(system.language() == QLocale::C ? QLocale(QLocale::English) : system);
+    collator.setNumericMode(true);
+    collator.setCaseSensitivity(Qt::CaseInsensitive);
+    return collator;
+}
+
+QList<Id> Document::sortedByName(QList<Id> ids, const QHash<Id, QString> &names)
+{
+    if (ids.size() < 2)
+        return ids;
+    const QCollator collator = nameCollator();
+    std::sort(ids.begin(), ids.end(), [&](Id a, Id b) {
+        const int c = collator.compare(names.value(a), names.value(b));
+        return c != 0 ? c < 0 : a < b;
+    });
+    return ids;
+}
+
+const QList<Id> &Document::subclasses(Id term) const
+{
+    auto it = m_subclasses.find(term);
+    if (it == m_subclasses.end())
+        it = m_subclasses.insert(term, sortedByName(m_model->subclasses(term), termNames()));
+    return *it;
+}
+
+const QList<Id> &Document::superclasses(Id term) const
+{
+    auto it = m_superclasses.find(term);
+    if (it == m_superclasses.end())
+        it = m_superclasses.insert(term, sortedByName(m_model->superclasses(term), termNames()));
+    return *it;
+}
+
+const QList<Id> &Document::ancestors(Id term) const
+{
+    auto it = m_ancestors.find(term);
+    if (it == m_ancestors.end())
+        it = m_ancestors.insert(term, m_model->ancestors(term));
+    return *it;
+}
+
+QList<Id> Document::topLevelTerms() const
+{
+    const QHash<Id, QString> &names = termNames();
+    QList<Id> top;
+    QSet<Id> under;
+    if (names.contains(RootTermId)) {
+        top << RootTermId;
+        const QList<Id> below = m_model->descendants(RootTermId);
+        under = QSet<Id>(below.cbegin(), below.cend());
+    }
+    // Terms outside the root's classification: a paper-schema file may have
+    // several roots, or terms nobody classified yet. Only those are asked for
+    // their superclasses, so a well-formed model costs two queries here.
+    QList<Id> others;
+    for (auto it = names.cbegin(); it != names.cend(); ++it)
+        if (it.key() != RootTermId && !under.contains(it.key()) && superclasses(it.key()).isEmpty())
+            others << it.key();
+    return top + sortedByName(others, names);
+}
+
+QList<Id> Document::termsMatching(const QString &text) const
+{
+    QList<Id> out;
+    const QHash<Id, QString> &names = termNames();
+    for (auto it = names.cbegin(); it != names.cend(); ++it)
+        if (it->contains(text, Qt::CaseInsensitive))
+            out << it.key();
+    return out;
+}
+
+// ---------------------------------------------------------------- props
+
+void Document::indexProps() const
+{
+    if (m_propsIndexed)
+        return;
+    m_propsIndexed = true;
+    for (const Prop &p : m_model->props()) {
+        m_propsByPredicate[p.predicateId] << p.id;
+        QSet<Id> seen;
+        for (Id t : p.terms)
+            if (!seen.contains(t)) {
+                seen.insert(t);
+                m_propsByTerm[t] << p.id;
+            }
+    }
+    for (const Membership &m : m_model->memberships())
+        m_membershipsByProp[m.propId] << m;
+}
+
+QList<Id> Document::propsOfTerm(Id term) const
+{
+    indexProps();
+    return m_propsByTerm.value(term);
+}
+
+QList<Id> Document::propsOfPredicate(Id predicate) const
+{
+    indexProps();
+    return m_propsByPredicate.value(predicate);
+}
+
+QList<Membership> Document::membershipsOfProp(Id prop) const
+{
+    indexProps();
+    return m_membershipsByProp.value(prop);
+}
+
+const QHash<Id, int> &Document::groupSizes() const
+{
+    if (!m_groupSizes) {
+        QHash<Id, int> sizes;
+        for (const Membership &m : m_model->memberships())
+            ++sizes[m.groupId];
+        m_groupSizes = std::move(sizes);
+    }
+    return *m_groupSizes;
+}
+
+// ---------------------------------------------------------------- notation
+
+void Document::setNotationLanguage(notation::Language language)
+{
+    if (language == m_language)
+        return;
+    m_language = language;
+    m_printer.reset();
+}
+
+const notation::Printer &Document::printer() const
+{
+    if (!m_printer)
+        m_printer = std::make_unique<notation::Printer>(*m_model, m_language);
+    return *m_printer;
+}
+
+const notation::NameTable &Document::names() const
+{
+    if (!m_names)
+        m_names = std::make_unique<notation::NameTable>(*m_model);
+    return *m_names;
+}
+
+QString Document::factText(Id propId) const
+{
+    return names().fact(propId);
+}
+
+} // namespace sema::ui

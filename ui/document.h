@@ -1,0 +1,108 @@
+#pragma once
+
+#include "model/model.h"
+#include "model/types.h"
+#include "notation/keywords.h"
+#include "util/result.h"
+
+#include <QCollator>
+#include <QCoreApplication>
+#include <QHash>
+#include <QList>
+#include <QString>
+
+#include <memory>
+#include <optional>
+
+namespace sema {
+class Database;
+namespace notation {
+class NameTable;
+class Printer;
+} // namespace notation
+} // namespace sema
+
+namespace sema::ui {
+
+// One model file open in the editor: the database, the model over it, and
+// the read caches the views share. For this milestone the file is opened
+// read-only, so the caches never go stale; the editor will invalidate them
+// from the core's change events.
+//
+// Everything is read through the core Model API; the caches only exist so
+// that a view asking the same question many times (a tree asking for the
+// children of each visible row) does not run the same query each time, and so
+// that whole-model reads (names, props) happen once and only when needed.
+class Document final
+{
+    Q_DECLARE_TR_FUNCTIONS(Document)
+
+public:
+    ~Document();
+    Document(const Document &) = delete;
+    Document &operator=(const Document &) = delete;
+
+    // Opens an existing model read-only; the error is the core's message.
+    static Result<std::unique_ptr<Document>> open(const QString &path);
+
+    QString path() const;
+    QString fileName() const;
+    Database &database() const { return *m_db; }
+    Model &model() const { return *m_model; }
+    bool isReadOnly() const;
+    // "Sema" or "the paper's schema", for the summary.
+    QString flavourText() const;
+
+    // --- terms and classification (cached) ---
+    // Every live term's name, read in one query on first use.
+    const QHash<Id, QString> &termNames() const;
+    QString termName(Id id) const;
+    // Direct subclasses, sorted by name; one query per term, remembered.
+    const QList<Id> &subclasses(Id term) const;
+    const QList<Id> &superclasses(Id term) const;
+    // The terms shown at the top of the classification: the root Терм and
+    // any term with no superclass (a file from elsewhere may have several).
+    QList<Id> topLevelTerms() const;
+    // Live terms whose name contains text, case-insensitively (Cyrillic too), in no
+    // particular order.
+    QList<Id> termsMatching(const QString &text) const;
+    const QList<Id> &ancestors(Id term) const;
+
+    // --- props (indexed on first use) ---
+    QList<Id> propsOfTerm(Id term) const;
+    QList<Id> propsOfPredicate(Id predicate) const;
+    QList<Membership> membershipsOfProp(Id prop) const;
+    // Membership counts per group.
+    const QHash<Id, int> &groupSizes() const;
+
+    // --- text in the paper's notation ---
+    notation::Language notationLanguage() const { return m_language; }
+    void setNotationLanguage(notation::Language language);
+    const notation::Printer &printer() const;
+    const notation::NameTable &names() const;
+    QString factText(Id propId) const;
+
+    // How names are sorted everywhere: by the user's language, ignoring case, with
+    // numbers in numeric order (Комната-2 before Комната-10).
+    static QCollator nameCollator();
+
+private:
+    Document(std::unique_ptr<Database> db);
+    void indexProps() const;
+    static QList<Id> sortedByName(QList<Id> ids, const QHash<Id, QString> &names);
+
+    std::unique_ptr<Database> m_db;
+    std::unique_ptr<Model> m_model;
+    notation::Language m_language = notation::Language::Russian;
+
+    mutable std::optional<QHash<Id, QString>> m_termNames;
+    mutable QHash<Id, QList<Id>> m_subclasses, m_superclasses, m_ancestors;
+    mutable bool m_propsIndexed = false;
+    mutable QHash<Id, QList<Id>> m_propsByTerm, m_propsByPredicate;
+    mutable QHash<Id, QList<Membership>> m_membershipsByProp;
+    mutable std::optional<QHash<Id, int>> m_groupSizes;
+    mutable std::unique_ptr<notation::Printer> m_printer;
+    mutable std::unique_ptr<notation::NameTable> m_names;
+};
+
+} // namespace sema::ui

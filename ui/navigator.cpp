@@ -1,0 +1,329 @@
+#include "navigator.h"
+
+#include "document.h"
+#include "icons.h"
+#include "navigatorpage.h"
+#include "termtreemodel.h"
+
+#include <QLocale>
+#include <QMap>
+#include <QSet>
+#include <QStandardItemModel>
+#include <QToolBox>
+#include <QTreeView>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace sema::ui {
+
+namespace {
+
+// Matches whose paths the term filter loads into the tree; more matches than
+// this and the user is asked to narrow the filter.
+constexpr int MaxFilterPaths = 1000;
+
+QStandardItem *elementItem(
+    ElementKind kind, Id id, const QString &name, const QIcon &icon, const QString &display = {})
+{
+    auto *item = new QStandardItem(icon, display.isEmpty() ? name : display);
+    item->setData(int(kind), ElementKindRole);
+    item->setData(id, ElementIdRole);
+    item->setData(name, ElementNameRole);
+    item->setEditable(false);
+    return item;
+}
+
+QStandardItem *headingItem(const QString &text, const QIcon &icon = {})
+{
+    auto *item = new QStandardItem(icon, text);
+    item->setData(int(ElementKind::None), ElementKindRole);
+    item->setEditable(false);
+    item->setSelectable(false);
+    QFont f = item->font();
+    f.setBold(true);
+    item->setFont(f);
+    return item;
+}
+
+template<class T> void sortByName(QList<T> &list)
+{
+    const QCollator collator = Document::nameCollator();
+    std::stable_sort(list.begin(), list.end(),
+                     [&](const T &a, const T &b) { return collator.compare(a.name, b.name) < 0; });
+}
+
+QString predicateTypeTitle(int typeId, const QString &stored)
+{
+    switch (static_cast<PredicateType>(typeId)) {
+    case PredicateType::Property:
+        return Navigator::tr("Property");
+    case PredicateType::Classification:
+        return Navigator::tr("Classification");
+    case PredicateType::State:
+        return Navigator::tr("State");
+    case PredicateType::Position:
+        return Navigator::tr("Position");
+    case PredicateType::PartOf:
+        return Navigator::tr("Part of");
+    }
+    return stored.isEmpty() ? Navigator::tr("Type %1").arg(typeId) : stored;
+}
+
+QString ruleTypeTitle(int typeId)
+{
+    switch (static_cast<RuleType>(typeId)) {
+    case RuleType::Logic:
+        return Navigator::tr("Logic");
+    case RuleType::Action:
+        return Navigator::tr("Action");
+    case RuleType::Event:
+        return Navigator::tr("Event");
+    }
+    return Navigator::tr("Type %1").arg(typeId);
+}
+
+QString withCount(const QString &text, qint64 count)
+{
+    return QStringLiteral("%1 (%2)").arg(text, QLocale().toString(count));
+}
+
+QString tooltip(const QString &title, const QString &desc)
+{
+    QString tip = QStringLiteral("<b>%1</b>").arg(title.toHtmlEscaped());
+    if (!desc.isEmpty())
+        tip += QStringLiteral("<br>") + desc.toHtmlEscaped();
+    return tip;
+}
+
+} // namespace
+
+Navigator::Navigator(QWidget *parent)
+    : QWidget(parent)
+    , m_toolBox(new QToolBox(this))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_toolBox);
+
+    const QString placeholders[PageCount] = {tr("Filter terms"),   tr("Filter predicates"),
+                                             tr("Filter groups"),  tr("Filter rules"),
+                                             tr("Filter scripts"), tr("Filter tasks")};
+    const QIcon icons[PageCount] = {Icons::typeTerm(), Icons::predicate(), Icons::group(),
+                                    Icons::rules(),    Icons::script(),    Icons::task()};
+    for (int p = 0; p < PageCount; ++p) {
+        m_pages[p] = new NavigatorPage(placeholders[p], m_toolBox);
+        m_pages[p]->setObjectName(QStringLiteral("navigatorPage%1").arg(p));
+        m_toolBox->addItem(m_pages[p], icons[p], QString());
+        connect(m_pages[p], &NavigatorPage::elementActivated, this, [this, p](const ElementRef &e) {
+            if (currentPage() == p)
+                Q_EMIT elementSelected(e);
+        });
+    }
+    m_pages[Terms]->setPrepareFilter(
+        [this](const QString &text) { return prepareTermFilter(text); });
+    connect(m_toolBox, &QToolBox::currentChanged, this, [this](int p) {
+        if (p < 0 || p >= PageCount)
+            return;
+        build(Page(p));
+        Q_EMIT elementSelected(m_pages[p]->currentElement());
+    });
+    m_toolBox->setEnabled(false);
+    updateTitles();
+}
+
+Navigator::~Navigator() = default;
+
+void Navigator::setDocument(Document *document)
+{
+    for (int p = 0; p < PageCount; ++p) {
+        m_pages[p]->setModel(nullptr);
+        delete m_models[p];
+        m_models[p] = nullptr;
+        m_counts[p] = 0;
+    }
+    m_termModel = nullptr;
+    m_document = document;
+    if (m_document) {
+        const Stats s = m_document->model().stats();
+        m_counts = {s.terms,   s.predicates, s.groups, s.rules[0] + s.rules[1] + s.rules[2],
+                    s.scripts, s.tasks};
+        build(Terms);
+        build(currentPage());
+    }
+    m_toolBox->setEnabled(m_document != nullptr);
+    updateTitles();
+}
+
+void Navigator::updateTitles()
+{
+    const QString titles[PageCount] = {tr("Terms"), tr("Predicates"), tr("Groups"),
+                                       tr("Rules"), tr("Scripts"),    tr("Tasks")};
+    for (int p = 0; p < PageCount; ++p)
+        m_toolBox->setItemText(p, m_document ? withCount(titles[p], m_counts[p]) : titles[p]);
+}
+
+Navigator::Page Navigator::currentPage() const
+{
+    const int p = m_toolBox->currentIndex();
+    return p >= 0 && p < PageCount ? Page(p) : Terms;
+}
+
+void Navigator::setCurrentPage(Page page)
+{
+    m_toolBox->setCurrentIndex(page);
+}
+
+ElementRef Navigator::currentElement() const
+{
+    return m_pages[currentPage()]->currentElement();
+}
+
+QAbstractItemModel *Navigator::model(Page page)
+{
+    build(page);
+    return m_models[page];
+}
+
+void Navigator::build(Page page)
+{
+    if (!m_document || m_models[page])
+        return;
+    QAbstractItemModel *m = nullptr;
+    switch (page) {
+    case Terms:
+        m = m_termModel = new TermTreeModel(*m_document, this);
+        break;
+    case Predicates:
+        m = buildPredicates();
+        break;
+    case Groups:
+        m = buildGroups();
+        break;
+    case Rules:
+        m = buildRules();
+        break;
+    case Scripts:
+        m = buildScripts();
+        break;
+    case Tasks:
+        m = buildTasks();
+        break;
+    case PageCount:
+        return;
+    }
+    m_models[page] = m;
+    m_pages[page]->setModel(m);
+}
+
+QString Navigator::prepareTermFilter(const QString &text)
+{
+    if (!m_document || !m_termModel || text.isEmpty())
+        return {};
+    const QList<Id> matches = m_document->termsMatching(text);
+    if (matches.isEmpty())
+        return tr("No term matches “%1”.").arg(text);
+    QSet<Id> paths;
+    const qsizetype n = std::min<qsizetype>(matches.size(), MaxFilterPaths);
+    for (qsizetype i = 0; i < n; ++i) {
+        paths.insert(matches[i]);
+        for (Id a : m_document->ancestors(matches[i]))
+            paths.insert(a);
+    }
+    m_termModel->fetchWhere(paths);
+    if (matches.size() > MaxFilterPaths)
+        return tr("%n terms match; the tree shows %1 of them. Type more to narrow it.", nullptr,
+                  int(matches.size()))
+            .arg(MaxFilterPaths);
+    return tr("%n term(s) match.", nullptr, int(matches.size()));
+}
+
+QAbstractItemModel *Navigator::buildPredicates()
+{
+    auto *m = new QStandardItemModel(this);
+    const QHash<int, QString> types = m_document->model().predicateTypes();
+    QMap<int, QList<Predicate>> byType;
+    for (const Predicate &p : m_document->model().predicates())
+        byType[p.typeId] << p;
+    for (auto it = byType.begin(); it != byType.end(); ++it) {
+        sortByName(*it);
+        QStandardItem *heading =
+            headingItem(withCount(predicateTypeTitle(it.key(), types.value(it.key())), it->size()));
+        for (const Predicate &p : std::as_const(*it)) {
+            QStringList slots;
+            for (Id s : p.slots)
+                slots << m_document->termName(s);
+            QStandardItem *item =
+                elementItem(ElementKind::Predicate, p.id, p.name, Icons::predicate());
+            item->setToolTip(tooltip(p.name + QLatin1Char('(') + slots.join(QStringLiteral(", ")) +
+                                         QLatin1Char(')'),
+                                     p.desc));
+            heading->appendRow(item);
+        }
+        m->appendRow(heading);
+    }
+    return m;
+}
+
+QAbstractItemModel *Navigator::buildGroups()
+{
+    auto *m = new QStandardItemModel(this);
+    const QHash<Id, int> &sizes = m_document->groupSizes();
+    for (const Group &g : m_document->model().groups()) {
+        const QString label = g.name.isEmpty() ? QString::number(g.id) : g.name;
+        QStandardItem *item = elementItem(ElementKind::Group, g.id, label, Icons::group(),
+                                          withCount(label, sizes.value(g.id)));
+        item->setToolTip(tooltip(label, g.desc));
+        m->appendRow(item);
+    }
+    return m;
+}
+
+QAbstractItemModel *Navigator::buildRules()
+{
+    auto *m = new QStandardItemModel(this);
+    QMap<int, QList<Rule>> byType;
+    for (const Rule &r : m_document->model().rules())
+        byType[r.typeId] << r;
+    for (auto it = byType.begin(); it != byType.end(); ++it) {
+        sortByName(*it);
+        QStandardItem *heading =
+            headingItem(withCount(ruleTypeTitle(it.key()), it->size()), Icons::rule(it.key()));
+        for (const Rule &r : std::as_const(*it)) {
+            QStandardItem *item =
+                elementItem(ElementKind::Rule, r.id, r.name, Icons::rule(r.typeId));
+            item->setToolTip(tooltip(r.name, r.desc));
+            heading->appendRow(item);
+        }
+        m->appendRow(heading);
+    }
+    return m;
+}
+
+QAbstractItemModel *Navigator::buildScripts()
+{
+    auto *m = new QStandardItemModel(this);
+    QList<Script> scripts = m_document->model().scripts();
+    sortByName(scripts);
+    for (const Script &s : std::as_const(scripts)) {
+        QStandardItem *item = elementItem(ElementKind::Script, s.id, s.name, Icons::script());
+        item->setToolTip(tooltip(s.name, s.desc));
+        m->appendRow(item);
+    }
+    return m;
+}
+
+QAbstractItemModel *Navigator::buildTasks()
+{
+    auto *m = new QStandardItemModel(this);
+    QList<Task> tasks = m_document->model().tasks();
+    sortByName(tasks);
+    for (const Task &t : std::as_const(tasks)) {
+        QStandardItem *item = elementItem(ElementKind::Task, t.id, t.name, Icons::task());
+        item->setToolTip(tooltip(t.name, t.desc));
+        m->appendRow(item);
+    }
+    return m;
+}
+
+} // namespace sema::ui

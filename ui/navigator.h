@@ -1,0 +1,65 @@
+#pragma once
+
+#include "elementref.h"
+
+#include <QWidget>
+
+#include <array>
+
+class QAbstractItemModel;
+class QToolBox;
+
+namespace sema::ui {
+
+class Document;
+class NavigatorPage;
+class TermTreeModel;
+
+// The model's elements by kind, one filterable list each: the terms as the
+// classification tree, predicates by type, groups, rules by type, scripts and
+// tasks. Only the term tree is read when a model opens; every other list is
+// read the first time it is shown.
+class Navigator final : public QWidget
+{
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(Navigator)
+
+public:
+    enum Page { Terms, Predicates, Groups, Rules, Scripts, Tasks, PageCount };
+
+    explicit Navigator(QWidget *parent = nullptr);
+    ~Navigator() override;
+
+    // The navigator does not own the document; nullptr empties it.
+    void setDocument(Document *document);
+
+    NavigatorPage *page(Page page) const { return m_pages[page]; }
+    // The page's source model, read now if it was not yet.
+    QAbstractItemModel *model(Page page);
+    TermTreeModel *termModel() const { return m_termModel; }
+    Page currentPage() const;
+    void setCurrentPage(Page page);
+    ElementRef currentElement() const;
+
+Q_SIGNALS:
+    void elementSelected(const sema::ui::ElementRef &element);
+
+private:
+    void build(Page page);
+    void updateTitles();
+    QString prepareTermFilter(const QString &text);
+    QAbstractItemModel *buildPredicates();
+    QAbstractItemModel *buildGroups();
+    QAbstractItemModel *buildRules();
+    QAbstractItemModel *buildScripts();
+    QAbstractItemModel *buildTasks();
+
+    QToolBox *m_toolBox;
+    std::array<NavigatorPage *, PageCount> m_pages{};
+    std::array<QAbstractItemModel *, PageCount> m_models{};
+    std::array<qint64, PageCount> m_counts{};
+    TermTreeModel *m_termModel = nullptr;
+    Document *m_document = nullptr;
+};
+
+} // namespace sema::ui

@@ -1,0 +1,164 @@
+#include "navigatorpage.h"
+
+#include <QEvent>
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSortFilterProxyModel>
+#include <QTimer>
+#include <QTreeView>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace sema::ui {
+
+namespace {
+
+// Rows expanded to show what a filter matched: beyond this the user narrows the filter.
+constexpr int MaxExpandedRows = 2000;
+constexpr int FilterDelayMs = 150;
+
+} // namespace
+
+NavigatorPage::NavigatorPage(const QString &placeholder, QWidget *parent)
+    : QWidget(parent)
+    , m_filter(new QLineEdit(this))
+    , m_note(new QLabel(this))
+    , m_view(new QTreeView(this))
+    , m_proxy(new QSortFilterProxyModel(this))
+    , m_filterTimer(new QTimer(this))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 6, 4, 4);
+    layout->setSpacing(4);
+
+    m_filter->setPlaceholderText(placeholder);
+    m_filter->setClearButtonEnabled(true);
+    layout->addWidget(m_filter);
+
+    m_note->setWordWrap(true);
+    m_note->setForegroundRole(QPalette::PlaceholderText);
+    m_note->hide();
+    layout->addWidget(m_note);
+
+    m_proxy->setRecursiveFilteringEnabled(true);
+    m_proxy->setFilterCaseSensitivity(Qt::CaseInsensitive);
+    m_proxy->setFilterRole(ElementNameRole);
+    m_proxy->setFilterKeyColumn(0);
+
+    m_view->setModel(m_proxy);
+    m_view->setHeaderHidden(true);
+    m_view->setUniformRowHeights(true);
+    m_view->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_view->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_view->setAnimated(false);
+    // Long names scroll sideways instead of being cut; the column is never narrower
+    // than the view, so a selected row is highlighted across the whole width.
+    m_view->header()->setStretchLastSection(false);
+    m_view->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_view->viewport()->installEventFilter(this);
+    layout->addWidget(m_view, 1);
+
+    m_filterTimer->setSingleShot(true);
+    m_filterTimer->setInterval(FilterDelayMs);
+    connect(m_filterTimer, &QTimer::timeout, this, &NavigatorPage::applyFilter);
+    connect(m_filter, &QLineEdit::textChanged, m_filterTimer, qOverload<>(&QTimer::start));
+    connect(m_filter, &QLineEdit::returnPressed, this, &NavigatorPage::applyFilter);
+    connect(m_view->selectionModel(), &QItemSelectionModel::currentChanged, this,
+            [this](const QModelIndex &current) { onCurrentChanged(current); });
+
+    setFocusProxy(m_view);
+}
+
+NavigatorPage::~NavigatorPage() = default;
+
+bool NavigatorPage::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == m_view->viewport() && event->type() == QEvent::Resize)
+        m_view->header()->setMinimumSectionSize(
+            std::max(m_view->viewport()->width(), m_view->header()->defaultSectionSize() / 4));
+    return QWidget::eventFilter(watched, event);
+}
+
+void NavigatorPage::setModel(QAbstractItemModel *model)
+{
+    m_source = model;
+    m_proxy->setSourceModel(model);
+    m_filter->clear();
+    m_filterTimer->stop();
+    m_note->hide();
+    // Open the top level: the root term, the headings of grouped lists.
+    if (model && m_proxy->rowCount() <= 12)
+        for (int r = 0; r < m_proxy->rowCount(); ++r)
+            m_view->expand(m_proxy->index(r, 0));
+}
+
+void NavigatorPage::setPrepareFilter(std::function<QString(const QString &)> prepare)
+{
+    m_prepare = std::move(prepare);
+}
+
+void NavigatorPage::applyFilter()
+{
+    m_filterTimer->stop();
+    const QString text = m_filter->text().trimmed();
+    const QString note = m_prepare ? m_prepare(text) : QString();
+    m_note->setText(note);
+    m_note->setVisible(!note.isEmpty());
+    m_proxy->setFilterFixedString(text);
+    if (text.isEmpty()) {
+        m_view->collapseAll();
+        if (m_proxy->rowCount() <= 12)
+            for (int r = 0; r < m_proxy->rowCount(); ++r)
+                m_view->expand(m_proxy->index(r, 0));
+    } else {
+        int budget = MaxExpandedRows;
+        expandMatches({}, budget);
+    }
+    const QModelIndex current = m_view->currentIndex();
+    if (current.isValid())
+        m_view->scrollTo(current);
+}
+
+void NavigatorPage::expandMatches(const QModelIndex &parent, int &budget)
+{
+    // Only rows the filter kept that have kept children are opened: expanding an
+    // unread row would read it, and its children are not matches anyway.
+    const int rows = m_proxy->rowCount(parent);
+    for (int r = 0; r < rows && budget > 0; ++r) {
+        const QModelIndex i = m_proxy->index(r, 0, parent);
+        if (m_proxy->rowCount(i) > 0) {
+            m_view->expand(i);
+            --budget;
+            expandMatches(i, budget);
+        }
+    }
+}
+
+void NavigatorPage::onCurrentChanged(const QModelIndex &current)
+{
+    Q_EMIT elementActivated(
+        current.isValid()
+            ? ElementRef{static_cast<ElementKind>(current.data(ElementKindRole).toInt()),
+                         current.data(ElementIdRole).toLongLong()}
+            : ElementRef{});
+}
+
+ElementRef NavigatorPage::currentElement() const
+{
+    const QModelIndex current = m_view->currentIndex();
+    if (!current.isValid())
+        return {};
+    return {static_cast<ElementKind>(current.data(ElementKindRole).toInt()),
+            current.data(ElementIdRole).toLongLong()};
+}
+
+void NavigatorPage::clearSelection()
+{
+    m_view->selectionModel()->clearCurrentIndex();
+    m_view->clearSelection();
+}
+
+} // namespace sema::ui
