@@ -17,3 +17,7 @@ sema_core_test(tst_notation)
 sema_core_test(tst_cli)
 add_dependencies(tst_cli sema-cli)
 add_dependencies(tst_notation sample_db)
+
+if(SEMA_BUILD_GUI)
+    add_subdirectory(gui)
+endif()

@@ -102,10 +102,8 @@ exportRobotDatabase(const Model &model, const QString &target, const QString &us
                     if (!live)
                         continue;
                     for (qsizetype i = 0; i < p.terms.size(); ++i)
-                        if (Status s = w.insert(L("Props"), {{L("ID"), p.id},
-                                                             {L("TermNo"), int(i + 1)},
-                                                             {L("PredicateID"), p.predicateId},
-                                                             {L("TermID"), p.terms[i]}});
+                        if (Status s = w.insertRow(L("Props"),
+                                                   {p.id, int(i + 1), p.predicateId, p.terms[i]});
                             !s)
                             return Error{s.error()};
                     report.propRows += p.terms.size();
@@ -126,9 +124,7 @@ exportRobotDatabase(const Model &model, const QString &target, const QString &us
                 for (const Membership &m : model.memberships()) {
                     if (!liveGroups.contains(m.groupId) || !liveProps.contains(m.propId))
                         continue;
-                    if (Status s = w.insert(L("PropGroups"), {{L("GroupID"), m.groupId},
-                                                              {L("PropID"), m.propId},
-                                                              {L("PropValidity"), m.validity}});
+                    if (Status s = w.insertRow(L("PropGroups"), {m.groupId, m.propId, m.validity});
                         !s)
                         return Error{s.error()};
                     ++report.memberships;

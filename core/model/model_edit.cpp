@@ -138,8 +138,8 @@ Result<Edit> Model::updatePredicate(const Predicate &p)
         if (p.slots != old->slots || p.typeId != old->typeId) {
             // Props must still fit the template after the change.
             QSqlQuery q = runQuery(m_db,
-                                   L("SELECT DISTINCT ID FROM Props WHERE PredicateID = ? AND "
-                                     "Deleted = 0"),
+                                   L("SELECT ID FROM Props WHERE PredicateID = ? AND TermNo = 1 "
+                                     "AND Deleted = 0"),
                                    {p.id});
             QList<Id> ids;
             while (q.next())
@@ -198,8 +198,8 @@ Result<Edit> Model::deletePredicate(Id id)
                          .arg(predicate(id) ? predicate(id)->name : QString::number(id),
                               used.value(0).toString())};
     QSqlQuery props = runQuery(m_db,
-                               L("SELECT 1 FROM Props WHERE PredicateID = ? AND Deleted = 0 "
-                                 "LIMIT 1"),
+                               L("SELECT 1 FROM Props WHERE PredicateID = ? AND TermNo = 1 AND "
+                                 "Deleted = 0 LIMIT 1"),
                                {id});
     if (props.next())
         return Error{tr("predicate %1 still has props; delete them first")

@@ -7,6 +7,7 @@
 
 #include <QHash>
 
+#include <algorithm>
 #include <functional>
 
 namespace sema {
@@ -517,12 +518,16 @@ Status Model::closureRebuild(Writer &w, const QSet<Id> &changedChildren)
         while (q.next())
             existing.insert({q.value(0).toLongLong(), q.value(1).toLongLong()});
     }
+    // In key order: SQLite appends to the end of a B-tree much faster than it inserts at random.
+    std::vector<std::pair<Id, Id>> rows;
     for (Id n : std::as_const(affected))
         for (Id a : anc.value(n))
             if (!existing.contains({a, n}))
-                if (Status s = w.insert(L("TermTypes"), {{L("TermTypeID"), a}, {L("TermID"), n}});
-                    !s)
-                    return s;
+                rows.emplace_back(a, n);
+    std::sort(rows.begin(), rows.end());
+    for (const auto &[a, n] : rows)
+        if (Status s = w.insertRow(L("TermTypes"), {a, n}); !s)
+            return s;
     return {};
 }
 

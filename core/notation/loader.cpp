@@ -6,6 +6,7 @@
 #include "store/writer.h"
 #include "util/text.h"
 
+#include <QElapsedTimer>
 #include <QFile>
 #include <QStringDecoder>
 
@@ -85,11 +86,11 @@ private:
                             .arg(n.text));
         return *it;
     }
-    QString propKey(Id predicate, const QList<Id> &terms) const
+    static QList<Id> propKey(Id predicate, const QList<Id> &terms)
     {
-        QString k = QString::number(predicate);
-        for (Id t : terms)
-            k += QLatin1Char(',') + QString::number(t);
+        QList<Id> k;
+        k.reserve(terms.size() + 1);
+        k << predicate << terms;
         return k;
     }
     bool fits(Id t, Id type) const { return t == type || m_ancestors.value(t).contains(type); }
@@ -111,7 +112,7 @@ private:
     QHash<QString, Id> m_next;
     QHash<QString, Id> m_terms, m_predicates, m_groups, m_rules, m_scripts;
     QHash<Id, Predicate> m_predicateDefs;
-    QHash<QString, Id> m_props; // propKey -> id
+    QHash<QList<Id>, Id> m_props; // propKey -> id
     QHash<Id, QSet<Id>> m_ancestors;
     QHash<QString, Seen> m_seen; // kind:name -> first place in this file
     QSet<QString> m_new;         // kind:name created by this load
@@ -295,11 +296,7 @@ Id Loader::insertProp(Writer &w, Id predicate, const QList<Id> &terms)
 {
     const Id id = nextId(L("Props"));
     for (qsizetype i = 0; i < terms.size(); ++i)
-        if (Status s = w.insert(L("Props"), {{L("ID"), id},
-                                             {L("TermNo"), int(i + 1)},
-                                             {L("PredicateID"), predicate},
-                                             {L("TermID"), terms[i]}});
-            !s)
+        if (Status s = w.insertRow(L("Props"), {id, int(i + 1), predicate, terms[i]}); !s)
             throw Failure{s.error()};
     m_props.insert(propKey(predicate, terms), id);
     ++report.props;
@@ -366,8 +363,12 @@ void Loader::loadProps(Writer &w)
         if (m_predicateDefs[predicate].typeId == int(PredicateType::Classification))
             edge(predicate, terms);
     }
+    QElapsedTimer t;
+    t.start();
     if (Status s = m_model.closureRebuild(w, changed); !s)
         throw Failure{m_doc.file + QStringLiteral(": ") + s.error()};
+    if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
+        qInfo("load:   closure    %6lld ms", t.restart());
     QSqlQuery q = runQuery(m_db, L("SELECT TermTypeID, TermID FROM TermTypes"));
     while (q.next())
         m_ancestors[q.value(1).toLongLong()].insert(q.value(0).toLongLong());
@@ -414,15 +415,15 @@ void Loader::loadProps(Writer &w)
                 check(f.pos, w.update(L("PropGroups"), {group, p},
                                       {{L("PropValidity"), v}, {L("Deleted"), 0}}));
             else
-                check(f.pos,
-                      w.insert(L("PropGroups"),
-                               {{L("GroupID"), group}, {L("PropID"), p}, {L("PropValidity"), v}}));
+                check(f.pos, w.insertRow(L("PropGroups"), {group, p, v}));
             rows.insert(key, {v, false});
             ++report.memberships;
         }
     }
     for (const FactAst &f : m_doc.ungroupedProps)
         prop(w, f);
+    if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
+        qInfo("load:   members    %6lld ms", t.restart());
 }
 
 void Loader::loadRules(Writer &w)
@@ -672,13 +673,26 @@ void Loader::loadTasks(Writer &w)
 Result<Id> Loader::run(Writer &w)
 {
     try {
+        QElapsedTimer t;
+        t.start();
+        auto phase = [&](const char *name) {
+            if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
+                qInfo("load: %-12s %6lld ms", name, t.restart());
+        };
         loadTerms(w);
+        phase("terms");
         loadPredicates(w);
+        phase("predicates");
         loadGroups(w);
+        phase("groups");
         loadProps(w);
+        phase("props");
         loadRules(w);
+        phase("rules");
         loadScripts(w);
+        phase("scripts");
         loadTasks(w);
+        phase("tasks");
     } catch (const Failure &f) {
         return Error{f.message};
     }
@@ -712,7 +726,11 @@ Result<LoadReport> loadFile(Model &model, const QString &path, bool journal)
         return Error{QCoreApplication::translate("Loader",
                                                  "%1: not valid UTF-8 text (the notation is UTF-8)")
                          .arg(path)};
+    QElapsedTimer timer;
+    timer.start();
     Result<Document> doc = parse(text, path);
+    if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
+        qInfo("load: %-12s %6lld ms", "parse", timer.elapsed());
     if (!doc)
         return Error{doc.error()};
     return load(model, doc.value(), journal);

@@ -83,6 +83,10 @@ Status Database::configure()
         sqlite3_db_config(h, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr);
         sqlite3_db_config(h, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr);
     }
+    // A bulk load or a full read of a large model touches 1M-row B-trees; SQLite's
+    // 2 MB default cache makes that disk-bound. Memory is only taken when used.
+    if (Status s = exec(QStringLiteral("PRAGMA cache_size = -262144")); !s)
+        return s;
     return exec(QStringLiteral("PRAGMA foreign_keys = OFF"));
 }
 
@@ -114,6 +118,9 @@ Database::create(const QString &path, const QString &user, Seed seed, Journal jo
         QFile::remove(path + QStringLiteral("-shm"));
         return Error{message};
     };
+    // Larger pages: fewer B-tree levels and splits on 1M-row tables (a bulk load: -20%).
+    if (Status s = d->exec(QStringLiteral("PRAGMA page_size = 16384")); !s)
+        return fail(s.error());
     if (Status s =
             d->exec(journal == Journal::Wal ? QStringLiteral("PRAGMA journal_mode = WAL")
                                             : QStringLiteral("PRAGMA journal_mode = DELETE"));
@@ -313,6 +320,81 @@ qint64 Database::dataVersion() const
     if (q.exec(QStringLiteral("PRAGMA data_version")) && q.next())
         return q.value(0).toLongLong();
     return -1;
+}
+
+Database::BulkInsert::BulkInsert(const Database &db,
+                                 const QString &table,
+                                 const QStringList &columns)
+    : m_db(db)
+{
+    sqlite3 *h = nativeHandle(db.sql());
+    if (!h)
+        return;
+    QStringList cols, marks;
+    for (const QString &c : columns) {
+        cols << QLatin1Char('"') + c + QLatin1Char('"');
+        marks << QStringLiteral("?");
+    }
+    // OR FAIL: a bulk load aborts as a whole on any error, so SQLite need not keep a
+    // statement journal to undo a half-inserted row (its per-row cost, measured).
+    const QByteArray sql =
+        QStringLiteral("INSERT OR FAIL INTO %1 (%2) VALUES (%3)")
+            .arg(table, cols.join(QLatin1Char(',')), marks.join(QLatin1Char(',')))
+            .toUtf8();
+    if (sqlite3_prepare_v2(h, sql.constData(), int(sql.size()), &m_stmt, nullptr) != SQLITE_OK)
+        m_stmt = nullptr;
+}
+
+Database::BulkInsert::~BulkInsert()
+{
+    sqlite3_finalize(m_stmt);
+}
+
+Status Database::BulkInsert::insert(const QVariantList &values)
+{
+    if (m_bound.size() != values.size())
+        m_bound = QVariantList(values.size());
+    for (int i = 0; i < values.size(); ++i) {
+        const QVariant &v = values[i];
+        if (m_bound[i].isValid() && v.typeId() == m_bound[i].typeId() && v == m_bound[i])
+            continue;
+        m_bound[i] = v;
+        int rc = SQLITE_OK;
+        switch (v.typeId()) {
+        case QMetaType::LongLong:
+        case QMetaType::Int:
+        case QMetaType::UInt:
+        case QMetaType::ULongLong:
+        case QMetaType::Bool:
+            rc = sqlite3_bind_int64(m_stmt, i + 1, v.toLongLong());
+            break;
+        case QMetaType::QString: {
+            const QByteArray utf8 = v.toString().toUtf8();
+            rc = sqlite3_bind_text(m_stmt, i + 1, utf8.constData(), int(utf8.size()),
+                                   SQLITE_TRANSIENT);
+            break;
+        }
+        default:
+            if (v.isNull())
+                rc = sqlite3_bind_null(m_stmt, i + 1);
+            else {
+                const QByteArray utf8 = v.toString().toUtf8();
+                rc = sqlite3_bind_text(m_stmt, i + 1, utf8.constData(), int(utf8.size()),
+                                       SQLITE_TRANSIENT);
+            }
+        }
+        if (rc != SQLITE_OK)
+            return Error{
+                QStringLiteral("%1: %2").arg(m_db.path(), QString::fromUtf8(sqlite3_errstr(rc)))};
+    }
+    const int rc = sqlite3_step(m_stmt);
+    sqlite3_reset(m_stmt);
+    if (rc != SQLITE_DONE)
+        m_bound = QVariantList(values.size());
+    if (rc != SQLITE_DONE)
+        return Error{QStringLiteral("%1: %2").arg(
+            m_db.path(), QString::fromUtf8(sqlite3_errmsg(sqlite3_db_handle(m_stmt))))};
+    return {};
 }
 
 Result<QString> Database::upgrade()

@@ -5,8 +5,11 @@
 #include <QHash>
 #include <QSqlDatabase>
 #include <QString>
+#include <QVariantList>
 
 #include <memory>
+
+struct sqlite3_stmt;
 
 namespace sema {
 
@@ -68,6 +71,26 @@ public:
 
     // SQLite's data_version: changes when another connection commits.
     qint64 dataVersion() const;
+
+    // The fast path of bulk loads (a text load, a robot export): one native
+    // prepared INSERT, values bound without QVariant conversions. Same SQL,
+    // same values as an ordinary insert; only the per-row overhead differs.
+    class BulkInsert final
+    {
+    public:
+        BulkInsert(const Database &db, const QString &table, const QStringList &columns);
+        ~BulkInsert();
+        BulkInsert(const BulkInsert &) = delete;
+        BulkInsert &operator=(const BulkInsert &) = delete;
+        bool isValid() const { return m_stmt != nullptr; }
+        // Binds the values (in the order of columns) and inserts the row.
+        Status insert(const QVariantList &values);
+
+    private:
+        const Database &m_db;
+        ::sqlite3_stmt *m_stmt = nullptr;
+        QVariantList m_bound; // bindings survive a reset: equal values are not bound again
+    };
 
 private:
     Database(QString path, Mode mode);

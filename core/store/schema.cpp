@@ -113,7 +113,9 @@ QStringList createStatements()
         "CREATE TABLE Props (ID INTEGER NOT NULL, TermNo INTEGER NOT NULL, PredicateID INTEGER "
         "NOT NULL, TermID INTEGER NOT NULL, " AUDIT ", PRIMARY KEY (ID, TermNo)) WITHOUT ROWID",
         "CREATE INDEX Props_Term ON Props(TermID, TermNo)",
-        "CREATE INDEX Props_Predicate ON Props(PredicateID)",
+        // One entry per prop (its first slot), not per row: a full index on 1M rows
+        // costs a third of a bulk load.
+        "CREATE INDEX Props_Predicate ON Props(PredicateID) WHERE TermNo = 1",
         "CREATE TABLE Groups (ID INTEGER PRIMARY KEY, Name TEXT NOT NULL, \"Desc\" TEXT NOT NULL "
         "DEFAULT '', " AUDIT ")",
         "CREATE UNIQUE INDEX Groups_LiveName ON Groups(Name) WHERE Deleted = 0",

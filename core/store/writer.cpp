@@ -82,12 +82,12 @@ Writer::Writer(Database &db, QString user, ChangeSet *journal)
     , m_journal(journal)
 {}
 
-QSqlQuery &Writer::prepared(const QString &key, const QString &sql)
+QSqlQuery &Writer::prepared(const QString &key, const std::function<QString()> &sql)
 {
     auto it = m_queries.find(key);
     if (it == m_queries.end()) {
         QSqlQuery q(m_db.sql());
-        q.prepare(sql);
+        q.prepare(sql());
         it = m_queries.insert(key, q);
     }
     return *it;
@@ -117,9 +117,30 @@ QVariantList Writer::fullRow(const QString &tableName, const QVariantMap &values
 
 Status Writer::insert(const QString &tableName, const QVariantMap &values)
 {
+    return insertFull(schema::table(tableName), fullRow(tableName, values));
+}
+
+Status Writer::insertRow(const QString &tableName, QVariantList values)
+{
     const schema::Table &t = schema::table(tableName);
-    const QVariantList row = fullRow(tableName, values);
-    if (Status s = run(prepared(QStringLiteral("i:") + t.name, insertSql(t)), row, m_db); !s)
+    if (t.audited)
+        values << 0 << m_now << m_user;
+    Q_ASSERT(values.size() == t.columns.size());
+    return insertFull(t, values);
+}
+
+Status Writer::insertFull(const schema::Table &t, const QVariantList &row)
+{
+    if (!m_journal) {
+        std::shared_ptr<Database::BulkInsert> &bulk = m_bulk[t.name];
+        if (!bulk)
+            bulk = std::make_shared<Database::BulkInsert>(m_db, t.name, t.columns);
+        if (bulk->isValid())
+            return bulk->insert(row);
+    }
+    if (Status s =
+            run(prepared(QStringLiteral("i:") + t.name, [&] { return insertSql(t); }), row, m_db);
+        !s)
         return s;
     if (m_journal)
         m_journal->rows.append({&t, {}, row});
@@ -130,9 +151,10 @@ Status Writer::insertIfAbsent(const QString &tableName, const QVariantMap &value
 {
     const schema::Table &t = schema::table(tableName);
     const QVariantList row = fullRow(tableName, values);
-    QString sql = insertSql(t);
-    sql.replace(0, 6, QStringLiteral("INSERT OR IGNORE"));
-    QSqlQuery &q = prepared(QStringLiteral("I:") + t.name, sql);
+    QSqlQuery &q = prepared(QStringLiteral("I:") + t.name, [&] {
+        QString sql = insertSql(t);
+        return sql.replace(0, 6, QStringLiteral("INSERT OR IGNORE"));
+    });
     if (Status s = run(q, row, m_db); !s)
         return s;
     const bool isNew = q.numRowsAffected() == 1;
@@ -149,9 +171,10 @@ Result<std::optional<QVariantList>> Writer::fetch(const QString &tableName, cons
     QStringList cols;
     for (const QString &c : t.columns)
         cols << quoted(c);
-    QSqlQuery &q = prepared(QStringLiteral("f:") + t.name,
-                            QStringLiteral("SELECT %1 FROM %2 WHERE %3")
-                                .arg(cols.join(QLatin1Char(',')), t.name, keyCondition(t)));
+    QSqlQuery &q = prepared(QStringLiteral("f:") + t.name, [&] {
+        return QStringLiteral("SELECT %1 FROM %2 WHERE %3")
+            .arg(cols.join(QLatin1Char(',')), t.name, keyCondition(t));
+    });
     if (Status s = run(q, key, m_db); !s)
         return Error{s.error()};
     std::optional<QVariantList> row;
@@ -183,7 +206,8 @@ Status Writer::update(const QString &tableName, const QVariantList &key, const Q
         else if (t.audited && c == QLatin1String("RecUser"))
             after[i] = m_user;
     }
-    if (Status s = run(prepared(QStringLiteral("u:") + t.name, updateAllSql(t)), after + key, m_db);
+    if (Status s = run(prepared(QStringLiteral("u:") + t.name, [&] { return updateAllSql(t); }),
+                       after + key, m_db);
         !s)
         return s;
     if (m_journal)
@@ -203,7 +227,9 @@ Status Writer::remove(const QString &tableName, const QVariantList &key)
         if (!before)
             return {};
     }
-    if (Status s = run(prepared(QStringLiteral("d:") + t.name, deleteSql(t)), key, m_db); !s)
+    if (Status s =
+            run(prepared(QStringLiteral("d:") + t.name, [&] { return deleteSql(t); }), key, m_db);
+        !s)
         return s;
     if (m_journal)
         m_journal->rows.append({&t, *before, {}});

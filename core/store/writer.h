@@ -1,6 +1,7 @@
 #pragma once
 
 #include "changeset.h"
+#include "database.h"
 #include "util/result.h"
 
 #include <QHash>
@@ -8,11 +9,15 @@
 #include <QString>
 #include <QVariantMap>
 
+#include <functional>
+#include <memory>
 #include <optional>
 
 namespace sema {
 
-class Database;
+namespace schema {
+struct Table;
+}
 
 // Every write of a model edit goes through a Writer: values always through
 // bound parameters, audit columns stamped, and (with a journal) the rows
@@ -24,6 +29,9 @@ public:
 
     // values: column -> value; audit columns are filled in when absent.
     Status insert(const QString &table, const QVariantMap &values);
+    // The fast form of insert for bulk work: the values of the table's columns
+    // other than the audit ones, in schema order (keys first).
+    Status insertRow(const QString &table, QVariantList values);
     // INSERT OR IGNORE: sets inserted to whether the row was new (derived rows: TermTypes).
     Status
     insertIfAbsent(const QString &table, const QVariantMap &values, bool *inserted = nullptr);
@@ -40,14 +48,17 @@ public:
     static Status reapply(Database &db, const ChangeSet &changes);
 
 private:
-    QSqlQuery &prepared(const QString &key, const QString &sql);
+    QSqlQuery &prepared(const QString &key, const std::function<QString()> &sql);
     QVariantList fullRow(const QString &table, const QVariantMap &values) const;
+    Status insertFull(const schema::Table &t, const QVariantList &row);
 
     Database &m_db;
     QString m_user;
     QString m_now;
     ChangeSet *m_journal;
     QHash<QString, QSqlQuery> m_queries;
+    // Without a journal (bulk loads) inserts take the native fast path.
+    QHash<QString, std::shared_ptr<Database::BulkInsert>> m_bulk;
 };
 
 } // namespace sema
