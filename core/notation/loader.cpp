@@ -14,11 +14,6 @@ namespace sema::notation {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("Loader", text);
-}
-
 struct Failure
 {
     QString message;
@@ -33,6 +28,8 @@ struct Seen
 
 class Loader
 {
+    Q_DECLARE_TR_FUNCTIONS(Loader)
+
 public:
     Loader(Model &m, const Document &doc)
         : m_model(m)

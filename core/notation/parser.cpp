@@ -9,13 +9,10 @@ namespace sema::notation {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("Notation", text);
-}
-
 class Parser
 {
+    Q_DECLARE_TR_FUNCTIONS(Notation)
+
 public:
     Parser(QList<Token> tokens, QString file)
         : m_tokens(std::move(tokens))
