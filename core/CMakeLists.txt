@@ -7,6 +7,8 @@ add_library(sema_core STATIC
     model/model_read.cpp
     model/model_terms.cpp
     model/model_edit.cpp
+    model/rows.h
+    model/rows.cpp
     model/sqlutil.h
     store/schema.h
     store/schema.cpp

@@ -1,6 +1,7 @@
 #include "robotexport.h"
 
 #include "model/model.h"
+#include "model/rows.h"
 #include "model/sqlutil.h"
 #include "store/database.h"
 #include "store/writer.h"
@@ -15,14 +16,7 @@
 
 namespace sema {
 
-namespace {
-
-QVariant opt(std::optional<int> v)
-{
-    return v ? QVariant(*v) : QVariant();
-}
-
-} // namespace
+namespace {} // namespace
 
 Status writeTextFile(const QString &path, const QString &text)
 {
@@ -66,29 +60,14 @@ exportRobotDatabase(const Model &model, const QString &target, const QString &us
             [&](Writer &w) -> Result<Id> {
                 QSet<Id> liveTerms, livePredicates, liveProps, liveGroups, classification;
                 for (const Term &t : model.terms()) {
-                    if (Status s =
-                            w.insert(L("Terms"),
-                                     {{L("ID"), t.id}, {L("Name"), t.name}, {L("Desc"), t.desc}});
-                        !s)
+                    if (Status s = rows::insertTerm(w, t); !s)
                         return Error{s.error()};
                     liveTerms.insert(t.id);
                     ++report.terms;
                 }
                 for (const Predicate &p : model.predicates()) {
-                    if (Status s =
-                            w.insert(L("Predicates"), {{L("ID"), p.id},
-                                                       {L("Name"), p.name},
-                                                       {L("Desc"), p.desc},
-                                                       {L("TypeID"), p.typeId},
-                                                       {L("TermCount"), int(p.slots.size())}});
-                        !s)
+                    if (Status s = rows::insertPredicate(w, p); !s)
                         return Error{s.error()};
-                    for (qsizetype i = 0; i < p.slots.size(); ++i)
-                        if (Status s = w.insert(L("PredicateTerms"), {{L("PredicateID"), p.id},
-                                                                      {L("TermNo"), int(i + 1)},
-                                                                      {L("TermID"), p.slots[i]}});
-                            !s)
-                            return Error{s.error()};
                     livePredicates.insert(p.id);
                     if (p.typeId == int(PredicateType::Classification))
                         classification.insert(p.id);
@@ -101,22 +80,17 @@ exportRobotDatabase(const Model &model, const QString &target, const QString &us
                         live = live && liveTerms.contains(t);
                     if (!live)
                         continue;
-                    for (qsizetype i = 0; i < p.terms.size(); ++i)
-                        if (Status s = w.insertRow(L("Props"),
-                                                   {p.id, int(i + 1), p.predicateId, p.terms[i]});
-                            !s)
-                            return Error{s.error()};
+                    if (Status s = rows::insertProp(w, p); !s)
+                        return Error{s.error()};
                     report.propRows += p.terms.size();
                     liveProps.insert(p.id);
                     if (classification.contains(p.predicateId) && p.terms.size() == 2)
                         children.insert(p.terms[0]);
                 }
                 for (const Group &g : model.groups()) {
-                    if (Status s = w.insert(
-                            L("Groups"),
-                            {{L("ID"), g.id},
-                             {L("Name"), g.name.isEmpty() ? QString::number(g.id) : g.name},
-                             {L("Desc"), g.desc}});
+                    if (Status s = rows::insertGroup(
+                            w, {g.id, g.name.isEmpty() ? QString::number(g.id) : g.name, g.desc,
+                                false});
                         !s)
                         return Error{s.error()};
                     liveGroups.insert(g.id);
@@ -130,42 +104,17 @@ exportRobotDatabase(const Model &model, const QString &target, const QString &us
                     ++report.memberships;
                 }
                 for (const Rule &r : model.rules()) {
-                    if (Status s = w.insert(L("Rules"), {{L("ID"), r.id},
-                                                         {L("Name"), r.name},
-                                                         {L("Desc"), r.desc},
-                                                         {L("TypeID"), r.typeId},
-                                                         {L("ParamCount"), int(r.params.size())},
-                                                         {L("Threshold"), opt(r.threshold)},
-                                                         {L("Probability"), opt(r.probability)}});
-                        !s)
-                        return Error{s.error()};
-                    if (Status s = target.writeRuleBody(w, r); !s)
+                    if (Status s = rows::insertRule(w, r); !s)
                         return Error{s.error()};
                     ++report.rules;
                 }
                 for (const Script &sc : model.scripts()) {
-                    if (Status s = w.insert(L("Scripts"), {{L("ID"), sc.id},
-                                                           {L("Name"), sc.name},
-                                                           {L("Desc"), sc.desc},
-                                                           {L("StepCount"), int(sc.steps.size())}});
-                        !s)
-                        return Error{s.error()};
-                    if (Status s = target.writeScriptBody(w, sc); !s)
+                    if (Status s = rows::insertScript(w, sc); !s)
                         return Error{s.error()};
                     ++report.scripts;
                 }
                 for (const Task &t : model.tasks()) {
-                    if (Status s = w.insert(L("Tasks"), {{L("ID"), t.id},
-                                                         {L("Name"), t.name},
-                                                         {L("Desc"), t.desc},
-                                                         {L("Expect"), int(t.expect)},
-                                                         {L("MaxSteps"), opt(t.maxSteps)},
-                                                         {L("MinValidity"), opt(t.minValidity)},
-                                                         {L("MinSuccess"), opt(t.minSuccess)},
-                                                         {L("Runs"), opt(t.runs)}});
-                        !s)
-                        return Error{s.error()};
-                    if (Status s = target.writeTaskBody(w, t); !s)
+                    if (Status s = rows::insertTask(w, t); !s)
                         return Error{s.error()};
                     ++report.tasks;
                 }

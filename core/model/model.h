@@ -153,9 +153,6 @@ public:
     Result<Id> insertTerm(Writer &w, const QString &name, const QString &desc);
     Result<Id> insertProp(Writer &w, Id predicateId, const QList<Id> &terms);
     Status insertMembership(Writer &w, Id groupId, Id propId, int validity);
-    Status writeRuleBody(Writer &w, const Rule &rule);
-    Status writeScriptBody(Writer &w, const Script &script);
-    Status writeTaskBody(Writer &w, const Task &task);
     // Adds the edge child→parent to TermTypes (after its prop is written).
     Status closureAddEdge(Writer &w, Id child, Id parent);
     // Recomputes TermTypes below child after an edge child→parent went away.

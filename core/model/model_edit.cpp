@@ -1,5 +1,6 @@
 // Edits of predicates, props, groups, rules, scripts and tasks.
 #include "model.h"
+#include "model/rows.h"
 #include "model/sqlutil.h"
 #include "store/database.h"
 #include "store/schema.h"
@@ -91,17 +92,6 @@ Status checkPredicate(const Model &m, const Predicate &p)
     return {};
 }
 
-Status writePredicateSlots(Writer &w, const Predicate &p)
-{
-    for (qsizetype i = 0; i < p.slots.size(); ++i)
-        if (Status s = w.insert(
-                L("PredicateTerms"),
-                {{L("PredicateID"), p.id}, {L("TermNo"), int(i + 1)}, {L("TermID"), p.slots[i]}});
-            !s)
-            return s;
-    return {};
-}
-
 } // namespace
 
 Result<Edit> Model::createPredicate(const Predicate &input)
@@ -114,14 +104,7 @@ Result<Edit> Model::createPredicate(const Predicate &input)
         p.id = *id;
         if (Status s = checkPredicate(*this, p); !s)
             return Error{s.error()};
-        if (Status s = w.insert(L("Predicates"), {{L("ID"), p.id},
-                                                  {L("Name"), p.name},
-                                                  {L("Desc"), p.desc},
-                                                  {L("TypeID"), p.typeId},
-                                                  {L("TermCount"), int(p.slots.size())}});
-            !s)
-            return Error{s.error()};
-        if (Status s = writePredicateSlots(w, p); !s)
+        if (Status s = rows::insertPredicate(w, p); !s)
             return Error{s.error()};
         return p.id;
     });
@@ -169,18 +152,13 @@ Result<Edit> Model::updatePredicate(const Predicate &p)
                                              .arg(termName(p.slots[i]))};
             }
         }
-        if (Status s = w.update(L("Predicates"), {p.id},
-                                {{L("Name"), p.name},
-                                 {L("Desc"), p.desc},
-                                 {L("TypeID"), p.typeId},
-                                 {L("TermCount"), int(p.slots.size())}});
-            !s)
+        if (Status s = w.update(L("Predicates"), {p.id}, rows::predicate(p)); !s)
             return Error{s.error()};
         if (p.slots != old->slots) {
             for (qsizetype i = 0; i < old->slots.size(); ++i)
                 if (Status s = w.remove(L("PredicateTerms"), {p.id, int(i + 1)}); !s)
                     return Error{s.error()};
-            if (Status s = writePredicateSlots(w, p); !s)
+            if (Status s = rows::writePredicateSlots(w, p); !s)
                 return Error{s.error()};
         }
         return p.id;
@@ -249,13 +227,8 @@ Result<Id> Model::insertProp(Writer &w, Id predicateId, const QList<Id> &terms)
     Result<Id> id = nextId(L("Props"));
     if (!id)
         return id;
-    for (qsizetype i = 0; i < terms.size(); ++i)
-        if (Status s = w.insert(L("Props"), {{L("ID"), *id},
-                                             {L("TermNo"), int(i + 1)},
-                                             {L("PredicateID"), predicateId},
-                                             {L("TermID"), terms[i]}});
-            !s)
-            return Error{s.error()};
+    if (Status s = rows::insertProp(w, {*id, predicateId, terms, false}); !s)
+        return Error{s.error()};
     if (isClassificationPredicate(predicateId))
         if (Status s = closureAddEdge(w, terms[0], terms[1]); !s)
             return Error{s.error()};
@@ -362,9 +335,7 @@ Result<Edit> Model::createGroup(const QString &name, const QString &desc)
         Result<Id> id = nextId(L("Groups"));
         if (!id)
             return id;
-        if (Status s =
-                w.insert(L("Groups"), {{L("ID"), *id}, {L("Name"), name}, {L("Desc"), desc}});
-            !s)
+        if (Status s = rows::insertGroup(w, {*id, name, desc, false}); !s)
             return Error{s.error()};
         return id;
     });
@@ -509,41 +480,7 @@ Status Model::checkRule(const Rule &r) const
     return {};
 }
 
-Status Model::writeRuleBody(Writer &w, const Rule &r)
-{
-    for (qsizetype i = 0; i < r.params.size(); ++i)
-        if (Status s = w.insert(L("RuleVariables"), {{L("RuleID"), r.id},
-                                                     {L("VarNo"), int(i + 1)},
-                                                     {L("VarTermID"), r.params[i].typeTermId},
-                                                     {L("VarName"), r.params[i].varName}});
-            !s)
-            return s;
-    for (int sec = 0; sec < SectionCount; ++sec)
-        for (qsizetype n = 0; n < r.sections[sec].size(); ++n) {
-            const Statement &st = r.sections[sec][n];
-            for (qsizetype a = 0; a < st.args.size(); ++a)
-                if (Status s = w.insert(
-                        L("RuleStatements"),
-                        {{L("RuleID"), r.id},
-                         {L("TypeID"), sec + 1},
-                         {L("PredicateNo"), int(n + 1)},
-                         {L("TermNo"), int(a + 1)},
-                         {L("PredicateID"), st.predicateId},
-                         {L("VarOrTerm"), st.args[a].isVar ? 1 : 0},
-                         {L("VarName"), st.args[a].isVar ? st.args[a].varName : QString(L(""))},
-                         {L("TermID"), st.args[a].termId}});
-                    !s)
-                    return s;
-        }
-    return {};
-}
-
 namespace {
-
-QVariant optional(std::optional<int> v)
-{
-    return v ? QVariant(*v) : QVariant();
-}
 
 // Removes every child row of an element (rule, script, task) before its body is rewritten.
 Status removeRows(Writer &w, const Database &db, const QString &table, const QString &owner, Id id)
@@ -576,16 +513,7 @@ Result<Edit> Model::createRule(const Rule &input)
         r.id = *id;
         if (Status s = checkRule(r); !s)
             return Error{s.error()};
-        if (Status s = w.insert(L("Rules"), {{L("ID"), r.id},
-                                             {L("Name"), r.name},
-                                             {L("Desc"), r.desc},
-                                             {L("TypeID"), r.typeId},
-                                             {L("ParamCount"), int(r.params.size())},
-                                             {L("Threshold"), optional(r.threshold)},
-                                             {L("Probability"), optional(r.probability)}});
-            !s)
-            return Error{s.error()};
-        if (Status s = writeRuleBody(w, r); !s)
+        if (Status s = rows::insertRule(w, r); !s)
             return Error{s.error()};
         return r.id;
     });
@@ -599,19 +527,12 @@ Result<Edit> Model::updateRule(const Rule &r)
     return edit(tr("Change rule %1").arg(old->name), [&](Writer &w) -> Result<Id> {
         if (Status s = checkRule(r); !s)
             return Error{s.error()};
-        if (Status s = w.update(L("Rules"), {r.id},
-                                {{L("Name"), r.name},
-                                 {L("Desc"), r.desc},
-                                 {L("TypeID"), r.typeId},
-                                 {L("ParamCount"), int(r.params.size())},
-                                 {L("Threshold"), optional(r.threshold)},
-                                 {L("Probability"), optional(r.probability)}});
-            !s)
+        if (Status s = w.update(L("Rules"), {r.id}, rows::rule(r)); !s)
             return Error{s.error()};
         for (const char *t : {"RuleVariables", "RuleStatements"})
             if (Status s = removeRows(w, m_db, L(t), L("RuleID"), r.id); !s)
                 return Error{s.error()};
-        if (Status s = writeRuleBody(w, r); !s)
+        if (Status s = rows::writeRuleBody(w, r); !s)
             return Error{s.error()};
         return r.id;
     });
@@ -690,44 +611,6 @@ Status Model::checkScript(const Script &sc) const
     return {};
 }
 
-Status Model::writeScriptBody(Writer &w, const Script &sc)
-{
-    auto writeFacts = [&](const QList<ScriptFact> &facts, int step) -> Status {
-        for (qsizetype n = 0; n < facts.size(); ++n)
-            if (Status s = w.insert(L("ScriptConditions"), {{L("ScriptID"), sc.id},
-                                                            {L("StepNo"), step},
-                                                            {L("FactID"), facts[n].propId},
-                                                            {L("Contr"), facts[n].control ? 1 : 0},
-                                                            {L("FactNo"), int(n + 1)}});
-                !s)
-                return s;
-        return {};
-    };
-    if (Status s = writeFacts(sc.precondition, 0); !s)
-        return s;
-    for (qsizetype i = 0; i < sc.steps.size(); ++i) {
-        const ScriptStep &st = sc.steps[i];
-        const int no = int(i + 1);
-        if (Status s = w.insert(L("ScriptActions"), {{L("ScriptID"), sc.id},
-                                                     {L("StepNo"), no},
-                                                     {L("RuleOrScript"), st.isScript ? 1 : 0},
-                                                     {L("RuleOrScriptID"), st.ruleOrScriptId}});
-            !s)
-            return s;
-        if (!st.isScript)
-            for (qsizetype t = 0; t < st.terms.size(); ++t)
-                if (Status s = w.insert(L("ScriptActionTerms"), {{L("ScriptID"), sc.id},
-                                                                 {L("StepNo"), no},
-                                                                 {L("TermNo"), int(t + 1)},
-                                                                 {L("TermID"), st.terms[t]}});
-                    !s)
-                    return s;
-        if (Status s = writeFacts(st.facts, no); !s)
-            return s;
-    }
-    return {};
-}
-
 Result<Edit> Model::createScript(const Script &input)
 {
     return edit(tr("Create script %1").arg(input.name), [&](Writer &w) -> Result<Id> {
@@ -738,13 +621,7 @@ Result<Edit> Model::createScript(const Script &input)
         sc.id = *id;
         if (Status s = checkScript(sc); !s)
             return Error{s.error()};
-        if (Status s = w.insert(L("Scripts"), {{L("ID"), sc.id},
-                                               {L("Name"), sc.name},
-                                               {L("Desc"), sc.desc},
-                                               {L("StepCount"), int(sc.steps.size())}});
-            !s)
-            return Error{s.error()};
-        if (Status s = writeScriptBody(w, sc); !s)
+        if (Status s = rows::insertScript(w, sc); !s)
             return Error{s.error()};
         return sc.id;
     });
@@ -758,16 +635,12 @@ Result<Edit> Model::updateScript(const Script &sc)
     return edit(tr("Change script %1").arg(old->name), [&](Writer &w) -> Result<Id> {
         if (Status s = checkScript(sc); !s)
             return Error{s.error()};
-        if (Status s = w.update(L("Scripts"), {sc.id},
-                                {{L("Name"), sc.name},
-                                 {L("Desc"), sc.desc},
-                                 {L("StepCount"), int(sc.steps.size())}});
-            !s)
+        if (Status s = w.update(L("Scripts"), {sc.id}, rows::script(sc)); !s)
             return Error{s.error()};
         for (const char *t : {"ScriptActions", "ScriptActionTerms", "ScriptConditions"})
             if (Status s = removeRows(w, m_db, L(t), L("ScriptID"), sc.id); !s)
                 return Error{s.error()};
-        if (Status s = writeScriptBody(w, sc); !s)
+        if (Status s = rows::writeScriptBody(w, sc); !s)
             return Error{s.error()};
         return sc.id;
     });
@@ -820,38 +693,6 @@ Status Model::checkTask(const Task &t) const
     return {};
 }
 
-Status Model::writeTaskBody(Writer &w, const Task &t)
-{
-    for (qsizetype i = 0; i < t.context.size(); ++i)
-        if (Status s = w.insert(
-                L("TaskGroups"),
-                {{L("TaskID"), t.id}, {L("Pos"), int(i + 1)}, {L("GroupID"), t.context[i]}});
-            !s)
-            return s;
-    for (qsizetype i = 0; i < t.goal.size(); ++i)
-        if (Status s = w.insert(
-                L("TaskGoals"),
-                {{L("TaskID"), t.id}, {L("GoalNo"), int(i + 1)}, {L("FactID"), t.goal[i]}});
-            !s)
-            return s;
-    return {};
-}
-
-namespace {
-
-QVariantMap taskRow(const Task &t)
-{
-    return {{L("Name"), t.name},
-            {L("Desc"), t.desc},
-            {L("Expect"), int(t.expect)},
-            {L("MaxSteps"), optional(t.maxSteps)},
-            {L("MinValidity"), optional(t.minValidity)},
-            {L("MinSuccess"), optional(t.minSuccess)},
-            {L("Runs"), optional(t.runs)}};
-}
-
-} // namespace
-
 Result<Edit> Model::createTask(const Task &input)
 {
     return edit(tr("Create task %1").arg(input.name), [&](Writer &w) -> Result<Id> {
@@ -862,11 +703,7 @@ Result<Edit> Model::createTask(const Task &input)
         t.id = *id;
         if (Status s = checkTask(t); !s)
             return Error{s.error()};
-        QVariantMap row = taskRow(t);
-        row.insert(L("ID"), t.id);
-        if (Status s = w.insert(L("Tasks"), row); !s)
-            return Error{s.error()};
-        if (Status s = writeTaskBody(w, t); !s)
+        if (Status s = rows::insertTask(w, t); !s)
             return Error{s.error()};
         return t.id;
     });
@@ -880,12 +717,12 @@ Result<Edit> Model::updateTask(const Task &t)
     return edit(tr("Change task %1").arg(old->name), [&](Writer &w) -> Result<Id> {
         if (Status s = checkTask(t); !s)
             return Error{s.error()};
-        if (Status s = w.update(L("Tasks"), {t.id}, taskRow(t)); !s)
+        if (Status s = w.update(L("Tasks"), {t.id}, rows::task(t)); !s)
             return Error{s.error()};
         for (const char *table : {"TaskGroups", "TaskGoals"})
             if (Status s = removeRows(w, m_db, L(table), L("TaskID"), t.id); !s)
                 return Error{s.error()};
-        if (Status s = writeTaskBody(w, t); !s)
+        if (Status s = rows::writeTaskBody(w, t); !s)
             return Error{s.error()};
         return t.id;
     });

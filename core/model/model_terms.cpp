@@ -1,5 +1,6 @@
 // Edits of terms and of the classification, and the TermTypes closure they maintain.
 #include "model.h"
+#include "model/rows.h"
 #include "model/sqlutil.h"
 #include "store/database.h"
 #include "store/writer.h"
@@ -113,7 +114,7 @@ Result<Id> Model::insertTerm(Writer &w, const QString &name, const QString &desc
     Result<Id> id = nextId(L("Terms"));
     if (!id)
         return id;
-    if (Status s = w.insert(L("Terms"), {{L("ID"), *id}, {L("Name"), name}, {L("Desc"), desc}}); !s)
+    if (Status s = rows::insertTerm(w, {*id, name, desc, false}); !s)
         return Error{s.error()};
     return id;
 }

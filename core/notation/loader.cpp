@@ -1,5 +1,6 @@
 #include "loader.h"
 
+#include "model/rows.h"
 #include "model/sqlutil.h"
 #include "notation/parser.h"
 #include "store/database.h"
@@ -148,8 +149,7 @@ void Loader::loadTerms(Writer &w)
                                  .arg(t.name.text)
                                  .arg(desc.size()));
         const Id id = nextId(L("Terms"));
-        check(t.name.pos,
-              w.insert(L("Terms"), {{L("ID"), id}, {L("Name"), t.name.text}, {L("Desc"), desc}}));
+        check(t.name.pos, rows::insertTerm(w, {id, t.name.text, desc, false}));
         m_terms.insert(t.name.text, id);
         m_new.insert(key);
         ++report.terms;
@@ -215,15 +215,7 @@ void Loader::loadPredicates(Writer &w)
             fail(p.name.pos, tr("the description of predicate '%1' is longer than 255 characters")
                                  .arg(def.name));
         def.id = nextId(L("Predicates"));
-        check(p.name.pos, w.insert(L("Predicates"), {{L("ID"), def.id},
-                                                     {L("Name"), def.name},
-                                                     {L("Desc"), def.desc},
-                                                     {L("TypeID"), def.typeId},
-                                                     {L("TermCount"), int(def.slots.size())}}));
-        for (qsizetype i = 0; i < def.slots.size(); ++i)
-            check(p.name.pos, w.insert(L("PredicateTerms"), {{L("PredicateID"), def.id},
-                                                             {L("TermNo"), int(i + 1)},
-                                                             {L("TermID"), def.slots[i]}}));
+        check(p.name.pos, rows::insertPredicate(w, def));
         m_predicates.insert(def.name, def.id);
         m_predicateDefs.insert(def.id, def);
         ++report.predicates;
@@ -259,9 +251,8 @@ void Loader::loadGroups(Writer &w)
         }
         check(g.name.pos, m_model.checkName(tr("Group"), g.name.text));
         const Id id = nextId(L("Groups"));
-        check(g.name.pos, w.insert(L("Groups"), {{L("ID"), id},
-                                                 {L("Name"), g.name.text},
-                                                 {L("Desc"), g.desc.value_or(QString())}}));
+        check(g.name.pos,
+              rows::insertGroup(w, {id, g.name.text, g.desc.value_or(QString()), false}));
         m_groups.insert(g.name.text, id);
         ++report.groups;
     }
@@ -292,9 +283,8 @@ std::pair<Id, QList<Id>> Loader::resolveFact(const FactAst &f) const
 Id Loader::insertProp(Writer &w, Id predicate, const QList<Id> &terms)
 {
     const Id id = nextId(L("Props"));
-    for (qsizetype i = 0; i < terms.size(); ++i)
-        if (Status s = w.insertRow(L("Props"), {id, int(i + 1), predicate, terms[i]}); !s)
-            throw Failure{s.error()};
+    if (Status s = rows::insertProp(w, {id, predicate, terms, false}); !s)
+        throw Failure{s.error()};
     m_props.insert(propKey(predicate, terms), id);
     ++report.props;
     return id;
@@ -500,17 +490,7 @@ void Loader::loadRules(Writer &w)
         }
         r.id = nextId(L("Rules"));
         check(ast.name.pos, m_model.checkRule(r));
-        check(
-            ast.name.pos,
-            w.insert(L("Rules"),
-                     {{L("ID"), r.id},
-                      {L("Name"), r.name},
-                      {L("Desc"), r.desc},
-                      {L("TypeID"), r.typeId},
-                      {L("ParamCount"), int(r.params.size())},
-                      {L("Threshold"), r.threshold ? QVariant(*r.threshold) : QVariant()},
-                      {L("Probability"), r.probability ? QVariant(*r.probability) : QVariant()}}));
-        check(ast.name.pos, m_model.writeRuleBody(w, r));
+        check(ast.name.pos, rows::insertRule(w, r));
         m_rules.insert(r.name, r.id);
         defined.insert(r.name, r);
         ++report.rules;
@@ -528,10 +508,12 @@ void Loader::loadScripts(Writer &w)
             continue;
         check(ast.name.pos, m_model.checkName(tr("Script"), ast.name.text));
         const Id id = nextId(L("Scripts"));
-        check(ast.name.pos, w.insert(L("Scripts"), {{L("ID"), id},
-                                                    {L("Name"), ast.name.text},
-                                                    {L("Desc"), ast.desc.value_or(QString())},
-                                                    {L("StepCount"), int(ast.steps.size())}}));
+        Script row;
+        row.id = id;
+        row.name = ast.name.text;
+        row.desc = ast.desc.value_or(QString());
+        row.steps.resize(ast.steps.size());
+        check(ast.name.pos, rows::insertScriptRow(w, row));
         m_scripts.insert(ast.name.text, id);
         fresh.insert(ast.name.text, id);
     }
@@ -595,7 +577,7 @@ void Loader::loadScripts(Writer &w)
             continue;
         }
         check(ast.name.pos, m_model.checkScript(sc));
-        check(ast.name.pos, m_model.writeScriptBody(w, sc));
+        check(ast.name.pos, rows::writeScriptBody(w, sc));
         ++report.scripts;
     }
 }
@@ -651,17 +633,7 @@ void Loader::loadTasks(Writer &w)
         }
         t.id = nextId(L("Tasks"));
         check(ast.name.pos, m_model.checkTask(t));
-        check(ast.name.pos,
-              w.insert(L("Tasks"),
-                       {{L("ID"), t.id},
-                        {L("Name"), t.name},
-                        {L("Desc"), t.desc},
-                        {L("Expect"), int(t.expect)},
-                        {L("MaxSteps"), t.maxSteps ? QVariant(*t.maxSteps) : QVariant()},
-                        {L("MinValidity"), t.minValidity ? QVariant(*t.minValidity) : QVariant()},
-                        {L("MinSuccess"), t.minSuccess ? QVariant(*t.minSuccess) : QVariant()},
-                        {L("Runs"), t.runs ? QVariant(*t.runs) : QVariant()}}));
-        check(ast.name.pos, m_model.writeTaskBody(w, t));
+        check(ast.name.pos, rows::insertTask(w, t));
         defined.insert(t.name, t);
         ++report.tasks;
     }

@@ -123,6 +123,8 @@ Status Writer::insert(const QString &tableName, const QVariantMap &values)
 Status Writer::insertRow(const QString &tableName, QVariantList values)
 {
     const schema::Table &t = schema::table(tableName);
+    for (QVariant &v : values)
+        v = textOrEmpty(v);
     if (t.audited)
         values << 0 << m_now << m_user;
     Q_ASSERT(values.size() == t.columns.size());
