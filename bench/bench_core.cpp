@@ -1,0 +1,976 @@
+// sema-bench: timings of the shared core on large synthetic models (docs/performance.md).
+//
+// The driver generates a model with sema-gen for each size, then runs every stage in a
+// child process of its own (this executable again, with --stage), so each stage starts
+// with a fresh heap, its peak RSS is its own (wait4's ru_maxrss) and one stage cannot
+// skew another. A stage times its parts with QElapsedTimer around core API calls and
+// prints one JSON object; the driver prints a markdown table.
+//
+// With --cli PATH it also times the sema-cli commands end to end (process start included).
+// --sql/--sql-after (with --stage) run extra SQL on the stage's connection: what-if
+// measurements of a proposed core fix, never part of the default run.
+#include "export/robotexport.h"
+#include "model/model.h"
+#include "notation/loader.h"
+#include "notation/parser.h"
+#include "notation/printer.h"
+#include "store/database.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QSqlQuery>
+#include <QStringDecoder>
+#include <QTemporaryDir>
+#include <QTextStream>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fcntl.h>
+#include <optional>
+#include <sys/resource.h>
+#include <sys/time.h>
+#include <sys/utsname.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace sema;
+
+namespace {
+
+QTextStream &out()
+{
+    static QTextStream s(stdout);
+    return s;
+}
+
+QTextStream &err()
+{
+    static QTextStream s(stderr);
+    return s;
+}
+
+const QString User = QStringLiteral("bench");
+
+// splitmix64, as in sema-gen: the same picks on every platform.
+class Rng
+{
+public:
+    explicit Rng(quint64 seed)
+        : m_state(seed)
+    {}
+    quint64 next()
+    {
+        quint64 z = (m_state += 0x9E3779B97F4A7C15ULL);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+        return z ^ (z >> 31);
+    }
+    qint64 below(qint64 n) { return qint64(next() % quint64(n)); }
+
+private:
+    quint64 m_state;
+};
+
+double ms(const QElapsedTimer &t)
+{
+    return double(t.nsecsElapsed()) / 1e6;
+}
+
+struct Summary
+{
+    int n = 0;
+    double median = 0, p95 = 0, max = 0, mean = 0;
+};
+
+Summary summarize(QList<double> v)
+{
+    Summary s;
+    s.n = int(v.size());
+    if (v.isEmpty())
+        return s;
+    std::sort(v.begin(), v.end());
+    s.median = v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+    s.p95 = v[qMax<qsizetype>(0, qsizetype(std::ceil(0.95 * double(v.size()))) - 1)];
+    s.max = v.last();
+    double sum = 0;
+    for (double x : std::as_const(v))
+        sum += x;
+    s.mean = sum / double(v.size());
+    return s;
+}
+
+QJsonObject toJson(const Summary &s)
+{
+    return {{QStringLiteral("n"), s.n},
+            {QStringLiteral("median"), s.median},
+            {QStringLiteral("p95"), s.p95},
+            {QStringLiteral("max"), s.max},
+            {QStringLiteral("mean"), s.mean}};
+}
+
+[[noreturn]] void die(const QString &message)
+{
+    err() << "sema-bench: " << message << Qt::endl;
+    std::exit(1);
+}
+
+template<class T> T need(Result<T> r, const char *what)
+{
+    if (!r)
+        die(QString::fromUtf8(what) + QStringLiteral(": ") + r.error());
+    return std::move(r).value();
+}
+
+void need(const Status &s, const char *what)
+{
+    if (!s)
+        die(QString::fromUtf8(what) + QStringLiteral(": ") + s.error());
+}
+
+QJsonObject statsJson(const Stats &s)
+{
+    return {{QStringLiteral("terms"), s.terms},
+            {QStringLiteral("typeTerms"), s.typeTerms},
+            {QStringLiteral("termTypes"), s.termTypes},
+            {QStringLiteral("predicates"), s.predicates},
+            {QStringLiteral("props"), s.props},
+            {QStringLiteral("propRows"), s.propRows},
+            {QStringLiteral("groups"), s.groups},
+            {QStringLiteral("memberships"), s.memberships},
+            {QStringLiteral("rules"), s.rules[0] + s.rules[1] + s.rules[2]}};
+}
+
+void printJson(const QJsonObject &o)
+{
+    out() << QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)) << Qt::endl;
+}
+
+// ------------------------------------------------------------------ stages (child side)
+
+// `sema-cli init` then `sema-cli load`, split into reading, parsing and loading.
+// What-if experiments only (--sql): statements on the stage's connection that the core
+// itself does not run, to measure a proposed fix without changing the core.
+void whatIf(Database &db, const QStringList &statements)
+{
+    for (const QString &sql : statements)
+        need(db.exec(sql), "--sql");
+}
+
+void stageLoad(const QString &dbPath,
+               const QString &file,
+               const QStringList &sql,
+               const QStringList &sqlAfter)
+{
+    QElapsedTimer t;
+    t.start();
+    auto db = need(Database::create(dbPath, User), "init");
+    const double initMs = ms(t);
+    whatIf(*db, sql);
+    Model model(*db, User);
+
+    t.restart();
+    QFile f(file);
+    if (!f.open(QIODevice::ReadOnly))
+        die(file + QStringLiteral(": ") + f.errorString());
+    const QByteArray bytes = f.readAll();
+    QStringDecoder decoder(QStringDecoder::Utf8);
+    const QString text = decoder(bytes);
+    const double readMs = ms(t);
+
+    t.restart();
+    auto doc = need(notation::parse(text, file), "parse");
+    const double parseMs = ms(t);
+
+    t.restart();
+    auto loaded = need(notation::load(model, doc, false), "load");
+    whatIf(*db, sqlAfter); // timed with the load: e.g. indexes dropped by --sql, rebuilt here
+    const double loadMs = ms(t);
+
+    t.restart();
+    const Stats s = model.stats();
+    const double statsMs = ms(t);
+    printJson({{QStringLiteral("init"), initMs},
+               {QStringLiteral("read"), readMs},
+               {QStringLiteral("parse"), parseMs},
+               {QStringLiteral("load"), loadMs},
+               {QStringLiteral("total"), readMs + parseMs + loadMs},
+               {QStringLiteral("stats_ms"), statsMs},
+               {QStringLiteral("bytes"), qint64(bytes.size())},
+               {QStringLiteral("added_props"), loaded.props},
+               {QStringLiteral("stats"), statsJson(s)}});
+}
+
+// Opening a model as the editor does, and the reads its first screen needs: the
+// term list, the predicates, the groups and the top of the classification tree.
+void stageOpen(const QString &dbPath)
+{
+    QElapsedTimer t;
+    t.start();
+    auto db = need(Database::open(dbPath, Database::Mode::ReadWrite), "open");
+    const double openMs = ms(t);
+    Model model(*db, User);
+    t.restart();
+    const QList<Term> terms = model.terms();
+    const double termsMs = ms(t);
+    t.restart();
+    const QList<Predicate> predicates = model.predicates();
+    const QList<Group> groups = model.groups();
+    const double predGroupMs = ms(t);
+    t.restart();
+    const QList<Id> top = model.subclasses(RootTermId);
+    const double treeMs = ms(t);
+    const double firstView = openMs + termsMs + predGroupMs + treeMs;
+    // Not needed for the first screen, but what a full view or the status bar would read.
+    t.restart();
+    const Stats s = model.stats();
+    const double statsMs = ms(t);
+    t.restart();
+    const qsizetype props = model.props().size();
+    const double propsMs = ms(t);
+    t.restart();
+    const qsizetype members = model.memberships().size();
+    const double membersMs = ms(t);
+    printJson(
+        {{QStringLiteral("open"), openMs},
+         {QStringLiteral("terms"), termsMs},
+         {QStringLiteral("predicates_groups"), predGroupMs},
+         {QStringLiteral("tree_top"), treeMs},
+         {QStringLiteral("total"), firstView},
+         {QStringLiteral("counts"), QJsonArray{qint64(terms.size()), qint64(predicates.size()),
+                                               qint64(groups.size()), qint64(top.size())}},
+         {QStringLiteral("stats_ms"), statsMs},
+         {QStringLiteral("props_ms"), propsMs},
+         {QStringLiteral("props"), qint64(props)},
+         {QStringLiteral("memberships_ms"), membersMs},
+         {QStringLiteral("memberships"), qint64(members)},
+         {QStringLiteral("termTypes"), s.termTypes}});
+}
+
+// `sema-cli dump`: print the whole model and write it out as UTF-8.
+void stageDump(const QString &dbPath, const QString &target)
+{
+    QElapsedTimer t;
+    t.start();
+    auto db = need(Database::open(dbPath, Database::Mode::ReadOnly), "open");
+    const double openMs = ms(t);
+    Model model(*db, User);
+    t.restart();
+    const QString text = notation::Printer(model).model();
+    const double printMs = ms(t);
+    t.restart();
+    QFile f(target);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate))
+        die(target + QStringLiteral(": ") + f.errorString());
+    const QByteArray bytes = text.toUtf8();
+    f.write(bytes);
+    f.close();
+    const double writeMs = ms(t);
+    printJson({{QStringLiteral("open"), openMs},
+               {QStringLiteral("print"), printMs},
+               {QStringLiteral("write"), writeMs},
+               {QStringLiteral("total"), openMs + printMs + writeMs},
+               {QStringLiteral("bytes"), qint64(bytes.size())}});
+}
+
+// `sema-cli export --robot`.
+void stageExport(const QString &dbPath, const QString &target)
+{
+    QFile::remove(target);
+    QElapsedTimer t;
+    t.start();
+    auto db = need(Database::open(dbPath, Database::Mode::ReadOnly), "open");
+    const double openMs = ms(t);
+    Model model(*db, User);
+    t.restart();
+    const RobotExportReport r = need(exportRobotDatabase(model, target, User), "export");
+    const double exportMs = ms(t);
+    printJson({{QStringLiteral("open"), openMs},
+               {QStringLiteral("export"), exportMs},
+               {QStringLiteral("total"), openMs + exportMs},
+               {QStringLiteral("propRows"), r.propRows},
+               {QStringLiteral("termTypes"), r.termTypes},
+               {QStringLiteral("bytes"), QFileInfo(target).size()}});
+}
+
+QSet<Id> asSet(const QList<Id> &l)
+{
+    return QSet<Id>(l.cbegin(), l.cend());
+}
+
+// Superclass edits as the editor makes them: each one Model call, one transaction,
+// journalled for undo, with the TermTypes closure updated. Each edit is checked
+// against the closure afterwards (not timed), so the timings are of correct edits.
+void stageEdit(const QString &dbPath, int edits, quint64 seed, const QStringList &sql)
+{
+    auto db = need(Database::open(dbPath, Database::Mode::ReadWrite), "open");
+    whatIf(*db, sql);
+    Model model(*db, User);
+    Rng rng(seed * 0x9E3779B97F4A7C15ULL + 7);
+
+    // Setup (not timed): type-terms are the TermTypeIDs; leaves are the other terms.
+    QList<Id> typeTerms, leaves;
+    {
+        QSet<Id> types;
+        QSqlQuery q(db->sql());
+        q.setForwardOnly(true);
+        if (!q.exec(QStringLiteral("SELECT DISTINCT TermTypeID FROM TermTypes WHERE Deleted = 0 "
+                                   "ORDER BY TermTypeID")))
+            die(QStringLiteral("cannot read TermTypes"));
+        while (q.next())
+            types.insert(q.value(0).toLongLong());
+        for (const Term &t : model.terms()) {
+            if (types.contains(t.id))
+                typeTerms << t.id;
+            else
+                leaves << t.id;
+        }
+    }
+    if (leaves.isEmpty() || typeTerms.size() < 3)
+        die(QStringLiteral("the model has too few terms for the edit benchmark"));
+    typeTerms.removeAll(RootTermId);
+
+    auto pickParent = [&](Id child) -> Id {
+        for (;;) {
+            const Id p = typeTerms[rng.below(typeTerms.size())];
+            if (p != child && !model.fits(child, p) && !model.fits(p, child))
+                return p;
+        }
+    };
+    auto checkAdded = [&](Id child, Id parent, const char *what) {
+        const QSet<Id> anc = asSet(model.ancestors(child));
+        QSet<Id> expected = asSet(model.ancestors(parent));
+        expected.insert(parent);
+        if (!anc.contains(expected))
+            die(QStringLiteral("%1: TermTypes of %2 lacks the ancestors of %3")
+                    .arg(QString::fromUtf8(what))
+                    .arg(child)
+                    .arg(parent));
+    };
+    auto checkSame = [&](Id child, const QSet<Id> &before, const char *what) {
+        if (asSet(model.ancestors(child)) != before)
+            die(QStringLiteral("%1: TermTypes of %2 differs from before the edit")
+                    .arg(QString::fromUtf8(what))
+                    .arg(child));
+    };
+
+    QList<double> add, remove, undoAdd, undo, typeAdd, typeRemove, floor;
+    qint64 typeBelow = 0;
+    QElapsedTimer t;
+    // The floor of any edit: one unchanged row rewritten in one journalled transaction
+    // (BEGIN IMMEDIATE, UPDATE, COMMIT with the WAL sync), no closure work.
+    for (int i = 0; i < edits; ++i) {
+        const Id c = leaves[rng.below(leaves.size())];
+        const std::optional<Term> term = model.term(c);
+        t.start();
+        need(model.describeTerm(c, term->desc), "describeTerm");
+        floor << ms(t);
+    }
+    // Leaf terms: add a superclass, then remove it.
+    for (int i = 0; i < edits; ++i) {
+        const Id c = leaves[rng.below(leaves.size())];
+        const Id p = pickParent(c);
+        const QSet<Id> before = asSet(model.ancestors(c));
+        t.start();
+        need(model.addSuperclass(c, p), "addSuperclass");
+        add << ms(t);
+        checkAdded(c, p, "addSuperclass");
+        t.start();
+        need(model.removeSuperclass(c, p), "removeSuperclass");
+        remove << ms(t);
+        checkSame(c, before, "removeSuperclass");
+    }
+    // Leaf terms: add a superclass, then undo the edit from its journal.
+    for (int i = 0; i < edits; ++i) {
+        const Id c = leaves[rng.below(leaves.size())];
+        const Id p = pickParent(c);
+        const QSet<Id> before = asSet(model.ancestors(c));
+        t.start();
+        Edit e = need(model.addSuperclass(c, p), "addSuperclass");
+        undoAdd << ms(t);
+        t.start();
+        need(model.undo(e), "undo");
+        undo << ms(t);
+        checkSame(c, before, "undo");
+    }
+    // Type-terms (with everything below them): a second superclass, then removed.
+    const int typeEdits = qMax(1, edits / 4);
+    for (int i = 0; i < typeEdits; ++i) {
+        const Id c = typeTerms[rng.below(typeTerms.size())];
+        const Id p = pickParent(c);
+        const QSet<Id> before = asSet(model.ancestors(c));
+        typeBelow += model.descendants(c).size();
+        t.start();
+        need(model.addSuperclass(c, p), "addSuperclass (type-term)");
+        typeAdd << ms(t);
+        checkAdded(c, p, "addSuperclass (type-term)");
+        t.start();
+        need(model.removeSuperclass(c, p), "removeSuperclass (type-term)");
+        typeRemove << ms(t);
+        checkSame(c, before, "removeSuperclass (type-term)");
+    }
+    printJson({{QStringLiteral("floor"), toJson(summarize(floor))},
+               {QStringLiteral("add"), toJson(summarize(add))},
+               {QStringLiteral("remove"), toJson(summarize(remove))},
+               {QStringLiteral("add_for_undo"), toJson(summarize(undoAdd))},
+               {QStringLiteral("undo"), toJson(summarize(undo))},
+               {QStringLiteral("type_add"), toJson(summarize(typeAdd))},
+               {QStringLiteral("type_remove"), toJson(summarize(typeRemove))},
+               {QStringLiteral("type_below_mean"), double(typeBelow) / typeEdits},
+               {QStringLiteral("leaves"), qint64(leaves.size())},
+               {QStringLiteral("typeTerms"), qint64(typeTerms.size())}});
+}
+
+// ------------------------------------------------------------------ driver side
+
+struct Run
+{
+    int exitCode = -1;
+    double wallMs = 0, userMs = 0, sysMs = 0;
+    qint64 maxRssKb = 0;
+    QByteArray stdoutText, stderrText;
+    QJsonObject json; // the stage's last output line, when it is JSON
+    double cpuMs() const { return userMs + sysMs; }
+};
+
+// fork + exec + wait4: the child's own wall time, CPU time and peak RSS.
+Run spawn(const QStringList &args, const QString &stdoutFile)
+{
+    Run r;
+    const QString errFile = stdoutFile + QStringLiteral(".stderr");
+    QList<QByteArray> argv8;
+    for (const QString &a : args)
+        argv8 << QFile::encodeName(a);
+    QList<char *> argv;
+    for (QByteArray &a : argv8)
+        argv << a.data();
+    argv << nullptr;
+    const QByteArray outPath = QFile::encodeName(stdoutFile), errPath = QFile::encodeName(errFile);
+    out().flush();
+    err().flush();
+    std::fflush(nullptr);
+    QElapsedTimer t;
+    t.start();
+    const pid_t pid = fork();
+    if (pid < 0)
+        die(QStringLiteral("fork failed"));
+    if (pid == 0) {
+        const int o = ::open(outPath.constData(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int e = ::open(errPath.constData(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (o < 0 || e < 0)
+            _exit(127);
+        dup2(o, 1);
+        dup2(e, 2);
+        ::close(o);
+        ::close(e);
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    struct rusage ru = {};
+    if (wait4(pid, &status, 0, &ru) < 0)
+        die(QStringLiteral("wait4 failed"));
+    r.wallMs = ms(t);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.userMs = double(ru.ru_utime.tv_sec) * 1e3 + double(ru.ru_utime.tv_usec) / 1e3;
+    r.sysMs = double(ru.ru_stime.tv_sec) * 1e3 + double(ru.ru_stime.tv_usec) / 1e3;
+    r.maxRssKb = ru.ru_maxrss;
+    QFile so(stdoutFile), se(errFile);
+    if (so.open(QIODevice::ReadOnly) && so.size() < (1 << 20))
+        r.stdoutText = so.readAll();
+    if (se.open(QIODevice::ReadOnly))
+        r.stderrText = se.readAll();
+    const QList<QByteArray> lines = r.stdoutText.trimmed().split('\n');
+    if (!lines.isEmpty())
+        r.json = QJsonDocument::fromJson(lines.last()).object();
+    return r;
+}
+
+struct Row
+{
+    QString size, what, detail, target, verdict;
+    double wallMs = -1, cpuMs = -1;
+    qint64 rssKb = -1;
+};
+
+QString fmtMs(double v)
+{
+    if (v < 0)
+        return QStringLiteral("–");
+    if (v < 10)
+        return QString::number(v, 'f', 2);
+    if (v < 1000)
+        return QString::number(v, 'f', 1);
+    return QString::number(v, 'f', 0);
+}
+
+QString fmtMb(qint64 kb)
+{
+    return kb < 0 ? QStringLiteral("–") : QString::number(double(kb) / 1024.0, 'f', 0);
+}
+
+QString verdict(double valueMs, double targetMs)
+{
+    if (valueMs <= targetMs)
+        return QStringLiteral("ok");
+    return QStringLiteral("**missed ×%1**").arg(valueMs / targetMs, 0, 'f', 1);
+}
+
+class Driver
+{
+public:
+    QString self, gen, cli, workdir;
+    QList<qint64> sizes;
+    int rowsPerTerm = 10;
+    int edits = 200;
+    int repeat = 1;
+    quint64 seed = 1;
+    bool keep = false;
+    QList<Row> rows;
+
+    int run();
+
+private:
+    Run stage(const QStringList &args, const QString &name);
+    Run best(const std::function<Run()> &once);
+    void benchSize(qint64 terms);
+    void benchCli(qint64 terms, const QString &file);
+};
+
+Run Driver::stage(const QStringList &args, const QString &name)
+{
+    Run r =
+        spawn(QStringList{self} + args, workdir + QLatin1Char('/') + name + QStringLiteral(".out"));
+    if (r.exitCode != 0)
+        die(QStringLiteral("stage %1 failed (exit %2): %3")
+                .arg(args.join(QLatin1Char(' ')))
+                .arg(r.exitCode)
+                .arg(QString::fromUtf8(r.stderrText.trimmed())));
+    return r;
+}
+
+// The repetition with the median in-process total (or the only one).
+Run Driver::best(const std::function<Run()> &once)
+{
+    QList<Run> runs;
+    for (int i = 0; i < repeat; ++i)
+        runs << once();
+    std::sort(runs.begin(), runs.end(), [](const Run &a, const Run &b) {
+        return a.json.value(QStringLiteral("total")).toDouble() <
+               b.json.value(QStringLiteral("total")).toDouble();
+    });
+    return runs[(runs.size() - 1) / 2];
+}
+
+void Driver::benchSize(qint64 terms)
+{
+    const QString size =
+        terms % 1000 == 0 ? QStringLiteral("%1k").arg(terms / 1000) : QString::number(terms);
+    const qint64 propRows = terms * rowsPerTerm;
+    const QString base = workdir + QStringLiteral("/model-") + size;
+    const QString file = base + QStringLiteral(".txt");
+    const QString db = base + QStringLiteral(".db");
+    err() << "sema-bench: " << size << ": generating " << terms << " terms, " << propRows
+          << " prop rows" << Qt::endl;
+    Run g = spawn({gen, QStringLiteral("--terms"), QString::number(terms),
+                   QStringLiteral("--prop-rows"), QString::number(propRows),
+                   QStringLiteral("--seed"), QString::number(seed), QStringLiteral("-o"), file},
+                  base + QStringLiteral(".gen.out"));
+    if (g.exitCode != 0)
+        die(QStringLiteral("sema-gen failed: ") + QString::fromUtf8(g.stderrText));
+    rows << Row{
+        size,
+        QStringLiteral("generate (sema-gen)"),
+        QStringLiteral("%1 MB of text").arg(double(QFileInfo(file).size()) / 1048576.0, 0, 'f', 1),
+        QString(),
+        QString(),
+        g.wallMs,
+        g.cpuMs(),
+        g.maxRssKb};
+
+    // (a) load into a fresh model
+    int attempt = 0;
+    Run load = best([&] {
+        const QString path = base + QStringLiteral("-load%1.db").arg(attempt++);
+        for (const QString &suffix : {QString(), QStringLiteral("-wal"), QStringLiteral("-shm")})
+            QFile::remove(path + suffix);
+        err() << "sema-bench: " << size << ": load" << Qt::endl;
+        Run r = stage({QStringLiteral("--stage"), QStringLiteral("load"), QStringLiteral("--db"),
+                       path, QStringLiteral("--file"), file},
+                      QStringLiteral("load-") + size);
+        r.json.insert(QStringLiteral("path"), path);
+        return r;
+    });
+    // Keep the median run's model; the others go.
+    for (int i = 0; i < attempt; ++i) {
+        const QString path = base + QStringLiteral("-load%1.db").arg(i);
+        if (path == load.json.value(QStringLiteral("path")).toString())
+            continue;
+        for (const QString &suffix : {QString(), QStringLiteral("-wal"), QStringLiteral("-shm")})
+            QFile::remove(path + suffix);
+    }
+    for (const QString &suffix : {QString(), QStringLiteral("-wal"), QStringLiteral("-shm")}) {
+        QFile::remove(db + suffix);
+        QFile::rename(load.json.value(QStringLiteral("path")).toString() + suffix, db + suffix);
+    }
+    const QJsonObject st = load.json.value(QStringLiteral("stats")).toObject();
+    auto n = [&](const char *key) {
+        return st.value(QString::fromLatin1(key)).toInteger();
+    };
+    rows << Row{
+        size,
+        QStringLiteral("(a) load into a fresh model"),
+        QStringLiteral("read %1 + parse %2 + load %3 ms; %4 terms (%5 types), %6 TermTypes, "
+                       "%7 props = %8 rows, %9 memberships")
+            .arg(fmtMs(load.json.value(QStringLiteral("read")).toDouble()),
+                 fmtMs(load.json.value(QStringLiteral("parse")).toDouble()),
+                 fmtMs(load.json.value(QStringLiteral("load")).toDouble()))
+            .arg(n("terms"))
+            .arg(n("typeTerms"))
+            .arg(n("termTypes"))
+            .arg(n("props"))
+            .arg(n("propRows"))
+            .arg(n("memberships")),
+        QStringLiteral("≤ 5 s at 100k"),
+        terms == 100000 ? verdict(load.json.value(QStringLiteral("total")).toDouble(), 5000)
+                        : QString(),
+        load.json.value(QStringLiteral("total")).toDouble(),
+        load.cpuMs(),
+        load.maxRssKb};
+
+    // (b) open + the first screen's reads
+    Run open = best([&] {
+        err() << "sema-bench: " << size << ": open" << Qt::endl;
+        return stage(
+            {QStringLiteral("--stage"), QStringLiteral("open"), QStringLiteral("--db"), db},
+            QStringLiteral("open-") + size);
+    });
+    const QJsonObject &o = open.json;
+    auto v = [](const QJsonObject &j, const char *key) {
+        return j.value(QString::fromLatin1(key)).toDouble();
+    };
+    rows << Row{size,
+                QStringLiteral("(b) open + first view"),
+                QStringLiteral("Database::open %1 + terms() %2 + predicates()/groups() %3 + "
+                               "subclasses(Терм) %4 ms")
+                    .arg(fmtMs(v(o, "open")), fmtMs(v(o, "terms")),
+                         fmtMs(v(o, "predicates_groups")), fmtMs(v(o, "tree_top"))),
+                QStringLiteral("≤ 0.5 s at 100k"),
+                terms == 100000 ? verdict(v(o, "total"), 500) : QString(),
+                v(o, "total"),
+                open.cpuMs(),
+                open.maxRssKb};
+    rows << Row{size,
+                QStringLiteral("    not in the first view"),
+                QStringLiteral("stats() %1, props() %2 (%3 props), memberships() %4 ms")
+                    .arg(fmtMs(v(o, "stats_ms")), fmtMs(v(o, "props_ms")))
+                    .arg(o.value(QStringLiteral("props")).toInteger())
+                    .arg(fmtMs(v(o, "memberships_ms"))),
+                QString(),
+                QString(),
+                -1,
+                -1,
+                -1};
+
+    // (c) dump
+    Run dump = best([&] {
+        err() << "sema-bench: " << size << ": dump" << Qt::endl;
+        return stage({QStringLiteral("--stage"), QStringLiteral("dump"), QStringLiteral("--db"), db,
+                      QStringLiteral("--out"), base + QStringLiteral("-dump.txt")},
+                     QStringLiteral("dump-") + size);
+    });
+    rows << Row{size,
+                QStringLiteral("(c) dump"),
+                QStringLiteral("open %1 + print %2 + write %3 ms; %4 MB")
+                    .arg(fmtMs(v(dump.json, "open")), fmtMs(v(dump.json, "print")),
+                         fmtMs(v(dump.json, "write")))
+                    .arg(v(dump.json, "bytes") / 1048576.0, 0, 'f', 1),
+                QString(),
+                QString(),
+                v(dump.json, "total"),
+                dump.cpuMs(),
+                dump.maxRssKb};
+
+    // (d) export --robot
+    Run exp = best([&] {
+        err() << "sema-bench: " << size << ": export" << Qt::endl;
+        return stage({QStringLiteral("--stage"), QStringLiteral("export"), QStringLiteral("--db"),
+                      db, QStringLiteral("--out"), base + QStringLiteral("-robot.db")},
+                     QStringLiteral("export-") + size);
+    });
+    rows << Row{size,
+                QStringLiteral("(d) export --robot"),
+                QStringLiteral("%1 prop rows, %2 TermTypes; %3 MB")
+                    .arg(exp.json.value(QStringLiteral("propRows")).toInteger())
+                    .arg(exp.json.value(QStringLiteral("termTypes")).toInteger())
+                    .arg(v(exp.json, "bytes") / 1048576.0, 0, 'f', 1),
+                QString(),
+                QString(),
+                v(exp.json, "total"),
+                exp.cpuMs(),
+                exp.maxRssKb};
+
+    // (e) superclass edits
+    err() << "sema-bench: " << size << ": " << edits << " superclass edits" << Qt::endl;
+    Run ed = stage({QStringLiteral("--stage"), QStringLiteral("edit"), QStringLiteral("--db"), db,
+                    QStringLiteral("--edits"), QString::number(edits), QStringLiteral("--seed"),
+                    QString::number(seed)},
+                   QStringLiteral("edit-") + size);
+    auto sum = [&](const char *key) {
+        return ed.json.value(QString::fromLatin1(key)).toObject();
+    };
+    const double floorMedian = sum("floor").value(QStringLiteral("median")).toDouble();
+    auto editRow = [&](const char *key, const QString &what, bool targeted) {
+        const QJsonObject s = sum(key);
+        const double med = s.value(QStringLiteral("median")).toDouble();
+        const double p95 = s.value(QStringLiteral("p95")).toDouble();
+        QString detail =
+            QStringLiteral("median %1, p95 %2, max %3 ms (n = %4)")
+                .arg(fmtMs(med), fmtMs(p95), fmtMs(s.value(QStringLiteral("max")).toDouble()))
+                .arg(s.value(QStringLiteral("n")).toInt());
+        if (targeted)
+            detail +=
+                QStringLiteral("; median − floor %1 ms").arg(fmtMs(qMax(0.0, med - floorMedian)));
+        rows << Row{size,
+                    what,
+                    detail,
+                    targeted ? QStringLiteral("≤ 5 ms at 100k") : QString(),
+                    targeted && terms == 100000 ? verdict(p95, 5) : QString(),
+                    med,
+                    -1,
+                    -1};
+    };
+    const qsizetype firstEdit = rows.size();
+    editRow("add", QStringLiteral("(e) addSuperclass, leaf term"), true);
+    editRow("remove", QStringLiteral("(e) removeSuperclass, leaf term"), true);
+    editRow("undo", QStringLiteral("(e) undo of addSuperclass, leaf term"), true);
+    editRow("floor", QStringLiteral("    floor: describeTerm, unchanged (one UPDATE + commit)"),
+            false);
+    editRow("type_add",
+            QStringLiteral("    addSuperclass, type-term (%1 terms below on average)")
+                .arg(v(ed.json, "type_below_mean"), 0, 'f', 0),
+            false);
+    editRow("type_remove", QStringLiteral("    removeSuperclass, type-term"), false);
+    rows[firstEdit].rssKb = ed.maxRssKb; // of the whole edit stage, setup and checks included
+
+    if (!cli.isEmpty())
+        benchCli(terms, file);
+    if (!keep)
+        for (const QString &f :
+             QDir(workdir).entryList({QStringLiteral("model-") + size + QStringLiteral("*")}))
+            QFile::remove(workdir + QLatin1Char('/') + f);
+}
+
+// The same through sema-cli: what a script or CI sees, process start included.
+void Driver::benchCli(qint64 terms, const QString &file)
+{
+    const QString size =
+        terms % 1000 == 0 ? QStringLiteral("%1k").arg(terms / 1000) : QString::number(terms);
+    const QString db = workdir + QStringLiteral("/model-") + size + QStringLiteral("-cli.db");
+    for (const QString &suffix : {QString(), QStringLiteral("-wal"), QStringLiteral("-shm")})
+        QFile::remove(db + suffix);
+    auto run = [&](const QString &what, const QStringList &args, const QString &name) {
+        err() << "sema-bench: " << size << ": sema-cli " << args.first() << Qt::endl;
+        Run r = spawn(QStringList{cli} + args, workdir + QStringLiteral("/model-") + size + name);
+        if (r.exitCode != 0)
+            die(QStringLiteral("sema-cli %1 failed: %2")
+                    .arg(args.join(QLatin1Char(' ')), QString::fromUtf8(r.stderrText)));
+        rows << Row{size, what, QString(), QString(), QString(), r.wallMs, r.cpuMs(), r.maxRssKb};
+    };
+    run(QStringLiteral("sema-cli init"), {QStringLiteral("init"), db},
+        QStringLiteral("-cli-init.out"));
+    run(QStringLiteral("sema-cli load"), {QStringLiteral("load"), db, file},
+        QStringLiteral("-cli-load.out"));
+    run(QStringLiteral("sema-cli stats"), {QStringLiteral("stats"), db},
+        QStringLiteral("-cli-stats.out"));
+    run(QStringLiteral("sema-cli dump"), {QStringLiteral("dump"), db},
+        QStringLiteral("-cli-dump.txt"));
+    const QString robot =
+        workdir + QStringLiteral("/model-") + size + QStringLiteral("-cli-robot.db");
+    QFile::remove(robot);
+    run(QStringLiteral("sema-cli export --robot"),
+        {QStringLiteral("export"), db, QStringLiteral("--robot"), robot},
+        QStringLiteral("-cli-export.out"));
+}
+
+QString machine()
+{
+    struct utsname u = {};
+    uname(&u);
+    QString cpu;
+    QFile f(QStringLiteral("/proc/cpuinfo"));
+    if (f.open(QIODevice::ReadOnly))
+        for (const QByteArray &line : f.readAll().split('\n'))
+            if (line.startsWith("model name")) {
+                cpu = QString::fromUtf8(line.mid(line.indexOf(':') + 1).trimmed());
+                break;
+            }
+    double load[3] = {0, 0, 0};
+    getloadavg(load, 3);
+    return QStringLiteral("%1 cores (%2), %3 %4, load average before the run %5")
+        .arg(sysconf(_SC_NPROCESSORS_ONLN))
+        .arg(cpu, QString::fromUtf8(u.sysname), QString::fromUtf8(u.release))
+        .arg(load[0], 0, 'f', 2);
+}
+
+// The state of the core the numbers are for: the commit, and whether core/ had local changes.
+QString sourceState()
+{
+    const QString dir = QStringLiteral(SEMA_SOURCE_DIR);
+    auto git = [&](const QStringList &args) {
+        QProcess p;
+        p.start(QStringLiteral("git"), QStringList{QStringLiteral("-C"), dir} + args);
+        if (!p.waitForFinished(10000) || p.exitCode() != 0)
+            return QString();
+        return QString::fromUtf8(p.readAllStandardOutput()).trimmed();
+    };
+    const QString commit =
+        git({QStringLiteral("rev-parse"), QStringLiteral("--short"), QStringLiteral("HEAD")});
+    if (commit.isEmpty())
+        return QStringLiteral("%1 (not a git checkout)").arg(dir);
+    const QString changed = git({QStringLiteral("status"), QStringLiteral("--porcelain"),
+                                 QStringLiteral("--"), QStringLiteral("core")});
+    const qsizetype n = changed.isEmpty() ? 0 : changed.split(QLatin1Char('\n')).size();
+    return n == 0 ? QStringLiteral("%1 at commit %2, core/ unmodified").arg(dir, commit)
+                  : QStringLiteral("%1 at commit %2 with %3 locally modified file(s) in core/")
+                        .arg(dir, commit)
+                        .arg(n);
+}
+
+int Driver::run()
+{
+    const QString where = machine();
+    const QString source = sourceState();
+    for (qint64 s : std::as_const(sizes))
+        benchSize(s);
+    double load[3] = {0, 0, 0};
+    getloadavg(load, 3);
+    out() << "Machine: " << where << "; after " << QString::number(load[0], 'f', 2) << "\n\n";
+    out() << "Source: " << source << "\n\n";
+    out() << "Sizes: terms as given, " << rowsPerTerm << " Props rows per term, seed " << seed
+          << ", " << edits << " edits, median of " << repeat << " run(s) per stage.\n\n";
+    out() << "| size | what | time (ms) | CPU (ms) | peak RSS (MB) | target | result | detail |\n";
+    out() << "|---|---|---:|---:|---:|---|---|---|\n";
+    for (const Row &r : std::as_const(rows))
+        out() << "| " << r.size << " | " << r.what << " | " << fmtMs(r.wallMs) << " | "
+              << fmtMs(r.cpuMs) << " | " << fmtMb(r.rssKb) << " | " << r.target << " | "
+              << r.verdict << " | " << r.detail << " |\n";
+    out().flush();
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("sema-bench"));
+    out().setEncoding(QStringConverter::Utf8);
+    err().setEncoding(QStringConverter::Utf8);
+
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Benchmarks of the Sema core on synthetic models; prints a markdown table."));
+    p.addHelpOption();
+    auto opt = [&](const char *name, const char *help, const char *valueName,
+                   const char *def = nullptr) {
+        QCommandLineOption o(QString::fromLatin1(name), QString::fromUtf8(help),
+                             QString::fromLatin1(valueName));
+        if (def)
+            o.setDefaultValue(QString::fromLatin1(def));
+        p.addOption(o);
+    };
+    opt("sizes", "Term counts, comma-separated (default 10000,100000).", "N,N", "10000,100000");
+    opt("rows-per-term", "Props rows per term (default 10: 1M rows at 100k terms).", "K", "10");
+    opt("edits", "Superclass edits per kind (default 200).", "N", "200");
+    opt("repeat", "Runs of load/open/dump/export; the median is reported (default 1).", "N", "1");
+    opt("seed", "Seed of the model and of the edits (default 1).", "N", "1");
+    opt("workdir", "Directory for the models (default: a temporary directory).", "DIR");
+    opt("gen", "The sema-gen executable (default: next to sema-bench).", "PATH");
+    opt("cli", "Also time these sema-cli commands end to end.", "PATH");
+    p.addOption({QStringLiteral("keep"), QStringLiteral("Keep the generated files.")});
+    // Internal: one stage in this process.
+    opt("stage", "Internal: run one stage (load, open, dump, export, edit).", "NAME");
+    opt("db", "Internal: the model of the stage.", "FILE");
+    opt("file", "Internal: the notation file of the load stage.", "FILE");
+    opt("out", "Internal: the output file of the dump and export stages.", "FILE");
+    opt("sql",
+        "What-if, with --stage load or edit: run this SQL on the stage's connection first "
+        "(repeatable), e.g. 'PRAGMA cache_size = -262144' or 'ANALYZE'.",
+        "SQL");
+    opt("sql-after",
+        "What-if, with --stage load: run this SQL after the load, inside its timing "
+        "(repeatable), e.g. to recreate indexes that --sql dropped.",
+        "SQL");
+    p.process(app);
+
+    auto intValue = [&](const char *name) {
+        bool ok = false;
+        const qint64 v = p.value(QString::fromLatin1(name)).toLongLong(&ok);
+        if (!ok || v < 0)
+            die(QStringLiteral("--%1 takes a number").arg(QString::fromLatin1(name)));
+        return v;
+    };
+    const QString stage = p.value(QStringLiteral("stage"));
+    const QString db = p.value(QStringLiteral("db"));
+    if (stage == QLatin1String("load"))
+        stageLoad(db, p.value(QStringLiteral("file")), p.values(QStringLiteral("sql")),
+                  p.values(QStringLiteral("sql-after")));
+    else if (stage == QLatin1String("open"))
+        stageOpen(db);
+    else if (stage == QLatin1String("dump"))
+        stageDump(db, p.value(QStringLiteral("out")));
+    else if (stage == QLatin1String("export"))
+        stageExport(db, p.value(QStringLiteral("out")));
+    else if (stage == QLatin1String("edit"))
+        stageEdit(db, int(intValue("edits")), quint64(intValue("seed")),
+                  p.values(QStringLiteral("sql")));
+    else if (!stage.isEmpty())
+        die(QStringLiteral("unknown stage '%1'").arg(stage));
+    if (!stage.isEmpty())
+        return 0;
+
+    Driver d;
+    d.self = QCoreApplication::applicationFilePath();
+    d.gen = p.isSet(QStringLiteral("gen"))
+                ? p.value(QStringLiteral("gen"))
+                : QCoreApplication::applicationDirPath() + QStringLiteral("/sema-gen");
+    d.gen = QFileInfo(d.gen).absoluteFilePath();
+    if (p.isSet(QStringLiteral("cli")))
+        d.cli = QFileInfo(p.value(QStringLiteral("cli"))).absoluteFilePath();
+    for (const QString &s :
+         p.value(QStringLiteral("sizes")).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const qint64 n = s.trimmed().toLongLong(&ok);
+        if (!ok || n < 100)
+            die(QStringLiteral("--sizes takes term counts of at least 100, not '%1'").arg(s));
+        d.sizes << n;
+    }
+    d.rowsPerTerm = int(intValue("rows-per-term"));
+    d.edits = qMax(1, int(intValue("edits")));
+    d.repeat = qMax(1, int(intValue("repeat")));
+    d.seed = quint64(intValue("seed"));
+    d.keep = p.isSet(QStringLiteral("keep"));
+    std::optional<QTemporaryDir> temp;
+    if (p.isSet(QStringLiteral("workdir"))) {
+        d.workdir = QFileInfo(p.value(QStringLiteral("workdir"))).absoluteFilePath();
+        QDir().mkpath(d.workdir);
+    } else {
+        temp.emplace(QDir::tempPath() + QStringLiteral("/sema-bench-XXXXXX"));
+        if (!temp->isValid())
+            die(QStringLiteral("cannot make a temporary directory"));
+        temp->setAutoRemove(!d.keep);
+        d.workdir = temp->path();
+    }
+    if (!QFileInfo(d.gen).isExecutable())
+        die(d.gen + QStringLiteral(": not found (build sema-gen or pass --gen)"));
+    return d.run();
+}
