@@ -211,10 +211,12 @@ std::optional<Id> Model::findProp(Id predicateId, const QList<Id> &terms) const
 {
     if (terms.isEmpty())
         return std::nullopt;
-    // Candidates share slot 1; the rest is compared in memory.
+    // Candidates share slot 1; the rest is compared in memory. The unary + keeps
+    // SQLite on Props_Term: through Props_Predicate it would visit every prop of
+    // the predicate (100k ЭТО props: 22 ms instead of 0.03 ms).
     QSqlQuery q = runQuery(m_db,
                            L("SELECT ID FROM Props WHERE TermNo = 1 AND TermID = ? AND "
-                             "PredicateID = ? AND %1 ORDER BY ID")
+                             "+PredicateID = ? AND %1 ORDER BY ID")
                                .arg(m_db.live(L("Props"))),
                            {terms.first(), predicateId});
     QList<Id> candidates;
@@ -652,11 +654,12 @@ bool Model::isClassificationPredicate(Id predicateId) const
 namespace {
 
 // Edges of the classification DAG: slot 1 of a live classification prop is
-// the subclass, slot 2 the superclass.
+// the subclass, slot 2 the superclass. Driven by Props_Term from the given
+// term (the + keeps the planner off the per-predicate index).
 QString edgeSql(const Database &db, const char *select, const char *given)
 {
     return L("SELECT DISTINCT %1 FROM Props p1 JOIN Props p2 ON p2.ID = p1.ID AND p2.TermNo = 2 "
-             "AND %2 JOIN Predicates pr ON pr.ID = p1.PredicateID AND pr.TypeID = 2 AND %3 "
+             "AND %2 JOIN Predicates pr ON pr.ID = +p1.PredicateID AND pr.TypeID = 2 AND %3 "
              "WHERE p1.TermNo = 1 AND %4 AND %5 = ?")
         .arg(L(select), db.live(L("Props"), L("p2")), db.live(L("Predicates"), L("pr")),
              db.live(L("Props"), L("p1")), L(given));

@@ -17,6 +17,7 @@ bool Lexer::isNameChar(QChar c)
 QList<Token> Lexer::tokens()
 {
     QList<Token> out;
+    out.reserve(m_text.size() / 6 + 16); // about one token per six characters in real models
     int line = 1, col = 1;
     bool lineStart = true;
     const qsizetype n = m_text.size();
@@ -58,7 +59,7 @@ QList<Token> Lexer::tokens()
                                              : Token::Colon;
             t.text = c;
             advance(1);
-            out << t;
+            out << std::move(t);
             continue;
         }
         if (c == QLatin1Char('"')) {

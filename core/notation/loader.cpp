@@ -4,6 +4,7 @@
 #include "model/sqlutil.h"
 #include "notation/parser.h"
 #include "store/database.h"
+#include "store/schema.h"
 #include "store/writer.h"
 #include "util/text.h"
 
@@ -93,6 +94,19 @@ private:
     }
     bool fits(Id t, Id type) const { return t == type || m_ancestors.value(t).contains(type); }
 
+    // A load that brings many more facts than the model holds (a first load of
+    // a large model) builds the big tables' indexes after their rows. Nothing
+    // during the load reads through them: the loader keeps its own maps.
+    bool isBulk() const
+    {
+        qsizetype facts = m_doc.ungroupedProps.size();
+        for (const GroupAst &g : m_doc.groups)
+            facts += g.facts.size();
+        if (facts < 20000)
+            return false;
+        QSqlQuery q = runQuery(m_db, L("SELECT COUNT(*) FROM Props"));
+        return q.next() && q.value(0).toLongLong() < facts;
+    }
     void loadTerms(Writer &w);
     void loadPredicates(Writer &w);
     void loadGroups(Writer &w);
@@ -654,8 +668,18 @@ Result<Id> Loader::run(Writer &w)
         phase("predicates");
         loadGroups(w);
         phase("groups");
+        const bool rebuildIndexes = isBulk();
+        if (rebuildIndexes)
+            for (const auto &[index, ddl] : schema::bulkIndexes())
+                if (Status s = m_db.exec(QStringLiteral("DROP INDEX %1").arg(index)); !s)
+                    throw Failure{s.error()};
         loadProps(w);
         phase("props");
+        if (rebuildIndexes)
+            for (const auto &[index, ddl] : schema::bulkIndexes())
+                if (Status s = m_db.exec(ddl); !s)
+                    throw Failure{s.error()};
+        phase("indexes");
         loadRules(w);
         phase("rules");
         loadScripts(w);

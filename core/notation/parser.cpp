@@ -33,7 +33,7 @@ private:
         const qsizetype k = qMin(m_pos + ahead, m_tokens.size() - 1);
         return m_tokens[k];
     }
-    Token take() { return m_tokens[qMin(m_pos++, m_tokens.size() - 1)]; }
+    const Token &take() { return m_tokens[qMin(m_pos++, m_tokens.size() - 1)]; }
     bool atHeader() const
     {
         return peek().kind == Token::Word && peek(1).kind == Token::Colon &&

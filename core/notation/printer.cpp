@@ -252,15 +252,24 @@ QString Printer::model() const
         byGroup[mb.groupId] << mb;
         grouped.insert(mb.propId);
     }
-    auto propLess = [&](Id a, Id b) {
-        const Prop *pa = m_names.prop(a), *pb = m_names.prop(b);
-        if (pa->predicateId != pb->predicateId)
-            return pa->predicateId < pb->predicateId;
-        if (pa->terms != pb->terms)
-            return std::lexicographical_compare(pa->terms.cbegin(), pa->terms.cend(),
-                                                pb->terms.cbegin(), pb->terms.cend());
-        return a < b;
-    };
+    // One order for every list of props: by predicate, then terms. Ranked once,
+    // so sorting a group compares integers.
+    QList<const Prop *> ordered;
+    ordered.reserve(m_names.props().size());
+    for (const Prop &p : m_names.props())
+        ordered << &p;
+    std::sort(ordered.begin(), ordered.end(), [](const Prop *a, const Prop *b) {
+        if (a->predicateId != b->predicateId)
+            return a->predicateId < b->predicateId;
+        if (a->terms != b->terms)
+            return std::lexicographical_compare(a->terms.cbegin(), a->terms.cend(),
+                                                b->terms.cbegin(), b->terms.cend());
+        return a->id < b->id;
+    });
+    QHash<Id, qsizetype> rank;
+    rank.reserve(ordered.size());
+    for (qsizetype i = 0; i < ordered.size(); ++i)
+        rank.insert(ordered[i]->id, i);
     const Id cls = m_names.defaultClassification();
     auto isEdge = [&](const Prop *p) {
         return p->predicateId == cls && cls != 0 && p->terms.size() == 2;
@@ -275,19 +284,13 @@ QString Printer::model() const
 
     QHash<Id, QStringList> ungroupedParents;
     QList<Id> ungrouped;
-    {
-        QList<Id> all;
-        for (const Prop &p : m_model.props())
-            if (!grouped.contains(p.id))
-                all << p.id;
-        std::sort(all.begin(), all.end(), propLess);
-        for (Id id : all) {
-            const Prop *p = m_names.prop(id);
-            if (isEdge(p))
-                ungroupedParents[p->terms[0]] << name(m_names.term(p->terms[1]));
-            else
-                ungrouped << id;
-        }
+    for (const Prop *p : std::as_const(ordered)) {
+        if (grouped.contains(p->id))
+            continue;
+        if (isEdge(p))
+            ungroupedParents[p->terms[0]] << name(m_names.term(p->terms[1]));
+        else
+            ungrouped << p->id;
     }
 
     const QList<Term> terms = m_model.terms();
@@ -313,7 +316,7 @@ QString Printer::model() const
         QStringList lines{head};
         QList<Membership> members = byGroup.value(g.id);
         std::sort(members.begin(), members.end(), [&](const Membership &a, const Membership &b) {
-            return propLess(a.propId, b.propId);
+            return rank.value(a.propId) < rank.value(b.propId);
         });
         for (const Membership &mb : std::as_const(members))
             lines << QStringLiteral("  ") + factText(mb.propId) +

@@ -27,6 +27,7 @@ public:
     QString fact(Id propId) const;
     QString fact(Id predicateId, const QList<Id> &terms) const;
     const Prop *prop(Id id) const;
+    const QHash<Id, Prop> &props() const { return m_props; }
     Id defaultClassification() const { return m_classification; }
 
 private:

@@ -169,6 +169,17 @@ QStringList createStatements()
     return out;
 }
 
+QList<QPair<QString, QString>> bulkIndexes()
+{
+    QList<QPair<QString, QString>> out;
+    for (const QString &s : createStatements())
+        for (const char *name :
+             {"Props_Term", "Props_Predicate", "TermTypes_Term", "PropGroups_Prop"})
+            if (s.startsWith(QStringLiteral("CREATE INDEX %1 ").arg(QString::fromLatin1(name))))
+                out.append({QString::fromLatin1(name), s});
+    return out;
+}
+
 QStringList seedStatements()
 {
     const char *rows[] = {

@@ -28,6 +28,11 @@ QStringList createStatements();
 // The service rows and the rows of a new empty model (root term, ЭТО).
 QStringList seedStatements();
 
+// The secondary indexes of the big tables (Props, TermTypes, PropGroups), as
+// name and CREATE statement. A bulk load into a small model drops them and
+// builds them after the rows: sorting once beats a million random inserts.
+QList<QPair<QString, QString>> bulkIndexes();
+
 // The tables of the paper's schema that a database needs to be read as a model.
 const QStringList &paperTables();
 
