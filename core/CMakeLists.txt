@@ -5,8 +5,11 @@ add_library(sema_core STATIC
     model/types.h
     model/model.h
     model/model_read.cpp
+    model/model_read_plans.cpp
     model/model_terms.cpp
     model/model_edit.cpp
+    model/model_edit_plans.cpp
+    model/validation.h
     model/rows.h
     model/rows.cpp
     model/sqlutil.h

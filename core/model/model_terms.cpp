@@ -2,6 +2,7 @@
 #include "model.h"
 #include "model/rows.h"
 #include "model/sqlutil.h"
+#include "model/validation.h"
 #include "store/database.h"
 #include "store/writer.h"
 #include "util/text.h"
@@ -12,12 +13,6 @@
 #include <functional>
 
 namespace sema {
-
-namespace {
-
-constexpr int MaxDescLength = 255;
-
-} // namespace
 
 Status Model::requireWritable() const
 {
@@ -104,11 +99,8 @@ Result<Id> Model::insertTerm(Writer &w, const QString &name, const QString &desc
 {
     if (Status s = checkName(tr("Term"), name); !s)
         return Error{s.error()};
-    if (desc.size() > MaxDescLength)
-        return Error{tr("the description of term '%1' has %2 characters (at most %3)")
-                         .arg(name)
-                         .arg(desc.size())
-                         .arg(MaxDescLength)};
+    if (Status s = validation::checkDesc(tr("term"), name, desc); !s)
+        return Error{s.error()};
     if (std::optional<Id> existing = termId(name))
         return Error{tr("a term named '%1' already exists (ID %2)").arg(name).arg(*existing)};
     Result<Id> id = nextId(L("Terms"));
@@ -147,11 +139,8 @@ Result<Edit> Model::describeTerm(Id id, const QString &desc)
     if (!t || t->deleted)
         return Error{tr("no term with ID %1").arg(id)};
     return edit(tr("Describe term %1").arg(t->name), [&](Writer &w) -> Result<Id> {
-        if (desc.size() > MaxDescLength)
-            return Error{tr("the description of term '%1' has %2 characters (at most %3)")
-                             .arg(t->name)
-                             .arg(desc.size())
-                             .arg(MaxDescLength)};
+        if (Status s = validation::checkDesc(tr("term"), t->name, desc); !s)
+            return Error{s.error()};
         if (Status s = w.update(L("Terms"), {id}, {{L("Desc"), desc}}); !s)
             return Error{s.error()};
         return id;

@@ -1,5 +1,7 @@
 #include "model/rows.h"
 
+#include "model/sqlutil.h"
+#include "store/schema.h"
 #include "store/writer.h"
 #include "util/text.h"
 
@@ -196,6 +198,25 @@ Status writePredicateSlots(Writer &w, const Predicate &p)
                 L("PredicateTerms"),
                 {{L("PredicateID"), p.id}, {L("TermNo"), int(i + 1)}, {L("TermID"), p.slots[i]}});
             !s)
+            return s;
+    return {};
+}
+
+Status
+removeChildren(Writer &w, const Database &db, const QString &table, const QString &owner, Id id)
+{
+    const schema::Table &t = schema::table(table);
+    QSqlQuery q = runQuery(
+        db, L("SELECT %1 FROM %2 WHERE %3 = ?").arg(t.keys.join(L(",")), table, owner), {id});
+    QList<QVariantList> keys;
+    while (q.next()) {
+        QVariantList key;
+        for (int i = 0; i < t.keys.size(); ++i)
+            key << q.value(i);
+        keys << key;
+    }
+    for (const QVariantList &key : std::as_const(keys))
+        if (Status s = w.remove(table, key); !s)
             return s;
     return {};
 }

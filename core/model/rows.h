@@ -7,6 +7,7 @@
 
 namespace sema {
 
+class Database;
 class Writer;
 
 // The rows of each element as stored (DESIGN §2), written in one place for
@@ -37,6 +38,11 @@ Status writePredicateSlots(Writer &w, const Predicate &p);
 Status writeRuleBody(Writer &w, const Rule &r);
 Status writeScriptBody(Writer &w, const Script &s);
 Status writeTaskBody(Writer &w, const Task &t);
+
+// Removes the dependent rows of an element (RuleID, ScriptID or TaskID = id)
+// before its body is rewritten, journalled like any other write.
+Status
+removeChildren(Writer &w, const Database &db, const QString &table, const QString &owner, Id id);
 
 } // namespace rows
 } // namespace sema

@@ -2,6 +2,7 @@
 
 #include "model/rows.h"
 #include "model/sqlutil.h"
+#include "model/validation.h"
 #include "notation/parser.h"
 #include "store/database.h"
 #include "store/schema.h"
@@ -158,10 +159,7 @@ void Loader::loadTerms(Writer &w)
         }
         check(t.name.pos, m_model.checkName(tr("Term"), t.name.text));
         const QString desc = t.desc.value_or(QString());
-        if (desc.size() > 255)
-            fail(t.name.pos, tr("the description of term '%1' has %2 characters (at most 255)")
-                                 .arg(t.name.text)
-                                 .arg(desc.size()));
+        check(t.name.pos, validation::checkDesc(tr("term"), t.name.text, desc));
         const Id id = nextId(L("Terms"));
         check(t.name.pos, rows::insertTerm(w, {id, t.name.text, desc, false}));
         m_terms.insert(t.name.text, id);
@@ -225,9 +223,7 @@ void Loader::loadPredicates(Writer &w)
             fail(p.name.pos, tr("classification predicate '%1' has %2 slots (expected 2)")
                                  .arg(def.name)
                                  .arg(def.slots.size()));
-        if (def.desc.size() > 255)
-            fail(p.name.pos, tr("the description of predicate '%1' is longer than 255 characters")
-                                 .arg(def.name));
+        check(p.name.pos, validation::checkDesc(tr("predicate"), def.name, def.desc));
         def.id = nextId(L("Predicates"));
         check(p.name.pos, rows::insertPredicate(w, def));
         m_predicates.insert(def.name, def.id);
