@@ -79,6 +79,10 @@ DetailsView::DetailsView(QWidget *parent)
     layout->addLayout(header);
 
     QFont mono = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+    // The offscreen and minimal platforms hand back a generic family; ask for a
+    // fixed-pitch face explicitly so the notation's columns line up everywhere.
+    mono.setStyleHint(QFont::Monospace);
+    mono.setFixedPitch(true);
     m_text->setFont(mono);
     m_text->setReadOnly(true);
     m_text->setLineWrapMode(QPlainTextEdit::NoWrap);
