@@ -31,6 +31,8 @@ add_library(sema_core STATIC
     notation/printer.cpp
     notation/loader.h
     notation/loader.cpp
+    notation/loaderimpl.h
+    notation/loader_plans.cpp
     export/robotexport.h
     export/robotexport.cpp
 )

@@ -298,13 +298,17 @@ void TestCli::everyPaperExampleLoadsDumpsAndExports()
     for (const QString &file : data.entryList({QStringLiteral("*.txt")}, QDir::Files, QDir::Name)) {
         if (file == QLatin1String("vocabulary.txt"))
             continue;
-        const QString db = m_dir.filePath(file + QStringLiteral(".db")), robot = m_dir.filePath(file + QStringLiteral(".robot.db"));
+        const QString db = m_dir.filePath(file + QStringLiteral(".db")),
+                      robot = m_dir.filePath(file + QStringLiteral(".robot.db"));
         QString out, err, exported;
         QCOMPARE(test::runCli({QStringLiteral("init"), db}), 0);
         QCOMPARE(test::runCli({QStringLiteral("load"), db, vocabulary}, &out, &err), 0);
-        QVERIFY2(test::runCli({QStringLiteral("load"), db, data.filePath(file)}, &out, &err) == 0, qPrintable(file + err));
+        QVERIFY2(test::runCli({QStringLiteral("load"), db, data.filePath(file)}, &out, &err) == 0,
+                 qPrintable(file + err));
         QCOMPARE(test::runCli({QStringLiteral("dump"), db}, &out), 0);
-        QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), robot}, nullptr, &err), 0);
+        QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), robot},
+                              nullptr, &err),
+                 0);
         QCOMPARE(test::runCli({QStringLiteral("dump"), robot}, &exported), 0);
         QCOMPARE(exported, out);
     }

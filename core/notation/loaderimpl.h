@@ -1,0 +1,137 @@
+#pragma once
+
+// The loader's state, shared by loader.cpp (terms, predicates, groups, props)
+// and loader_plans.cpp (rules, scripts, tasks). Internal to core/notation.
+
+#include "model/rows.h"
+#include "model/sqlutil.h"
+#include "model/validation.h"
+#include "notation/loader.h"
+#include "notation/parser.h"
+#include "store/database.h"
+#include "store/schema.h"
+#include "store/writer.h"
+#include "util/text.h"
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QStringDecoder>
+
+namespace sema::notation::detail {
+
+struct Failure
+{
+    QString message;
+};
+
+// Where an element was first defined in the file, for conflict messages.
+struct Seen
+{
+    Pos pos;
+    QString definition;
+};
+
+class Loader
+{
+    Q_DECLARE_TR_FUNCTIONS(Loader)
+
+public:
+    Loader(Model &m, const Document &doc)
+        : m_model(m)
+        , m_db(m.database())
+        , m_doc(doc)
+    {}
+    Result<Id> run(Writer &w);
+    LoadReport report;
+
+private:
+    [[noreturn]] void fail(const Pos &p, const QString &message) const
+    {
+        throw Failure{
+            QStringLiteral("%1:%2:%3: %4").arg(m_doc.file).arg(p.line).arg(p.column).arg(message)};
+    }
+    void check(const Pos &p, const Status &s) const
+    {
+        if (!s)
+            fail(p, s.error());
+    }
+    Id nextId(const QString &table)
+    {
+        auto it = m_next.find(table);
+        if (it == m_next.end()) {
+            Result<Id> id = m_model.nextId(table);
+            it = m_next.insert(table, id ? *id : 1);
+        }
+        return (*it)++;
+    }
+    QString here(const Pos &p) const { return tr("line %1").arg(p.line); }
+    QString inModel(const QString &what, Id id) const
+    {
+        return tr("%1 in %2 (%3)").arg(what, m_db.path()).arg(id);
+    }
+
+    Id termId(const Name &n) const
+    {
+        auto it = m_terms.find(n.text);
+        if (it == m_terms.end())
+            fail(n.pos,
+                 tr("unknown term '%1' (expected a term defined in the model or in this file)")
+                     .arg(n.text));
+        return *it;
+    }
+    Id predicateId(const Name &n) const
+    {
+        auto it = m_predicates.find(n.text);
+        if (it == m_predicates.end())
+            fail(n.pos, tr("unknown predicate '%1' (expected a predicate defined in the model or "
+                           "in this file)")
+                            .arg(n.text));
+        return *it;
+    }
+    static QList<Id> propKey(Id predicate, const QList<Id> &terms)
+    {
+        QList<Id> k;
+        k.reserve(terms.size() + 1);
+        k << predicate << terms;
+        return k;
+    }
+    bool fits(Id t, Id type) const { return t == type || m_ancestors.value(t).contains(type); }
+
+    // A load that brings many more facts than the model holds (a first load of
+    // a large model) builds the big tables' indexes after their rows. Nothing
+    // during the load reads through them: the loader keeps its own maps.
+    bool isBulk() const
+    {
+        qsizetype facts = m_doc.ungroupedProps.size();
+        for (const GroupAst &g : m_doc.groups)
+            facts += g.facts.size();
+        if (facts < 20000)
+            return false;
+        QSqlQuery q = runQuery(m_db, L("SELECT COUNT(*) FROM Props"));
+        return q.next() && q.value(0).toLongLong() < facts;
+    }
+    void loadTerms(Writer &w);
+    void loadPredicates(Writer &w);
+    void loadGroups(Writer &w);
+    void loadProps(Writer &w);
+    void loadRules(Writer &w);
+    void loadScripts(Writer &w);
+    void loadTasks(Writer &w);
+    std::pair<Id, QList<Id>> resolveFact(const FactAst &f) const;
+    Id prop(Writer &w, const FactAst &f);
+    Id insertProp(Writer &w, Id predicate, const QList<Id> &terms);
+
+    Model &m_model;
+    Database &m_db;
+    const Document &m_doc;
+    QHash<QString, Id> m_next;
+    QHash<QString, Id> m_terms, m_predicates, m_groups, m_rules, m_scripts;
+    QHash<Id, Predicate> m_predicateDefs;
+    QHash<QList<Id>, Id> m_props; // propKey -> id
+    QHash<Id, QSet<Id>> m_ancestors;
+    QHash<QString, Seen> m_seen; // kind:name -> first place in this file
+    QSet<QString> m_new;         // kind:name created by this load
+    Id m_classification = 0;
+};
+
+} // namespace sema::notation::detail
