@@ -228,9 +228,15 @@ void Loader::loadProps(Writer &w)
             edge(m_classification, {termId(t.name), termId(p)});
         }
     for (const FactAst *f : std::as_const(all)) {
+        // Only classification facts are resolved here; the rest once, below.
+        if (!f->isClassification) {
+            auto it = m_predicates.constFind(f->predicate.text);
+            if (it == m_predicates.cend()
+                || m_predicateDefs.value(*it).typeId != int(PredicateType::Classification))
+                continue;
+        }
         const auto [predicate, terms] = resolveFact(*f);
-        if (m_predicateDefs[predicate].typeId == int(PredicateType::Classification))
-            edge(predicate, terms);
+        edge(predicate, terms);
     }
     QElapsedTimer t;
     t.start();

@@ -89,7 +89,7 @@ private:
     {
         if (peek().kind != Token::Word && peek().kind != Token::String)
             fail(peek(), expected);
-        const Token t = take();
+        const Token &t = take();
         return {t.text, t.pos};
     }
     bool isVariable(const Token &t) const
