@@ -400,42 +400,74 @@ Status Model::closureAddEdge(Writer &w, Id child, Id parent)
     above.prepend(parent);
     QList<Id> below = descendants(child);
     below.prepend(child);
+    // The rows the subtree has already (one query), so only new pairs are written.
+    QSet<QPair<Id, Id>> have;
+    QSqlQuery q = runQuery(m_db,
+                           L("SELECT TermTypeID, TermID FROM TermTypes WHERE TermID IN (SELECT "
+                             "TermID FROM TermTypes WHERE TermTypeID = ? UNION SELECT ?)"),
+                           {child, child});
+    while (q.next())
+        have.insert({q.value(0).toLongLong(), q.value(1).toLongLong()});
     for (Id a : std::as_const(above))
         for (Id d : std::as_const(below))
-            if (Status s =
-                    w.insertIfAbsent(L("TermTypes"), {{L("TermTypeID"), a}, {L("TermID"), d}});
-                !s)
-                return s;
+            if (!have.contains({a, d}))
+                if (Status s = w.insertRow(L("TermTypes"), {a, d}); !s)
+                    return s;
     return {};
 }
 
 Status Model::closureRemoveEdge(Writer &w, Id child)
 {
     // Only the ancestors of child and of what is below it can change; every
-    // other term keeps its TermTypes rows.
+    // other term keeps its TermTypes rows. The subtree's edges and rows are read
+    // with one query each, not one per term.
     QList<Id> affected = descendants(child);
     affected.prepend(child);
     const QSet<Id> inside(affected.cbegin(), affected.cend());
+    const QString subtree = L("(SELECT TermID FROM TermTypes WHERE TermTypeID = ? UNION SELECT ?)");
+    QHash<Id, QSet<Id>> parents, current;
+    {
+        QSqlQuery q = runQuery(
+            m_db,
+            L("SELECT p1.TermID, p2.TermID FROM Props p1 JOIN Props p2 ON p2.ID = p1.ID AND "
+              "p2.TermNo = 2 AND p2.Deleted = 0 JOIN Predicates pr ON pr.ID = +p1.PredicateID AND "
+              "pr.TypeID = 2 AND pr.Deleted = 0 WHERE p1.TermNo = 1 AND p1.Deleted = 0 AND "
+              "p1.TermID IN %1")
+                .arg(subtree),
+            {child, child});
+        while (q.next())
+            parents[q.value(0).toLongLong()].insert(q.value(1).toLongLong());
+        QSqlQuery rows = runQuery(
+            m_db, L("SELECT TermTypeID, TermID FROM TermTypes WHERE TermID IN %1").arg(subtree),
+            {child, child});
+        while (rows.next())
+            current[rows.value(1).toLongLong()].insert(rows.value(0).toLongLong());
+    }
     QHash<Id, QSet<Id>> fresh;
     std::function<const QSet<Id> &(Id)> compute = [&](Id n) -> const QSet<Id> & {
         auto it = fresh.find(n);
         if (it != fresh.end())
             return *it;
         QSet<Id> result;
-        for (Id p : superclasses(n)) {
+        for (Id p : parents.value(n)) {
             result.insert(p);
             if (inside.contains(p)) {
                 result.unite(compute(p));
             } else {
-                const QList<Id> up = ancestors(p);
-                result.unite(QSet<Id>(up.cbegin(), up.cend()));
+                // Outside the subtree, ancestors are unchanged: memoised as they are.
+                auto out = fresh.find(p);
+                if (out == fresh.end()) {
+                    const QList<Id> up = ancestors(p);
+                    out = fresh.insert(p, QSet<Id>(up.cbegin(), up.cend()));
+                }
+                result.unite(*out);
             }
         }
         return *fresh.insert(n, result);
     };
     for (Id n : std::as_const(affected)) {
-        const QSet<Id> &now = compute(n);
-        for (Id a : ancestors(n))
+        const QSet<Id> now = compute(n);
+        for (Id a : current.value(n))
             if (!now.contains(a))
                 if (Status s = w.remove(L("TermTypes"), {a, n}); !s)
                     return s;

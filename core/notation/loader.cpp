@@ -231,8 +231,8 @@ void Loader::loadProps(Writer &w)
         // Only classification facts are resolved here; the rest once, below.
         if (!f->isClassification) {
             auto it = m_predicates.constFind(f->predicate.text);
-            if (it == m_predicates.cend()
-                || m_predicateDefs.value(*it).typeId != int(PredicateType::Classification))
+            if (it == m_predicates.cend() ||
+                m_predicateDefs.value(*it).typeId != int(PredicateType::Classification))
                 continue;
         }
         const auto [predicate, terms] = resolveFact(*f);

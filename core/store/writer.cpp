@@ -149,24 +149,6 @@ Status Writer::insertFull(const schema::Table &t, const QVariantList &row)
     return {};
 }
 
-Status Writer::insertIfAbsent(const QString &tableName, const QVariantMap &values, bool *inserted)
-{
-    const schema::Table &t = schema::table(tableName);
-    const QVariantList row = fullRow(tableName, values);
-    QSqlQuery &q = prepared(QStringLiteral("I:") + t.name, [&] {
-        QString sql = insertSql(t);
-        return sql.replace(0, 6, QStringLiteral("INSERT OR IGNORE"));
-    });
-    if (Status s = run(q, row, m_db); !s)
-        return s;
-    const bool isNew = q.numRowsAffected() == 1;
-    if (inserted)
-        *inserted = isNew;
-    if (isNew && m_journal)
-        m_journal->rows.append({&t, {}, row});
-    return {};
-}
-
 Result<std::optional<QVariantList>> Writer::fetch(const QString &tableName, const QVariantList &key)
 {
     const schema::Table &t = schema::table(tableName);

@@ -32,9 +32,6 @@ public:
     // The fast form of insert for bulk work: the values of the table's columns
     // other than the audit ones, in schema order (keys first).
     Status insertRow(const QString &table, QVariantList values);
-    // INSERT OR IGNORE: sets inserted to whether the row was new (derived rows: TermTypes).
-    Status
-    insertIfAbsent(const QString &table, const QVariantMap &values, bool *inserted = nullptr);
     // Changes the given columns of the row with this key; stamps RecDate/RecUser.
     Status update(const QString &table, const QVariantList &key, const QVariantMap &values);
     Status remove(const QString &table, const QVariantList &key);
