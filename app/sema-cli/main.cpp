@@ -72,6 +72,8 @@ int cmdLoad(const QStringList &args)
 {
     if (args.size() != 2)
         return fail(Usage, QStringLiteral("load takes two arguments: MODEL.db FILE.txt"));
+    if (QFileInfo(args[1]).isDir())
+        return fail(Usage, QStringLiteral("%1: is a directory, not a text file").arg(args[1]));
     if (!QFileInfo(args[1]).isFile())
         return fail(Usage, QStringLiteral("%1: no such file").arg(args[1]));
     auto db = Database::open(args[0], Database::Mode::ReadWrite);
@@ -89,7 +91,7 @@ int cmdLoad(const QStringList &args)
     if (!report)
         return fail(InputErrors, report.error());
     for (const QString &w : report->warnings)
-        err() << "warning: " << w << Qt::endl;
+        err() << "sema-cli: warning: " << w << Qt::endl;
     out() << QStringLiteral("%1: added %2 terms, %3 predicates, %4 groups, %5 props, %6 "
                             "memberships, %7 rules, %8 scripts, %9 tasks")
                  .arg(args[1])

@@ -36,6 +36,15 @@ exportRobotDatabase(const Model &model, const QString &target, const QString &us
     if (out.exists() && out.canonicalFilePath() == in.canonicalFilePath())
         return Error{
             QStringLiteral("%1: is the model being exported; choose another file").arg(target)};
+    if (out.exists()) {
+        // Replacing an old export is expected; replacing anything else is not.
+        QFile existing(out.absoluteFilePath());
+        const QByteArray header =
+            existing.open(QIODevice::ReadOnly) ? existing.read(16) : QByteArray();
+        if (!header.isEmpty() && header != QByteArray("SQLite format 3\0", 16))
+            return Error{QStringLiteral("%1: exists and is not an SQLite database; not overwritten")
+                             .arg(target)};
+    }
     if (!out.absoluteDir().exists())
         return Error{QStringLiteral("%1: no such directory").arg(out.absolutePath())};
     const QString temp = out.absoluteFilePath() + QStringLiteral(".tmp-") +

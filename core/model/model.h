@@ -158,7 +158,8 @@ public:
     // Recomputes TermTypes below child after an edge child→parent went away.
     Status closureRemoveEdge(Writer &w, Id child);
     // Recomputes TermTypes for every term below the given ones, in memory (bulk loads).
-    Status closureRebuild(Writer &w, const QSet<Id> &changedChildren);
+    // On a cycle, fills cycle with its terms (each one это the next).
+    Status closureRebuild(Writer &w, const QSet<Id> &changedChildren, QList<Id> *cycle = nullptr);
     Result<Id> nextId(const QString &table, const QString &column = QStringLiteral("ID")) const;
 
     // Validation shared by the edits and the loader.

@@ -158,11 +158,23 @@ Status Model::checkScript(const Script &sc) const
                                  .arg(sc.name)
                                  .arg(i + 1)
                                  .arg(st.ruleOrScriptId)};
-        } else if (!rule(st.ruleOrScriptId)) {
+        } else if (const std::optional<Rule> r = rule(st.ruleOrScriptId); !r) {
             return Error{tr("script '%1', step %2: no rule with ID %3")
                              .arg(sc.name)
                              .arg(i + 1)
                              .arg(st.ruleOrScriptId)};
+        } else if (r->typeId != int(RuleType::Action)) {
+            return Error{tr("script '%1', step %2: %3 is not an Action rule")
+                             .arg(sc.name)
+                             .arg(i + 1)
+                             .arg(r->name)};
+        } else if (st.terms.size() != r->params.size()) {
+            return Error{tr("script '%1', step %2: %3 takes %4 terms, not %5")
+                             .arg(sc.name)
+                             .arg(i + 1)
+                             .arg(r->name)
+                             .arg(r->params.size())
+                             .arg(st.terms.size())};
         }
         for (Id t : st.terms)
             if (!term(t))

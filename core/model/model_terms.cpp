@@ -475,7 +475,7 @@ Status Model::closureRemoveEdge(Writer &w, Id child)
     return {};
 }
 
-Status Model::closureRebuild(Writer &w, const QSet<Id> &changedChildren)
+Status Model::closureRebuild(Writer &w, const QSet<Id> &changedChildren, QList<Id> *cycle)
 {
     if (changedChildren.isEmpty())
         return {};
@@ -512,9 +512,14 @@ Status Model::closureRebuild(Writer &w, const QSet<Id> &changedChildren)
         for (Id p : parents.value(n)) {
             if (state.value(p) == 1) {
                 QStringList names;
-                for (qsizetype i = stack.indexOf(p); i < stack.size(); ++i)
+                for (qsizetype i = stack.indexOf(p); i < stack.size(); ++i) {
                     names << termName(stack[i]);
+                    if (cycle)
+                        *cycle << stack[i];
+                }
                 names << termName(p);
+                if (cycle)
+                    *cycle << p;
                 return Error{tr("classification cycle: %1").arg(names.join(L(" это ")))};
             }
             if (state.value(p) == 0)

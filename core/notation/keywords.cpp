@@ -90,6 +90,13 @@ bool isHeader(Keyword k)
     }
 }
 
+QString englishPredicateType(int typeId)
+{
+    static const char *const names[] = {"Property", "Classification", "State", "Position",
+                                        "Part-of"};
+    return typeId >= 1 && typeId <= 5 ? QString::fromLatin1(names[typeId - 1]) : QString();
+}
+
 bool isReservedWord(const QString &word)
 {
     // Headers are recognised only before ':', which never follows a name, so

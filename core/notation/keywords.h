@@ -44,6 +44,10 @@ enum class Language { Russian, English };
 Keyword keyword(const QString &word);
 QString spelling(Keyword k, Language lang);
 bool isHeader(Keyword k);
+// The English spelling of the paper's five predicate types (PredicateTypes IDs
+// 1..5); empty for other IDs, which print under their database name.
+QString englishPredicateType(int typeId);
+
 // A word that cannot stand unquoted for a name (это, is).
 bool isReservedWord(const QString &word);
 

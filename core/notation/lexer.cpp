@@ -26,7 +26,10 @@ QList<Token> Lexer::tokens()
         i = 1;
     auto advance = [&](qsizetype count) {
         for (qsizetype k = 0; k < count && i < n; ++k, ++i) {
-            if (m_text[i] == QLatin1Char('\n')) {
+            const bool lineBreak = m_text[i] == QLatin1Char('\n') ||
+                                   (m_text[i] == QLatin1Char('\r') &&
+                                    (i + 1 >= n || m_text[i + 1] != QLatin1Char('\n')));
+            if (lineBreak) {
                 ++line;
                 col = 1;
                 lineStart = true;
@@ -46,7 +49,7 @@ QList<Token> Lexer::tokens()
         t.lineStart = lineStart;
         lineStart = false;
         if (c == QLatin1Char('#')) {
-            while (i < n && m_text[i] != QLatin1Char('\n'))
+            while (i < n && m_text[i] != QLatin1Char('\n') && m_text[i] != QLatin1Char('\r'))
                 advance(1);
             lineStart = true;
             continue;

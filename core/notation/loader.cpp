@@ -1,3 +1,4 @@
+#include "notation/keywords.h"
 #include "notation/loaderimpl.h"
 
 namespace sema::notation {
@@ -11,17 +12,16 @@ void Loader::loadTerms(Writer &w)
         existing.insert(t.name, t);
     for (auto it = existing.cbegin(); it != existing.cend(); ++it)
         m_terms.insert(it.key(), it->id);
-    for (const TermAst &t : m_doc.terms) {
+    // A term may be listed more than once; its description is whichever entry gives one.
+    const QHash<QString, std::optional<QString>> descs = mergedDescriptions(
+        m_doc.terms, [](const TermAst &t) { return std::pair(t.name, t.desc); }, tr("term"));
+    for (const TermAst &entry : m_doc.terms) {
+        TermAst t = entry;
+        t.desc = descs.value(t.name.text);
         const QString key = L("term:") + t.name.text;
-        if (auto s = m_seen.find(key); s != m_seen.end()) {
-            if (t.desc && s->definition != *t.desc && !s->definition.isNull())
-                fail(t.name.pos,
-                     tr("term '%1' is described differently at %2").arg(t.name.text, here(s->pos)));
-            if (t.desc)
-                s->definition = *t.desc;
+        if (m_seen.contains(key))
             continue;
-        }
-        m_seen.insert(key, {t.name.pos, t.desc ? *t.desc : QString()});
+        m_seen.insert(key, {t.name.pos});
         if (auto e = existing.find(t.name.text); e != existing.end()) {
             if (t.desc && *t.desc != e->desc)
                 fail(t.name.pos,
@@ -50,9 +50,8 @@ void Loader::loadPredicates(Writer &w)
     const QHash<int, QString> dbTypes = m_model.predicateTypes();
     for (auto it = dbTypes.cbegin(); it != dbTypes.cend(); ++it)
         types.insert(it.value(), it.key());
-    const char *english[] = {"Property", "Classification", "State", "Position", "Part-of"};
-    for (int i = 0; i < 5; ++i)
-        types.insert(L(english[i]), i + 1);
+    for (int id = 1; id <= 5; ++id)
+        types.insert(englishPredicateType(id), id);
     for (const PredicateAst &p : m_doc.predicates) {
         Predicate def;
         def.name = p.name.text;
@@ -80,7 +79,7 @@ void Loader::loadPredicates(Writer &w)
                      tr("predicate '%1' is defined differently at %2").arg(def.name, here(s->pos)));
             continue;
         }
-        m_seen.insert(key, {p.name.pos, {}});
+        m_seen.insert(key, {p.name.pos});
         if (auto e = m_predicates.find(def.name); e != m_predicates.end()) {
             if (!same(m_predicateDefs.value(*e)))
                 fail(p.name.pos, tr("predicate '%1' is already defined differently (%2)")
@@ -113,16 +112,15 @@ void Loader::loadGroups(Writer &w)
     QHash<QString, Group> existing;
     for (const Group &g : m_model.groups())
         existing.insert(g.name.isEmpty() ? QString::number(g.id) : g.name, g);
-    for (const GroupAst &g : m_doc.groups) {
+    const QHash<QString, std::optional<QString>> descs = mergedDescriptions(
+        m_doc.groups, [](const GroupAst &g) { return std::pair(g.name, g.desc); }, tr("group"));
+    for (const GroupAst &entry : m_doc.groups) {
+        GroupAst g = entry;
+        g.desc = descs.value(g.name.text);
         const QString key = L("group:") + g.name.text;
-        if (auto s = m_seen.find(key); s != m_seen.end()) {
-            if (g.desc && !s->definition.isNull() && *g.desc != s->definition)
-                fail(
-                    g.name.pos,
-                    tr("group '%1' is described differently at %2").arg(g.name.text, here(s->pos)));
+        if (m_seen.contains(key))
             continue;
-        }
-        m_seen.insert(key, {g.name.pos, g.desc ? *g.desc : QString()});
+        m_seen.insert(key, {g.name.pos});
         if (auto e = existing.find(g.name.text); e != existing.end()) {
             if (g.desc && *g.desc != e->desc)
                 fail(g.name.pos,
@@ -215,17 +213,19 @@ void Loader::loadProps(Writer &w)
             all << &f;
     // Classification first: it decides what fits where.
     QSet<Id> changed;
-    auto edge = [&](Id predicate, const QList<Id> &terms) {
+    QHash<QPair<Id, Id>, Pos> edgeAt; // where each new edge is written, to place a cycle
+    auto edge = [&](Id predicate, const QList<Id> &terms, const Pos &pos) {
         if (m_props.contains(propKey(predicate, terms)))
             return;
         insertProp(w, predicate, terms);
         changed.insert(terms[0]);
+        edgeAt.insert({terms[0], terms[1]}, pos);
     };
     for (const TermAst &t : m_doc.terms)
         for (const Name &p : t.parents) {
             if (!m_classification)
                 fail(p.pos, tr("'это' needs a classification predicate such as ЭТО in the model"));
-            edge(m_classification, {termId(t.name), termId(p)});
+            edge(m_classification, {termId(t.name), termId(p)}, p.pos);
         }
     for (const FactAst *f : std::as_const(all)) {
         // Only classification facts are resolved here; the rest once, below.
@@ -236,12 +236,18 @@ void Loader::loadProps(Writer &w)
                 continue;
         }
         const auto [predicate, terms] = resolveFact(*f);
-        edge(predicate, terms);
+        edge(predicate, terms, f->pos);
     }
     QElapsedTimer t;
     t.start();
-    if (Status s = m_model.closureRebuild(w, changed); !s)
+    QList<Id> cycle;
+    if (Status s = m_model.closureRebuild(w, changed, &cycle); !s) {
+        // Point at an edge of the cycle that this file adds.
+        for (qsizetype i = 0; i + 1 < cycle.size(); ++i)
+            if (auto at = edgeAt.find({cycle[i], cycle[i + 1]}); at != edgeAt.end())
+                fail(*at, s.error());
         throw Failure{m_doc.file + QStringLiteral(": ") + s.error()};
+    }
     if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
         qInfo("load:   closure    %6lld ms", t.restart());
     QSqlQuery q = runQuery(m_db, L("SELECT TermTypeID, TermID FROM TermTypes"));

@@ -66,7 +66,7 @@ void Loader::loadRules(Writer &w)
                      tr("rule '%1' is defined differently at %2").arg(r.name, here(s->pos)));
             continue;
         }
-        m_seen.insert(key, {ast.name.pos, {}});
+        m_seen.insert(key, {ast.name.pos});
         if (auto e = m_rules.find(r.name); e != m_rules.end()) {
             std::optional<Rule> old = m_model.rule(*e);
             r.id = *e;
@@ -140,6 +140,17 @@ void Loader::loadScripts(Writer &w)
                 out.ruleOrScriptId = *it;
                 for (const Name &n : st.terms)
                     out.terms << termId(n);
+                const std::optional<Rule> rule = m_model.rule(*it);
+                if (rule->typeId != int(RuleType::Action))
+                    fail(st.action.pos,
+                         tr("'%1' is not an Action rule (a plan step is an action or "
+                            "a sub-plan)")
+                             .arg(st.action.text));
+                if (out.terms.size() != rule->params.size())
+                    fail(st.action.pos, tr("%1 takes %n term(s) (its parameters), found %2",
+                                           nullptr, int(rule->params.size()))
+                                            .arg(st.action.text)
+                                            .arg(out.terms.size()));
             }
             for (const FactAst &f : st.facts)
                 out.facts << ScriptFact{prop(w, f), f.control};
@@ -155,7 +166,7 @@ void Loader::loadScripts(Writer &w)
                      tr("plan '%1' is defined differently at %2").arg(sc.name, here(s->pos)));
             continue;
         }
-        m_seen.insert(key, {ast.name.pos, {}});
+        m_seen.insert(key, {ast.name.pos});
         defined.insert(sc.name, sc);
         if (!fresh.contains(sc.name)) {
             std::optional<Script> old = m_model.script(sc.id);
@@ -209,7 +220,7 @@ void Loader::loadTasks(Writer &w)
                      tr("task '%1' is defined differently at %2").arg(t.name, here(s->pos)));
             continue;
         }
-        m_seen.insert(key, {ast.name.pos, {}});
+        m_seen.insert(key, {ast.name.pos});
         if (std::optional<Id> e = m_model.taskId(t.name)) {
             std::optional<Task> old = m_model.task(*e);
             t.id = *e;

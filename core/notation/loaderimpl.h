@@ -28,7 +28,6 @@ struct Failure
 struct Seen
 {
     Pos pos;
-    QString definition;
 };
 
 class Loader
@@ -109,6 +108,31 @@ private:
             return false;
         QSqlQuery q = runQuery(m_db, L("SELECT COUNT(*) FROM Props"));
         return q.next() && q.value(0).toLongLong() < facts;
+    }
+    // The description of each name listed one or more times: the one given, and
+    // an error when two entries give different ones.
+    template<class Entry, class Get>
+    QHash<QString, std::optional<QString>>
+    mergedDescriptions(const QList<Entry> &entries, Get get, const QString &what) const
+    {
+        QHash<QString, std::pair<Pos, std::optional<QString>>> out;
+        for (const Entry &e : entries) {
+            const auto [name, desc] = get(e);
+            auto it = out.find(name.text);
+            if (it == out.end()) {
+                out.insert(name.text, {name.pos, desc});
+            } else if (desc) {
+                if (it->second && *it->second != *desc)
+                    fail(name.pos, tr("%1 '%2' is described differently at %3")
+                                       .arg(what, name.text, here(it->first)));
+                it->second = desc;
+                it->first = name.pos;
+            }
+        }
+        QHash<QString, std::optional<QString>> descs;
+        for (auto it = out.cbegin(); it != out.cend(); ++it)
+            descs.insert(it.key(), it->second);
+        return descs;
     }
     void loadTerms(Writer &w);
     void loadPredicates(Writer &w);

@@ -122,7 +122,10 @@ private:
             return;
         }
         if (atSection() || atHeader() || atEnd()) {
-            warn(open.pos, tr("section not closed; ')' assumed before %1").arg(describe(peek())));
+            warn(peek().pos,
+                 tr("the section opened at line %1 is not closed; ')' assumed before %2")
+                     .arg(open.pos.line)
+                     .arg(describe(peek())));
             return;
         }
         fail(peek(), tr("')' closing the section opened at line %1").arg(open.pos.line));

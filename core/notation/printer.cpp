@@ -229,9 +229,13 @@ QString Printer::model() const
             QStringList slots;
             for (Id s : p.slots)
                 slots << name(m_names.term(s));
-            QString line = QStringLiteral("  ") + name(m_names.predicateType(p.typeId)) +
-                           QLatin1Char(' ') + name(p.name) + QLatin1Char('(') +
-                           slots.join(QStringLiteral(", ")) + QLatin1Char(')');
+            QString line =
+                QStringLiteral("  ") +
+                name(m_lang == Language::English && !englishPredicateType(p.typeId).isEmpty()
+                         ? englishPredicateType(p.typeId)
+                         : m_names.predicateType(p.typeId)) +
+                QLatin1Char(' ') + name(p.name) + QLatin1Char('(') +
+                slots.join(QStringLiteral(", ")) + QLatin1Char(')');
             if (!p.desc.isEmpty())
                 line += QLatin1Char(' ') + Lexer::quoted(p.desc);
             lines << line;

@@ -239,8 +239,16 @@ void TestCli::robotExportIsCleanAndAtomic()
         QVERIFY(m.addSuperclass(e->id, RootTermId));
         QVERIFY(m.deleteTerm(e->id));
     }
-    write(robot, "old export");
+    // A file that is not a database is never replaced; an old export is.
+    write(robot, "notes, not a database");
     QString out, err;
+    QCOMPARE(
+        test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), robot}, &out, &err),
+        2);
+    oneLine(err, QStringLiteral("not an SQLite database; not overwritten"));
+    QCOMPARE(test::readBytes(robot), QByteArray("notes, not a database"));
+    QFile::remove(robot);
+    QCOMPARE(test::runCli({QStringLiteral("init"), robot}), 0);
     QCOMPARE(
         test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), robot}, &out, &err),
         0);

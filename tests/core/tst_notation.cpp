@@ -51,6 +51,10 @@ private Q_SLOTS:
     void conflictsNameBothPlaces();
     void sameDefinitionIsLeftAlone();
     void factParserPointsAtTheCharacter();
+    void planStepsMustCallActionsWithTheirArity();
+    void cycleErrorPointsAtTheEdge();
+    void descriptionMayComeFromALaterEntry();
+    void oldMacLineEndingsAreLineBreaks();
 };
 
 QString TestNotation::loadAndDump(const QStringList &files, Language lang)
@@ -215,6 +219,7 @@ void TestNotation::englishKeywordsRoundTrip()
     const QString sample = test::sourcePath(QStringLiteral("samples/apartment.txt"));
     const QString english = loadAndDump({sample}, Language::English);
     QVERIFY(english.contains(QStringLiteral("Action: ")));
+    QVERIFY(english.contains(QStringLiteral("  Classification ЭТО(Терм, Терм)")));
     QVERIFY(!english.contains(QStringLiteral("Действие: ")));
     roundTrip(english, Language::English);
     // The same model, whichever keywords it was written with.
@@ -356,6 +361,69 @@ void TestNotation::factParserPointsAtTheCharacter()
     auto bad = parseFact(QStringLiteral("РБ-НАХОДИТСЯ-НА_(Позиция-Кухня"));
     QVERIFY(!bad);
     QVERIFY2(bad.error().contains(QStringLiteral(":1:31:")), qPrintable(bad.error()));
+}
+
+namespace {
+
+QString loadError(test::Fixture &f, const QString &text)
+{
+    auto doc = parse(text, QStringLiteral("t.txt"));
+    if (!doc)
+        return doc.error();
+    auto r = load(*f.model, doc.value());
+    return r ? QString() : r.error();
+}
+
+} // namespace
+
+void TestNotation::planStepsMustCallActionsWithTheirArity()
+{
+    test::Fixture f;
+    QVERIFY(f.load(QStringLiteral("Термы:\n  Дверь это Терм\n  Д1 это Дверь\n"
+                                  "Действие: Открыть (Параметры: Дверь ?д)\n"
+                                  "Событие: Закрылась (Параметры: Дверь ?д)\n")));
+    QCOMPARE(loadError(f, QStringLiteral("План: П\n(1: Открыть(Д1, Д1))\n")),
+             QStringLiteral("t.txt:2:5: Открыть takes 1 term(s) (its parameters), found 2"));
+    QCOMPARE(
+        loadError(f, QStringLiteral("План: П\n(1: Закрылась(Д1))\n")),
+        QStringLiteral("t.txt:2:5: 'Закрылась' is not an Action rule (a plan step is an action "
+                       "or a sub-plan)"));
+    QCOMPARE(loadError(f, QStringLiteral("План: П\n(1: Открыть(Д1))\n")), QString());
+}
+
+void TestNotation::cycleErrorPointsAtTheEdge()
+{
+    test::Fixture f;
+    const QString e = loadError(f, QStringLiteral("Термы:\n  А это Терм\n  Б это А\n  В это Б\n"
+                                                  "Группа: Г\n  А это В\n"));
+    QVERIFY2(e.startsWith(QStringLiteral("t.txt:")), qPrintable(e));
+    QVERIFY2(e.contains(QStringLiteral("classification cycle")), qPrintable(e));
+    QVERIFY2(e.contains(QStringLiteral("t.txt:6:3")) || e.contains(QStringLiteral("t.txt:3:")) ||
+                 e.contains(QStringLiteral("t.txt:4:")),
+             qPrintable(e));
+}
+
+void TestNotation::descriptionMayComeFromALaterEntry()
+{
+    test::Fixture f;
+    QVERIFY(f.load(QStringLiteral("Термы:\n  Стол это Терм\n  Стол \"Письменный\"\n"
+                                  "Группа: Г\nГруппа: Г \"Утро\"\n")));
+    QCOMPARE(f.model->term(*f.model->termId(QStringLiteral("Стол")))->desc,
+             QStringLiteral("Письменный"));
+    QCOMPARE(f.model->group(*f.model->groupId(QStringLiteral("Г")))->desc, QStringLiteral("Утро"));
+    test::Fixture g;
+    const QString e = loadError(g, QStringLiteral("Термы:\n  Стол \"А\"\n  Стол \"Б\"\n"));
+    QCOMPARE(e, QStringLiteral("t.txt:3:3: term 'Стол' is described differently at line 2"));
+}
+
+void TestNotation::oldMacLineEndingsAreLineBreaks()
+{
+    test::Fixture f;
+    QVERIFY(f.load(QStringLiteral("# комментарий\rТермы:\r  Стол это Терм\r")));
+    QVERIFY(f.model->termId(QStringLiteral("Стол")));
+    auto doc = parse(QStringLiteral("Термы:\r  Стол\rМебел: Б\r"), QStringLiteral("cr.txt"));
+    QVERIFY(!doc);
+    QVERIFY2(doc.error().startsWith(QStringLiteral("cr.txt:3:1:")), qPrintable(doc.error()));
 }
 
 QTEST_GUILESS_MAIN(TestNotation)
