@@ -227,10 +227,9 @@ int main(int argc, char **argv)
         return Ok;
     }
     QStringList args = p.positionalArguments();
-    if (args.isEmpty()) {
-        err() << QString::fromUtf8(usageText);
-        return Usage;
-    }
+    if (args.isEmpty())
+        return fail(Usage, QStringLiteral("no command (expected init, load, dump, stats or export; "
+                                          "see --help)"));
     const QString command = args.takeFirst();
     const QString lang = p.value(QStringLiteral("lang"));
     if (lang != QLatin1String("ru") && lang != QLatin1String("en"))
