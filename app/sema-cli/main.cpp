@@ -45,6 +45,15 @@ QString userName()
     return QStringLiteral("sema");
 }
 
+// "12 terms, 3 predicates, …" for the summaries of load and export.
+QString counts(std::initializer_list<std::pair<qint64, const char *>> items)
+{
+    QStringList parts;
+    for (const auto &[n, what] : items)
+        parts << QString::number(n) + QLatin1Char(' ') + QString::fromLatin1(what);
+    return parts.join(QStringLiteral(", "));
+}
+
 const char *usageText =
     "Usage: sema-cli COMMAND MODEL.db [ARGS]\n"
     "\n"
@@ -92,17 +101,15 @@ int cmdLoad(const QStringList &args)
         return fail(InputErrors, report.error());
     for (const QString &w : report->warnings)
         err() << "sema-cli: warning: " << w << Qt::endl;
-    out() << QStringLiteral("%1: added %2 terms, %3 predicates, %4 groups, %5 props, %6 "
-                            "memberships, %7 rules, %8 scripts, %9 tasks")
-                 .arg(args[1])
-                 .arg(report->terms)
-                 .arg(report->predicates)
-                 .arg(report->groups)
-                 .arg(report->props)
-                 .arg(report->memberships)
-                 .arg(report->rules)
-                 .arg(report->scripts)
-                 .arg(report->tasks)
+    out() << args[1] << ": added "
+          << counts({{report->terms, "terms"},
+                     {report->predicates, "predicates"},
+                     {report->groups, "groups"},
+                     {report->props, "props"},
+                     {report->memberships, "memberships"},
+                     {report->rules, "rules"},
+                     {report->scripts, "scripts"},
+                     {report->tasks, "tasks"}})
           << Qt::endl;
     return Ok;
 }
@@ -179,17 +186,15 @@ int cmdExport(const QStringList &args, const QCommandLineParser &p)
     auto report = exportRobotDatabase(model, p.value(QStringLiteral("robot")), userName());
     if (!report)
         return fail(Usage, report.error());
-    out() << QStringLiteral("%1: %2 terms, %3 TermTypes rows, %4 predicates, %5 prop rows, %6 "
-                            "memberships, %7 rules, %8 scripts, %9 tasks")
-                 .arg(p.value(QStringLiteral("robot")))
-                 .arg(report->terms)
-                 .arg(report->termTypes)
-                 .arg(report->predicates)
-                 .arg(report->propRows)
-                 .arg(report->memberships)
-                 .arg(report->rules)
-                 .arg(report->scripts)
-                 .arg(report->tasks)
+    out() << p.value(QStringLiteral("robot")) << ": "
+          << counts({{report->terms, "terms"},
+                     {report->termTypes, "TermTypes rows"},
+                     {report->predicates, "predicates"},
+                     {report->propRows, "prop rows"},
+                     {report->memberships, "memberships"},
+                     {report->rules, "rules"},
+                     {report->scripts, "scripts"},
+                     {report->tasks, "tasks"}})
           << Qt::endl;
     return Ok;
 }
