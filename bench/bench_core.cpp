@@ -14,6 +14,7 @@
 #include "notation/loader.h"
 #include "notation/parser.h"
 #include "notation/printer.h"
+#include "rng.h"
 #include "store/database.h"
 
 #include <QCommandLineParser>
@@ -60,25 +61,7 @@ QTextStream &err()
 
 const QString User = QStringLiteral("bench");
 
-// splitmix64, as in sema-gen: the same picks on every platform.
-class Rng
-{
-public:
-    explicit Rng(quint64 seed)
-        : m_state(seed)
-    {}
-    quint64 next()
-    {
-        quint64 z = (m_state += 0x9E3779B97F4A7C15ULL);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-        return z ^ (z >> 31);
-    }
-    qint64 below(qint64 n) { return qint64(next() % quint64(n)); }
-
-private:
-    quint64 m_state;
-};
+using sema::bench::Rng;
 
 double ms(const QElapsedTimer &t)
 {

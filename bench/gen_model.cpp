@@ -7,6 +7,8 @@
 // so every slot term fits its slot (equal or a descendant), spread over a few groups
 // with validities, until the Props table has exactly --prop-rows rows (one per slot,
 // classification edges included). Plus Logic, Action and Event rules over them.
+#include "rng.h"
+
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QFile>
@@ -21,27 +23,7 @@
 
 namespace {
 
-// splitmix64: tiny, fast and the same on every platform and standard library.
-class Rng
-{
-public:
-    explicit Rng(quint64 seed)
-        : m_state(seed)
-    {}
-    quint64 next()
-    {
-        quint64 z = (m_state += 0x9E3779B97F4A7C15ULL);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-        return z ^ (z >> 31);
-    }
-    // Uniform in [0, n); n > 0. The modulo bias is negligible for n ≪ 2^64.
-    qint64 below(qint64 n) { return qint64(next() % quint64(n)); }
-    bool chance(double p) { return double(next() >> 11) * 0x1.0p-53 < p; }
-
-private:
-    quint64 m_state;
-};
+using sema::bench::Rng;
 
 // Stems of names: a Russian vocabulary of the apartment, none of them a keyword.
 const char *const typeStems[] = {

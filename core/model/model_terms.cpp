@@ -150,7 +150,7 @@ Result<Edit> Model::describeTerm(Id id, const QString &desc)
 namespace {
 
 // Where a term is used other than in props, for a refusal that says what to fix.
-QStringList termUses(const Database &db, const Model &m, Id id)
+QStringList termUses(const Database &db, Id id)
 {
     QStringList uses;
     QSqlQuery p = runQuery(db,
@@ -174,7 +174,6 @@ QStringList termUses(const Database &db, const Model &m, Id id)
                            {id});
     while (s.next())
         uses << Model::tr("script %1").arg(s.value(0).toString());
-    Q_UNUSED(m);
     return uses;
 }
 
@@ -239,7 +238,7 @@ Result<Edit> Model::deleteTerm(Id id)
         return Error{
             tr("'%1' is the root of the classification and cannot be deleted").arg(t->name)};
     return edit(tr("Delete term %1").arg(t->name), [&](Writer &w) -> Result<Id> {
-        if (const QStringList uses = termUses(m_db, *this, id); !uses.isEmpty())
+        if (const QStringList uses = termUses(m_db, id); !uses.isEmpty())
             return Error{tr("term '%1' is used by %2; remove those uses first")
                              .arg(t->name, usesText(uses))};
         const QList<Id> ids = propsWithTerm(m_db, id, false);
