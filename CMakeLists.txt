@@ -14,10 +14,10 @@ endif()
 
 include(cmake/SemaCommon.cmake)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql LinguistTools)
 find_package(SQLite3 REQUIRED)
 if(SEMA_BUILD_GUI)
-    find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Svg SvgWidgets LinguistTools)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Svg SvgWidgets)
 endif()
 
 enable_testing()

@@ -18,6 +18,7 @@ add_library(sema_core STATIC
     store/database.h
     store/database.cpp
     store/changeset.h
+    store/rowview.h
     store/writer.h
     store/writer.cpp
     notation/ast.h
@@ -33,6 +34,18 @@ add_library(sema_core STATIC
     notation/loader.cpp
     notation/loaderimpl.h
     notation/loader_plans.cpp
+    check/diagnostic.h
+    check/catalog.cpp
+    check/mirror.h
+    check/mirror.cpp
+    check/checks.h
+    check/checks_terms.cpp
+    check/checks_elements.cpp
+    check/checks_rules.cpp
+    check/checks_plans.cpp
+    check/checker.h
+    check/checker.cpp
+    check/render.cpp
     export/robotexport.h
     export/robotexport.cpp
 )

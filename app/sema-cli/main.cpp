@@ -1,5 +1,6 @@
 // sema-cli: the headless contract of DESIGN §5. Exit codes: 0 success,
 // 1 errors found in the input, 2 bad usage / unreadable file / not a model.
+#include "check/checker.h"
 #include "export/robotexport.h"
 #include "model/model.h"
 #include "notation/loader.h"
@@ -9,7 +10,11 @@
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTextStream>
+#include <QTranslator>
 
 #include <cstdio>
 
@@ -60,9 +65,13 @@ const char *usageText =
     "  init   MODEL.db                 new empty model (schema, service rows, root term, ЭТО)\n"
     "  load   MODEL.db FILE.txt        add a text-notation file to a model (all or nothing)\n"
     "  dump   MODEL.db [--lang en]     the whole model in text notation, to stdout\n"
+    "  check  MODEL.db [--json] [--lang ru]\n"
+    "                                  consistency checks (docs/checks.md); exit 1 on errors\n"
     "  stats  MODEL.db                 counts of the model's elements\n"
-    "  export MODEL.db --robot OUT.db  the database for the robot (live rows, TermTypes "
-    "recomputed)\n"
+    "  export MODEL.db --robot OUT.db [--force]\n"
+    "                                  the database for the robot (live rows, TermTypes "
+    "recomputed);\n"
+    "                                  refused while the model has errors, unless --force\n"
     "  export MODEL.db --text FILE     the model in text notation, to a file\n"
     "\n"
     "Exit codes: 0 success, 1 errors in the input, 2 bad usage or a file that is not a model.\n";
@@ -159,6 +168,96 @@ int cmdStats(const QStringList &args)
     return Ok;
 }
 
+QString severityName(check::Severity s)
+{
+    return s == check::Severity::Error ? QStringLiteral("error") : QStringLiteral("warning");
+}
+
+// "error term.duplicate-name Terms 17 «Шкаф», Name: message Fix: fix"
+QString diagnosticLine(const check::Checker &c, const check::Diagnostic &d)
+{
+    const check::CheckInfo &info = check::info(d.check);
+    QString line = severityName(info.severity) + QLatin1Char(' ') + QLatin1String(info.id) +
+                   QLatin1Char(' ') + c.location(d);
+    if (const QString field = check::Checker::fieldText(d.element.kind, d.field); !field.isEmpty())
+        line += QStringLiteral(", ") + field;
+    line += QStringLiteral(": ") + c.message(d);
+    if (const QString fix = c.fix(d); !fix.isEmpty())
+        line += QLatin1Char(' ') + check::Checker::tr("Fix: %1").arg(fix);
+    return line;
+}
+
+QJsonObject diagnosticJson(const check::Checker &c, const check::Diagnostic &d)
+{
+    const check::CheckInfo &info = check::info(d.check);
+    QJsonObject element{{QStringLiteral("kind"), check::Checker::kindName(d.element.kind)},
+                        {QStringLiteral("id"), d.element.id}};
+    if (const QString name = c.elementName(d.element); !name.isEmpty())
+        element.insert(QStringLiteral("name"), name);
+    QJsonObject o{{QStringLiteral("check"), QLatin1String(info.id)},
+                  {QStringLiteral("severity"), severityName(info.severity)},
+                  {QStringLiteral("element"), element},
+                  {QStringLiteral("field"), check::Checker::fieldText(d.element.kind, d.field)},
+                  {QStringLiteral("message"), c.message(d)}};
+    if (const QString fix = c.fix(d); !fix.isEmpty())
+        o.insert(QStringLiteral("fix"), fix);
+    return o;
+}
+
+int cmdCheck(const QStringList &args, bool json)
+{
+    if (args.size() != 1)
+        return fail(Usage, QStringLiteral("check takes one argument: MODEL.db"));
+    auto db = openForReading(args[0]);
+    if (!db)
+        return fail(Usage, db.error());
+    auto checker = check::Checker::run(*db.value());
+    if (!checker)
+        return fail(Usage, checker.error());
+    const QList<check::Diagnostic> all = checker->diagnostics();
+    const int errors = checker->count(check::Severity::Error);
+    const int warnings = checker->count(check::Severity::Warning);
+    if (json) {
+        QJsonArray list;
+        for (const check::Diagnostic &d : all)
+            list.append(diagnosticJson(*checker, d));
+        const QJsonObject doc{{QStringLiteral("diagnostics"), list},
+                              {QStringLiteral("errors"), errors},
+                              {QStringLiteral("warnings"), warnings}};
+        out() << QString::fromUtf8(QJsonDocument(doc).toJson(QJsonDocument::Indented));
+    } else {
+        for (const check::Diagnostic &d : all)
+            out() << diagnosticLine(*checker, d) << '\n';
+        out() << args[0] << ": "
+              << check::Checker::tr("%n error(s)", nullptr, errors) << ", "
+              << check::Checker::tr("%n warning(s)", nullptr, warnings) << Qt::endl;
+    }
+    out().flush();
+    return errors > 0 ? InputErrors : Ok;
+}
+
+// The export gate: errors the export does not repair itself refuse it.
+int refuseExportWithErrors(const Database &db, const QString &path)
+{
+    auto checker = check::Checker::run(db);
+    if (!checker)
+        return fail(Usage, checker.error());
+    int blocking = 0;
+    for (const check::Diagnostic &d : checker->diagnostics()) {
+        const check::CheckInfo &info = check::info(d.check);
+        if (info.severity != check::Severity::Error || info.repairedByExport)
+            continue;
+        ++blocking;
+        err() << diagnosticLine(*checker, d) << '\n';
+    }
+    if (blocking == 0)
+        return Ok;
+    return fail(InputErrors,
+                QStringLiteral("%1: %2 error(s); not exported (fix them, or export with --force)")
+                    .arg(path)
+                    .arg(blocking));
+}
+
 int cmdExport(const QStringList &args, const QCommandLineParser &p)
 {
     if (args.size() != 1)
@@ -183,6 +282,9 @@ int cmdExport(const QStringList &args, const QCommandLineParser &p)
             return fail(Usage, s.error());
         return Ok;
     }
+    if (!p.isSet(QStringLiteral("force")))
+        if (int refused = refuseExportWithErrors(*db.value(), args[0]); refused != Ok)
+            return refused;
     auto report = exportRobotDatabase(model, p.value(QStringLiteral("robot")), userName());
     if (!report)
         return fail(Usage, report.error());
@@ -214,13 +316,18 @@ int main(int argc, char **argv)
     p.addHelpOption();
     p.addVersionOption();
     p.addPositionalArgument(QStringLiteral("command"),
-                            QStringLiteral("init, load, dump, stats, export"));
+                            QStringLiteral("init, load, dump, check, stats, export"));
     p.addOption({QStringLiteral("robot"), QStringLiteral("Export the robot database to FILE."),
                  QStringLiteral("FILE")});
     p.addOption({QStringLiteral("text"), QStringLiteral("Export the text notation to FILE."),
                  QStringLiteral("FILE")});
-    p.addOption({QStringLiteral("lang"), QStringLiteral("Keywords of dump: ru (default) or en."),
-                 QStringLiteral("LANG"), QStringLiteral("ru")});
+    p.addOption({QStringLiteral("lang"),
+                 QStringLiteral("Language: of dump's keywords (default ru), of check's messages "
+                                "(default en)."),
+                 QStringLiteral("LANG")});
+    p.addOption({QStringLiteral("json"), QStringLiteral("check: one JSON document on stdout.")});
+    p.addOption({QStringLiteral("force"),
+                 QStringLiteral("export --robot: export even a model with errors.")});
     if (!p.parse(QCoreApplication::arguments()))
         return fail(Usage, p.errorText());
     if (p.isSet(QStringLiteral("help"))) {
@@ -233,24 +340,32 @@ int main(int argc, char **argv)
     }
     QStringList args = p.positionalArguments();
     if (args.isEmpty())
-        return fail(Usage, QStringLiteral("no command (expected init, load, dump, stats or export; "
-                                          "see --help)"));
+        return fail(Usage, QStringLiteral("no command (expected init, load, dump, check, stats or "
+                                          "export; see --help)"));
     const QString command = args.takeFirst();
     const QString lang = p.value(QStringLiteral("lang"));
-    if (lang != QLatin1String("ru") && lang != QLatin1String("en"))
+    if (p.isSet(QStringLiteral("lang")) && lang != QLatin1String("ru") &&
+        lang != QLatin1String("en"))
         return fail(Usage, QStringLiteral("--lang takes ru or en, not '%1'").arg(lang));
+    QTranslator translator;
+    if (command == QLatin1String("check") && lang == QLatin1String("ru") &&
+        translator.load(QStringLiteral(":/i18n/sema_ru.qm")))
+        QCoreApplication::installTranslator(&translator);
     if (command == QLatin1String("init"))
         return cmdInit(args);
     if (command == QLatin1String("load"))
         return cmdLoad(args);
     if (command == QLatin1String("dump"))
-        return cmdDump(args, lang);
+        return cmdDump(args, lang.isEmpty() ? QStringLiteral("ru") : lang);
+    if (command == QLatin1String("check"))
+        return cmdCheck(args, p.isSet(QStringLiteral("json")));
     if (command == QLatin1String("stats"))
         return cmdStats(args);
     if (command == QLatin1String("export"))
         return cmdExport(args, p);
     return fail(Usage,
                 QStringLiteral(
-                    "unknown command '%1' (expected init, load, dump, stats or export; see --help)")
+                    "unknown command '%1' (expected init, load, dump, check, stats or export; see "
+                    "--help)")
                     .arg(command));
 }

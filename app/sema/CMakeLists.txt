@@ -10,6 +10,8 @@ file(GLOB sema_tr_sources CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/ui/*.h
     ${PROJECT_SOURCE_DIR}/core/model/*.cpp
     ${PROJECT_SOURCE_DIR}/core/model/*.h
+    ${PROJECT_SOURCE_DIR}/core/check/*.cpp
+    ${PROJECT_SOURCE_DIR}/core/check/*.h
 )
 qt_add_translations(sema
     TS_FILES

@@ -397,6 +397,69 @@ Status Database::BulkInsert::insert(const QVariantList &values)
     return {};
 }
 
+namespace {
+
+class NativeRow final : public RowView
+{
+public:
+    explicit NativeRow(sqlite3_stmt *stmt)
+        : m_stmt(stmt)
+    {}
+    bool isNull(int column) const override
+    {
+        return sqlite3_column_type(m_stmt, column) == SQLITE_NULL;
+    }
+    qint64 integer(int column) const override
+    {
+        const int type = sqlite3_column_type(m_stmt, column);
+        if (type != SQLITE_INTEGER && type != SQLITE_FLOAT)
+            return 0; // text in an ID column names nothing, like NULL
+        return sqlite3_column_int64(m_stmt, column);
+    }
+    QString text(int column) const override
+    {
+        const auto *utf8 = reinterpret_cast<const char *>(sqlite3_column_text(m_stmt, column));
+        return utf8 ? QString::fromUtf8(utf8, sqlite3_column_bytes(m_stmt, column)) : QString();
+    }
+
+private:
+    sqlite3_stmt *m_stmt;
+};
+
+} // namespace
+
+Status Database::scanTable(const QString &table,
+                           const std::function<void(const RowView &)> &row) const
+{
+    if (!hasTable(table))
+        return {};
+    sqlite3 *h = nativeHandle(sql());
+    if (!h)
+        return Error{QStringLiteral("%1: no SQLite handle to read %2").arg(m_path, table)};
+    QStringList select;
+    for (const QString &c : schema::table(table).columns) {
+        if (hasColumn(table, c))
+            select << QLatin1Char('"') + c + QLatin1Char('"');
+        else
+            select << (c == QLatin1String("Deleted") ? QStringLiteral("0") : QStringLiteral("NULL"));
+    }
+    const QByteArray text =
+        QStringLiteral("SELECT %1 FROM \"%2\"").arg(select.join(QLatin1Char(',')), table).toUtf8();
+    sqlite3_stmt *stmt = nullptr;
+    if (sqlite3_prepare_v2(h, text.constData(), int(text.size()), &stmt, nullptr) != SQLITE_OK)
+        return Error{QStringLiteral("%1: cannot read %2: %3")
+                         .arg(m_path, table, QString::fromUtf8(sqlite3_errmsg(h)))};
+    const NativeRow view(stmt);
+    int rc;
+    while ((rc = sqlite3_step(stmt)) == SQLITE_ROW)
+        row(view);
+    sqlite3_finalize(stmt);
+    if (rc != SQLITE_DONE)
+        return Error{QStringLiteral("%1: cannot read %2: %3")
+                         .arg(m_path, table, QString::fromUtf8(sqlite3_errmsg(h)))};
+    return {};
+}
+
 Result<QString> Database::upgrade()
 {
     if (m_mode == Mode::ReadOnly)

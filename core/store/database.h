@@ -1,5 +1,6 @@
 #pragma once
 
+#include "rowview.h"
 #include "util/result.h"
 
 #include <QHash>
@@ -7,6 +8,7 @@
 #include <QString>
 #include <QVariantList>
 
+#include <functional>
 #include <memory>
 
 struct sqlite3_stmt;
@@ -68,6 +70,11 @@ public:
 
     // Runs one statement; on failure returns the driver's message.
     Status exec(const QString &sql);
+
+    // Reads every row of a table in the layout of schema::Table::columns; a
+    // column the file lacks (paper schema) reads as NULL, Deleted as 0, and a
+    // missing table has no rows. The checker's full read of a large model.
+    Status scanTable(const QString &table, const std::function<void(const RowView &)> &row) const;
 
     // SQLite's data_version: changes when another connection commits.
     qint64 dataVersion() const;

@@ -1,0 +1,223 @@
+#include "checker.h"
+
+#include "checks.h"
+#include "store/database.h"
+
+#include <algorithm>
+
+namespace sema::check {
+
+using namespace detail;
+
+Checker::Checker(Mirror mirror)
+    : m_mirror(std::move(mirror))
+{}
+
+Result<Checker> Checker::run(const Database &db)
+{
+    Result<Mirror> mirror = Mirror::read(db);
+    if (!mirror)
+        return Error{mirror.error()};
+    Checker c(std::move(mirror).value());
+    c.checkAll();
+    return c;
+}
+
+QList<Diagnostic> Checker::checkOne(const ElementRef &e) const
+{
+    QList<Diagnostic> out;
+    Sink sink(e, out);
+    switch (e.kind) {
+    case Kind::Model: checkModel(m_mirror, sink); break;
+    case Kind::Term: checkTerm(m_mirror, e.id, sink); break;
+    case Kind::Predicate: checkPredicate(m_mirror, e.id, sink); break;
+    case Kind::Prop: checkProp(m_mirror, e.id, sink); break;
+    case Kind::Group: checkGroup(m_mirror, e.id, sink); break;
+    case Kind::Rule: checkRule(m_mirror, e.id, sink); break;
+    case Kind::Script: checkScript(m_mirror, e.id, sink); break;
+    case Kind::Task: checkTask(m_mirror, e.id, sink); break;
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+namespace {
+
+template<class Hash> void addAll(QSet<ElementRef> &out, Kind kind, const Hash &hash)
+{
+    for (auto it = hash.cbegin(); it != hash.cend(); ++it)
+        out.insert({kind, it.key()});
+}
+
+void addIds(QSet<ElementRef> &out, Kind kind, const auto &ids)
+{
+    for (Id id : ids)
+        out.insert({kind, id});
+}
+
+QSet<ElementRef> everyOwner(const Mirror &m)
+{
+    QSet<ElementRef> all{{Kind::Model, 0}};
+    addAll(all, Kind::Term, m.terms);
+    addAll(all, Kind::Term, m.termTypes);
+    addAll(all, Kind::Predicate, m.predicates);
+    addAll(all, Kind::Prop, m.props);
+    addAll(all, Kind::Group, m.groups);
+    addAll(all, Kind::Rule, m.rules);
+    addAll(all, Kind::Script, m.scripts);
+    addAll(all, Kind::Task, m.tasks);
+    return all;
+}
+
+} // namespace
+
+void Checker::checkAll()
+{
+    m_byOwner.clear();
+    for (const ElementRef &e : everyOwner(m_mirror))
+        if (QList<Diagnostic> d = checkOne(e); !d.isEmpty())
+            m_byOwner.insert(e, std::move(d));
+}
+
+// Every element whose diagnostics the touched rows can change (docs/checks.md
+// says what each check reads; this is the same list read backwards).
+QSet<ElementRef> Checker::affected(const Touched &t) const
+{
+    const Mirror &m = m_mirror;
+    if (t.everything || t.termNames.contains(QStringLiteral("Терм")))
+        return everyOwner(m);
+    QSet<ElementRef> out;
+    if (!t.terms.isEmpty())
+        out.insert({Kind::Model, 0});
+
+    // Terms.
+    QSet<Id> retyped = t.below + t.termLiveness;
+    addIds(out, Kind::Term, t.terms);
+    addIds(out, Kind::Term, t.termTypes);
+    addIds(out, Kind::Term, t.below);
+    addIds(out, Kind::Term, t.volumeChanged);
+    addIds(out, Kind::Term, t.volumePeers);
+    for (const QString &name : t.termNames)
+        addIds(out, Kind::Term, m.termsByName.value(name));
+
+    // Predicates: names, and slots whose terms changed status.
+    addIds(out, Kind::Predicate, t.predicates);
+    for (const QString &name : t.predicateNames)
+        addIds(out, Kind::Predicate, m.predicatesByName.value(name));
+    QSet<Id> predicatesOfChangedSlots;
+    if (!t.typeStatusChanged.isEmpty() || !t.termLiveness.isEmpty())
+        for (auto it = m.predicates.cbegin(); it != m.predicates.cend(); ++it)
+            for (const SlotRow &s : it->slots)
+                if (t.typeStatusChanged.contains(s.termId) || t.termLiveness.contains(s.termId))
+                    predicatesOfChangedSlots.insert(it.key());
+    addIds(out, Kind::Predicate, predicatesOfChangedSlots);
+
+    // Props.
+    addIds(out, Kind::Prop, t.props);
+    addIds(out, Kind::Prop, t.propPeers);
+    addIds(out, Kind::Prop, t.memberProps);
+    addIds(out, Kind::Prop, t.namedProps);
+    for (Id term : retyped)
+        addIds(out, Kind::Prop, m.propsByTerm.value(term));
+    QSet<Id> groupsOfPredicates;
+    for (Id p : t.predicates + predicatesOfChangedSlots)
+        for (Id prop : m.propsByPredicate.value(p)) {
+            out.insert({Kind::Prop, prop});
+            for (const auto &membership : m.membershipsOfProp.value(prop))
+                groupsOfPredicates.insert(membership.first);
+        }
+
+    // Groups.
+    addIds(out, Kind::Group, t.groups);
+    addIds(out, Kind::Group, groupsOfPredicates);
+    for (Id prop : t.props)
+        for (const auto &membership : m.membershipsOfProp.value(prop))
+            out.insert({Kind::Group, membership.first});
+
+    // Rules: few, so any change to what typing or names depend on re-checks all;
+    // a prop or membership change re-checks the rules that use its predicate.
+    if (!t.rules.isEmpty() || !t.predicates.isEmpty() || !retyped.isEmpty()) {
+        addAll(out, Kind::Rule, m.rules);
+    } else {
+        QSet<Id> predicates = t.predicatesOfProps;
+        for (Id prop : t.memberProps)
+            if (const PropView *v = m.propView(prop))
+                predicates.insert(v->predicateId);
+        if (!predicates.isEmpty())
+            for (auto it = m.rules.cbegin(); it != m.rules.cend(); ++it)
+                for (const StatementRow &s : it->statements)
+                    if (predicates.contains(s.predicateId)) {
+                        out.insert({Kind::Rule, it.key()});
+                        break;
+                    }
+    }
+
+    // Scripts and tasks: few as well.
+    if (!t.scripts.isEmpty() || !t.rules.isEmpty() || !retyped.isEmpty()) {
+        addAll(out, Kind::Script, m.scripts);
+    } else if (!t.props.isEmpty()) {
+        for (auto it = m.scripts.cbegin(); it != m.scripts.cend(); ++it)
+            for (const ConditionRow &c : it->conditions)
+                if (t.props.contains(c.factId)) {
+                    out.insert({Kind::Script, it.key()});
+                    break;
+                }
+    }
+    if (!t.tasks.isEmpty() || !t.groups.isEmpty() || !t.props.isEmpty() ||
+        !t.predicates.isEmpty() || !t.termLiveness.isEmpty())
+        addAll(out, Kind::Task, m.tasks);
+    return out;
+}
+
+Checker::Delta Checker::recheck(const QSet<ElementRef> &owners)
+{
+    Delta delta;
+    for (const ElementRef &e : owners) {
+        QList<Diagnostic> now = checkOne(e);
+        const QList<Diagnostic> before = m_byOwner.value(e);
+        if (now == before)
+            continue;
+        std::set_difference(before.begin(), before.end(), now.begin(), now.end(),
+                            std::back_inserter(delta.removed));
+        std::set_difference(now.begin(), now.end(), before.begin(), before.end(),
+                            std::back_inserter(delta.added));
+        if (now.isEmpty())
+            m_byOwner.remove(e);
+        else
+            m_byOwner.insert(e, std::move(now));
+    }
+    std::sort(delta.added.begin(), delta.added.end());
+    std::sort(delta.removed.begin(), delta.removed.end());
+    return delta;
+}
+
+Checker::Delta Checker::update(const ChangeSet &changes, bool forward)
+{
+    const Touched touched = m_mirror.apply(changes, forward);
+    QSet<ElementRef> owners = affected(touched);
+    // Owners that had diagnostics but whose element is gone altogether.
+    if (touched.everything)
+        for (auto it = m_byOwner.cbegin(); it != m_byOwner.cend(); ++it)
+            owners.insert(it.key());
+    return recheck(owners);
+}
+
+QList<Diagnostic> Checker::diagnostics() const
+{
+    QList<Diagnostic> all;
+    for (const QList<Diagnostic> &list : m_byOwner)
+        all += list;
+    std::sort(all.begin(), all.end());
+    return all;
+}
+
+int Checker::count(Severity severity) const
+{
+    int n = 0;
+    for (const QList<Diagnostic> &list : m_byOwner)
+        for (const Diagnostic &d : list)
+            n += info(d.check).severity == severity;
+    return n;
+}
+
+} // namespace sema::check

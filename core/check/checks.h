@@ -1,0 +1,54 @@
+#pragma once
+
+// The checks of one element each: pure functions of the mirror, so a full
+// check and an incremental one give the same diagnostics by construction.
+#include "diagnostic.h"
+#include "mirror.h"
+
+namespace sema::check::detail {
+
+class Sink
+{
+public:
+    Sink(ElementRef owner, QList<Diagnostic> &out)
+        : m_owner(owner)
+        , m_out(out)
+    {}
+    void add(CheckId check, Field field = {}, QList<Arg> args = {})
+    {
+        m_out.append({check, m_owner, field, std::move(args)});
+    }
+
+private:
+    ElementRef m_owner;
+    QList<Diagnostic> &m_out;
+};
+
+void checkModel(const Mirror &m, Sink &out);
+void checkTerm(const Mirror &m, Id id, Sink &out);
+void checkPredicate(const Mirror &m, Id id, Sink &out);
+void checkProp(const Mirror &m, Id id, Sink &out);
+void checkGroup(const Mirror &m, Id id, Sink &out);
+void checkRule(const Mirror &m, Id id, Sink &out);
+void checkScript(const Mirror &m, Id id, Sink &out);
+void checkTask(const Mirror &m, Id id, Sink &out);
+
+// The checks every named element shares: an empty or repeated name, a long Desc.
+struct NameChecks
+{
+    CheckId empty, duplicate, descTooLong;
+};
+void checkNameAndDesc(const QString &name,
+                      const QString &desc,
+                      const QList<Id> &sameName,
+                      Id self,
+                      const NameChecks &checks,
+                      Sink &out);
+
+// Numbers that break a 1..count numbering (out of range or repeated), sorted.
+QList<Id> badNumbering(QList<qint64> numbers);
+
+// Some term fits both types.
+bool typesMeet(const Mirror &m, Id a, Id b);
+
+} // namespace sema::check::detail

@@ -1,0 +1,293 @@
+#pragma once
+
+#include "model/types.h"
+#include "store/rowview.h"
+#include "util/result.h"
+
+#include <QHash>
+#include <QList>
+#include <QSet>
+#include <QString>
+
+#include <optional>
+
+namespace sema {
+
+class Database;
+struct ChangeSet;
+
+namespace check {
+
+// The checker's in-memory copy of a model's tables: every row as the file has
+// it (deleted rows, gaps, duplicates and rows pointing nowhere included, which
+// the Model's reads would hide), plus the indexes the checks look things up
+// in. Read once from the file; after an edit, updated from the edit's
+// journal instead of being read again.
+struct TermRec
+{
+    bool present = false; // a Terms row exists (false: only referenced)
+    QString name, desc;
+    bool live = false;
+};
+
+struct SlotRow
+{
+    qint64 no = 0;
+    Id termId = 0;
+    bool live = true;
+    friend bool operator==(const SlotRow &, const SlotRow &) = default;
+};
+
+struct PredicateRec
+{
+    bool present = false;
+    QString name, desc;
+    qint64 typeId = 0, termCount = 0;
+    bool live = false;
+    QList<SlotRow> slots;
+    // Live slots in TermNo order.
+    QList<Id> slotTerms() const;
+};
+
+struct PropRow
+{
+    qint64 no = 0;
+    Id predicateId = 0, termId = 0;
+    bool live = true;
+    friend bool operator==(const PropRow &, const PropRow &) = default;
+};
+
+// A prop as the checks see it: its live rows in TermNo order.
+struct PropView
+{
+    bool live = false;
+    Id predicateId = 0;
+    QList<Id> terms;
+    friend bool operator==(const PropView &, const PropView &) = default;
+};
+
+struct PropRec
+{
+    QList<PropRow> rows;
+    PropView view; // derived from rows
+};
+
+struct MemberRow
+{
+    Id propId = 0;
+    qint64 validity = 0;
+    bool live = true;
+    friend bool operator==(const MemberRow &, const MemberRow &) = default;
+};
+
+struct GroupRec
+{
+    bool present = false; // a Groups row exists (paper files have no Groups table)
+    QString name, desc;
+    bool live = false;
+    QList<MemberRow> members;
+};
+
+struct VarRow
+{
+    qint64 no = 0;
+    Id termId = 0;
+    QString name;
+    bool live = true;
+    friend bool operator==(const VarRow &, const VarRow &) = default;
+};
+
+struct StatementRow
+{
+    qint64 section = 0, predicateNo = 0, termNo = 0;
+    Id predicateId = 0;
+    bool isVar = false;
+    QString varName;
+    Id termId = 0;
+    bool live = true;
+    friend bool operator==(const StatementRow &, const StatementRow &) = default;
+};
+
+struct RuleRec
+{
+    bool present = false;
+    QString name, desc;
+    qint64 typeId = 0, paramCount = 0;
+    std::optional<qint64> threshold, probability;
+    bool live = false;
+    QList<VarRow> vars;
+    QList<StatementRow> statements;
+};
+
+struct ActionRow
+{
+    qint64 stepNo = 0;
+    bool isScript = false;
+    Id id = 0;
+    bool live = true;
+    friend bool operator==(const ActionRow &, const ActionRow &) = default;
+};
+
+struct ActionTermRow
+{
+    qint64 stepNo = 0, termNo = 0;
+    Id termId = 0;
+    bool live = true;
+    friend bool operator==(const ActionTermRow &, const ActionTermRow &) = default;
+};
+
+struct ConditionRow
+{
+    qint64 stepNo = 0;
+    Id factId = 0;
+    bool control = false;
+    qint64 factNo = 0;
+    bool live = true;
+    friend bool operator==(const ConditionRow &, const ConditionRow &) = default;
+};
+
+struct ScriptRec
+{
+    bool present = false;
+    QString name, desc;
+    qint64 stepCount = 0;
+    bool live = false;
+    QList<ActionRow> actions;
+    QList<ActionTermRow> actionTerms;
+    QList<ConditionRow> conditions;
+};
+
+struct TaskGroupRow
+{
+    qint64 pos = 0;
+    Id groupId = 0;
+    bool live = true;
+    friend bool operator==(const TaskGroupRow &, const TaskGroupRow &) = default;
+};
+
+struct TaskGoalRow
+{
+    qint64 goalNo = 0;
+    Id factId = 0;
+    bool live = true;
+    friend bool operator==(const TaskGoalRow &, const TaskGoalRow &) = default;
+};
+
+struct TaskRec
+{
+    bool present = false;
+    QString name, desc;
+    bool live = false;
+    QList<TaskGroupRow> groups;
+    QList<TaskGoalRow> goals;
+};
+
+struct PropKey
+{
+    Id predicateId = 0;
+    QList<Id> terms;
+    friend bool operator==(const PropKey &, const PropKey &) = default;
+};
+size_t qHash(const PropKey &key, size_t seed = 0);
+
+// A table row whose key repeats an earlier row's (possible only in a file
+// without the schema's keys).
+struct DuplicateKey
+{
+    QString table;
+    Id id = 0;
+};
+
+// What an update touched, for the checker to work out what to re-check.
+struct Touched
+{
+    QSet<Id> terms, termTypes, predicates, props, groups, rules, scripts, tasks;
+    QSet<QString> termNames, predicateNames; // before and after
+    QSet<Id> volumeChanged;                  // terms whose volume changed
+    QSet<Id> volumePeers;                    // terms that shared a volume with them, before or after
+    QSet<Id> propPeers;                      // props with the same predicate and terms, before or after
+    QSet<Id> below;                          // terms whose classification changed, and all below them
+    QSet<Id> typeStatusChanged;              // terms that gained their first or lost their last subclass
+    QSet<Id> predicatesOfProps;              // predicates of the touched props, before and after
+    QSet<Id> memberProps;                    // props of the touched groups' memberships
+    QSet<Id> namedProps;                     // props the touched scripts and tasks name
+    QSet<Id> termLiveness;                   // terms that appeared, disappeared, were deleted or restored
+    bool everything = false;                 // the classification predicates changed: re-check all
+};
+
+class Mirror final
+{
+public:
+    // Reads every table of the model.
+    static Result<Mirror> read(const Database &db);
+
+    // Applies an edit's journal (forward = as done; backward = as undone).
+    Touched apply(const ChangeSet &changes, bool forward);
+
+    // --- the tables ---
+    QHash<Id, TermRec> terms;
+    QHash<Id, QList<Id>> termTypes; // TermID -> TermTypeIDs of its live TermTypes rows
+    QSet<qint64> predicateTypes, ruleTypes;
+    QHash<Id, PredicateRec> predicates;
+    QHash<Id, PropRec> props;
+    QHash<Id, GroupRec> groups;
+    QHash<Id, RuleRec> rules;
+    QHash<Id, ScriptRec> scripts;
+    QHash<Id, TaskRec> tasks;
+    QList<DuplicateKey> duplicateKeys;
+
+    // --- indexes over live rows ---
+    QHash<QString, QList<Id>> termsByName, predicatesByName, rulesByName, scriptsByName;
+    QHash<PropKey, QList<Id>> propsByKey;
+    QHash<Id, QList<Id>> propsByTerm;      // each live prop once per distinct term in it
+    QHash<Id, QList<Id>> propsByPredicate; // live props
+    // Live memberships (of groups live or not): prop -> (group, validity).
+    QHash<Id, QList<QPair<Id, qint64>>> membershipsOfProp;
+    QHash<Id, int> namedBy; // prop -> how many conditions and goals of live scripts and tasks name it
+    QSet<Id> classificationPredicates;     // live predicates of type Классификация
+    QHash<Id, QList<Id>> parents, children; // classification edges of live props
+
+    std::optional<Id> rootTerm() const; // the live term named Терм
+    bool isLiveTerm(Id id) const;
+    bool isLivePredicate(Id id) const;
+    bool isLiveProp(Id id) const;
+    bool isLiveGroup(Id id) const;
+    const PropView *propView(Id id) const;
+
+    // The term's ancestors by the classification props (not TermTypes), sorted;
+    // cached until an update changes the classification above the term.
+    const QList<Id> &ancestors(Id term) const;
+    // t fits T: t = T or T is an ancestor of t.
+    bool fits(Id term, Id type) const;
+    bool isTypeTerm(Id term) const { return !children.value(term).isEmpty(); }
+    // The terms below the given ones, and they themselves.
+    QSet<Id> below(const QSet<Id> &terms) const;
+
+    // Volume: the multiset of (predicate, slot pattern) the term takes part in.
+    quint64 volumeKey(Id term) const { return m_volume.value(term).key(); }
+    QList<Id> sameVolume(Id term) const; // other live terms with exactly the same volume
+    bool hasVolume(Id term) const { return m_volume.value(term).size > 0; }
+
+private:
+    struct Volume
+    {
+        quint64 sum = 0, sum2 = 0;
+        qint64 size = 0;
+        quint64 key() const;
+        friend bool operator==(const Volume &, const Volume &) = default;
+    };
+    void addRow(const QString &table, const RowView &row, bool insert, Touched *touched);
+    void index(Touched *touched, bool add);
+    void indexProp(Id id, bool add, Touched *touched);
+    void indexPredicate(Id id, bool add, Touched *touched);
+    void addVolume(Id term, quint64 item, int delta, Touched *touched);
+    void rebuildIndexes();
+
+    bool m_bulk = false; // rebuilding: volumes are bucketed at the end
+    QHash<Id, Volume> m_volume;
+    QHash<quint64, QList<Id>> m_termsByVolume;
+    mutable QHash<Id, QList<Id>> m_ancestors;
+};
+
+} // namespace check
+} // namespace sema
