@@ -88,7 +88,9 @@ void checkProp(const Mirror &m, Id id, Sink &out)
     const auto memberships = m.membershipsOfProp.value(id);
     const bool grouped = std::any_of(memberships.begin(), memberships.end(),
                                      [&](const auto &g) { return m.isLiveGroup(g.first); });
-    if (!grouped && m.namedBy.value(id) == 0)
+    // Typing reads classification props whatever the groups, so they are never "false".
+    const bool classification = m.classificationPredicates.contains(v.predicateId);
+    if (!grouped && !classification && m.namedBy.value(id) == 0)
         out.add(CheckId::PropNoGroup);
 }
 

@@ -1,0 +1,413 @@
+// The checker on real models: the sample apartment checks clean, checks that
+// ordinary editing can trigger are found, and after any sequence of edits the
+// incremental re-check agrees with a full check of the file.
+#include "check/checker.h"
+#include "model/model.h"
+#include "store/database.h"
+#include "store/writer.h"
+#include "testutil.h"
+#include "util/text.h"
+
+#include <QSqlRecord>
+
+#include <QRandomGenerator>
+#include <QSqlQuery>
+#include <QTest>
+
+using namespace sema;
+using namespace sema::check;
+
+namespace {
+
+QStringList describe(const Checker &c, const QList<Diagnostic> &list)
+{
+    QStringList out;
+    for (const Diagnostic &d : list)
+        out << QLatin1String(info(d.check).id) + QLatin1Char(' ') + c.location(d) +
+                   QStringLiteral(": ") + c.message(d);
+    return out;
+}
+
+QStringList ids(const QList<Diagnostic> &list)
+{
+    QStringList out;
+    for (const Diagnostic &d : list)
+        out << QLatin1String(info(d.check).id);
+    return out;
+}
+
+Checker checked(const Database &db)
+{
+    auto c = Checker::run(db);
+    if (!c)
+        qFatal("check failed: %s", qPrintable(c.error()));
+    return std::move(c).value();
+}
+
+QVariant pick(const Database &db, QRandomGenerator &rng, const QString &sql)
+{
+    QSqlQuery count(db.sql());
+    count.exec(QStringLiteral("SELECT count(*) FROM (%1)").arg(sql));
+    count.next();
+    const int n = count.value(0).toInt();
+    if (n == 0)
+        return {};
+    QSqlQuery q(db.sql());
+    q.exec(QStringLiteral("%1 LIMIT 1 OFFSET %2").arg(sql).arg(rng.bounded(n)));
+    q.next();
+    QVariantList row;
+    for (int i = 0; i < q.record().count(); ++i)
+        row << q.value(i);
+    return row;
+}
+
+} // namespace
+
+class TestCheck : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void sampleChecksClean();
+    void editsRaiseAndClearDiagnostics();
+    void messagesNameTheElements();
+    void incrementalAgreesWithFull_data();
+    void incrementalAgreesWithFull();
+};
+
+void TestCheck::sampleChecksClean()
+{
+    auto db = Database::open(QStringLiteral(SEMA_SAMPLE_DB), Database::Mode::ReadOnly);
+    QVERIFY2(db, qPrintable(db.error()));
+    const Checker c = checked(*db.value());
+    QCOMPARE(c.count(Severity::Error), 0);
+    // The one warning samples/apartment.txt explains: the paper's rule kept as an example.
+    const QList<Diagnostic> all = c.diagnostics();
+    QCOMPARE(describe(c, all).size(), 1);
+    QCOMPARE(ids(all), QStringList{QStringLiteral("rule.never-applicable")});
+    QCOMPARE(c.elementName(all[0].element), L("Движение-в_от-двери_до-позиции_объекта_"));
+    QCOMPARE(Checker::fieldText(all[0].element.kind, all[0].field), QStringLiteral("precondition 2"));
+}
+
+void TestCheck::editsRaiseAndClearDiagnostics()
+{
+    test::Fixture f;
+    QVERIFY(f.load(QString::fromUtf8(R"(
+Предикаты:
+  Состояние _СОСТОЯНИЕ_(Дверь, Состояние-двери)
+Термы:
+  Дверь это Терм
+  Дверь-1 это Дверь
+  Дверь-2 это Дверь
+  Состояние-двери это Терм
+  Открыта это Состояние-двери
+  Закрыта это Состояние-двери
+Группа: Утро
+  _СОСТОЯНИЕ_(Дверь-1, Открыта)
+  _СОСТОЯНИЕ_(Дверь-2, Закрыта)
+)")));
+    Checker c = checked(*f.db);
+    QCOMPARE(describe(c, c.diagnostics()), QStringList());
+
+    Model &m = *f.model;
+    const Id group = *m.groupId(L("Утро"));
+    const Id state = *m.predicateId(L("_СОСТОЯНИЕ_"));
+    // A second state of Дверь-1 as a fact in the same group.
+    auto prop = m.createProp(state, {*m.termId(L("Дверь-1")), *m.termId(L("Закрыта"))});
+    QVERIFY2(prop, qPrintable(prop.error()));
+    Checker::Delta d = c.update(prop->changes);
+    QCOMPARE(ids(d.added), QStringList{QStringLiteral("prop.no-group")});
+    QVERIFY(d.removed.isEmpty());
+    auto member = m.setValidity(group, prop->id, 100);
+    QVERIFY(member);
+    d = c.update(member->changes);
+    QCOMPARE(ids(d.added), QStringList{QStringLiteral("group.conflicting-states")});
+    QCOMPARE(ids(d.removed), QStringList{QStringLiteral("prop.no-group")});
+    // An assumption is no conflict.
+    auto lower = m.setValidity(group, prop->id, 40);
+    QVERIFY(lower);
+    d = c.update(lower->changes);
+    QCOMPARE(ids(d.removed), QStringList{QStringLiteral("group.conflicting-states")});
+    // Undo brings it back; the journal backwards is the same as a fresh check.
+    QVERIFY(m.undo(*lower));
+    d = c.update(lower->changes, false);
+    QCOMPARE(ids(d.added), QStringList{QStringLiteral("group.conflicting-states")});
+    QCOMPARE(c.diagnostics(), checked(*f.db).diagnostics());
+
+    // Two terms that nothing tells apart; a name with a space.
+    auto t1 = m.createTerm(L("Дверь-3"));
+    QVERIFY(t1);
+    c.update(t1->changes);
+    auto t1up = m.addSuperclass(t1->id, *m.termId(L("Дверь")), group);
+    QVERIFY(t1up);
+    d = c.update(t1up->changes);
+    QVERIFY(d.added.isEmpty()); // Дверь-1 and Дверь-2 have states, Дверь-3 is alone in its volume
+    auto t2 = m.createTerm(L("Дверь 4"));
+    QVERIFY(t2);
+    c.update(t2->changes);
+    auto t2up = m.addSuperclass(t2->id, *m.termId(L("Дверь")), group);
+    QVERIFY(t2up);
+    d = c.update(t2up->changes);
+    QCOMPARE(ids(d.added), (QStringList{QStringLiteral("term.same-volume"),
+                                        QStringLiteral("term.same-volume")}));
+    QCOMPARE(ids(c.diagnostics({Kind::Term, t2->id})),
+             (QStringList{QStringLiteral("term.same-volume"), QStringLiteral("term.naming")}));
+    QCOMPARE(c.diagnostics(), checked(*f.db).diagnostics());
+}
+
+void TestCheck::messagesNameTheElements()
+{
+    test::Fixture f;
+    QVERIFY(f.load(QString::fromUtf8(R"(
+Предикаты:
+  Позиция _НАХОДИТСЯ-В_(Объект, Помещение)
+Термы:
+  Объект это Терм
+  Стол это Объект
+  Помещение это Терм
+  Кухня это Помещение
+Группа: Утро
+  _НАХОДИТСЯ-В_(Стол, Кухня)
+)")));
+    Model &m = *f.model;
+    // A raw write, as another tool could make: the prop's slot 2 now holds Стол.
+    const Id prop = *m.findProp(*m.predicateId(L("_НАХОДИТСЯ-В_")),
+                                {*m.termId(L("Стол")), *m.termId(L("Кухня"))});
+    auto e = m.edit(QStringLiteral("raw"), [&](Writer &w) -> Result<Id> {
+        if (Status s = w.update(L("Props"), {prop, 2}, {{L("TermID"), *m.termId(L("Стол"))}}); !s)
+            return Error{s.error()};
+        return prop;
+    });
+    QVERIFY(e);
+    Checker c = checked(*f.db);
+    const QList<Diagnostic> all = c.diagnostics();
+    QCOMPARE(ids(all), QStringList{QStringLiteral("prop.slot-type")});
+    QCOMPARE(c.location(all[0]), L("Props %1 _НАХОДИТСЯ-В_(Стол, Стол)").arg(prop));
+    QCOMPARE(c.message(all[0]), L("Slot 2 holds «Стол», which is not a «Помещение»."));
+    QCOMPARE(c.fix(all[0]), L("Choose a term of type «Помещение», or classify «Стол» under «Помещение»."));
+    // Names are looked up when shown: a rename shows at once.
+    auto renamed = m.renameTerm(*m.termId(L("Стол")), L("Стол-обеденный"));
+    QVERIFY(renamed);
+    QVERIFY(c.update(renamed->changes).isEmpty());
+    QCOMPARE(c.message(all[0]), L("Slot 2 holds «Стол-обеденный», which is not a «Помещение»."));
+}
+
+void TestCheck::incrementalAgreesWithFull_data()
+{
+    QTest::addColumn<quint32>("seed");
+    QTest::newRow("seed 1") << 1u;
+    QTest::newRow("seed 2") << 2u;
+    QTest::newRow("seed 3") << 3u;
+}
+
+// Random edits of the sample — through the Model, and raw writes that break
+// the rules as another tool could — each followed by an incremental update,
+// sometimes undone and redone; after each, the checker must equal a full check.
+void TestCheck::incrementalAgreesWithFull()
+{
+    QFETCH(quint32, seed);
+    QRandomGenerator rng(seed);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(L("модель.db"));
+    {
+        auto sample = Database::open(QStringLiteral(SEMA_SAMPLE_DB), Database::Mode::ReadOnly);
+        QVERIFY(sample);
+        QVERIFY(sample.value()->backupTo(path));
+    }
+    auto opened = Database::open(path, Database::Mode::ReadWrite);
+    QVERIFY2(opened, qPrintable(opened.error()));
+    Database &db = *opened.value();
+    Model m(db, QStringLiteral("tester"));
+    Checker c = checked(db);
+    QList<Edit> done;
+
+    auto raw = [&](const QString &table, const QVariantList &key, const QVariantMap &values) {
+        return m.edit(QStringLiteral("raw"), [&](Writer &w) -> Result<Id> {
+            if (Status s = w.update(table, key, values); !s)
+                return Error{s.error()};
+            return 0;
+        });
+    };
+    auto randomTerm = [&] {
+        return pick(db, rng, L("SELECT ID FROM Terms WHERE Deleted = 0 ORDER BY ID")).toList().value(0).toLongLong();
+    };
+    auto randomName = [&] {
+        return pick(db, rng, L("SELECT Name FROM Terms ORDER BY ID")).toList().value(0).toString();
+    };
+
+    int applied = 0;
+    for (int step = 0; step < 120; ++step) {
+        Result<Edit> e = Error{QString()};
+        const int op = rng.bounded(18);
+        switch (op) {
+        case 0:
+            e = m.renameTerm(randomTerm(), rng.bounded(2) ? randomName() + L(" копия")
+                                                          : L("Терм-%1").arg(step));
+            break;
+        case 1:
+            e = m.addSuperclass(randomTerm(), randomTerm(), m.groupId(L("Стационарная-модель")));
+            break;
+        case 2: {
+            const QVariantList edge = pick(db, rng,
+                                           L("SELECT a.TermID, b.TermID FROM Props a JOIN Props b ON "
+                                             "b.ID = a.ID AND b.TermNo = 2 WHERE a.TermNo = 1 AND "
+                                             "a.PredicateID = 1 AND a.Deleted = 0 ORDER BY a.ID"))
+                                          .toList();
+            if (!edge.isEmpty())
+                e = m.removeSuperclass(edge[0].toLongLong(), edge[1].toLongLong());
+            break;
+        }
+        case 3: { // a prop row now names another term: types, volumes, maybe the classification
+            const QVariantList row =
+                pick(db, rng, L("SELECT ID, TermNo FROM Props WHERE Deleted = 0 ORDER BY ID, TermNo")).toList();
+            if (!row.isEmpty())
+                e = raw(L("Props"), row, {{L("TermID"), randomTerm()}});
+            break;
+        }
+        case 4: {
+            const QVariantList row =
+                pick(db, rng, L("SELECT GroupID, PropID FROM PropGroups ORDER BY GroupID, PropID")).toList();
+            if (!row.isEmpty())
+                e = raw(L("PropGroups"), row, {{L("PropValidity"), rng.bounded(101)}});
+            break;
+        }
+        case 5: {
+            const QVariantList row =
+                pick(db, rng, L("SELECT GroupID, PropID FROM PropGroups ORDER BY GroupID, PropID")).toList();
+            if (!row.isEmpty())
+                e = m.removeFromGroup(row[0].toLongLong(), row[1].toLongLong());
+            break;
+        }
+        case 6: // a term deleted without its cascade: references to it break
+            e = raw(L("Terms"), {randomTerm()}, {{L("Deleted"), 1}});
+            break;
+        case 7: {
+            const QVariantList row =
+                pick(db, rng, L("SELECT ID FROM Predicates WHERE Deleted = 0 AND ID > 1 ORDER BY ID")).toList();
+            if (!row.isEmpty())
+                e = raw(L("Predicates"), row,
+                        {{rng.bounded(2) ? L("TypeID") : L("TermCount"), 1 + rng.bounded(5)}});
+            break;
+        }
+        case 8: {
+            const QVariantList row = pick(db, rng,
+                                          L("SELECT RuleID, TypeID, PredicateNo, TermNo FROM "
+                                            "RuleStatements ORDER BY 1, 2, 3, 4"))
+                                         .toList();
+            if (!row.isEmpty())
+                e = raw(L("RuleStatements"), row,
+                        rng.bounded(2) ? QVariantMap{{L("TermID"), randomTerm()}}
+                                       : QVariantMap{{L("VarName"), L("?новая")}});
+            break;
+        }
+        case 9: {
+            const QVariantList row = pick(db, rng,
+                                          L("SELECT ScriptID, StepNo, TermNo FROM ScriptActionTerms "
+                                            "ORDER BY 1, 2, 3"))
+                                         .toList();
+            if (!row.isEmpty())
+                e = raw(L("ScriptActionTerms"), row, {{L("TermID"), randomTerm()}});
+            break;
+        }
+        case 10: {
+            const QVariantList row =
+                pick(db, rng, L("SELECT ID FROM Rules WHERE Deleted = 0 ORDER BY ID")).toList();
+            if (!row.isEmpty())
+                e = raw(L("Rules"), row,
+                        {{rng.bounded(2) ? L("TypeID") : L("Probability"), rng.bounded(4)}});
+            break;
+        }
+        case 11: {
+            const QVariantList row =
+                pick(db, rng, L("SELECT ID FROM Props WHERE Deleted = 0 AND TermNo = 1 ORDER BY ID")).toList();
+            if (!row.isEmpty())
+                e = m.deleteProp(row[0].toLongLong());
+            break;
+        }
+        case 12: {
+            const QVariantList row =
+                pick(db, rng, L("SELECT ID FROM Predicates WHERE Deleted = 0 AND ID > 1 ORDER BY ID")).toList();
+            if (!row.isEmpty()) {
+                const Id p = row[0].toLongLong();
+                QList<Id> terms;
+                for (int i = 0; i < m.predicate(p)->slots.size(); ++i)
+                    terms << randomTerm();
+                e = m.createProp(p, terms);
+            }
+            break;
+        }
+        case 13:
+            e = m.edit(QStringLiteral("raw"), [&](Writer &w) -> Result<Id> {
+                if (Status s = w.insert(L("TermTypes"), {{L("TermTypeID"), randomTerm()},
+                                                         {L("TermID"), randomTerm()}});
+                    !s)
+                    return Error{s.error()};
+                return 0;
+            });
+            break;
+        case 14:
+            if (!done.isEmpty()) {
+                const Edit last = done.takeLast();
+                QVERIFY(m.undo(last));
+                c.update(last.changes, false);
+                ++applied;
+                break;
+            }
+            Q_FALLTHROUGH();
+        case 15: {
+            const QVariantList row =
+                pick(db, rng, L("SELECT ScriptID, StepNo FROM ScriptActions ORDER BY 1, 2")).toList();
+            if (!row.isEmpty())
+                e = raw(L("ScriptActions"), row, {{L("RuleOrScriptID"), 1 + rng.bounded(16)}});
+            break;
+        }
+        case 16: { // the same prop once more under a new ID
+            const QVariantList row =
+                pick(db, rng, L("SELECT ID FROM Props WHERE Deleted = 0 AND TermNo = 1 ORDER BY ID")).toList();
+            if (row.isEmpty())
+                break;
+            const Prop p = *m.prop(row[0].toLongLong());
+            e = m.edit(QStringLiteral("raw"), [&](Writer &w) -> Result<Id> {
+                const Id id = *m.nextId(L("Props"));
+                for (int i = 0; i < p.terms.size(); ++i)
+                    if (Status s = w.insert(L("Props"), {{L("ID"), id},
+                                                         {L("TermNo"), i + 1},
+                                                         {L("PredicateID"), p.predicateId},
+                                                         {L("TermID"), p.terms[i]}});
+                        !s)
+                        return Error{s.error()};
+                return id;
+            });
+            break;
+        }
+        case 17:
+            e = m.createTerm(L("Новый-%1").arg(step));
+            break;
+        }
+        if (e) {
+            c.update(e->changes);
+            done << e.value();
+            ++applied;
+        }
+        const Checker full = checked(db);
+        if (c.diagnostics() != full.diagnostics()) {
+            const QStringList inc = describe(c, c.diagnostics()), ful = describe(full, full.diagnostics());
+            QStringList onlyInc, onlyFull;
+            for (const QString &s : inc)
+                if (!ful.contains(s))
+                    onlyInc << s;
+            for (const QString &s : ful)
+                if (!inc.contains(s))
+                    onlyFull << s;
+            QFAIL(qPrintable(QStringLiteral("step %1 (op %2): incremental only: %3\nfull only: %4")
+                                 .arg(step)
+                                 .arg(op)
+                                 .arg(onlyInc.join(L("\n  ")), onlyFull.join(L("\n  ")))));
+        }
+    }
+    QVERIFY2(applied > 60, qPrintable(QString::number(applied)));
+    QVERIFY(c.count(Severity::Error) > 0); // the raw writes did break things
+}
+
+QTEST_GUILESS_MAIN(TestCheck)
+#include "tst_check.moc"
