@@ -3,6 +3,8 @@
 #include "checks.h"
 #include "store/database.h"
 
+#include <QElapsedTimer>
+
 #include <algorithm>
 
 namespace sema::check {
@@ -15,11 +17,16 @@ Checker::Checker(Mirror mirror)
 
 Result<Checker> Checker::run(const Database &db)
 {
+    QElapsedTimer timer;
+    timer.start();
     Result<Mirror> mirror = Mirror::read(db);
     if (!mirror)
         return Error{mirror.error()};
+    const qint64 read = timer.elapsed();
     Checker c(std::move(mirror).value());
     c.checkAll();
+    if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
+        qInfo("check: read %lld ms, checks %lld ms", read, timer.elapsed() - read);
     return c;
 }
 

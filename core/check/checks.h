@@ -45,8 +45,9 @@ void checkNameAndDesc(const QString &name,
                       const NameChecks &checks,
                       Sink &out);
 
-// Numbers that break a 1..count numbering (out of range or repeated), sorted.
+// Numbers that break a 1..count numbering (out of range, or a repeat), sorted.
 QList<Id> badNumbering(QList<qint64> numbers);
+QList<Id> sorted(QList<qint64> numbers);
 
 // Some term fits both types.
 bool typesMeet(const Mirror &m, Id a, Id b);

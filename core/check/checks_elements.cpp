@@ -25,12 +25,14 @@ void checkPredicate(const Mirror &m, Id id, Sink &out)
     if (p.termCount != numbers.size())
         out.add(CheckId::PredicateTermCount, {Part::Count},
                 {number(p.termCount), number(numbers.size())});
-    if (const QList<Id> bad = badNumbering(numbers); !bad.isEmpty())
+    const QList<Id> bad = badNumbering(numbers);
+    if (!bad.isEmpty())
         out.add(CheckId::PredicateSlotNumbering, {Part::Slot, bad.first()},
-                {list(Arg::Ids, bad), number(numbers.size())});
+                {list(Arg::Ids, sorted(numbers)), number(numbers.size())});
     if (p.typeId == int(PredicateType::Classification) && numbers.size() != 2)
         out.add(CheckId::PredicateClassificationArity, {Part::Count}, {number(numbers.size())});
-    const QList<Id> slots = p.slotTerms();
+    // Slots are known by position only when they are numbered 1..N.
+    const QList<Id> slots = bad.isEmpty() ? p.slotTerms() : QList<Id>();
     for (qsizetype i = 0; i < slots.size(); ++i) {
         if (!m.isLiveTerm(slots[i]))
             out.add(CheckId::PredicateMissingTerm, {Part::Slot, i + 1},
@@ -59,16 +61,17 @@ void checkProp(const Mirror &m, Id id, Sink &out)
         std::sort(predicates.begin(), predicates.end());
         out.add(CheckId::PropMixedPredicates, {Part::Whole}, {list(Arg::Ids, predicates)});
     }
-    if (const QList<Id> bad = badNumbering(numbers); !bad.isEmpty())
-        out.add(CheckId::PropSlotNumbering, {Part::Slot, bad.first()},
-                {list(Arg::Ids, bad), number(numbers.size())});
+    const bool numbered = badNumbering(numbers).isEmpty();
+    if (!numbered)
+        out.add(CheckId::PropSlotNumbering, {Part::Slot, badNumbering(numbers).first()},
+                {list(Arg::Ids, sorted(numbers)), number(numbers.size())});
     for (qsizetype i = 0; i < v.terms.size(); ++i)
         if (!m.isLiveTerm(v.terms[i]))
             out.add(CheckId::PropMissingTerm, {Part::Slot, i + 1},
                     {number(i + 1), ref(Arg::Term, v.terms[i])});
     if (!m.isLivePredicate(v.predicateId)) {
         out.add(CheckId::PropMissingPredicate, {Part::Whole}, {ref(Arg::Predicate, v.predicateId)});
-    } else {
+    } else if (numbered) { // slots are known by position only when numbered 1..N
         const QList<Id> slots = m.predicates[v.predicateId].slotTerms();
         if (v.terms.size() != slots.size())
             out.add(CheckId::PropArity, {Part::Whole},

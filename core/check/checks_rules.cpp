@@ -133,7 +133,7 @@ void checkRule(const Mirror &m, Id id, Sink &out)
         out.add(CheckId::RuleParamCount, {Part::Count}, {number(r.paramCount), number(vars.size())});
     if (const QList<Id> bad = badNumbering(numbers); !bad.isEmpty())
         out.add(CheckId::RuleParamNumbering, {Part::Param, bad.first()},
-                {list(Arg::Ids, bad), number(vars.size())});
+                {list(Arg::Ids, sorted(numbers)), number(vars.size())});
     QHash<QString, QList<Id>> byName;
     QList<QString> names;
     for (const VarRow *v : vars) {

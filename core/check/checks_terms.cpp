@@ -25,14 +25,19 @@ void checkNameAndDesc(const QString &name,
         out.add(checks.descTooLong, {Part::Desc}, {number(desc.size())});
 }
 
+QList<Id> sorted(QList<qint64> numbers)
+{
+    std::sort(numbers.begin(), numbers.end());
+    return numbers;
+}
+
 QList<Id> badNumbering(QList<qint64> numbers)
 {
     std::sort(numbers.begin(), numbers.end());
     QList<Id> bad;
     for (qsizetype i = 0; i < numbers.size(); ++i) {
         const bool repeated = i > 0 && numbers[i] == numbers[i - 1];
-        if ((numbers[i] < 1 || numbers[i] > numbers.size() || repeated) &&
-            (bad.isEmpty() || bad.last() != numbers[i]))
+        if (numbers[i] < 1 || numbers[i] > numbers.size() || repeated)
             bad << numbers[i];
     }
     return bad;
@@ -87,7 +92,7 @@ void checkModel(const Mirror &m, Sink &out)
     if (!m.rootTerm())
         out.add(CheckId::ModelNoRoot);
     for (const DuplicateKey &d : m.duplicateKeys)
-        out.add(CheckId::ModelDuplicateKey, {Part::Key, d.id}, {text(d.table), number(d.id)});
+        out.add(CheckId::ModelDuplicateKey, {Part::Key}, {text(d.table), text(d.key)});
 }
 
 void checkTerm(const Mirror &m, Id id, Sink &out)

@@ -4,9 +4,58 @@
 #include "store/database.h"
 #include "store/schema.h"
 
+#include <QElapsedTimer>
+
 #include <algorithm>
 
 namespace sema::check {
+
+// The tables the mirror reads, and where their columns are in the layout of
+// schema::Table::columns: looked up once, not per row.
+enum class Tab {
+    Terms, TermTypes, PredicateTypes, Predicates, PredicateTerms, Props, Groups, PropGroups,
+    RuleTypes, Rules, RuleVariables, RuleStatements, Scripts, ScriptActions, ScriptActionTerms,
+    ScriptConditions, Tasks, TaskGroups, TaskGoals, Other
+};
+
+struct Columns
+{
+    Tab tab = Tab::Other;
+    QString table;
+    int deleted, name, desc, typeId, termCount, termNo, termId, predicateId, propId, validity,
+        paramCount, threshold, probability, varNo, varTermId, varName, predicateNo, varOrTerm,
+        stepCount, stepNo, ruleOrScript, ruleOrScriptId, factId, contr, factNo, pos, groupId, goalNo;
+};
+
+const Columns &columnsOf(const QString &table)
+{
+    static const QHash<QString, Columns> all = [] {
+        const char *names[] = {"Terms", "TermTypes", "PredicateTypes", "Predicates",
+                               "PredicateTerms", "Props", "Groups", "PropGroups", "RuleTypes",
+                               "Rules", "RuleVariables", "RuleStatements", "Scripts",
+                               "ScriptActions", "ScriptActionTerms", "ScriptConditions", "Tasks",
+                               "TaskGroups", "TaskGoals"};
+        QHash<QString, Columns> h;
+        for (const schema::Table &t : schema::tables()) {
+            auto at = [&](const char *c) { return int(t.columns.indexOf(QLatin1String(c))); };
+            Columns c{Tab::Other, t.name, at("Deleted"), at("Name"), at("Desc"), at("TypeID"),
+                      at("TermCount"), at("TermNo"), at("TermID"), at("PredicateID"),
+                      at("PropID"), at("PropValidity"), at("ParamCount"), at("Threshold"),
+                      at("Probability"), at("VarNo"), at("VarTermID"), at("VarName"),
+                      at("PredicateNo"), at("VarOrTerm"), at("StepCount"), at("StepNo"),
+                      at("RuleOrScript"), at("RuleOrScriptID"), at("FactID"), at("Contr"),
+                      at("FactNo"), at("Pos"), at("GroupID"), at("GoalNo")};
+            for (int i = 0; i < int(std::size(names)); ++i)
+                if (t.name == QLatin1String(names[i]))
+                    c.tab = Tab(i);
+            h.insert(t.name, c);
+        }
+        return h;
+    }();
+    static const Columns none{};
+    auto it = all.constFind(table);
+    return it == all.cend() ? none : *it;
+}
 
 namespace {
 
@@ -18,19 +67,9 @@ quint64 mix(quint64 x)
     return x ^ (x >> 31);
 }
 
-// Column positions of a table in the layout of schema::Table::columns.
-struct Columns
-{
-    explicit Columns(const QString &table)
-        : t(schema::table(table))
-    {}
-    int operator()(const char *name) const { return int(t.columns.indexOf(QLatin1String(name))); }
-    const schema::Table &t;
-};
-
 bool isDeleted(const RowView &row, const Columns &c)
 {
-    return row.integer(c("Deleted")) != 0;
+    return c.deleted >= 0 && row.integer(c.deleted) != 0;
 }
 
 template<class Row> void insertOrRemove(QList<Row> &list, const Row &row, bool insert)
@@ -55,33 +94,6 @@ template<class Key> void unindex(QHash<Key, QList<Id>> &index, const Key &key, I
     removeOne(*it, id);
     if (it->isEmpty())
         index.erase(it);
-}
-
-// The tables whose first key column is the ID of the element a row belongs to.
-enum class Owner { Term, TermTypes, Predicate, Prop, Group, Rule, Script, Task, Service };
-
-Owner ownerOf(const QString &table)
-{
-    static const QHash<QString, Owner> owners{
-        {QStringLiteral("Terms"), Owner::Term},
-        {QStringLiteral("TermTypes"), Owner::TermTypes},
-        {QStringLiteral("Predicates"), Owner::Predicate},
-        {QStringLiteral("PredicateTerms"), Owner::Predicate},
-        {QStringLiteral("Props"), Owner::Prop},
-        {QStringLiteral("Groups"), Owner::Group},
-        {QStringLiteral("PropGroups"), Owner::Group},
-        {QStringLiteral("Rules"), Owner::Rule},
-        {QStringLiteral("RuleVariables"), Owner::Rule},
-        {QStringLiteral("RuleStatements"), Owner::Rule},
-        {QStringLiteral("Scripts"), Owner::Script},
-        {QStringLiteral("ScriptActions"), Owner::Script},
-        {QStringLiteral("ScriptActionTerms"), Owner::Script},
-        {QStringLiteral("ScriptConditions"), Owner::Script},
-        {QStringLiteral("Tasks"), Owner::Task},
-        {QStringLiteral("TaskGroups"), Owner::Task},
-        {QStringLiteral("TaskGoals"), Owner::Task},
-    };
-    return owners.value(table, Owner::Service);
 }
 
 std::optional<qint64> optionalInt(const RowView &row, int column)
@@ -136,54 +148,84 @@ Result<Mirror> Mirror::read(const Database &db)
 {
     Mirror m;
     for (const schema::Table &t : schema::tables()) {
-        Status s = db.scanTable(t.name, [&](const RowView &row) { m.addRow(t.name, row, true, nullptr); });
+        const Columns &c = columnsOf(t.name);
+        // A file without the schema's keys may repeat one; the element tables
+        // report it themselves (numbering checks), these only here.
+        const bool keyless = db.flavour() == Database::Flavour::Paper &&
+                             (c.tab == Tab::TermTypes || c.tab == Tab::ScriptActionTerms ||
+                              c.tab == Tab::ScriptConditions || c.tab == Tab::TaskGroups ||
+                              c.tab == Tab::TaskGoals);
+        QSet<QString> keys;
+        Status s = db.scanTable(t.name, [&](const RowView &row) {
+            if (keyless) {
+                QStringList key;
+                for (qsizetype i = 0; i < t.keys.size(); ++i)
+                    key << QString::number(row.integer(int(i)));
+                const QString text = key.join(QStringLiteral(", "));
+                if (keys.contains(text))
+                    m.duplicateKeys.append({t.name, text});
+                keys.insert(text);
+            }
+            m.addRow(c, row, true, nullptr);
+        });
         if (!s)
             return Error{s.error()};
     }
+    QElapsedTimer timer;
+    timer.start();
     // A paper file has no Groups table: every group it names exists and is live.
     if (!db.hasTable(QStringLiteral("Groups")))
         for (GroupRec &g : m.groups)
             g.present = g.live = true;
     m.rebuildIndexes();
+    if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
+        qInfo("check: indexes %lld ms", timer.elapsed());
     return m;
 }
 
-void Mirror::addRow(const QString &table, const RowView &row, bool insert, Touched *touched)
+void Mirror::addRow(const Columns &c, const RowView &row, bool insert, Touched *touched)
 {
-    const Columns c(table);
     const Id id = row.integer(0);
+    const bool live = !isDeleted(row, c);
     auto header = [&](auto &hash, QSet<Id> *touchedSet) -> auto * {
         if (touchedSet)
             touchedSet->insert(id);
         auto &rec = hash[id];
+        using Rec = std::remove_reference_t<decltype(rec)>;
         if (!insert) {
             rec.present = false;
             rec.live = false;
-            return static_cast<std::remove_reference_t<decltype(rec)> *>(nullptr);
+            return static_cast<Rec *>(nullptr);
         }
         if (rec.present && !touched)
-            duplicateKeys.append({table, id});
+            duplicateKeys.append({c.table, QString::number(id)});
         rec.present = true;
-        rec.live = !isDeleted(row, c);
-        rec.name = row.text(c("Name"));
-        rec.desc = row.text(c("Desc"));
+        rec.live = live;
+        rec.name = row.text(c.name);
+        rec.desc = row.text(c.desc);
         return &rec;
     };
-    switch (ownerOf(table)) {
-    case Owner::Service:
-        if (table == QLatin1String("PredicateTypes"))
-            predicateTypes.insert(id);
-        else if (table == QLatin1String("RuleTypes"))
-            ruleTypes.insert(id);
+    auto mark = [&](QSet<Id> Touched::*set) {
+        if (touched)
+            (touched->*set).insert(id);
+    };
+    switch (c.tab) {
+    case Tab::Other:
         return;
-    case Owner::Term:
+    case Tab::PredicateTypes:
+        predicateTypes.insert(id);
+        return;
+    case Tab::RuleTypes:
+        ruleTypes.insert(id);
+        return;
+    case Tab::Terms:
         header(terms, touched ? &touched->terms : nullptr);
         return;
-    case Owner::TermTypes: {
-        const Id term = row.integer(c("TermID"));
+    case Tab::TermTypes: {
+        const Id term = row.integer(c.termId);
         if (touched)
             touched->termTypes.insert(term);
-        if (isDeleted(row, c))
+        if (!live)
             return;
         QList<Id> &list = termTypes[term];
         if (insert)
@@ -192,113 +234,93 @@ void Mirror::addRow(const QString &table, const RowView &row, bool insert, Touch
             removeOne(list, id);
         return;
     }
-    case Owner::Predicate:
-        if (table == QLatin1String("Predicates")) {
-            if (auto *p = header(predicates, touched ? &touched->predicates : nullptr)) {
-                p->typeId = row.integer(c("TypeID"));
-                p->termCount = row.integer(c("TermCount"));
-            }
-        } else {
-            if (touched)
-                touched->predicates.insert(id);
-            insertOrRemove(predicates[id].slots,
-                           SlotRow{row.integer(c("TermNo")), row.integer(c("TermID")),
-                                   !isDeleted(row, c)},
-                           insert);
+    case Tab::Predicates:
+        if (auto *p = header(predicates, touched ? &touched->predicates : nullptr)) {
+            p->typeId = row.integer(c.typeId);
+            p->termCount = row.integer(c.termCount);
         }
         return;
-    case Owner::Prop:
-        if (touched)
-            touched->props.insert(id);
+    case Tab::PredicateTerms:
+        mark(&Touched::predicates);
+        insertOrRemove(predicates[id].slots,
+                       SlotRow{row.integer(c.termNo), row.integer(c.termId), live}, insert);
+        return;
+    case Tab::Props:
+        mark(&Touched::props);
         insertOrRemove(props[id].rows,
-                       PropRow{row.integer(c("TermNo")), row.integer(c("PredicateID")),
-                               row.integer(c("TermID")), !isDeleted(row, c)},
+                       PropRow{row.integer(c.termNo), row.integer(c.predicateId),
+                               row.integer(c.termId), live},
                        insert);
         return;
-    case Owner::Group:
-        if (table == QLatin1String("Groups")) {
-            header(groups, touched ? &touched->groups : nullptr);
-        } else {
-            if (touched)
-                touched->groups.insert(id);
-            insertOrRemove(groups[id].members,
-                           MemberRow{row.integer(c("PropID")), row.integer(c("PropValidity")),
-                                     !isDeleted(row, c)},
-                           insert);
+    case Tab::Groups:
+        header(groups, touched ? &touched->groups : nullptr);
+        return;
+    case Tab::PropGroups:
+        mark(&Touched::groups);
+        insertOrRemove(groups[id].members,
+                       MemberRow{row.integer(c.propId), row.integer(c.validity), live}, insert);
+        return;
+    case Tab::Rules:
+        if (auto *r = header(rules, touched ? &touched->rules : nullptr)) {
+            r->typeId = row.integer(c.typeId);
+            r->paramCount = row.integer(c.paramCount);
+            r->threshold = optionalInt(row, c.threshold);
+            r->probability = optionalInt(row, c.probability);
         }
         return;
-    case Owner::Rule:
-        if (table == QLatin1String("Rules")) {
-            if (auto *r = header(rules, touched ? &touched->rules : nullptr)) {
-                r->typeId = row.integer(c("TypeID"));
-                r->paramCount = row.integer(c("ParamCount"));
-                r->threshold = optionalInt(row, c("Threshold"));
-                r->probability = optionalInt(row, c("Probability"));
-            }
-        } else {
-            if (touched)
-                touched->rules.insert(id);
-            RuleRec &r = rules[id];
-            if (table == QLatin1String("RuleVariables"))
-                insertOrRemove(r.vars,
-                               VarRow{row.integer(c("VarNo")), row.integer(c("VarTermID")),
-                                      row.text(c("VarName")), !isDeleted(row, c)},
-                               insert);
-            else
-                insertOrRemove(r.statements,
-                               StatementRow{row.integer(c("TypeID")), row.integer(c("PredicateNo")),
-                                            row.integer(c("TermNo")), row.integer(c("PredicateID")),
-                                            row.integer(c("VarOrTerm")) != 0,
-                                            row.text(c("VarName")), row.integer(c("TermID")),
-                                            !isDeleted(row, c)},
-                               insert);
-        }
+    case Tab::RuleVariables:
+        mark(&Touched::rules);
+        insertOrRemove(rules[id].vars,
+                       VarRow{row.integer(c.varNo), row.integer(c.varTermId), row.text(c.varName),
+                              live},
+                       insert);
         return;
-    case Owner::Script:
-        if (table == QLatin1String("Scripts")) {
-            if (auto *s = header(scripts, touched ? &touched->scripts : nullptr))
-                s->stepCount = row.integer(c("StepCount"));
-        } else {
-            if (touched)
-                touched->scripts.insert(id);
-            ScriptRec &s = scripts[id];
-            if (table == QLatin1String("ScriptActions"))
-                insertOrRemove(s.actions,
-                               ActionRow{row.integer(c("StepNo")),
-                                         row.integer(c("RuleOrScript")) != 0,
-                                         row.integer(c("RuleOrScriptID")), !isDeleted(row, c)},
-                               insert);
-            else if (table == QLatin1String("ScriptActionTerms"))
-                insertOrRemove(s.actionTerms,
-                               ActionTermRow{row.integer(c("StepNo")), row.integer(c("TermNo")),
-                                             row.integer(c("TermID")), !isDeleted(row, c)},
-                               insert);
-            else
-                insertOrRemove(s.conditions,
-                               ConditionRow{row.integer(c("StepNo")), row.integer(c("FactID")),
-                                            row.integer(c("Contr")) != 0, row.integer(c("FactNo")),
-                                            !isDeleted(row, c)},
-                               insert);
-        }
+    case Tab::RuleStatements:
+        mark(&Touched::rules);
+        insertOrRemove(rules[id].statements,
+                       StatementRow{row.integer(c.typeId), row.integer(c.predicateNo),
+                                    row.integer(c.termNo), row.integer(c.predicateId),
+                                    row.integer(c.varOrTerm) != 0, row.text(c.varName),
+                                    row.integer(c.termId), live},
+                       insert);
         return;
-    case Owner::Task:
-        if (table == QLatin1String("Tasks")) {
-            header(tasks, touched ? &touched->tasks : nullptr);
-        } else {
-            if (touched)
-                touched->tasks.insert(id);
-            TaskRec &t = tasks[id];
-            if (table == QLatin1String("TaskGroups"))
-                insertOrRemove(t.groups,
-                               TaskGroupRow{row.integer(c("Pos")), row.integer(c("GroupID")),
-                                            !isDeleted(row, c)},
-                               insert);
-            else
-                insertOrRemove(t.goals,
-                               TaskGoalRow{row.integer(c("GoalNo")), row.integer(c("FactID")),
-                                           !isDeleted(row, c)},
-                               insert);
-        }
+    case Tab::Scripts:
+        if (auto *s = header(scripts, touched ? &touched->scripts : nullptr))
+            s->stepCount = row.integer(c.stepCount);
+        return;
+    case Tab::ScriptActions:
+        mark(&Touched::scripts);
+        insertOrRemove(scripts[id].actions,
+                       ActionRow{row.integer(c.stepNo), row.integer(c.ruleOrScript) != 0,
+                                 row.integer(c.ruleOrScriptId), live},
+                       insert);
+        return;
+    case Tab::ScriptActionTerms:
+        mark(&Touched::scripts);
+        insertOrRemove(scripts[id].actionTerms,
+                       ActionTermRow{row.integer(c.stepNo), row.integer(c.termNo),
+                                     row.integer(c.termId), live},
+                       insert);
+        return;
+    case Tab::ScriptConditions:
+        mark(&Touched::scripts);
+        insertOrRemove(scripts[id].conditions,
+                       ConditionRow{row.integer(c.stepNo), row.integer(c.factId),
+                                    row.integer(c.contr) != 0, row.integer(c.factNo), live},
+                       insert);
+        return;
+    case Tab::Tasks:
+        header(tasks, touched ? &touched->tasks : nullptr);
+        return;
+    case Tab::TaskGroups:
+        mark(&Touched::tasks);
+        insertOrRemove(tasks[id].groups, TaskGroupRow{row.integer(c.pos), row.integer(c.groupId), live},
+                       insert);
+        return;
+    case Tab::TaskGoals:
+        mark(&Touched::tasks);
+        insertOrRemove(tasks[id].goals, TaskGoalRow{row.integer(c.goalNo), row.integer(c.factId), live},
+                       insert);
         return;
     }
 }
@@ -558,7 +580,7 @@ Touched Mirror::apply(const ChangeSet &changes, bool forward)
         for (const QVariantList *row : {&rc.before, &rc.after})
             if (!row->isEmpty()) {
                 Mirror probe;
-                probe.addRow(rc.table->name, VariantRow(*row), true, &scratch);
+                probe.addRow(columnsOf(rc.table->name), VariantRow(*row), true, &scratch);
             }
         t.terms += scratch.terms;
         t.termTypes += scratch.termTypes;
@@ -584,9 +606,9 @@ Touched Mirror::apply(const ChangeSet &changes, bool forward)
         const QVariantList &gone = forward ? rc.before : rc.after;
         const QVariantList &come = forward ? rc.after : rc.before;
         if (!gone.isEmpty())
-            addRow(rc.table->name, VariantRow(gone), false, &t);
+            addRow(columnsOf(rc.table->name), VariantRow(gone), false, &t);
         if (!come.isEmpty())
-            addRow(rc.table->name, VariantRow(come), true, &t);
+            addRow(columnsOf(rc.table->name), VariantRow(come), true, &t);
     }
     // A change of which predicates classify changes every edge: rebuild.
     bool classificationChanged = false;

@@ -195,8 +195,10 @@ size_t qHash(const PropKey &key, size_t seed = 0);
 struct DuplicateKey
 {
     QString table;
-    Id id = 0;
+    QString key; // "17", or "10, 11" for a key of two columns
 };
+
+struct Columns;
 
 // What an update touched, for the checker to work out what to re-check.
 struct Touched
@@ -276,7 +278,7 @@ private:
         quint64 key() const;
         friend bool operator==(const Volume &, const Volume &) = default;
     };
-    void addRow(const QString &table, const RowView &row, bool insert, Touched *touched);
+    void addRow(const Columns &columns, const RowView &row, bool insert, Touched *touched);
     void index(Touched *touched, bool add);
     void indexProp(Id id, bool add, Touched *touched);
     void indexPredicate(Id id, bool add, Touched *touched);

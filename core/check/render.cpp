@@ -57,7 +57,7 @@ QString Checker::fieldText(Kind kind, const Field &f)
                QStringLiteral(", prop ") + QString::number(f.sub);
     case Part::Context: return QStringLiteral("context ") + n;
     case Part::Goal: return QStringLiteral("goal ") + n;
-    case Part::Key: return QStringLiteral("ID ") + n;
+    case Part::Key: return QStringLiteral("key");
     }
     return {};
 }
