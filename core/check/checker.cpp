@@ -81,9 +81,26 @@ QSet<ElementRef> everyOwner(const Mirror &m)
 void Checker::checkAll()
 {
     m_byOwner.clear();
-    for (const ElementRef &e : everyOwner(m_mirror))
-        if (QList<Diagnostic> d = checkOne(e); !d.isEmpty())
-            m_byOwner.insert(e, std::move(d));
+    auto checkEach = [&](Kind kind, const auto &hash) {
+        for (auto it = hash.cbegin(); it != hash.cend(); ++it) {
+            const ElementRef e{kind, it.key()};
+            if (QList<Diagnostic> d = checkOne(e); !d.isEmpty())
+                m_byOwner.insert(e, std::move(d));
+        }
+    };
+    const Mirror &m = m_mirror;
+    checkEach(Kind::Model, QHash<Id, int>{{0, 0}});
+    checkEach(Kind::Term, m.terms);
+    for (auto it = m.termTypes.cbegin(); it != m.termTypes.cend(); ++it)
+        if (!m.terms.contains(it.key()))
+            if (QList<Diagnostic> d = checkOne({Kind::Term, it.key()}); !d.isEmpty())
+                m_byOwner.insert({Kind::Term, it.key()}, std::move(d));
+    checkEach(Kind::Predicate, m.predicates);
+    checkEach(Kind::Prop, m.props);
+    checkEach(Kind::Group, m.groups);
+    checkEach(Kind::Rule, m.rules);
+    checkEach(Kind::Script, m.scripts);
+    checkEach(Kind::Task, m.tasks);
 }
 
 // Every element whose diagnostics the touched rows can change (docs/checks.md

@@ -7,6 +7,14 @@
 
 namespace sema::check::detail {
 
+// A record by ID without a copy; an empty one when there is none.
+template<class T> const T &get(const QHash<Id, T> &hash, Id id)
+{
+    static const T none{};
+    auto it = hash.constFind(id);
+    return it == hash.cend() ? none : *it;
+}
+
 class Sink
 {
 public:

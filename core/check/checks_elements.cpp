@@ -9,7 +9,7 @@ void checkPredicate(const Mirror &m, Id id, Sink &out)
 {
     if (!m.isLivePredicate(id))
         return;
-    const PredicateRec &p = m.predicates[id];
+    const PredicateRec &p = get(m.predicates, id);
     checkNameAndDesc(p.name, p.desc, m.predicatesByName.value(p.name), id,
                      {CheckId::PredicateEmptyName, CheckId::PredicateDuplicateName,
                       CheckId::PredicateDescTooLong},
@@ -32,7 +32,7 @@ void checkPredicate(const Mirror &m, Id id, Sink &out)
     if (p.typeId == int(PredicateType::Classification) && numbers.size() != 2)
         out.add(CheckId::PredicateClassificationArity, {Part::Count}, {number(numbers.size())});
     // Slots are known by position only when they are numbered 1..N.
-    const QList<Id> slots = bad.isEmpty() ? p.slotTerms() : QList<Id>();
+    const QList<Id> slots = bad.isEmpty() ? p.slotList : QList<Id>();
     for (qsizetype i = 0; i < slots.size(); ++i) {
         if (!m.isLiveTerm(slots[i]))
             out.add(CheckId::PredicateMissingTerm, {Part::Slot, i + 1},
@@ -45,26 +45,36 @@ void checkPredicate(const Mirror &m, Id id, Sink &out)
 
 void checkProp(const Mirror &m, Id id, Sink &out)
 {
-    const PropRec &rec = m.props[id];
+    const PropRec &rec = get(m.props, id);
     const PropView &v = rec.view;
     if (!v.live)
         return;
-    QList<qint64> numbers;
-    QList<Id> predicates;
+    // Usually the rows are numbered 1..N in order, with one predicate: say so cheaply.
+    bool numbered = true, onePredicate = true;
+    qint64 expected = 1;
     for (const PropRow &r : rec.rows)
         if (r.live) {
-            numbers << r.no;
-            if (!predicates.contains(r.predicateId))
-                predicates << r.predicateId;
+            numbered = numbered && r.no == expected++;
+            onePredicate = onePredicate && r.predicateId == v.predicateId;
         }
-    if (predicates.size() > 1) {
+    if (!onePredicate) {
+        QList<Id> predicates;
+        for (const PropRow &r : rec.rows)
+            if (r.live && !predicates.contains(r.predicateId))
+                predicates << r.predicateId;
         std::sort(predicates.begin(), predicates.end());
         out.add(CheckId::PropMixedPredicates, {Part::Whole}, {list(Arg::Ids, predicates)});
     }
-    const bool numbered = badNumbering(numbers).isEmpty();
-    if (!numbered)
-        out.add(CheckId::PropSlotNumbering, {Part::Slot, badNumbering(numbers).first()},
-                {list(Arg::Ids, sorted(numbers)), number(numbers.size())});
+    if (!numbered) {
+        QList<qint64> numbers;
+        for (const PropRow &r : rec.rows)
+            if (r.live)
+                numbers << r.no;
+        numbered = badNumbering(numbers).isEmpty(); // in order or not, 1..N is fine
+        if (!numbered)
+            out.add(CheckId::PropSlotNumbering, {Part::Slot, badNumbering(numbers).first()},
+                    {list(Arg::Ids, sorted(numbers)), number(numbers.size())});
+    }
     for (qsizetype i = 0; i < v.terms.size(); ++i)
         if (!m.isLiveTerm(v.terms[i]))
             out.add(CheckId::PropMissingTerm, {Part::Slot, i + 1},
@@ -72,7 +82,7 @@ void checkProp(const Mirror &m, Id id, Sink &out)
     if (!m.isLivePredicate(v.predicateId)) {
         out.add(CheckId::PropMissingPredicate, {Part::Whole}, {ref(Arg::Predicate, v.predicateId)});
     } else if (numbered) { // slots are known by position only when numbered 1..N
-        const QList<Id> slots = m.predicates[v.predicateId].slotTerms();
+        const QList<Id> slots = get(m.predicates, v.predicateId).slotList;
         if (v.terms.size() != slots.size())
             out.add(CheckId::PropArity, {Part::Whole},
                     {number(v.terms.size()), ref(Arg::Predicate, v.predicateId),
@@ -101,7 +111,7 @@ void checkGroup(const Mirror &m, Id id, Sink &out)
 {
     if (!m.isLiveGroup(id))
         return;
-    const GroupRec &g = m.groups[id];
+    const GroupRec &g = get(m.groups, id);
     QHash<Id, int> count;
     // State facts by (predicate, object): the first prop seen of each.
     QHash<QPair<Id, Id>, QList<Id>> states;
@@ -122,7 +132,7 @@ void checkGroup(const Mirror &m, Id id, Sink &out)
         }
         const PropView &v = p->view;
         if (r.validity != 100 || !v.live || v.terms.size() < 2 || !m.isLivePredicate(v.predicateId) ||
-            m.predicates[v.predicateId].typeId != int(PredicateType::State))
+            get(m.predicates, v.predicateId).typeId != int(PredicateType::State))
             continue;
         QList<Id> &same = states[{v.predicateId, v.terms[0]}];
         if (!same.contains(r.propId))

@@ -160,7 +160,7 @@ void checkTask(const Mirror &m, Id id, Sink &out)
         if (!m.isLivePredicate(v.predicateId)) {
             out.add(CheckId::TaskGoalMissingPredicate, where,
                     {number(g.goalNo), ref(Arg::Predicate, v.predicateId)});
-        } else if (const qsizetype slots = m.predicates[v.predicateId].slotTerms().size();
+        } else if (const qsizetype slots = get(m.predicates, v.predicateId).slotList.size();
                    slots != v.terms.size()) {
             out.add(CheckId::TaskGoalArity, where,
                     {number(g.goalNo), ref(Arg::Prop, g.factId), number(v.terms.size()),

@@ -60,7 +60,7 @@ bool satisfiable(const Mirror &m, Id ruleId, const Stmt &st, const QHash<QString
                  qint64 threshold)
 {
     for (Id propId : m.propsByPredicate.value(st.predicateId)) {
-        const PropView &v = m.props[propId].view;
+        const PropView &v = get(m.props, propId).view;
         if (v.terms.size() != st.args.size())
             continue;
         bool fits = true;
@@ -183,7 +183,7 @@ void checkRule(const Mirror &m, Id id, Sink &out)
             out.add(CheckId::RuleMissingPredicate, where, {ref(Arg::Predicate, st.predicateId)});
             continue;
         }
-        const QList<Id> slots = m.predicates[st.predicateId].slotTerms();
+        const QList<Id> slots = get(m.predicates, st.predicateId).slotList;
         if (st.args.size() != slots.size() || !badNumbering(argNumbers).isEmpty()) {
             out.add(CheckId::RuleStatementArity, where,
                     {ref(Arg::Predicate, st.predicateId), number(st.args.size()),
@@ -233,7 +233,7 @@ void checkRule(const Mirror &m, Id id, Sink &out)
         const qint64 threshold = r.threshold.value_or(DefaultThreshold);
         for (const Stmt &st : statements) {
             if (st.section != int(Section::Precondition) || !m.isLivePredicate(st.predicateId) ||
-                st.args.size() != m.predicates[st.predicateId].slotTerms().size())
+                st.args.size() != get(m.predicates, st.predicateId).slotList.size())
                 continue;
             if (!satisfiable(m, id, st, types, threshold))
                 out.add(CheckId::RuleNeverApplicable, {Part::Statement, st.section, st.no},

@@ -100,7 +100,7 @@ void checkTerm(const Mirror &m, Id id, Sink &out)
     const QList<Id> &ancestors = m.ancestors(id);
     const bool onCycle = std::binary_search(ancestors.begin(), ancestors.end(), id);
     if (m.isLiveTerm(id)) {
-        const TermRec &t = m.terms[id];
+        const TermRec &t = get(m.terms, id);
         checkNameAndDesc(t.name, t.desc, m.termsByName.value(t.name), id,
                          {CheckId::TermEmptyName, CheckId::TermDuplicateName,
                           CheckId::TermDescTooLong},

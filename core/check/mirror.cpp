@@ -5,6 +5,7 @@
 #include "store/schema.h"
 
 #include <QElapsedTimer>
+#include <QVarLengthArray>
 
 #include <algorithm>
 
@@ -105,12 +106,13 @@ std::optional<qint64> optionalInt(const RowView &row, int column)
 
 PropView viewOf(const QList<PropRow> &rows)
 {
-    QList<const PropRow *> live;
+    QVarLengthArray<const PropRow *, 8> live;
     for (const PropRow &r : rows)
         if (r.live)
-            live << &r;
-    std::sort(live.begin(), live.end(), [](auto *a, auto *b) { return a->no < b->no; });
+            live.append(&r);
+    std::stable_sort(live.begin(), live.end(), [](auto *a, auto *b) { return a->no < b->no; });
     PropView v;
+    v.terms.reserve(live.size());
     v.live = !live.isEmpty();
     if (v.live)
         v.predicateId = live.first()->predicateId;
@@ -126,7 +128,9 @@ size_t qHash(const PropKey &key, size_t seed)
     return qHashMulti(seed, key.predicateId, key.terms);
 }
 
-QList<Id> PredicateRec::slotTerms() const
+namespace {
+
+QList<Id> slotTermsOf(const QList<SlotRow> &slots)
 {
     QList<const SlotRow *> live;
     for (const SlotRow &s : slots)
@@ -139,6 +143,8 @@ QList<Id> PredicateRec::slotTerms() const
     return out;
 }
 
+} // namespace
+
 quint64 Mirror::Volume::key() const
 {
     return mix(sum ^ mix(quint64(size)));
@@ -147,6 +153,8 @@ quint64 Mirror::Volume::key() const
 Result<Mirror> Mirror::read(const Database &db)
 {
     Mirror m;
+    std::vector<std::pair<Id, Id>> termTypeRows; // (TermID, TermTypeID)
+    std::vector<std::pair<Id, PropRow>> propRows;
     for (const schema::Table &t : schema::tables()) {
         const Columns &c = columnsOf(t.name);
         // A file without the schema's keys may repeat one; the element tables
@@ -156,6 +164,8 @@ Result<Mirror> Mirror::read(const Database &db)
                               c.tab == Tab::ScriptConditions || c.tab == Tab::TaskGroups ||
                               c.tab == Tab::TaskGoals);
         QSet<QString> keys;
+        QElapsedTimer tableTimer;
+        tableTimer.start();
         Status s = db.scanTable(t.name, [&](const RowView &row) {
             if (keyless) {
                 QStringList key;
@@ -166,13 +176,48 @@ Result<Mirror> Mirror::read(const Database &db)
                     m.duplicateKeys.append({t.name, text});
                 keys.insert(text);
             }
-            m.addRow(c, row, true, nullptr);
+            // The two big tables go to flat arrays first, then into the hashes at
+            // their final size: no rehashing, no list regrowing.
+            if (c.tab == Tab::TermTypes) {
+                if (!isDeleted(row, c))
+                    termTypeRows.push_back({row.integer(c.termId), row.integer(0)});
+            } else if (c.tab == Tab::Props) {
+                propRows.push_back({row.integer(0), PropRow{row.integer(c.termNo),
+                                                            row.integer(c.predicateId),
+                                                            row.integer(c.termId),
+                                                            !isDeleted(row, c)}});
+            } else {
+                m.addRow(c, row, true, nullptr);
+            }
         });
         if (!s)
             return Error{s.error()};
+        if (qEnvironmentVariableIsSet("SEMA_PROFILE") && tableTimer.elapsed() > 20)
+            qInfo("check: read %s %lld ms", qPrintable(t.name), tableTimer.elapsed());
     }
     QElapsedTimer timer;
     timer.start();
+    std::sort(termTypeRows.begin(), termTypeRows.end());
+    for (size_t i = 0, j = 0; i < termTypeRows.size(); i = j) {
+        while (j < termTypeRows.size() && termTypeRows[j].first == termTypeRows[i].first)
+            ++j;
+        QList<Id> &ancestors = m.termTypes[termTypeRows[i].first];
+        ancestors.reserve(qsizetype(j - i));
+        for (size_t k = i; k < j; ++k)
+            ancestors << termTypeRows[k].second;
+    }
+    // A Sema file yields Props in key order; a paper file in any.
+    std::stable_sort(propRows.begin(), propRows.end(),
+                     [](const auto &a, const auto &b) { return a.first < b.first; });
+    m.props.reserve(qsizetype(propRows.size() / 2 + 1));
+    for (size_t i = 0, j = 0; i < propRows.size(); i = j) {
+        while (j < propRows.size() && propRows[j].first == propRows[i].first)
+            ++j;
+        QList<PropRow> &rows = m.props[propRows[i].first].rows;
+        rows.reserve(qsizetype(j - i));
+        for (size_t k = i; k < j; ++k)
+            rows << propRows[k].second;
+    }
     // A paper file has no Groups table: every group it names exists and is live.
     if (!db.hasTable(QStringLiteral("Groups")))
         for (GroupRec &g : m.groups)
@@ -362,23 +407,41 @@ const PropView *Mirror::propView(Id id) const
     return it == props.cend() ? nullptr : &it->view;
 }
 
+// Memoised: a term's ancestors are its parents' and theirs. A term reached
+// again while its own ancestors are being collected is on a cycle; the term
+// that found it collects by a plain walk instead, which a cycle cannot fool.
 const QList<Id> &Mirror::ancestors(Id term) const
 {
-    auto it = m_ancestors.constFind(term);
-    if (it != m_ancestors.cend())
-        return *it;
-    QSet<Id> seen;
-    QList<Id> stack = parents.value(term);
-    while (!stack.isEmpty()) {
-        const Id t = stack.takeLast();
-        if (seen.contains(t))
-            continue;
-        seen.insert(t);
-        stack += parents.value(t);
+    if (auto it = m_ancestors.find(term); it != m_ancestors.end())
+        return it->second;
+    const QList<Id> direct = parents.value(term);
+    QList<Id> all;
+    bool cycle = false;
+    m_collecting.insert(term);
+    for (Id p : direct) {
+        if (m_collecting.contains(p)) {
+            cycle = true;
+            break;
+        }
+        all << p;
+        all += ancestors(p);
     }
-    QList<Id> sorted(seen.begin(), seen.end());
-    std::sort(sorted.begin(), sorted.end());
-    return *m_ancestors.insert(term, sorted);
+    m_collecting.remove(term);
+    if (cycle) {
+        QSet<Id> seen;
+        QList<Id> stack = direct;
+        while (!stack.isEmpty()) {
+            const Id t = stack.takeLast();
+            if (seen.contains(t))
+                continue;
+            seen.insert(t);
+            stack += parents.value(t);
+        }
+        all = QList<Id>(seen.begin(), seen.end());
+    }
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    return m_ancestors.emplace(term, std::move(all)).first->second;
 }
 
 bool Mirror::fits(Id term, Id type) const
@@ -450,10 +513,10 @@ void Mirror::indexProp(Id id, bool add, Touched *touched)
     if (!v.live)
         return;
     const PropKey key{v.predicateId, v.terms};
-    QList<Id> distinct;
+    QVarLengthArray<Id, 8> distinct;
     for (Id t : v.terms)
         if (!distinct.contains(t))
-            distinct << t;
+            distinct.append(t);
     const bool edge = v.terms.size() == 2 && classificationPredicates.contains(v.predicateId);
     if (!m_bulk && !add)
         touched->propPeers += QSet<Id>(propsByKey.value(key).cbegin(), propsByKey.value(key).cend());
@@ -495,7 +558,9 @@ void Mirror::indexProp(Id id, bool add, Touched *touched)
 
 void Mirror::indexPredicate(Id id, bool add, Touched *touched)
 {
-    const PredicateRec &p = predicates[id];
+    PredicateRec &p = predicates[id];
+    if (add)
+        p.slotList = slotTermsOf(p.slots);
     if (!p.present || !p.live)
         return;
     if (add)
@@ -505,7 +570,7 @@ void Mirror::indexPredicate(Id id, bool add, Touched *touched)
     if (touched) {
         if (!m_bulk)
             touched->predicateNames.insert(p.name);
-        const QList<Id> slots = p.slotTerms();
+        const QList<Id> &slots = p.slotList;
         for (qsizetype i = 0; i < slots.size(); ++i)
             addVolume(slots[i], mix(mix(quint64(id) ^ 0x5107ull) ^ quint64(i)), add ? 1 : -1,
                       touched);
@@ -629,7 +694,7 @@ Touched Mirror::apply(const ChangeSet &changes, bool forward)
             t.termLiveness.insert(it.key());
     t.below = below(t.below) + below0;
     for (Id id : t.below)
-        m_ancestors.remove(id);
+        m_ancestors.erase(id);
     return t;
 }
 
@@ -669,6 +734,12 @@ void Mirror::rebuildIndexes()
         all.scripts.insert(it.key());
     for (auto it = tasks.cbegin(); it != tasks.cend(); ++it)
         all.tasks.insert(it.key());
+    propsByKey.reserve(props.size());
+    propsByPredicate.reserve(predicates.size());
+    propsByTerm.reserve(terms.size());
+    membershipsOfProp.reserve(props.size());
+    termsByName.reserve(terms.size());
+    m_volume.reserve(terms.size());
     // Volumes are summed in one pass, then bucketed.
     m_bulk = true;
     index(&all, true);

@@ -10,6 +10,7 @@
 #include <QString>
 
 #include <optional>
+#include <unordered_map>
 
 namespace sema {
 
@@ -45,8 +46,7 @@ struct PredicateRec
     qint64 typeId = 0, termCount = 0;
     bool live = false;
     QList<SlotRow> slots;
-    // Live slots in TermNo order.
-    QList<Id> slotTerms() const;
+    QList<Id> slotList; // the terms of the live slots in TermNo order (derived from slots)
 };
 
 struct PropRow
@@ -288,7 +288,9 @@ private:
     bool m_bulk = false; // rebuilding: volumes are bucketed at the end
     QHash<Id, Volume> m_volume;
     QHash<quint64, QList<Id>> m_termsByVolume;
-    mutable QHash<Id, QList<Id>> m_ancestors;
+    // Node-based, so a reference to one entry survives the insertion of others.
+    mutable std::unordered_map<Id, QList<Id>> m_ancestors;
+    mutable QSet<Id> m_collecting;
 };
 
 } // namespace check
