@@ -10,3 +10,7 @@ add_executable(sema-bench bench_core.cpp)
 target_link_libraries(sema-bench PRIVATE sema_core)
 # To name the commit the numbers are for.
 target_compile_definitions(sema-bench PRIVATE SEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The consistency checker: full and incremental check times.
+add_executable(sema-bench-check bench_check.cpp)
+target_link_libraries(sema-bench-check PRIVATE sema_core)

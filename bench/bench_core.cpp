@@ -15,6 +15,7 @@
 #include "notation/parser.h"
 #include "notation/printer.h"
 #include "rng.h"
+#include "stats.h"
 #include "store/database.h"
 
 #include <QCommandLineParser>
@@ -62,33 +63,12 @@ QTextStream &err()
 const QString User = QStringLiteral("bench");
 
 using sema::bench::Rng;
+using sema::bench::Summary;
+using sema::bench::summarize;
 
 double ms(const QElapsedTimer &t)
 {
     return double(t.nsecsElapsed()) / 1e6;
-}
-
-struct Summary
-{
-    int n = 0;
-    double median = 0, p95 = 0, max = 0, mean = 0;
-};
-
-Summary summarize(QList<double> v)
-{
-    Summary s;
-    s.n = int(v.size());
-    if (v.isEmpty())
-        return s;
-    std::sort(v.begin(), v.end());
-    s.median = v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
-    s.p95 = v[qMax<qsizetype>(0, qsizetype(std::ceil(0.95 * double(v.size()))) - 1)];
-    s.max = v.last();
-    double sum = 0;
-    for (double x : std::as_const(v))
-        sum += x;
-    s.mean = sum / double(v.size());
-    return s;
 }
 
 QJsonObject toJson(const Summary &s)
