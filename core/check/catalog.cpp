@@ -232,7 +232,7 @@ const CheckInfo *findCheck(const QString &id)
 
 size_t qHash(const ElementRef &e, size_t seed)
 {
-    return qHashMulti(seed, int(e.kind), e.id);
+    return qHashMulti(seed, int(e.kind), e.id, e.member);
 }
 
 } // namespace sema::check

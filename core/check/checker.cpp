@@ -4,12 +4,14 @@
 #include "store/database.h"
 
 #include <QElapsedTimer>
+#include <QVarLengthArray>
 
 #include <algorithm>
 
 namespace sema::check {
 
 using namespace detail;
+using detail::get;
 
 Checker::Checker(Mirror mirror)
     : m_mirror(std::move(mirror))
@@ -39,7 +41,7 @@ QList<Diagnostic> Checker::checkOne(const ElementRef &e) const
     case Kind::Term: checkTerm(m_mirror, e.id, sink); break;
     case Kind::Predicate: checkPredicate(m_mirror, e.id, sink); break;
     case Kind::Prop: checkProp(m_mirror, e.id, sink); break;
-    case Kind::Group: checkGroup(m_mirror, e.id, sink); break;
+    case Kind::Group: checkMembership(m_mirror, e.id, e.member, sink); break;
     case Kind::Rule: checkRule(m_mirror, e.id, sink); break;
     case Kind::Script: checkScript(m_mirror, e.id, sink); break;
     case Kind::Task: checkTask(m_mirror, e.id, sink); break;
@@ -69,7 +71,9 @@ QSet<ElementRef> everyOwner(const Mirror &m)
     addAll(all, Kind::Term, m.termTypes);
     addAll(all, Kind::Predicate, m.predicates);
     addAll(all, Kind::Prop, m.props);
-    addAll(all, Kind::Group, m.groups);
+    for (auto it = m.memberships.cbegin(); it != m.memberships.cend(); ++it)
+        for (const MemberRow &r : *it)
+            all.insert({Kind::Group, r.groupId, it.key()});
     addAll(all, Kind::Rule, m.rules);
     addAll(all, Kind::Script, m.scripts);
     addAll(all, Kind::Task, m.tasks);
@@ -97,7 +101,17 @@ void Checker::checkAll()
                 m_byOwner.insert({Kind::Term, it.key()}, std::move(d));
     checkEach(Kind::Predicate, m.predicates);
     checkEach(Kind::Prop, m.props);
-    checkEach(Kind::Group, m.groups);
+    for (auto it = m.memberships.cbegin(); it != m.memberships.cend(); ++it) {
+        QVarLengthArray<Id, 8> seen;
+        for (const MemberRow &r : *it) {
+            if (seen.contains(r.groupId))
+                continue;
+            seen.append(r.groupId);
+            const ElementRef e{Kind::Group, r.groupId, it.key()};
+            if (QList<Diagnostic> d = checkOne(e); !d.isEmpty())
+                m_byOwner.insert(e, std::move(d));
+        }
+    }
     checkEach(Kind::Rule, m.rules);
     checkEach(Kind::Script, m.scripts);
     checkEach(Kind::Task, m.tasks);
@@ -143,20 +157,35 @@ QSet<ElementRef> Checker::affected(const Touched &t) const
     addIds(out, Kind::Prop, t.namedProps);
     for (Id term : retyped)
         addIds(out, Kind::Prop, m.propsByTerm.value(term));
-    QSet<Id> groupsOfPredicates;
     for (Id p : t.predicates + predicatesOfChangedSlots)
-        for (Id prop : m.propsByPredicate.value(p)) {
-            out.insert({Kind::Prop, prop});
-            for (const auto &membership : m.membershipsOfProp.value(prop))
-                groupsOfPredicates.insert(membership.first);
-        }
+        addIds(out, Kind::Prop, m.propsByPredicate.value(p));
 
-    // Groups.
-    addIds(out, Kind::Group, t.groups);
-    addIds(out, Kind::Group, groupsOfPredicates);
+    // Memberships: the touched ones, those of touched props, and the state facts
+    // about the same objects (group.conflicting-states compares them).
+    auto memberOwners = [&](Id prop) {
+        for (const MemberRow &r : get(m.memberships, prop))
+            out.insert({Kind::Group, r.groupId, prop});
+    };
+    for (const auto &[g, prop] : t.memberships)
+        out.insert({Kind::Group, g, prop});
     for (Id prop : t.props)
-        for (const auto &membership : m.membershipsOfProp.value(prop))
-            out.insert({Kind::Group, membership.first});
+        memberOwners(prop);
+    QSet<QPair<Id, Id>> states = t.states;
+    for (Id prop : t.memberProps)
+        if (const PropView *v = m.propView(prop); v && v->live && !v->terms.isEmpty())
+            states.insert({v->predicateId, v->terms[0]});
+    for (const auto &[predicate, object] : states)
+        for (Id prop : get(m.propsByTerm, object))
+            if (m.propView(prop)->predicateId == predicate)
+                memberOwners(prop);
+    if (!t.groups.isEmpty() || !t.predicates.isEmpty())
+        for (auto it = m.memberships.cbegin(); it != m.memberships.cend(); ++it)
+            for (const MemberRow &r : *it)
+                if (const PropView *v = m.propView(it.key());
+                    t.groups.contains(r.groupId) || (v && t.predicates.contains(v->predicateId))) {
+                    out.insert({Kind::Group, r.groupId, it.key()});
+                    out.insert({Kind::Prop, it.key()});
+                }
 
     // Rules: few, so any change to what typing or names depend on re-checks all;
     // a prop or membership change re-checks the rules that use its predicate.

@@ -36,7 +36,9 @@ void checkModel(const Mirror &m, Sink &out);
 void checkTerm(const Mirror &m, Id id, Sink &out);
 void checkPredicate(const Mirror &m, Id id, Sink &out);
 void checkProp(const Mirror &m, Id id, Sink &out);
-void checkGroup(const Mirror &m, Id id, Sink &out);
+void checkMembership(const Mirror &m, Id groupId, Id propId, Sink &out);
+// The lowest-numbered prop of the predicate about the object that the group holds as a fact.
+std::optional<Id> stateFact(const Mirror &m, Id groupId, Id predicateId, Id object);
 void checkRule(const Mirror &m, Id id, Sink &out);
 void checkScript(const Mirror &m, Id id, Sink &out);
 void checkTask(const Mirror &m, Id id, Sink &out);

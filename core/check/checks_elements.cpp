@@ -98,60 +98,68 @@ void checkProp(const Mirror &m, Id id, Sink &out)
         std::sort(same.begin(), same.end());
         out.add(CheckId::PropDuplicate, {Part::Whole}, {list(Arg::Ids, same)});
     }
-    const auto memberships = m.membershipsOfProp.value(id);
-    const bool grouped = std::any_of(memberships.begin(), memberships.end(),
-                                     [&](const auto &g) { return m.isLiveGroup(g.first); });
+    const QList<MemberRow> &rows = get(m.memberships, id);
+    const bool grouped = std::any_of(rows.begin(), rows.end(), [&](const MemberRow &r) {
+        return r.live && m.isLiveGroup(r.groupId);
+    });
     // Typing reads classification props whatever the groups, so they are never "false".
     const bool classification = m.classificationPredicates.contains(v.predicateId);
     if (!grouped && !classification && m.namedBy.value(id) == 0)
         out.add(CheckId::PropNoGroup);
 }
 
-void checkGroup(const Mirror &m, Id id, Sink &out)
+// One prop's membership of one group: the group's diagnostics are kept per
+// member, so editing one validity of a large group re-checks that member only.
+void checkMembership(const Mirror &m, Id groupId, Id propId, Sink &out)
 {
-    if (!m.isLiveGroup(id))
+    if (!m.isLiveGroup(groupId))
         return;
-    const GroupRec &g = get(m.groups, id);
-    QHash<Id, int> count;
-    // State facts by (predicate, object): the first prop seen of each.
-    QHash<QPair<Id, Id>, QList<Id>> states;
-    QList<Id> order;
-    for (const MemberRow &r : g.members) {
-        if (!r.live)
+    int count = 0;
+    bool fact = false;
+    for (const MemberRow &r : get(m.memberships, propId)) {
+        if (!r.live || r.groupId != groupId)
             continue;
-        if (count[r.propId]++ == 0)
-            order << r.propId;
+        ++count;
+        fact = fact || r.validity == 100;
         if (r.validity < 0 || r.validity > 100)
-            out.add(CheckId::GroupValidityRange, {Part::Member, r.propId},
-                    {ref(Arg::Prop, r.propId), number(r.validity)});
-        auto p = m.props.constFind(r.propId);
-        if (p == m.props.cend() || p->rows.isEmpty()) {
-            if (count[r.propId] == 1)
-                out.add(CheckId::GroupMissingProp, {Part::Member, r.propId}, {number(r.propId)});
-            continue;
-        }
-        const PropView &v = p->view;
-        if (r.validity != 100 || !v.live || v.terms.size() < 2 || !m.isLivePredicate(v.predicateId) ||
-            get(m.predicates, v.predicateId).typeId != int(PredicateType::State))
-            continue;
-        QList<Id> &same = states[{v.predicateId, v.terms[0]}];
-        if (!same.contains(r.propId))
-            same << r.propId;
+            out.add(CheckId::GroupValidityRange, {Part::Member, propId},
+                    {ref(Arg::Prop, propId), number(r.validity)});
     }
-    for (Id prop : order)
-        if (count[prop] > 1)
-            out.add(CheckId::GroupDuplicateMember, {Part::Member, prop},
-                    {ref(Arg::Prop, prop), number(count[prop])});
-    for (auto it = states.cbegin(); it != states.cend(); ++it) {
-        QList<Id> props = *it;
-        std::sort(props.begin(), props.end());
-        const PropView *first = m.propView(props.first());
-        for (qsizetype i = 1; i < props.size(); ++i)
-            if (m.propView(props[i])->terms != first->terms)
-                out.add(CheckId::GroupConflictingStates, {Part::Member, props[i]},
-                        {ref(Arg::Prop, props.first()), ref(Arg::Prop, props[i]),
-                         ref(Arg::Term, it.key().second)});
+    if (count == 0)
+        return;
+    if (count > 1)
+        out.add(CheckId::GroupDuplicateMember, {Part::Member, propId},
+                {ref(Arg::Prop, propId), number(count)});
+    const PropRec &rec = get(m.props, propId);
+    if (rec.rows.isEmpty()) {
+        out.add(CheckId::GroupMissingProp, {Part::Member, propId}, {number(propId)});
+        return;
     }
+    // Two states of one object as facts: reported on each but the lowest-numbered prop.
+    const PropView &v = rec.view;
+    if (!fact || !v.live || v.terms.size() < 2 || !m.isLivePredicate(v.predicateId) ||
+        get(m.predicates, v.predicateId).typeId != int(PredicateType::State))
+        return;
+    const std::optional<Id> first = stateFact(m, groupId, v.predicateId, v.terms[0]);
+    if (first && *first != propId && m.propView(*first)->terms != v.terms)
+        out.add(CheckId::GroupConflictingStates, {Part::Member, propId},
+                {ref(Arg::Prop, *first), ref(Arg::Prop, propId), ref(Arg::Term, v.terms[0])});
+}
+
+std::optional<Id> stateFact(const Mirror &m, Id groupId, Id predicateId, Id object)
+{
+    std::optional<Id> first;
+    for (Id prop : get(m.propsByTerm, object)) {
+        const PropView &v = *m.propView(prop);
+        if (v.predicateId != predicateId || v.terms.value(0) != object || (first && *first < prop))
+            continue;
+        for (const MemberRow &r : get(m.memberships, prop))
+            if (r.live && r.groupId == groupId && r.validity == 100) {
+                first = prop;
+                break;
+            }
+    }
+    return first;
 }
 
 } // namespace sema::check::detail

@@ -76,8 +76,8 @@ bool satisfiable(const Mirror &m, Id ruleId, const Stmt &st, const QHash<QString
         }
         if (!fits)
             continue;
-        for (const auto &[g, validity] : m.membershipsOfProp.value(propId))
-            if (validity >= threshold && m.isLiveGroup(g))
+        for (const MemberRow &r : get(m.memberships, propId))
+            if (r.live && r.validity >= threshold && m.isLiveGroup(r.groupId))
                 return true;
     }
     for (auto it = m.rules.cbegin(); it != m.rules.cend(); ++it) {

@@ -16,6 +16,7 @@ struct ElementRef
 {
     Kind kind = Kind::Model;
     Id id = 0;
+    Id member = 0; // groups: the prop whose membership the diagnostic is about
     friend bool operator==(const ElementRef &, const ElementRef &) = default;
     friend auto operator<=>(const ElementRef &, const ElementRef &) = default;
 };

@@ -300,11 +300,16 @@ void Mirror::addRow(const Columns &c, const RowView &row, bool insert, Touched *
     case Tab::Groups:
         header(groups, touched ? &touched->groups : nullptr);
         return;
-    case Tab::PropGroups:
-        mark(&Touched::groups);
-        insertOrRemove(groups[id].members,
-                       MemberRow{row.integer(c.propId), row.integer(c.validity), live}, insert);
+    case Tab::PropGroups: {
+        const Id prop = row.integer(c.propId);
+        groups[id]; // a paper file knows its groups only from here
+        if (touched) {
+            touched->memberships.insert({id, prop});
+            touched->memberProps.insert(prop);
+        }
+        insertOrRemove(memberships[prop], MemberRow{id, row.integer(c.validity), live}, insert);
         return;
+    }
     case Tab::Rules:
         if (auto *r = header(rules, touched ? &touched->rules : nullptr)) {
             r->typeId = row.integer(c.typeId);
@@ -512,6 +517,8 @@ void Mirror::indexProp(Id id, bool add, Touched *touched)
         touched->predicatesOfProps.insert(v.predicateId);
     if (!v.live)
         return;
+    if (!m_bulk && !v.terms.isEmpty())
+        touched->states.insert({v.predicateId, v.terms[0]});
     const PropKey key{v.predicateId, v.terms};
     QVarLengthArray<Id, 8> distinct;
     for (Id t : v.terms)
@@ -601,21 +608,6 @@ void Mirror::index(Touched *t, bool add)
         indexPredicate(id, add, t);
     for (Id id : t->props)
         indexProp(id, add, t);
-    for (Id g : t->groups)
-        for (const MemberRow &m : groups[g].members)
-            if (m.live) {
-                if (!m_bulk)
-                    t->memberProps.insert(m.propId);
-                const QPair<Id, qint64> membership{g, m.validity};
-                auto &list = membershipsOfProp[m.propId];
-                if (add) {
-                    list.append(membership);
-                } else {
-                    list.removeOne(membership);
-                    if (list.isEmpty())
-                        membershipsOfProp.remove(m.propId);
-                }
-            }
     auto named = [&](Id prop) {
         if (!m_bulk)
             t->namedProps.insert(prop);
@@ -707,7 +699,6 @@ void Mirror::rebuildIndexes()
     propsByKey.clear();
     propsByTerm.clear();
     propsByPredicate.clear();
-    membershipsOfProp.clear();
     namedBy.clear();
     classificationPredicates.clear();
     parents.clear();
@@ -737,7 +728,6 @@ void Mirror::rebuildIndexes()
     propsByKey.reserve(props.size());
     propsByPredicate.reserve(predicates.size());
     propsByTerm.reserve(terms.size());
-    membershipsOfProp.reserve(props.size());
     termsByName.reserve(terms.size());
     m_volume.reserve(terms.size());
     // Volumes are summed in one pass, then bucketed.

@@ -72,9 +72,10 @@ struct PropRec
     PropView view; // derived from rows
 };
 
+// A PropGroups row, kept under its prop.
 struct MemberRow
 {
-    Id propId = 0;
+    Id groupId = 0;
     qint64 validity = 0;
     bool live = true;
     friend bool operator==(const MemberRow &, const MemberRow &) = default;
@@ -85,7 +86,6 @@ struct GroupRec
     bool present = false; // a Groups row exists (paper files have no Groups table)
     QString name, desc;
     bool live = false;
-    QList<MemberRow> members;
 };
 
 struct VarRow
@@ -211,7 +211,9 @@ struct Touched
     QSet<Id> below;                          // terms whose classification changed, and all below them
     QSet<Id> typeStatusChanged;              // terms that gained their first or lost their last subclass
     QSet<Id> predicatesOfProps;              // predicates of the touched props, before and after
-    QSet<Id> memberProps;                    // props of the touched groups' memberships
+    QSet<QPair<Id, Id>> memberships;         // (group, prop) of the touched PropGroups rows
+    QSet<Id> memberProps;                    // their props
+    QSet<QPair<Id, Id>> states;              // (predicate, slot-1 term) of the touched props, before and after
     QSet<Id> namedProps;                     // props the touched scripts and tasks name
     QSet<Id> termLiveness;                   // terms that appeared, disappeared, were deleted or restored
     bool everything = false;                 // the classification predicates changed: re-check all
@@ -243,8 +245,7 @@ public:
     QHash<PropKey, QList<Id>> propsByKey;
     QHash<Id, QList<Id>> propsByTerm;      // each live prop once per distinct term in it
     QHash<Id, QList<Id>> propsByPredicate; // live props
-    // Live memberships (of groups live or not): prop -> (group, validity).
-    QHash<Id, QList<QPair<Id, qint64>>> membershipsOfProp;
+    QHash<Id, QList<MemberRow>> memberships; // PropGroups by prop
     QHash<Id, int> namedBy; // prop -> how many conditions and goals of live scripts and tasks name it
     QSet<Id> classificationPredicates;     // live predicates of type Классификация
     QHash<Id, QList<Id>> parents, children; // classification edges of live props
