@@ -2,6 +2,545 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ru_RU" sourcelanguage="en_US">
 <context>
+    <name>Checks</name>
+    <message>
+        <source>the model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>term %1 (missing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (deleted)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicate %1 (missing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>prop %1 (missing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>group %1 (missing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule %1 (missing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script %1 (missing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The term has an empty name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Give it a name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Another live term has the same name «%1» (ID %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename one of them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The name has white space; names are words joined by hyphens.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename it «%1».</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The description has %1 characters; the robot&apos;s database allows 255.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shorten it to 255 characters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The term is on a classification cycle: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove one of the ЭТО props on the cycle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TermTypes disagree with the classification props: ancestors missing: %1; extra: %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit the term&apos;s superclasses in Sema, or export: export --robot recomputes TermTypes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No chain of classification props leads from the term to %1, so no slot or parameter accepts it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a superclass.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The term has the same volume as %1: it takes part in the same predicates and props in the same places, so the robot cannot tell them apart.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a prop that tells them apart, or merge them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The predicate has an empty name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Another live predicate has the same name «%1» (ID %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The name is not in upper case.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TermCount is %1, but the template has %2 slots.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make TermCount the number of slots.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The slots are numbered %1; expected 1 to %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Renumber the slots.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slot %1 names %2, which is not a live term.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a live type-term.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slot %1 holds %2, a constant term (it has no subclasses); predicates relate type-terms.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the constant&apos;s type, or add subclasses to %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TypeID %1 is not a predicate type.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose Свойство, Классификация, Состояние, Позиция or Принадлежность.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The classification predicate has %1 slots; classification relates two terms.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Give it two slots: the subclass and the class.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The prop&apos;s predicate %1 is not a live predicate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete the prop, or restore the predicate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The prop&apos;s rows name different predicates: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make every row of the prop name one predicate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The prop has %1 terms, but %2 has %3 slots.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add or remove terms.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The prop&apos;s rows are numbered %1; expected 1 to %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Renumber the rows.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a live term.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slot %1 holds %2, which is not a %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a term of type %3, or classify %2 under %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The same predicate with the same terms is also stored as prop %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keep one of them and move its group validities to it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The prop is in no group, so it is false in every context.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add it to a group with a validity, or delete it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has validity %2; a validity is 0 to 100.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set a validity from 0 to 100.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is in the group %2 times.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keep one of its rows.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A membership names prop %1, which does not exist.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the membership.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 and %2 are both facts here: two different states of %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lower the validity of one of them, or move it to another group.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The rule has an empty name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Another live rule has the same name «%1» (ID %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TypeID %1 is not a rule type.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose Логика, Действие or Событие.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ParamCount is %1, but the rule has %2 parameters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make ParamCount the number of parameters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The parameters are numbered %1; expected 1 to %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Renumber the parameters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter %1 is named «%2»; a variable&apos;s name starts with ?.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename it «?%2».</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters %2 are all named %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename all but one of them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The rule names %1, which is not a live term.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The statement&apos;s predicate %1 is not a live predicate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a live predicate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The statement gives %1 %2 terms in slots %3; the predicate has %4 slots.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Give one term per slot.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The precondition uses %1, which is not a parameter.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Declare %1 in the parameters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The effect uses %1, which is not a parameter, so the effect cannot be grounded.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Declare %1 in the parameters, or use a constant.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The statement types %1 as %2, but the parameter is a %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make the statement use the parameter&apos;s type %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The constant %1 in slot %2 of %3 is not a %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a term of type %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is a %2, but slot %3 of %4 takes a %5, and the two types have no term in common: no binding can fit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change the type of %1, or the statement.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is a %2, but slot %3 of %4 takes a %5: only some bindings of %1 fit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Narrow the type of %1 to %5.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter %1 is used in no statement.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use it, or remove it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The threshold is %1; a threshold is 0 to 100.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set it from 0 to 100.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The probability is %1; a probability is 0 to 100.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The event has no probability, so the simulator never fires it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Give it a probability.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The rule has probability %1, but only events use one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the probability, or make the rule an event.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Precondition %1 (%2) can never hold: no group has a fitting prop with validity %3 or more, and no rule&apos;s Effect+ makes one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add the missing facts to a group, or fix the precondition.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The script has an empty name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Another live script has the same name «%1» (ID %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>StepCount is %1, but the script has %2 steps.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make StepCount the number of steps.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The step numbers %1 do not fit the steps 1 to %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Renumber the steps.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1 names %2, which is not a live rule or script.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a live Action rule or script.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1 names %2, which is not an Action rule; only actions are plan steps.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose an Action rule.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1 gives %2 %3 terms, but it has %4 parameters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Give one term per parameter.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1 binds parameter %2 to %3, which does not fit %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a term of type %4 (for a fixed parameter, %4 itself).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1 names %2, which is not a live term.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The script calls itself through sub-scripts: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove one of the sub-script steps on the cycle.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The facts of step %1 name prop %2, which is not a live prop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the fact, or restore the prop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The script has no steps, but its precondition marks %1 as a control fact.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clear the control mark, or add steps.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The context names group %1, which is not a live group.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove it from the context.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goal %1 names prop %2, which is not a live prop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the goal.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goal %1 uses the predicate %2, which is not a live predicate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goal %1 names %2, which is not a live term.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goal %1 (%2) has %3 terms, but its predicate has %4 slots.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no live term Терм, the root of the classification.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create the term Терм, or restore it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Table %1 has more than one row with the key %2; only the last one is checked.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete one of the rows.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>Document</name>
     <message>
         <source>Sema model</source>
@@ -510,10 +1049,6 @@
         <translation type="unfinished">Терм</translation>
     </message>
     <message>
-        <source>the description of term &apos;%1&apos; has %2 characters (at most %3)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>a term named &apos;%1&apos; already exists (ID %2)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -619,6 +1154,18 @@
     </message>
     <message>
         <source>classification cycle: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script &apos;%1&apos;, step %2: %3 is not an Action rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script &apos;%1&apos;, step %2: %3 takes %4 terms, not %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>term</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
