@@ -3,8 +3,13 @@
 
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSqlQuery>
 #include <QTest>
+
+#include <sqlite3.h>
 
 using namespace sema;
 
@@ -40,6 +45,7 @@ private Q_SLOTS:
     void robotExportIsCleanAndAtomic();
     void robotExportRefusesItsOwnInput();
     void everyPaperExampleLoadsDumpsAndExports();
+    void checkReportsAndGatesTheExport();
 };
 
 void TestCli::initLoadDumpStatsExport()
@@ -88,6 +94,8 @@ void TestCli::badUsage_data()
         << QStringLiteral("bogus");
     QTest::newRow("export target") << QStringList{QStringLiteral("export"), QStringLiteral("x.db")}
                                    << QStringLiteral("exactly one of --robot");
+    QTest::newRow("check arguments") << QStringList{QStringLiteral("check")}
+                                     << QStringLiteral("check takes one argument");
     QTest::newRow("language") << QStringList{QStringLiteral("dump"), QStringLiteral("x.db"),
                                              QStringLiteral("--lang"), QStringLiteral("fr")}
                               << QStringLiteral("--lang takes ru or en");
@@ -120,7 +128,7 @@ void TestCli::badModels()
     QFile::remove(file);
     if (content != "-")
         write(file, content);
-    for (const char *command : {"dump", "stats"}) {
+    for (const char *command : {"dump", "stats", "check"}) {
         QString err;
         QCOMPARE(test::runCli({QString::fromLatin1(command), file}, nullptr, &err), 2);
         oneLine(err, message);
@@ -176,6 +184,8 @@ void TestCli::readingCommandsNeverChangeTheFile()
     const QByteArray before = test::readBytes(db);
     QCOMPARE(test::runCli({QStringLiteral("dump"), db}), 0);
     QCOMPARE(test::runCli({QStringLiteral("stats"), db}), 0);
+    QCOMPARE(test::runCli({QStringLiteral("check"), db}), 0);
+    QCOMPARE(test::runCli({QStringLiteral("check"), db, QStringLiteral("--json")}), 0);
     QCOMPARE(test::runCli(
                  {QStringLiteral("export"), db, QStringLiteral("--robot"), path("ro-robot.db")}),
              0);
@@ -320,6 +330,67 @@ void TestCli::everyPaperExampleLoadsDumpsAndExports()
         QCOMPARE(test::runCli({QStringLiteral("dump"), robot}, &exported), 0);
         QCOMPARE(exported, out);
     }
+}
+
+// What another tool could write into the file.
+static void rawSql(const QString &path, const char *sql)
+{
+    sqlite3 *h = nullptr;
+    QCOMPARE(sqlite3_open(QFile::encodeName(path).constData(), &h), SQLITE_OK);
+    char *error = nullptr;
+    const int rc = sqlite3_exec(h, sql, nullptr, nullptr, &error);
+    const QString message = QString::fromUtf8(error ? error : "");
+    sqlite3_free(error);
+    sqlite3_close(h);
+    QVERIFY2(rc == SQLITE_OK, qPrintable(message));
+}
+
+void TestCli::checkReportsAndGatesTheExport()
+{
+    const QString db = path("gate.db"), robot = path("gate-robot.db");
+    QCOMPARE(test::runCli({QStringLiteral("init"), db}), 0);
+    QCOMPARE(test::runCli({QStringLiteral("load"), db,
+                           test::sourcePath(QStringLiteral("samples/apartment.txt"))}),
+             0);
+    QString out, err;
+    QCOMPARE(test::runCli({QStringLiteral("check"), db}, &out, &err), 0);
+    QVERIFY2(out.startsWith(QStringLiteral("warning rule.never-applicable Rules ")), qPrintable(out));
+    QVERIFY2(out.endsWith(QStringLiteral(": 0 error(s), 1 warning(s)\n")), qPrintable(out));
+    QVERIFY(err.isEmpty());
+
+    // A stale TermTypes is an error the export repairs: it does not block it.
+    rawSql(db, "DELETE FROM TermTypes WHERE (TermTypeID, TermID) IN (SELECT TermTypeID, TermID "
+               "FROM TermTypes LIMIT 1)");
+    QCOMPARE(test::runCli({QStringLiteral("check"), db}, &out), 1);
+    QVERIFY2(out.contains(QStringLiteral("error term.stale-closure Terms ")), qPrintable(out));
+    QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), robot}, nullptr,
+                          &err),
+             0);
+    QVERIFY2(err.isEmpty(), qPrintable(err));
+    QCOMPARE(test::runCli({QStringLiteral("check"), robot}, &out), 0);
+
+    // A prop naming a term that does not exist blocks it, unless --force.
+    QFile::remove(robot);
+    rawSql(db, "UPDATE Props SET TermID = 999999 WHERE ID = (SELECT max(ID) FROM Props) AND "
+               "TermNo = 1");
+    QCOMPARE(test::runCli({QStringLiteral("check"), db, QStringLiteral("--json")}, &out), 1);
+    const QJsonObject doc = QJsonDocument::fromJson(out.toUtf8()).object();
+    QVERIFY(doc.value(QStringLiteral("errors")).toInt() >= 2); // with the stale TermTypes
+    QStringList checks;
+    for (const QJsonValue &d : doc.value(QStringLiteral("diagnostics")).toArray())
+        checks << d.toObject().value(QStringLiteral("check")).toString();
+    QVERIFY2(checks.contains(QStringLiteral("prop.missing-term")), qPrintable(checks.join(u' ')));
+    QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), robot}, nullptr,
+                          &err),
+             1);
+    QVERIFY2(err.contains(QStringLiteral("error prop.missing-term Props ")), qPrintable(err));
+    QVERIFY2(err.trimmed().endsWith(QStringLiteral("not exported (fix them, or export with --force)")),
+             qPrintable(err));
+    QVERIFY(!QFile::exists(robot));
+    QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), robot,
+                           QStringLiteral("--force")}),
+             0);
+    QVERIFY(QFile::exists(robot));
 }
 
 QTEST_GUILESS_MAIN(TestCli)
