@@ -5,539 +5,539 @@
     <name>Checks</name>
     <message>
         <source>the model</source>
-        <translation type="unfinished"></translation>
+        <translation>модель</translation>
     </message>
     <message>
         <source>term %1 (missing)</source>
-        <translation type="unfinished"></translation>
+        <translation>терм %1 (отсутствует)</translation>
     </message>
     <message>
         <source>%1 (deleted)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (среди удалённых)</translation>
     </message>
     <message>
         <source>predicate %1 (missing)</source>
-        <translation type="unfinished"></translation>
+        <translation>предикат %1 (отсутствует)</translation>
     </message>
     <message>
         <source>prop %1 (missing)</source>
-        <translation type="unfinished"></translation>
+        <translation>высказывание %1 (отсутствует)</translation>
     </message>
     <message>
         <source>group %1 (missing)</source>
-        <translation type="unfinished"></translation>
+        <translation>группа %1 (отсутствует)</translation>
     </message>
     <message>
         <source>rule %1 (missing)</source>
-        <translation type="unfinished"></translation>
+        <translation>правило %1 (отсутствует)</translation>
     </message>
     <message>
         <source>script %1 (missing)</source>
-        <translation type="unfinished"></translation>
+        <translation>сценарий %1 (отсутствует)</translation>
     </message>
     <message>
         <source>The term has an empty name.</source>
-        <translation type="unfinished"></translation>
+        <translation>У терма пустое имя.</translation>
     </message>
     <message>
         <source>Give it a name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Дайте ему имя.</translation>
     </message>
     <message>
         <source>Another live term has the same name «%1» (ID %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Имя «%1» уже носит другой терм модели (ID %2).</translation>
     </message>
     <message>
         <source>Rename one of them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Дайте одному из них другое имя.</translation>
     </message>
     <message>
         <source>The name has white space; names are words joined by hyphens.</source>
-        <translation type="unfinished"></translation>
+        <translation>В имени есть пробелы; имя — это слова, соединённые дефисами.</translation>
     </message>
     <message>
         <source>Rename it «%1».</source>
-        <translation type="unfinished"></translation>
+        <translation>Переименуйте в «%1».</translation>
     </message>
     <message>
         <source>The description has %1 characters; the robot&apos;s database allows 255.</source>
-        <translation type="unfinished"></translation>
+        <translation>Длина описания — %1 симв.; база данных робота допускает не больше 255.</translation>
     </message>
     <message>
         <source>Shorten it to 255 characters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Сократите его до 255 символов.</translation>
     </message>
     <message>
         <source>The term is on a classification cycle: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Терм лежит на цикле классификации: %1.</translation>
     </message>
     <message>
         <source>Remove one of the ЭТО props on the cycle.</source>
-        <translation type="unfinished"></translation>
+        <translation>Удалите одно из высказываний ЭТО на этом цикле.</translation>
     </message>
     <message>
         <source>TermTypes disagree with the classification props: ancestors missing: %1; extra: %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>TermTypes расходится с высказываниями классификации: недостающие предки: %1; лишние: %2.</translation>
     </message>
     <message>
         <source>Edit the term&apos;s superclasses in Sema, or export: export --robot recomputes TermTypes.</source>
-        <translation type="unfinished"></translation>
+        <translation>Измените надклассы терма в Sema или выполните экспорт: export --robot пересчитывает TermTypes.</translation>
     </message>
     <message>
         <source>No chain of classification props leads from the term to %1, so no slot or parameter accepts it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ни одна цепочка высказываний классификации не ведёт от терма к %1, поэтому его не примет ни один слот и ни один параметр.</translation>
     </message>
     <message>
         <source>Add a superclass.</source>
-        <translation type="unfinished"></translation>
+        <translation>Добавьте надкласс.</translation>
     </message>
     <message>
         <source>The term has the same volume as %1: it takes part in the same predicates and props in the same places, so the robot cannot tell them apart.</source>
-        <translation type="unfinished"></translation>
+        <translation>У терма тот же объём, что и у %1: он входит в те же предикаты и высказывания на тех же местах, поэтому робот не может их различить.</translation>
     </message>
     <message>
         <source>Add a prop that tells them apart, or merge them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Добавьте высказывание, которое их различает, или объедините их.</translation>
     </message>
     <message>
         <source>The predicate has an empty name.</source>
-        <translation type="unfinished"></translation>
+        <translation>У предиката пустое имя.</translation>
     </message>
     <message>
         <source>Another live predicate has the same name «%1» (ID %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Имя «%1» уже носит другой предикат модели (ID %2).</translation>
     </message>
     <message>
         <source>The name is not in upper case.</source>
-        <translation type="unfinished"></translation>
+        <translation>Имя записано не заглавными буквами.</translation>
     </message>
     <message>
         <source>TermCount is %1, but the template has %2 slots.</source>
-        <translation type="unfinished"></translation>
+        <translation>TermCount равен %1, а слотов в шаблоне: %2.</translation>
     </message>
     <message>
         <source>Make TermCount the number of slots.</source>
-        <translation type="unfinished"></translation>
+        <translation>Сделайте TermCount равным числу слотов.</translation>
     </message>
     <message>
         <source>The slots are numbered %1; expected 1 to %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Номера слотов: %1; ожидаются номера от 1 до %2.</translation>
     </message>
     <message>
         <source>Renumber the slots.</source>
-        <translation type="unfinished"></translation>
+        <translation>Перенумеруйте слоты.</translation>
     </message>
     <message>
         <source>Slot %1 names %2, which is not a live term.</source>
-        <translation type="unfinished"></translation>
+        <translation>Слот %1 ссылается на %2, а такого терма в модели нет.</translation>
     </message>
     <message>
         <source>Choose a live type-term.</source>
-        <translation type="unfinished"></translation>
+        <translation>Выберите терм-тип из модели.</translation>
     </message>
     <message>
         <source>Slot %1 holds %2, a constant term (it has no subclasses); predicates relate type-terms.</source>
-        <translation type="unfinished"></translation>
+        <translation>В слоте %1 стоит %2 — терм-константа (у него нет подклассов); предикаты связывают термы-типы.</translation>
     </message>
     <message>
         <source>Use the constant&apos;s type, or add subclasses to %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Укажите тип этой константы или добавьте подклассы к %2.</translation>
     </message>
     <message>
         <source>TypeID %1 is not a predicate type.</source>
-        <translation type="unfinished"></translation>
+        <translation>TypeID %1 не является типом предиката.</translation>
     </message>
     <message>
         <source>Choose Свойство, Классификация, Состояние, Позиция or Принадлежность.</source>
-        <translation type="unfinished"></translation>
+        <translation>Выберите Свойство, Классификация, Состояние, Позиция или Принадлежность.</translation>
     </message>
     <message>
         <source>The classification predicate has %1 slots; classification relates two terms.</source>
-        <translation type="unfinished"></translation>
+        <translation>У предиката классификации слотов: %1; классификация связывает два терма.</translation>
     </message>
     <message>
         <source>Give it two slots: the subclass and the class.</source>
-        <translation type="unfinished"></translation>
+        <translation>Задайте ему два слота: подкласс и класс.</translation>
     </message>
     <message>
         <source>The prop&apos;s predicate %1 is not a live predicate.</source>
-        <translation type="unfinished"></translation>
+        <translation>Высказывание ссылается на предикат %1, которого нет в модели.</translation>
     </message>
     <message>
         <source>Delete the prop, or restore the predicate.</source>
-        <translation type="unfinished"></translation>
+        <translation>Удалите высказывание или восстановите предикат.</translation>
     </message>
     <message>
         <source>The prop&apos;s rows name different predicates: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Строки высказывания ссылаются на разные предикаты: %1.</translation>
     </message>
     <message>
         <source>Make every row of the prop name one predicate.</source>
-        <translation type="unfinished"></translation>
+        <translation>Сделайте так, чтобы все строки высказывания ссылались на один предикат.</translation>
     </message>
     <message>
         <source>The prop has %1 terms, but %2 has %3 slots.</source>
-        <translation type="unfinished"></translation>
+        <translation>Термов в высказывании: %1, а слотов у предиката %2: %3.</translation>
     </message>
     <message>
         <source>Add or remove terms.</source>
-        <translation type="unfinished"></translation>
+        <translation>Добавьте или удалите термы.</translation>
     </message>
     <message>
         <source>The prop&apos;s rows are numbered %1; expected 1 to %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Номера строк высказывания: %1; ожидаются номера от 1 до %2.</translation>
     </message>
     <message>
         <source>Renumber the rows.</source>
-        <translation type="unfinished"></translation>
+        <translation>Перенумеруйте строки.</translation>
     </message>
     <message>
         <source>Choose a live term.</source>
-        <translation type="unfinished"></translation>
+        <translation>Выберите терм из модели.</translation>
     </message>
     <message>
         <source>Slot %1 holds %2, which is not a %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>В слоте %1 стоит %2, не относящийся к типу %3.</translation>
     </message>
     <message>
         <source>Choose a term of type %3, or classify %2 under %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Выберите терм типа %3 или сделайте %2 подклассом %3.</translation>
     </message>
     <message>
         <source>The same predicate with the same terms is also stored as prop %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Тот же предикат с теми же термами хранится ещё и как высказывание %1.</translation>
     </message>
     <message>
         <source>Keep one of them and move its group validities to it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Оставьте одно из них и перенесите на него достоверности второго в группах.</translation>
     </message>
     <message>
         <source>The prop is in no group, so it is false in every context.</source>
-        <translation type="unfinished"></translation>
+        <translation>Высказывание не входит ни в одну группу, поэтому ложно в любом контексте.</translation>
     </message>
     <message>
         <source>Add it to a group with a validity, or delete it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Добавьте его в группу с достоверностью или удалите.</translation>
     </message>
     <message>
         <source>%1 has validity %2; a validity is 0 to 100.</source>
-        <translation type="unfinished"></translation>
+        <translation>Достоверность %1 равна %2; допустимы значения от 0 до 100.</translation>
     </message>
     <message>
         <source>Set a validity from 0 to 100.</source>
-        <translation type="unfinished"></translation>
+        <translation>Задайте достоверность от 0 до 100.</translation>
     </message>
     <message>
         <source>%1 is in the group %2 times.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 входит в группу несколько раз: %2.</translation>
     </message>
     <message>
         <source>Keep one of its rows.</source>
-        <translation type="unfinished"></translation>
+        <translation>Оставьте только одну его строку.</translation>
     </message>
     <message>
         <source>A membership names prop %1, which does not exist.</source>
-        <translation type="unfinished"></translation>
+        <translation>Строка группы ссылается на высказывание %1, которого не существует.</translation>
     </message>
     <message>
         <source>Remove the membership.</source>
-        <translation type="unfinished"></translation>
+        <translation>Удалите эту строку из группы.</translation>
     </message>
     <message>
         <source>%1 and %2 are both facts here: two different states of %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 и %2 здесь оба факты: это два разных состояния %3.</translation>
     </message>
     <message>
         <source>Lower the validity of one of them, or move it to another group.</source>
-        <translation type="unfinished"></translation>
+        <translation>Понизьте достоверность одного из них или перенесите его в другую группу.</translation>
     </message>
     <message>
         <source>The rule has an empty name.</source>
-        <translation type="unfinished"></translation>
+        <translation>У правила пустое имя.</translation>
     </message>
     <message>
         <source>Another live rule has the same name «%1» (ID %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Имя «%1» уже носит другое правило модели (ID %2).</translation>
     </message>
     <message>
         <source>TypeID %1 is not a rule type.</source>
-        <translation type="unfinished"></translation>
+        <translation>TypeID %1 не является типом правила.</translation>
     </message>
     <message>
         <source>Choose Логика, Действие or Событие.</source>
-        <translation type="unfinished"></translation>
+        <translation>Выберите Логика, Действие или Событие.</translation>
     </message>
     <message>
         <source>ParamCount is %1, but the rule has %2 parameters.</source>
-        <translation type="unfinished"></translation>
+        <translation>ParamCount равен %1, а параметров у правила: %2.</translation>
     </message>
     <message>
         <source>Make ParamCount the number of parameters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Сделайте ParamCount равным числу параметров.</translation>
     </message>
     <message>
         <source>The parameters are numbered %1; expected 1 to %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Номера параметров: %1; ожидаются номера от 1 до %2.</translation>
     </message>
     <message>
         <source>Renumber the parameters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Перенумеруйте параметры.</translation>
     </message>
     <message>
         <source>Parameter %1 is named «%2»; a variable&apos;s name starts with ?.</source>
-        <translation type="unfinished"></translation>
+        <translation>Параметр %1 назван «%2»; имя переменной начинается с ?.</translation>
     </message>
     <message>
         <source>Rename it «?%2».</source>
-        <translation type="unfinished"></translation>
+        <translation>Переименуйте в «?%2».</translation>
     </message>
     <message>
         <source>Parameters %2 are all named %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Параметры %2 названы одинаково: %1.</translation>
     </message>
     <message>
         <source>Rename all but one of them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Переименуйте все, кроме одного.</translation>
     </message>
     <message>
         <source>The rule names %1, which is not a live term.</source>
-        <translation type="unfinished"></translation>
+        <translation>Правило ссылается на %1, а такого терма в модели нет.</translation>
     </message>
     <message>
         <source>The statement&apos;s predicate %1 is not a live predicate.</source>
-        <translation type="unfinished"></translation>
+        <translation>Утверждение ссылается на предикат %1, которого нет в модели.</translation>
     </message>
     <message>
         <source>Choose a live predicate.</source>
-        <translation type="unfinished"></translation>
+        <translation>Выберите предикат из модели.</translation>
     </message>
     <message>
         <source>The statement gives %1 %2 terms in slots %3; the predicate has %4 slots.</source>
-        <translation type="unfinished"></translation>
+        <translation>Утверждение задаёт предикату %1 термов: %2 (в слотах %3), а слотов у предиката: %4.</translation>
     </message>
     <message>
         <source>Give one term per slot.</source>
-        <translation type="unfinished"></translation>
+        <translation>Задайте по одному терму на слот.</translation>
     </message>
     <message>
         <source>The precondition uses %1, which is not a parameter.</source>
-        <translation type="unfinished"></translation>
+        <translation>Предусловие использует %1, но это не параметр.</translation>
     </message>
     <message>
         <source>Declare %1 in the parameters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Объявите %1 в параметрах.</translation>
     </message>
     <message>
         <source>The effect uses %1, which is not a parameter, so the effect cannot be grounded.</source>
-        <translation type="unfinished"></translation>
+        <translation>Эффект использует %1, но это не параметр, поэтому эффект нельзя означить.</translation>
     </message>
     <message>
         <source>Declare %1 in the parameters, or use a constant.</source>
-        <translation type="unfinished"></translation>
+        <translation>Объявите %1 в параметрах или используйте константу.</translation>
     </message>
     <message>
         <source>The statement types %1 as %2, but the parameter is a %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Утверждение задаёт %1 тип %2, а тип параметра — %3.</translation>
     </message>
     <message>
         <source>Make the statement use the parameter&apos;s type %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Укажите в утверждении тип параметра: %3.</translation>
     </message>
     <message>
         <source>The constant %1 in slot %2 of %3 is not a %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>Константа %1 в слоте %2 предиката %3 не относится к типу %4.</translation>
     </message>
     <message>
         <source>Choose a term of type %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>Выберите терм типа %4.</translation>
     </message>
     <message>
         <source>%1 is a %2, but slot %3 of %4 takes a %5, and the two types have no term in common: no binding can fit.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 имеет тип %2, а слот %3 предиката %4 принимает %5, и у этих типов нет общих термов: ни одно означивание не подойдёт.</translation>
     </message>
     <message>
         <source>Change the type of %1, or the statement.</source>
-        <translation type="unfinished"></translation>
+        <translation>Измените тип %1 или само утверждение.</translation>
     </message>
     <message>
         <source>%1 is a %2, but slot %3 of %4 takes a %5: only some bindings of %1 fit.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 имеет тип %2, а слот %3 предиката %4 принимает %5: подойдут лишь некоторые означивания %1.</translation>
     </message>
     <message>
         <source>Narrow the type of %1 to %5.</source>
-        <translation type="unfinished"></translation>
+        <translation>Сузьте тип %1 до %5.</translation>
     </message>
     <message>
         <source>Parameter %1 is used in no statement.</source>
-        <translation type="unfinished"></translation>
+        <translation>Параметр %1 не используется ни в одном утверждении.</translation>
     </message>
     <message>
         <source>Use it, or remove it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Используйте его или удалите.</translation>
     </message>
     <message>
         <source>The threshold is %1; a threshold is 0 to 100.</source>
-        <translation type="unfinished"></translation>
+        <translation>Порог равен %1; допустимы значения от 0 до 100.</translation>
     </message>
     <message>
         <source>Set it from 0 to 100.</source>
-        <translation type="unfinished"></translation>
+        <translation>Задайте значение от 0 до 100.</translation>
     </message>
     <message>
         <source>The probability is %1; a probability is 0 to 100.</source>
-        <translation type="unfinished"></translation>
+        <translation>Вероятность равна %1; допустимы значения от 0 до 100.</translation>
     </message>
     <message>
         <source>The event has no probability, so the simulator never fires it.</source>
-        <translation type="unfinished"></translation>
+        <translation>У события нет вероятности, поэтому в симуляторе оно никогда не сработает.</translation>
     </message>
     <message>
         <source>Give it a probability.</source>
-        <translation type="unfinished"></translation>
+        <translation>Задайте ему вероятность.</translation>
     </message>
     <message>
         <source>The rule has probability %1, but only events use one.</source>
-        <translation type="unfinished"></translation>
+        <translation>У правила задана вероятность %1, но вероятность используют только события.</translation>
     </message>
     <message>
         <source>Remove the probability, or make the rule an event.</source>
-        <translation type="unfinished"></translation>
+        <translation>Удалите вероятность или сделайте правило событием.</translation>
     </message>
     <message>
         <source>Precondition %1 (%2) can never hold: no group has a fitting prop with validity %3 or more, and no rule&apos;s Effect+ makes one.</source>
-        <translation type="unfinished"></translation>
+        <translation>Предусловие %1 (%2) никогда не выполнится: ни в одной группе нет подходящего высказывания с достоверностью %3 или выше, и ни одно правило не создаёт его своим Эффектом+.</translation>
     </message>
     <message>
         <source>Add the missing facts to a group, or fix the precondition.</source>
-        <translation type="unfinished"></translation>
+        <translation>Добавьте недостающие факты в группу или исправьте предусловие.</translation>
     </message>
     <message>
         <source>The script has an empty name.</source>
-        <translation type="unfinished"></translation>
+        <translation>У сценария пустое имя.</translation>
     </message>
     <message>
         <source>Another live script has the same name «%1» (ID %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Имя «%1» уже носит другой сценарий модели (ID %2).</translation>
     </message>
     <message>
         <source>StepCount is %1, but the script has %2 steps.</source>
-        <translation type="unfinished"></translation>
+        <translation>StepCount равен %1, а шагов в сценарии: %2.</translation>
     </message>
     <message>
         <source>Make StepCount the number of steps.</source>
-        <translation type="unfinished"></translation>
+        <translation>Сделайте StepCount равным числу шагов.</translation>
     </message>
     <message>
         <source>The step numbers %1 do not fit the steps 1 to %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Номера шагов %1 не укладываются в диапазон от 1 до %2.</translation>
     </message>
     <message>
         <source>Renumber the steps.</source>
-        <translation type="unfinished"></translation>
+        <translation>Перенумеруйте шаги.</translation>
     </message>
     <message>
         <source>Step %1 names %2, which is not a live rule or script.</source>
-        <translation type="unfinished"></translation>
+        <translation>Шаг %1 ссылается на %2, а такого правила или сценария в модели нет.</translation>
     </message>
     <message>
         <source>Choose a live Action rule or script.</source>
-        <translation type="unfinished"></translation>
+        <translation>Выберите из модели правило типа Действие или сценарий.</translation>
     </message>
     <message>
         <source>Step %1 names %2, which is not an Action rule; only actions are plan steps.</source>
-        <translation type="unfinished"></translation>
+        <translation>Шаг %1 ссылается на %2, но это не правило типа Действие; шагами плана бывают только действия.</translation>
     </message>
     <message>
         <source>Choose an Action rule.</source>
-        <translation type="unfinished"></translation>
+        <translation>Выберите правило типа Действие.</translation>
     </message>
     <message>
         <source>Step %1 gives %2 %3 terms, but it has %4 parameters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Шаг %1 задаёт правилу %2 термов: %3, а параметров у него: %4.</translation>
     </message>
     <message>
         <source>Give one term per parameter.</source>
-        <translation type="unfinished"></translation>
+        <translation>Задайте по одному терму на параметр.</translation>
     </message>
     <message>
         <source>Step %1 binds parameter %2 to %3, which does not fit %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>Шаг %1 означивает параметр %2 термом %3, который не подходит к типу %4.</translation>
     </message>
     <message>
         <source>Choose a term of type %4 (for a fixed parameter, %4 itself).</source>
-        <translation type="unfinished"></translation>
+        <translation>Выберите терм типа %4 (для фиксированного параметра — сам %4).</translation>
     </message>
     <message>
         <source>Step %1 names %2, which is not a live term.</source>
-        <translation type="unfinished"></translation>
+        <translation>Шаг %1 ссылается на %2, а такого терма в модели нет.</translation>
     </message>
     <message>
         <source>The script calls itself through sub-scripts: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Сценарий вызывает сам себя через подсценарии: %1.</translation>
     </message>
     <message>
         <source>Remove one of the sub-script steps on the cycle.</source>
-        <translation type="unfinished"></translation>
+        <translation>Удалите один из шагов-подсценариев на этом цикле.</translation>
     </message>
     <message>
         <source>The facts of step %1 name prop %2, which is not a live prop.</source>
-        <translation type="unfinished"></translation>
+        <translation>Факты шага %1 ссылаются на высказывание %2, которого нет в модели.</translation>
     </message>
     <message>
         <source>Remove the fact, or restore the prop.</source>
-        <translation type="unfinished"></translation>
+        <translation>Удалите факт или восстановите высказывание.</translation>
     </message>
     <message>
         <source>The script has no steps, but its precondition marks %1 as a control fact.</source>
-        <translation type="unfinished"></translation>
+        <translation>В сценарии нет шагов, но его предусловие отмечает %1 как контрольный факт.</translation>
     </message>
     <message>
         <source>Clear the control mark, or add steps.</source>
-        <translation type="unfinished"></translation>
+        <translation>Снимите отметку контрольного факта или добавьте шаги.</translation>
     </message>
     <message>
         <source>The context names group %1, which is not a live group.</source>
-        <translation type="unfinished"></translation>
+        <translation>Контекст ссылается на группу %1, которой нет в модели.</translation>
     </message>
     <message>
         <source>Remove it from the context.</source>
-        <translation type="unfinished"></translation>
+        <translation>Уберите её из контекста.</translation>
     </message>
     <message>
         <source>Goal %1 names prop %2, which is not a live prop.</source>
-        <translation type="unfinished"></translation>
+        <translation>Цель %1 ссылается на высказывание %2, которого нет в модели.</translation>
     </message>
     <message>
         <source>Remove the goal.</source>
-        <translation type="unfinished"></translation>
+        <translation>Удалите цель.</translation>
     </message>
     <message>
         <source>Goal %1 uses the predicate %2, which is not a live predicate.</source>
-        <translation type="unfinished"></translation>
+        <translation>Цель %1 использует предикат %2, которого нет в модели.</translation>
     </message>
     <message>
         <source>Goal %1 names %2, which is not a live term.</source>
-        <translation type="unfinished"></translation>
+        <translation>Цель %1 ссылается на %2, а такого терма в модели нет.</translation>
     </message>
     <message>
         <source>Goal %1 (%2) has %3 terms, but its predicate has %4 slots.</source>
-        <translation type="unfinished"></translation>
+        <translation>Термов в цели %1 (%2): %3, а слотов у её предиката: %4.</translation>
     </message>
     <message>
         <source>There is no live term Терм, the root of the classification.</source>
-        <translation type="unfinished"></translation>
+        <translation>В модели нет терма Терм — корня классификации.</translation>
     </message>
     <message>
         <source>Create the term Терм, or restore it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Создайте терм Терм или восстановите его.</translation>
     </message>
     <message>
         <source>Table %1 has more than one row with the key %2; only the last one is checked.</source>
-        <translation type="unfinished"></translation>
+        <translation>В таблице %1 несколько строк с ключом %2; проверяется только последняя.</translation>
     </message>
     <message>
         <source>Delete one of the rows.</source>
-        <translation type="unfinished"></translation>
+        <translation>Удалите одну из строк.</translation>
     </message>
 </context>
 <context>
@@ -686,487 +686,487 @@
     <name>Model</name>
     <message>
         <source>the description of %1 &apos;%2&apos; has %3 characters (at most %4)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 «%2»: длина описания — %3 симв. (допустимо не больше %4)</translation>
     </message>
     <message>
         <source>%1 of &apos;%2&apos; is %3 (expected 0..100)</source>
-        <translation type="unfinished"></translation>
+        <translation>«%2»: %1 — %3 (ожидается 0..100)</translation>
     </message>
     <message>
         <source>no %1 with ID %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 с ID %2 отсутствует</translation>
     </message>
     <message>
         <source>no deleted %1 with ID %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 с ID %2 отсутствует среди удалённых</translation>
     </message>
     <message>
         <source>Delete %1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Удалить: %1 %2</translation>
     </message>
     <message>
         <source>Restore %1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Восстановить: %1 %2</translation>
     </message>
     <message>
         <source>a %1 named &apos;%2&apos; already exists (ID %3); rename it first</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 с именем «%2» уже есть (ID %3); сначала переименуйте этот элемент</translation>
     </message>
     <message>
         <source>Predicate</source>
-        <translation type="unfinished">Предикат</translation>
+        <translation>Предикат</translation>
     </message>
     <message>
         <source>predicate</source>
-        <translation type="unfinished"></translation>
+        <translation>предикат</translation>
     </message>
     <message>
         <source>predicate &apos;%1&apos; has unknown type %2 (expected one of the PredicateTypes)</source>
-        <translation type="unfinished"></translation>
+        <translation>у предиката «%1» неизвестный тип %2 (ожидается один из PredicateTypes)</translation>
     </message>
     <message>
         <source>predicate &apos;%1&apos; has no slots (expected at least one term)</source>
-        <translation type="unfinished"></translation>
+        <translation>у предиката «%1» нет слотов (нужен хотя бы один терм)</translation>
     </message>
     <message>
         <source>slot %1 of predicate &apos;%2&apos; names no term (ID %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>слот %1 предиката «%2» ссылается на несуществующий терм (ID %3)</translation>
     </message>
     <message>
         <source>classification predicate &apos;%1&apos; has %2 slots (expected 2: subclass, superclass)</source>
-        <translation type="unfinished"></translation>
+        <translation>у предиката классификации «%1» слотов: %2 (ожидается 2: подкласс, надкласс)</translation>
     </message>
     <message>
         <source>a predicate named &apos;%1&apos; already exists (ID %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>предикат с именем «%1» уже есть (ID %2)</translation>
     </message>
     <message>
         <source>Create predicate %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Создать предикат %1</translation>
     </message>
     <message>
         <source>no predicate with ID %1</source>
-        <translation type="unfinished"></translation>
+        <translation>нет предиката с ID %1</translation>
     </message>
     <message>
         <source>Change predicate %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Изменить предикат %1</translation>
     </message>
     <message numerus="yes">
         <source>predicate &apos;%1&apos; has %n props; its classification type cannot change while it has props</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>у предиката «%1» %n высказывание; пока у него есть высказывания, тип Классификация нельзя ни задать, ни снять</numerusform>
+            <numerusform>у предиката «%1» %n высказывания; пока у него есть высказывания, тип Классификация нельзя ни задать, ни снять</numerusform>
+            <numerusform>у предиката «%1» %n высказываний; пока у него есть высказывания, тип Классификация нельзя ни задать, ни снять</numerusform>
         </translation>
     </message>
     <message>
         <source>%1 has %2 terms; the predicate would have %3 slots</source>
-        <translation type="unfinished"></translation>
+        <translation>термов в %1: %2, а слотов у предиката стало бы: %3</translation>
     </message>
     <message>
         <source>%1: &apos;%2&apos; would not fit slot %3 (%4)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: «%2» не подойдёт к слоту %3 (%4)</translation>
     </message>
     <message>
         <source>predicate %1 is used by rule %2; remove that use first</source>
-        <translation type="unfinished"></translation>
+        <translation>предикат %1 используется в правиле %2; сначала уберите это использование</translation>
     </message>
     <message>
         <source>predicate %1 still has props; delete them first</source>
-        <translation type="unfinished"></translation>
+        <translation>у предиката %1 ещё есть высказывания; сначала удалите их</translation>
     </message>
     <message>
         <source>%1 takes %2 terms, not %3</source>
-        <translation type="unfinished"></translation>
+        <translation>слотов у %1: %2, а термов задано: %3</translation>
     </message>
     <message>
         <source>slot %1 of %2 names no term (ID %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>слот %1 предиката %2 ссылается на несуществующий терм (ID %3)</translation>
     </message>
     <message>
         <source>%1: &apos;%2&apos; does not fit slot %3 (expected %4 or a term below it)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: «%2» не подходит к слоту %3 (ожидается %4 или терм ниже него)</translation>
     </message>
     <message>
         <source>%1 already exists (prop %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 уже есть (высказывание %2)</translation>
     </message>
     <message>
         <source>Create %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Создать %1</translation>
     </message>
     <message>
         <source>no prop with ID %1</source>
-        <translation type="unfinished"></translation>
+        <translation>нет высказывания с ID %1</translation>
     </message>
     <message>
         <source>Change %1 to %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Заменить %1 на %2</translation>
     </message>
     <message>
         <source>Delete %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Удалить %1</translation>
     </message>
     <message>
         <source>%1 is used by %2; remove that use first</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 используется: %2; сначала уберите это использование</translation>
     </message>
     <message>
         <source>no deleted prop with ID %1</source>
-        <translation type="unfinished"></translation>
+        <translation>нет удалённого высказывания с ID %1</translation>
     </message>
     <message>
         <source>Restore %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Восстановить %1</translation>
     </message>
     <message>
         <source>Create group %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Создать группу %1</translation>
     </message>
     <message>
         <source>Group</source>
-        <translation type="unfinished"></translation>
+        <translation>Группа</translation>
     </message>
     <message>
         <source>group</source>
-        <translation type="unfinished"></translation>
+        <translation>группа</translation>
     </message>
     <message>
         <source>a group named &apos;%1&apos; already exists (ID %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>группа с именем «%1» уже есть (ID %2)</translation>
     </message>
     <message>
         <source>no group with ID %1</source>
-        <translation type="unfinished"></translation>
+        <translation>нет группы с ID %1</translation>
     </message>
     <message>
         <source>Change group %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Изменить группу %1</translation>
     </message>
     <message>
         <source>group %1 is the context of task %2; remove that use first</source>
-        <translation type="unfinished"></translation>
+        <translation>группа %1 входит в контекст задачи %2; сначала уберите её оттуда</translation>
     </message>
     <message>
         <source>validity %1 is out of range (expected 0..100)</source>
-        <translation type="unfinished"></translation>
+        <translation>достоверность %1 вне диапазона (ожидается 0..100)</translation>
     </message>
     <message>
         <source>Set validity of %1 in %2 to %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Задать достоверность %1 в группе %2: %3</translation>
     </message>
     <message>
         <source>Remove %1 from %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Убрать %1 из группы %2</translation>
     </message>
     <message>
         <source>%1 is not in group %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 не входит в группу %2</translation>
     </message>
     <message>
         <source>Rule</source>
-        <translation type="unfinished"></translation>
+        <translation>Правило</translation>
     </message>
     <message>
         <source>rule</source>
-        <translation type="unfinished"></translation>
+        <translation>правило</translation>
     </message>
     <message>
         <source>rule &apos;%1&apos; has unknown type %2 (expected Логика, Действие or Событие)</source>
-        <translation type="unfinished"></translation>
+        <translation>у правила «%1» неизвестный тип %2 (ожидается Логика, Действие или Событие)</translation>
     </message>
     <message>
         <source>the threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>порог</translation>
     </message>
     <message>
         <source>the probability</source>
-        <translation type="unfinished"></translation>
+        <translation>вероятность</translation>
     </message>
     <message>
         <source>parameter %1 of rule &apos;%2&apos; names no term (ID %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>параметр %1 правила «%2» ссылается на несуществующий терм (ID %3)</translation>
     </message>
     <message>
         <source>rule &apos;%1&apos; declares parameter %2 twice</source>
-        <translation type="unfinished"></translation>
+        <translation>правило «%1» объявляет параметр %2 дважды</translation>
     </message>
     <message>
         <source>rule &apos;%1&apos; names no predicate (ID %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>правило «%1» ссылается на несуществующий предикат (ID %2)</translation>
     </message>
     <message>
         <source>rule &apos;%1&apos;: %2 takes %3 terms, not %4</source>
-        <translation type="unfinished"></translation>
+        <translation>правило «%1»: слотов у %2: %3, а термов задано: %4</translation>
     </message>
     <message>
         <source>rule &apos;%1&apos;: %2 names no term (ID %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>правило «%1»: %2 ссылается на несуществующий терм (ID %3)</translation>
     </message>
     <message>
         <source>rule &apos;%1&apos;: a variable of %2 has no name</source>
-        <translation type="unfinished"></translation>
+        <translation>правило «%1»: у переменной в %2 нет имени</translation>
     </message>
     <message>
         <source>a rule named &apos;%1&apos; already exists (ID %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>правило с именем «%1» уже есть (ID %2)</translation>
     </message>
     <message>
         <source>Create rule %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Создать правило %1</translation>
     </message>
     <message>
         <source>no rule with ID %1</source>
-        <translation type="unfinished"></translation>
+        <translation>нет правила с ID %1</translation>
     </message>
     <message>
         <source>Change rule %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Изменить правило %1</translation>
     </message>
     <message>
         <source>rule %1 is a step of script %2; remove that step first</source>
-        <translation type="unfinished"></translation>
+        <translation>правило %1 — шаг сценария %2; сначала удалите этот шаг</translation>
     </message>
     <message>
         <source>Script</source>
-        <translation type="unfinished"></translation>
+        <translation>Сценарий</translation>
     </message>
     <message>
         <source>script</source>
-        <translation type="unfinished"></translation>
+        <translation>сценарий</translation>
     </message>
     <message>
         <source>script &apos;%1&apos;, step %2: no prop with ID %3</source>
-        <translation type="unfinished"></translation>
+        <translation>сценарий «%1», шаг %2: нет высказывания с ID %3</translation>
     </message>
     <message>
         <source>script &apos;%1&apos;, step %2: %3 is listed twice</source>
-        <translation type="unfinished"></translation>
+        <translation>сценарий «%1», шаг %2: высказывание %3 указано дважды</translation>
     </message>
     <message>
         <source>script &apos;%1&apos;, step %2: no script with ID %3</source>
-        <translation type="unfinished"></translation>
+        <translation>сценарий «%1», шаг %2: нет сценария с ID %3</translation>
     </message>
     <message>
         <source>script &apos;%1&apos;, step %2: no rule with ID %3</source>
-        <translation type="unfinished"></translation>
+        <translation>сценарий «%1», шаг %2: нет правила с ID %3</translation>
     </message>
     <message>
         <source>script &apos;%1&apos;, step %2: no term with ID %3</source>
-        <translation type="unfinished"></translation>
+        <translation>сценарий «%1», шаг %2: нет терма с ID %3</translation>
     </message>
     <message>
         <source>a script named &apos;%1&apos; already exists (ID %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>сценарий с именем «%1» уже есть (ID %2)</translation>
     </message>
     <message>
         <source>Create script %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Создать сценарий %1</translation>
     </message>
     <message>
         <source>no script with ID %1</source>
-        <translation type="unfinished"></translation>
+        <translation>нет сценария с ID %1</translation>
     </message>
     <message>
         <source>Change script %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Изменить сценарий %1</translation>
     </message>
     <message>
         <source>script %1 is a step of script %2; remove that step first</source>
-        <translation type="unfinished"></translation>
+        <translation>сценарий %1 — шаг сценария %2; сначала удалите этот шаг</translation>
     </message>
     <message>
         <source>Task</source>
-        <translation type="unfinished">Задача</translation>
+        <translation>Задача</translation>
     </message>
     <message>
         <source>task</source>
-        <translation type="unfinished"></translation>
+        <translation>задача</translation>
     </message>
     <message>
         <source>task &apos;%1&apos;: no group with ID %2</source>
-        <translation type="unfinished"></translation>
+        <translation>задача «%1»: нет группы с ID %2</translation>
     </message>
     <message>
         <source>task &apos;%1&apos;: no prop with ID %2</source>
-        <translation type="unfinished"></translation>
+        <translation>задача «%1»: нет высказывания с ID %2</translation>
     </message>
     <message>
         <source>the minimum validity</source>
-        <translation type="unfinished"></translation>
+        <translation>минимальная достоверность</translation>
     </message>
     <message>
         <source>the minimum success rate</source>
-        <translation type="unfinished"></translation>
+        <translation>минимальная доля успехов</translation>
     </message>
     <message>
         <source>task &apos;%1&apos;: at most %2 steps (expected 0 or more)</source>
-        <translation type="unfinished"></translation>
+        <translation>задача «%1»: предел числа шагов %2 (ожидается 0 или больше)</translation>
     </message>
     <message>
         <source>task &apos;%1&apos;: %2 runs (expected 1 or more)</source>
-        <translation type="unfinished"></translation>
+        <translation>задача «%1»: число прогонов %2 (ожидается 1 или больше)</translation>
     </message>
     <message>
         <source>a task named &apos;%1&apos; already exists (ID %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>задача с именем «%1» уже есть (ID %2)</translation>
     </message>
     <message>
         <source>Create task %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Создать задачу %1</translation>
     </message>
     <message>
         <source>no task with ID %1</source>
-        <translation type="unfinished"></translation>
+        <translation>нет задачи с ID %1</translation>
     </message>
     <message>
         <source>Change task %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Изменить задачу %1</translation>
     </message>
     <message>
         <source>%1: the model is open read-only</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: модель открыта только для чтения</translation>
     </message>
     <message>
         <source>%1: a database in the paper&apos;s schema from another tool; save it as a Sema model before editing</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: база данных в схеме статьи, созданная другой программой; перед редактированием сохраните её как модель Sema</translation>
     </message>
     <message>
         <source>%1: cannot read table %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: не удаётся прочитать таблицу %2</translation>
     </message>
     <message>
         <source>%1 name is empty (expected a name such as Шкаф-Платяной)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: пустое имя (нужно имя вида Шкаф-Платяной)</translation>
     </message>
     <message>
         <source>%1 name &apos;%2&apos; contains a line break</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: имя «%2» содержит перевод строки</translation>
     </message>
     <message>
         <source>Term</source>
-        <translation type="unfinished">Терм</translation>
+        <translation>Терм</translation>
     </message>
     <message>
         <source>a term named &apos;%1&apos; already exists (ID %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>терм с именем «%1» уже есть (ID %2)</translation>
     </message>
     <message>
         <source>Create term %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Создать терм %1</translation>
     </message>
     <message>
         <source>no term with ID %1</source>
-        <translation type="unfinished"></translation>
+        <translation>нет терма с ID %1</translation>
     </message>
     <message>
         <source>Rename term %1 to %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Переименовать терм %1 в %2</translation>
     </message>
     <message>
         <source>Describe term %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Изменить описание терма %1</translation>
     </message>
     <message>
         <source>predicate %1 (slot %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>предикат %1 (слот %2)</translation>
     </message>
     <message>
         <source>rule %1</source>
-        <translation type="unfinished"></translation>
+        <translation>правило %1</translation>
     </message>
     <message>
         <source>script %1</source>
-        <translation type="unfinished"></translation>
+        <translation>сценарий %1</translation>
     </message>
     <message>
         <source>script %1 (step %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>сценарий %1 (шаг %2)</translation>
     </message>
     <message>
         <source>task %1</source>
-        <translation type="unfinished"></translation>
+        <translation>задача %1</translation>
     </message>
     <message numerus="yes">
         <source> and %n more</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform> и ещё %n</numerusform>
+            <numerusform> и ещё %n</numerusform>
+            <numerusform> и ещё %n</numerusform>
         </translation>
     </message>
     <message>
         <source>&apos;%1&apos; is the root of the classification and cannot be deleted</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» — корень классификации, его нельзя удалить</translation>
     </message>
     <message>
         <source>Delete term %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Удалить терм %1</translation>
     </message>
     <message>
         <source>term &apos;%1&apos; is used by %2; remove those uses first</source>
-        <translation type="unfinished"></translation>
+        <translation>терм «%1» используется: %2; сначала уберите эти использования</translation>
     </message>
     <message>
         <source>term &apos;%1&apos; appears in %2, used by %3; remove those uses first</source>
-        <translation type="unfinished"></translation>
+        <translation>терм «%1» входит в %2, а это высказывание используется: %3; сначала уберите эти использования</translation>
     </message>
     <message>
         <source>no deleted term with ID %1</source>
-        <translation type="unfinished"></translation>
+        <translation>нет удалённого терма с ID %1</translation>
     </message>
     <message>
         <source>Restore term %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Восстановить терм %1</translation>
     </message>
     <message>
         <source>a term named &apos;%1&apos; already exists (ID %2); rename it first</source>
-        <translation type="unfinished"></translation>
+        <translation>терм с именем «%1» уже есть (ID %2); сначала переименуйте его</translation>
     </message>
     <message>
         <source>the model has no classification predicate (such as ЭТО)</source>
-        <translation type="unfinished"></translation>
+        <translation>в модели нет предиката классификации (такого как ЭТО)</translation>
     </message>
     <message>
         <source>Add superclass %1 → %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Добавить надкласс: %1 → %2</translation>
     </message>
     <message>
         <source>no such terms: %1, %2</source>
-        <translation type="unfinished"></translation>
+        <translation>нет таких термов: %1, %2</translation>
     </message>
     <message>
         <source>Remove superclass %1 → %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Убрать надкласс: %1 → %2</translation>
     </message>
     <message>
         <source>%1 is used by %2; remove those uses first</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 используется: %2; сначала уберите эти использования</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a direct superclass of &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» не является прямым надклассом «%2»</translation>
     </message>
     <message>
         <source>&apos;%1&apos; это &apos;%2&apos; would make a classification cycle: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>«%1» это «%2» создаст цикл классификации: %3</translation>
     </message>
     <message>
         <source>classification cycle: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>цикл классификации: %1</translation>
     </message>
     <message>
         <source>script &apos;%1&apos;, step %2: %3 is not an Action rule</source>
-        <translation type="unfinished"></translation>
+        <translation>сценарий «%1», шаг %2: %3 — не правило типа Действие</translation>
     </message>
     <message>
         <source>script &apos;%1&apos;, step %2: %3 takes %4 terms, not %5</source>
-        <translation type="unfinished"></translation>
+        <translation>сценарий «%1», шаг %2: параметров у %3: %4, а термов задано: %5</translation>
     </message>
     <message>
         <source>term</source>
-        <translation type="unfinished"></translation>
+        <translation>терм</translation>
     </message>
 </context>
 <context>

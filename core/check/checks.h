@@ -8,7 +8,7 @@
 namespace sema::check::detail {
 
 // A record by ID without a copy; an empty one when there is none.
-template<class T> const T &get(const QHash<Id, T> &hash, Id id)
+template<class Key, class T> const T &get(const QHash<Key, T> &hash, const Key &id)
 {
     static const T none{};
     auto it = hash.constFind(id);

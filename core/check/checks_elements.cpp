@@ -92,13 +92,14 @@ void checkProp(const Mirror &m, Id id, Sink &out)
                 out.add(CheckId::PropSlotType, {Part::Slot, i + 1},
                         {number(i + 1), ref(Arg::Term, v.terms[i]), ref(Arg::Term, slots[i])});
     }
-    QList<Id> same = m.propsByKey.value(PropKey{v.predicateId, v.terms});
-    if (same.size() > 1) {
+    const auto &key = get(m.propsByKey, PropKey{v.predicateId, v.terms});
+    if (key.size() > 1) {
+        QList<Id> same(key.begin(), key.end());
         same.removeAll(id);
         std::sort(same.begin(), same.end());
         out.add(CheckId::PropDuplicate, {Part::Whole}, {list(Arg::Ids, same)});
     }
-    const QList<MemberRow> &rows = get(m.memberships, id);
+    const MemberRows &rows = get(m.memberships, id);
     const bool grouped = std::any_of(rows.begin(), rows.end(), [&](const MemberRow &r) {
         return r.live && m.isLiveGroup(r.groupId);
     });

@@ -73,21 +73,21 @@ bool isDeleted(const RowView &row, const Columns &c)
     return c.deleted >= 0 && row.integer(c.deleted) != 0;
 }
 
-template<class Row> void insertOrRemove(QList<Row> &list, const Row &row, bool insert)
+template<class List, class Row> void insertOrRemove(List &list, const Row &row, bool insert)
 {
     if (insert)
         list.append(row);
     else if (qsizetype i = list.indexOf(row); i >= 0)
-        list.removeAt(i);
+        list.erase(list.begin() + i);
 }
 
-void removeOne(QList<Id> &list, Id id)
+template<class List> void removeOne(List &list, Id id)
 {
     if (qsizetype i = list.indexOf(id); i >= 0)
-        list.removeAt(i);
+        list.erase(list.begin() + i);
 }
 
-template<class Key> void unindex(QHash<Key, QList<Id>> &index, const Key &key, Id id)
+template<class Key, class List> void unindex(QHash<Key, List> &index, const Key &key, Id id)
 {
     auto it = index.find(key);
     if (it == index.end())
@@ -104,7 +104,7 @@ std::optional<qint64> optionalInt(const RowView &row, int column)
     return row.integer(column);
 }
 
-PropView viewOf(const QList<PropRow> &rows)
+PropView viewOf(const PropRows &rows)
 {
     QVarLengthArray<const PropRow *, 8> live;
     for (const PropRow &r : rows)
@@ -207,14 +207,14 @@ Result<Mirror> Mirror::read(const Database &db)
             ancestors << termTypeRows[k].second;
     }
     // A Sema file yields Props in key order; a paper file in any.
-    std::stable_sort(propRows.begin(), propRows.end(),
-                     [](const auto &a, const auto &b) { return a.first < b.first; });
+    auto byId = [](const auto &a, const auto &b) { return a.first < b.first; };
+    if (!std::is_sorted(propRows.begin(), propRows.end(), byId))
+        std::stable_sort(propRows.begin(), propRows.end(), byId);
     m.props.reserve(qsizetype(propRows.size() / 2 + 1));
     for (size_t i = 0, j = 0; i < propRows.size(); i = j) {
         while (j < propRows.size() && propRows[j].first == propRows[i].first)
             ++j;
-        QList<PropRow> &rows = m.props[propRows[i].first].rows;
-        rows.reserve(qsizetype(j - i));
+        PropRows &rows = m.props[propRows[i].first].rows;
         for (size_t k = i; k < j; ++k)
             rows << propRows[k].second;
     }

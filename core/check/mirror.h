@@ -8,6 +8,7 @@
 #include <QList>
 #include <QSet>
 #include <QString>
+#include <QVarLengthArray>
 
 #include <optional>
 #include <unordered_map>
@@ -66,9 +67,12 @@ struct PropView
     friend bool operator==(const PropView &, const PropView &) = default;
 };
 
+// Most props have two or three rows, most props one membership: kept inline.
+using PropRows = QVarLengthArray<PropRow, 3>;
+
 struct PropRec
 {
-    QList<PropRow> rows;
+    PropRows rows;
     PropView view; // derived from rows
 };
 
@@ -80,6 +84,8 @@ struct MemberRow
     bool live = true;
     friend bool operator==(const MemberRow &, const MemberRow &) = default;
 };
+
+using MemberRows = QVarLengthArray<MemberRow, 1>;
 
 struct GroupRec
 {
@@ -242,10 +248,10 @@ public:
 
     // --- indexes over live rows ---
     QHash<QString, QList<Id>> termsByName, predicatesByName, rulesByName, scriptsByName;
-    QHash<PropKey, QList<Id>> propsByKey;
+    QHash<PropKey, QVarLengthArray<Id, 1>> propsByKey;
     QHash<Id, QList<Id>> propsByTerm;      // each live prop once per distinct term in it
     QHash<Id, QList<Id>> propsByPredicate; // live props
-    QHash<Id, QList<MemberRow>> memberships; // PropGroups by prop
+    QHash<Id, MemberRows> memberships; // PropGroups by prop
     QHash<Id, int> namedBy; // prop -> how many conditions and goals of live scripts and tasks name it
     QSet<Id> classificationPredicates;     // live predicates of type Классификация
     QHash<Id, QList<Id>> parents, children; // classification edges of live props

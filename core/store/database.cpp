@@ -32,6 +32,10 @@ sqlite3 *nativeHandle(const QSqlDatabase &db)
     return nullptr;
 }
 
+// A bulk load or a full read of a large model touches 1M-row B-trees; SQLite's
+// 2 MB default cache makes that disk-bound. Memory is only taken when used.
+const char *const CacheSizePragma = "PRAGMA cache_size = -262144";
+
 Error sqlError(const QString &path, const QSqlError &e)
 {
     QString text = e.databaseText().isEmpty() ? e.text() : e.databaseText();
@@ -83,9 +87,7 @@ Status Database::configure()
         sqlite3_db_config(h, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr);
         sqlite3_db_config(h, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr);
     }
-    // A bulk load or a full read of a large model touches 1M-row B-trees; SQLite's
-    // 2 MB default cache makes that disk-bound. Memory is only taken when used.
-    if (Status s = exec(QStringLiteral("PRAGMA cache_size = -262144")); !s)
+    if (Status s = exec(QString::fromLatin1(CacheSizePragma)); !s)
         return s;
     return exec(QStringLiteral("PRAGMA foreign_keys = OFF"));
 }
@@ -446,6 +448,9 @@ Status Database::scanTable(const QString &table,
     const QByteArray text =
         QStringLiteral("SELECT %1 FROM \"%2\"").arg(select.join(QLatin1Char(',')), table).toUtf8();
     sqlite3_stmt *stmt = nullptr;
+    // A scan reads each page once: the large cache of configure() would only copy
+    // every page of the table into memory (100+ MB for a large model).
+    sqlite3_exec(h, "PRAGMA cache_size = -2048", nullptr, nullptr, nullptr);
     if (sqlite3_prepare_v2(h, text.constData(), int(text.size()), &stmt, nullptr) != SQLITE_OK)
         return Error{QStringLiteral("%1: cannot read %2: %3")
                          .arg(m_path, table, QString::fromUtf8(sqlite3_errmsg(h)))};
@@ -454,6 +459,7 @@ Status Database::scanTable(const QString &table,
     while ((rc = sqlite3_step(stmt)) == SQLITE_ROW)
         row(view);
     sqlite3_finalize(stmt);
+    sqlite3_exec(h, CacheSizePragma, nullptr, nullptr, nullptr);
     if (rc != SQLITE_DONE)
         return Error{QStringLiteral("%1: cannot read %2: %3")
                          .arg(m_path, table, QString::fromUtf8(sqlite3_errmsg(h)))};
