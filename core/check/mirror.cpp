@@ -490,8 +490,8 @@ void Mirror::addVolume(Id term, quint64 item, int delta, Touched *touched)
 {
     Volume &v = m_volume[term];
     if (!m_bulk && v.size > 0) {
-        touched->volumePeers += QSet<Id>(m_termsByVolume.value(v.key()).cbegin(),
-                                         m_termsByVolume.value(v.key()).cend());
+        for (Id peer : m_termsByVolume.value(v.key()))
+            touched->volumePeers.insert(peer);
         unindex(m_termsByVolume, v.key(), term);
     }
     if (!m_bulk)
@@ -525,13 +525,17 @@ void Mirror::indexProp(Id id, bool add, Touched *touched)
         if (!distinct.contains(t))
             distinct.append(t);
     const bool edge = v.terms.size() == 2 && classificationPredicates.contains(v.predicateId);
+    auto peers = [&] {
+        if (auto it = propsByKey.constFind(key); it != propsByKey.cend())
+            for (Id peer : *it)
+                touched->propPeers.insert(peer);
+    };
     if (!m_bulk && !add)
-        touched->propPeers += QSet<Id>(propsByKey.value(key).cbegin(), propsByKey.value(key).cend());
+        peers();
     if (add) {
         propsByKey[key].append(id);
         if (!m_bulk)
-            touched->propPeers +=
-                QSet<Id>(propsByKey.value(key).cbegin(), propsByKey.value(key).cend());
+            peers();
         propsByPredicate[v.predicateId].append(id);
         for (Id t : distinct)
             propsByTerm[t].append(id);

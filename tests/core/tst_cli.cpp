@@ -357,6 +357,11 @@ void TestCli::checkReportsAndGatesTheExport()
     QVERIFY2(out.startsWith(QStringLiteral("warning rule.never-applicable Rules ")), qPrintable(out));
     QVERIFY2(out.endsWith(QStringLiteral(": 0 error(s), 1 warning(s)\n")), qPrintable(out));
     QVERIFY(err.isEmpty());
+    QCOMPARE(test::runCli({QStringLiteral("check"), db, QStringLiteral("--lang"), QStringLiteral("ru")},
+                          &out),
+             0);
+    QVERIFY2(out.contains(QString::fromUtf8("никогда не выполнится")), qPrintable(out));
+    QVERIFY2(out.endsWith(QString::fromUtf8(": 0 ошибок, 1 предупреждение\n")), qPrintable(out));
 
     // A stale TermTypes is an error the export repairs: it does not block it.
     rawSql(db, "DELETE FROM TermTypes WHERE (TermTypeID, TermID) IN (SELECT TermTypeID, TermID "
