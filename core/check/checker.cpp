@@ -7,6 +7,7 @@
 #include <QVarLengthArray>
 
 #include <algorithm>
+#include <thread>
 
 namespace sema::check {
 
@@ -82,25 +83,30 @@ QSet<ElementRef> everyOwner(const Mirror &m)
 
 } // namespace
 
+// Every element checked once. The checks only read the mirror, so after the
+// ancestors are memoised (the one thing a check would write) the props are
+// checked on a second thread while this one checks everything else.
 void Checker::checkAll()
 {
-    m_byOwner.clear();
-    auto checkEach = [&](Kind kind, const auto &hash) {
-        for (auto it = hash.cbegin(); it != hash.cend(); ++it) {
-            const ElementRef e{kind, it.key()};
-            if (QList<Diagnostic> d = checkOne(e); !d.isEmpty())
-                m_byOwner.insert(e, std::move(d));
-        }
-    };
     const Mirror &m = m_mirror;
-    checkEach(Kind::Model, QHash<Id, int>{{0, 0}});
-    checkEach(Kind::Term, m.terms);
+    QElapsedTimer timer;
+    timer.start();
+    m.memoiseAncestors();
+    using Found = QList<std::pair<ElementRef, QList<Diagnostic>>>;
+    auto checkEach = [this](Found &found, Kind kind, const auto &hash) {
+        for (auto it = hash.cbegin(); it != hash.cend(); ++it)
+            if (QList<Diagnostic> d = checkOne({kind, it.key()}); !d.isEmpty())
+                found.append({{kind, it.key()}, std::move(d)});
+    };
+    Found props, rest;
+    std::thread propThread([&] { checkEach(props, Kind::Prop, m.props); });
+    checkEach(rest, Kind::Model, QHash<Id, int>{{0, 0}});
+    checkEach(rest, Kind::Term, m.terms);
     for (auto it = m.termTypes.cbegin(); it != m.termTypes.cend(); ++it)
         if (!m.terms.contains(it.key()))
             if (QList<Diagnostic> d = checkOne({Kind::Term, it.key()}); !d.isEmpty())
-                m_byOwner.insert({Kind::Term, it.key()}, std::move(d));
-    checkEach(Kind::Predicate, m.predicates);
-    checkEach(Kind::Prop, m.props);
+                rest.append({{Kind::Term, it.key()}, std::move(d)});
+    checkEach(rest, Kind::Predicate, m.predicates);
     for (auto it = m.memberships.cbegin(); it != m.memberships.cend(); ++it) {
         QVarLengthArray<Id, 8> seen;
         for (const MemberRow &r : *it) {
@@ -109,12 +115,20 @@ void Checker::checkAll()
             seen.append(r.groupId);
             const ElementRef e{Kind::Group, r.groupId, it.key()};
             if (QList<Diagnostic> d = checkOne(e); !d.isEmpty())
-                m_byOwner.insert(e, std::move(d));
+                rest.append({e, std::move(d)});
         }
     }
-    checkEach(Kind::Rule, m.rules);
-    checkEach(Kind::Script, m.scripts);
-    checkEach(Kind::Task, m.tasks);
+    checkEach(rest, Kind::Rule, m.rules);
+    checkEach(rest, Kind::Script, m.scripts);
+    checkEach(rest, Kind::Task, m.tasks);
+    propThread.join();
+    m_byOwner.clear();
+    m_byOwner.reserve(props.size() + rest.size());
+    for (Found *found : {&props, &rest})
+        for (auto &[e, d] : *found)
+            m_byOwner.insert(e, std::move(d));
+    if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
+        qInfo("check: all checks %lld ms", timer.elapsed());
 }
 
 // Every element whose diagnostics the touched rows can change (docs/checks.md

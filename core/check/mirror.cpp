@@ -218,6 +218,8 @@ Result<Mirror> Mirror::read(const Database &db)
         for (size_t k = i; k < j; ++k)
             rows << propRows[k].second;
     }
+    if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
+        qInfo("check: rows to records %lld ms", timer.elapsed());
     // A paper file has no Groups table: every group it names exists and is live.
     if (!db.hasTable(QStringLiteral("Groups")))
         for (GroupRec &g : m.groups)
@@ -417,8 +419,11 @@ const PropView *Mirror::propView(Id id) const
 // that found it collects by a plain walk instead, which a cycle cannot fool.
 const QList<Id> &Mirror::ancestors(Id term) const
 {
+    static const QList<Id> none;
     if (auto it = m_ancestors.find(term); it != m_ancestors.end())
         return it->second;
+    if (!parents.contains(term))
+        return none; // not memoised: a term with no superclass costs nothing to ask about
     const QList<Id> direct = parents.value(term);
     QList<Id> all;
     bool cycle = false;
@@ -447,6 +452,12 @@ const QList<Id> &Mirror::ancestors(Id term) const
     std::sort(all.begin(), all.end());
     all.erase(std::unique(all.begin(), all.end()), all.end());
     return m_ancestors.emplace(term, std::move(all)).first->second;
+}
+
+void Mirror::memoiseAncestors() const
+{
+    for (auto it = parents.cbegin(); it != parents.cend(); ++it)
+        ancestors(it.key());
 }
 
 bool Mirror::fits(Id term, Id type) const

@@ -266,6 +266,9 @@ public:
     // The term's ancestors by the classification props (not TermTypes), sorted;
     // cached until an update changes the classification above the term.
     const QList<Id> &ancestors(Id term) const;
+    // Memoises the ancestors of every term, after which ancestors() never
+    // writes and the mirror may be read from several threads.
+    void memoiseAncestors() const;
     // t fits T: t = T or T is an ancestor of t.
     bool fits(Id term, Id type) const;
     bool isTypeTerm(Id term) const { return !children.value(term).isEmpty(); }
