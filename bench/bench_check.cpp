@@ -51,6 +51,8 @@ int main(int argc, char **argv)
                  QStringLiteral("3")});
     p.addOption({QStringLiteral("edits"), QStringLiteral("Edits of each kind."),
                  QStringLiteral("N"), QStringLiteral("100")});
+    p.addOption({QStringLiteral("only"), QStringLiteral("Only the edits whose kind contains TEXT."),
+                 QStringLiteral("TEXT")});
     p.addOption({QStringLiteral("seed"), QStringLiteral("Seed of the edits."), QStringLiteral("N"),
                  QStringLiteral("1")});
     p.process(app);
@@ -124,6 +126,8 @@ int main(int argc, char **argv)
         {"create a term", [&](int i) { return model.createTerm(L("Новый-терм-%1").arg(i)); }},
     };
     for (const Kind &k : kinds) {
+        if (!QString::fromUtf8(k.name).contains(p.value(QStringLiteral("only"))))
+            continue;
         QList<double> times, undos;
         for (int i = 0; i < edits; ++i) {
             Result<Edit> e = k.edit(i);

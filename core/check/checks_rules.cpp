@@ -7,43 +7,7 @@ namespace sema::check::detail {
 
 namespace {
 
-struct Stmt
-{
-    qint64 section = 0, no = 0;
-    Id predicateId = 0;
-    QList<const StatementRow *> args; // in TermNo order
-};
-
-// The rule's live statements, by section and PredicateNo.
-QList<Stmt> statementsOf(const RuleRec &r)
-{
-    std::map<std::pair<qint64, qint64>, Stmt> byKey;
-    for (const StatementRow &s : r.statements) {
-        if (!s.live)
-            continue;
-        Stmt &st = byKey[{s.section, s.predicateNo}];
-        st.section = s.section;
-        st.no = s.predicateNo;
-        st.predicateId = s.predicateId;
-        st.args << &s;
-    }
-    QList<Stmt> out;
-    for (auto &[key, st] : byKey) {
-        std::sort(st.args.begin(), st.args.end(),
-                  [](auto *a, auto *b) { return a->termNo < b->termNo; });
-        out << st;
-    }
-    return out;
-}
-
-QHash<QString, Id> paramTypes(const RuleRec &r)
-{
-    QHash<QString, Id> types;
-    for (const VarRow &v : r.vars)
-        if (v.live && !v.name.isEmpty())
-            types.insert(v.name, v.termId);
-    return types;
-}
+using Stmt = RuleStatement;
 
 // Can the statement's slot i hold the term t, as far as the rule's own typing says?
 bool argAccepts(const Mirror &m, const StatementRow &arg, const QHash<QString, Id> &types, Id t)
@@ -66,7 +30,7 @@ bool satisfiable(const Mirror &m, Id ruleId, const Stmt &st, const QHash<QString
         bool fits = true;
         QHash<QString, Id> bound;
         for (qsizetype i = 0; fits && i < v.terms.size(); ++i) {
-            const StatementRow &a = *st.args[i];
+            const StatementRow &a = st.args[i];
             fits = argAccepts(m, a, types, v.terms[i]);
             if (fits && a.isVar) {
                 auto it = bound.constFind(a.varName);
@@ -83,14 +47,14 @@ bool satisfiable(const Mirror &m, Id ruleId, const Stmt &st, const QHash<QString
     for (auto it = m.rules.cbegin(); it != m.rules.cend(); ++it) {
         if (it.key() == ruleId || !it->present || !it->live)
             continue;
-        const QHash<QString, Id> otherTypes = paramTypes(*it);
-        for (const Stmt &effect : statementsOf(*it)) {
+        const QHash<QString, Id> &otherTypes = it->types;
+        for (const Stmt &effect : it->grouped) {
             if (effect.section != int(Section::EffectAdd) || effect.predicateId != st.predicateId ||
                 effect.args.size() != st.args.size())
                 continue;
             bool meets = true;
             for (qsizetype i = 0; meets && i < st.args.size(); ++i) {
-                const StatementRow &a = *st.args[i], &b = *effect.args[i];
+                const StatementRow &a = st.args[i], &b = effect.args[i];
                 if (!a.isVar && !b.isVar)
                     meets = a.termId == b.termId;
                 else if (!b.isVar)
@@ -151,32 +115,32 @@ void checkRule(const Mirror &m, Id id, Sink &out)
         if (byName[name].size() > 1)
             out.add(CheckId::RuleDuplicateVar, {Part::Param, byName[name].first()},
                     {text(name), list(Arg::Ids, byName[name])});
-    const QHash<QString, Id> types = paramTypes(r);
+    const QHash<QString, Id> &types = r.types;
 
     QSet<QString> used;
-    const QList<Stmt> statements = statementsOf(r);
+    const QList<Stmt> &statements = r.grouped;
     for (const Stmt &st : statements) {
         const Field where{Part::Statement, st.section, st.no};
         QList<qint64> argNumbers;
-        for (const StatementRow *a : st.args)
-            argNumbers << a->termNo;
+        for (const StatementRow &arg : st.args)
+            argNumbers << arg.termNo;
         QSet<QString> reported;
-        for (const StatementRow *a : st.args) {
-            if (!a->isVar) {
-                if (!m.isLiveTerm(a->termId))
-                    out.add(CheckId::RuleMissingTerm, where, {ref(Arg::Term, a->termId)});
+        for (const StatementRow &arg : st.args) {
+            if (!arg.isVar) {
+                if (!m.isLiveTerm(arg.termId))
+                    out.add(CheckId::RuleMissingTerm, where, {ref(Arg::Term, arg.termId)});
                 continue;
             }
-            used.insert(a->varName);
-            if (!types.contains(a->varName) && !reported.contains(a->varName)) {
-                reported.insert(a->varName);
+            used.insert(arg.varName);
+            if (!types.contains(arg.varName) && !reported.contains(arg.varName)) {
+                reported.insert(arg.varName);
                 out.add(st.section == int(Section::Precondition) ? CheckId::RuleUndeclaredVar
                                                                  : CheckId::RuleEffectVarNotParam,
-                        where, {text(a->varName)});
-            } else if (types.contains(a->varName) && a->termId != types[a->varName]) {
+                        where, {text(arg.varName)});
+            } else if (types.contains(arg.varName) && arg.termId != types[arg.varName]) {
                 out.add(CheckId::RuleVarTypeMismatch, where,
-                        {text(a->varName), ref(Arg::Term, a->termId),
-                         ref(Arg::Term, types[a->varName])});
+                        {text(arg.varName), ref(Arg::Term, arg.termId),
+                         ref(Arg::Term, types[arg.varName])});
             }
         }
         if (!m.isLivePredicate(st.predicateId)) {
@@ -191,7 +155,7 @@ void checkRule(const Mirror &m, Id id, Sink &out)
             continue;
         }
         for (qsizetype i = 0; i < slots.size(); ++i) {
-            const StatementRow &a = *st.args[i];
+            const StatementRow &a = st.args[i];
             if (!m.isLiveTerm(slots[i]))
                 continue;
             if (!a.isVar) {

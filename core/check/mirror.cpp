@@ -8,6 +8,7 @@
 #include <QVarLengthArray>
 
 #include <algorithm>
+#include <map>
 
 namespace sema::check {
 
@@ -599,6 +600,31 @@ void Mirror::indexPredicate(Id id, bool add, Touched *touched)
     }
 }
 
+void Mirror::deriveRule(Id id)
+{
+    RuleRec &r = rules[id];
+    std::map<std::pair<qint64, qint64>, RuleStatement> byKey;
+    for (const StatementRow &row : r.statements) {
+        if (!row.live)
+            continue;
+        RuleStatement &st = byKey[{row.section, row.predicateNo}];
+        st.section = row.section;
+        st.no = row.predicateNo;
+        st.predicateId = row.predicateId;
+        st.args << row;
+    }
+    r.grouped.clear();
+    for (auto &[key, st] : byKey) {
+        std::stable_sort(st.args.begin(), st.args.end(),
+                         [](const auto &a, const auto &b) { return a.termNo < b.termNo; });
+        r.grouped << st;
+    }
+    r.types.clear();
+    for (const VarRow &v : r.vars)
+        if (v.live && !v.name.isEmpty())
+            r.types.insert(v.name, v.termId);
+}
+
 // Adds (add) or removes the index entries of the touched elements.
 void Mirror::index(Touched *t, bool add)
 {
@@ -617,6 +643,9 @@ void Mirror::index(Touched *t, bool add)
         }
     };
     names(terms, termsByName, t->terms, &t->termNames);
+    if (add)
+        for (Id id : t->rules)
+            deriveRule(id);
     names(rules, rulesByName, t->rules, nullptr);
     names(scripts, scriptsByName, t->scripts, nullptr);
     for (Id id : t->predicates)

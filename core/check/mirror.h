@@ -114,6 +114,14 @@ struct StatementRow
     friend bool operator==(const StatementRow &, const StatementRow &) = default;
 };
 
+// A rule statement: its live rows (one per slot) in TermNo order.
+struct RuleStatement
+{
+    qint64 section = 0, no = 0; // section: RuleStatements.TypeID; no: PredicateNo
+    Id predicateId = 0;
+    QList<StatementRow> args;
+};
+
 struct RuleRec
 {
     bool present = false;
@@ -123,6 +131,10 @@ struct RuleRec
     bool live = false;
     QList<VarRow> vars;
     QList<StatementRow> statements;
+    // Derived from the rows: the statements by section and PredicateNo, and the
+    // parameters' types by variable name.
+    QList<RuleStatement> grouped;
+    QHash<QString, Id> types;
 };
 
 struct ActionRow
@@ -292,6 +304,7 @@ private:
     void index(Touched *touched, bool add);
     void indexProp(Id id, bool add, Touched *touched);
     void indexPredicate(Id id, bool add, Touched *touched);
+    void deriveRule(Id id);
     void addVolume(Id term, quint64 item, int delta, Touched *touched);
     void rebuildIndexes();
 
