@@ -60,11 +60,7 @@ void checkRuleStep(const Mirror &m, const ScriptRec &s, const ActionRow &a, Sink
         if (t.live && t.stepNo == a.stepNo)
             terms << &t;
     std::sort(terms.begin(), terms.end(), [](auto *x, auto *y) { return x->termNo < y->termNo; });
-    QList<const VarRow *> params;
-    for (const VarRow &v : rule->vars)
-        if (v.live)
-            params << &v;
-    std::sort(params.begin(), params.end(), [](auto *x, auto *y) { return x->no < y->no; });
+    const QList<const VarRow *> params = liveInOrder(rule->vars, &VarRow::no);
     if (terms.size() != params.size())
         out.add(CheckId::ScriptStepTermCount, where,
                 {number(a.stepNo), ref(Arg::Rule, a.id), number(terms.size()),
@@ -97,11 +93,7 @@ void checkScript(const Mirror &m, Id id, Sink &out)
                      {CheckId::ScriptEmptyName, CheckId::ScriptDuplicateName,
                       CheckId::ScriptDescTooLong},
                      out);
-    QList<const ActionRow *> steps;
-    for (const ActionRow &a : s.actions)
-        if (a.live)
-            steps << &a;
-    std::sort(steps.begin(), steps.end(), [](auto *a, auto *b) { return a->stepNo < b->stepNo; });
+    const QList<const ActionRow *> steps = liveInOrder(s.actions, &ActionRow::stepNo);
     QList<qint64> numbers;
     for (const ActionRow *a : steps)
         numbers << a->stepNo;

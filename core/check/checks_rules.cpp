@@ -85,11 +85,7 @@ void checkRule(const Mirror &m, Id id, Sink &out)
     if (!m.ruleTypes.contains(r.typeId))
         out.add(CheckId::RuleUnknownType, {Part::Type}, {number(r.typeId)});
 
-    QList<const VarRow *> vars;
-    for (const VarRow &v : r.vars)
-        if (v.live)
-            vars << &v;
-    std::sort(vars.begin(), vars.end(), [](auto *a, auto *b) { return a->no < b->no; });
+    const QList<const VarRow *> vars = liveInOrder(r.vars, &VarRow::no);
     QList<qint64> numbers;
     for (const VarRow *v : vars)
         numbers << v->no;

@@ -133,13 +133,8 @@ namespace {
 
 QList<Id> slotTermsOf(const QList<SlotRow> &slots)
 {
-    QList<const SlotRow *> live;
-    for (const SlotRow &s : slots)
-        if (s.live)
-            live << &s;
-    std::sort(live.begin(), live.end(), [](auto *a, auto *b) { return a->no < b->no; });
     QList<Id> out;
-    for (const SlotRow *s : live)
+    for (const SlotRow *s : liveInOrder(slots, &SlotRow::no))
         out << s->termId;
     return out;
 }

@@ -10,6 +10,7 @@
 #include <QString>
 #include <QVarLengthArray>
 
+#include <algorithm>
 #include <optional>
 #include <unordered_map>
 
@@ -199,6 +200,18 @@ struct TaskRec
     QList<TaskGroupRow> groups;
     QList<TaskGoalRow> goals;
 };
+
+// The live rows of a list, in the order of one of their number fields.
+template<class Row> QList<const Row *> liveInOrder(const QList<Row> &rows, qint64 Row::*no)
+{
+    QList<const Row *> live;
+    for (const Row &r : rows)
+        if (r.live)
+            live << &r;
+    std::stable_sort(live.begin(), live.end(),
+                     [no](const Row *a, const Row *b) { return a->*no < b->*no; });
+    return live;
+}
 
 struct PropKey
 {

@@ -104,26 +104,11 @@ void writePaperSchemaDatabase(const QString &path)
 {
     sqlite3 *h = nullptr;
     sqlite3_open(QFile::encodeName(path).constData(), &h);
+    char *error = nullptr;
+    const QByteArray schema = readBytes(sourcePath(QStringLiteral("tests/data/paper-schema.sql")));
+    if (sqlite3_exec(h, schema.constData(), nullptr, nullptr, &error) != SQLITE_OK)
+        qFatal("paper schema: %s", error);
     const char *sql = R"SQL(
-CREATE TABLE Terms (ID INTEGER, Name TEXT, "Desc" TEXT, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE TermTypes (TermTypeID INTEGER, TermID INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE PredicateTypes (ID INTEGER, Name TEXT);
-CREATE TABLE Predicates (ID INTEGER, Name TEXT, "Desc" TEXT, TypeID INTEGER, TermCount INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE PredicateTerms (PredicateID INTEGER, TermNo INTEGER, TermID INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE Props (ID INTEGER, PredicateID INTEGER, TermNo INTEGER, TermID INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE PropGroups (GroupID INTEGER, PropID INTEGER, PropValidity INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE RuleTypes (ID INTEGER, Name TEXT);
-CREATE TABLE Rules (ID INTEGER, Name TEXT, "Desc" TEXT, TypeID INTEGER, ParamCount INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE RuleVariables (RuleID INTEGER, VarNo INTEGER, VarTermID INTEGER, VarName TEXT, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE RuleStatementTypes (ID INTEGER, Name TEXT);
-CREATE TABLE RuleStatements (RuleID INTEGER, TypeID INTEGER, PredicateNo INTEGER, PredicateID INTEGER, TermNo INTEGER, VarOrTerm INTEGER, VarName TEXT, TermID INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE Scripts (ID INTEGER, Name TEXT, "Desc" TEXT, StepCount INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE ScriptActions (ScriptID INTEGER, StepNo INTEGER, RuleOrScript INTEGER, RuleOrScriptID INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE ScriptActionTerms (ScriptID INTEGER, StepNo INTEGER, TermNo INTEGER, TermID INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE ScriptConditions (ScriptID INTEGER, StepNo INTEGER, FactID INTEGER, Contr INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-INSERT INTO PredicateTypes VALUES (1,'Свойство'),(2,'Классификация'),(3,'Состояние'),(4,'Позиция'),(5,'Принадлежность');
-INSERT INTO RuleTypes VALUES (1,'Логика'),(2,'Действие'),(3,'Событие');
-INSERT INTO RuleStatementTypes VALUES (1,'Предусловие'),(2,'Эффект+'),(3,'Эффект-');
 INSERT INTO Terms VALUES (10,'Терм','',0,NULL,'robot'),(11,'Мебель','',0,NULL,'robot'),(12,'Шкаф','',0,NULL,'robot'),
   (13,'Шкаф-Платяной','Платяной шкаф',0,NULL,'robot'),(14,'Кабинет','',0,NULL,'robot'),(15,'Помещение','',0,NULL,'robot'),
   (16,'Старый-стул','',1,NULL,'robot');
@@ -140,7 +125,6 @@ INSERT INTO Rules VALUES (40,'Перенос','',2,2,0,NULL,NULL);
 INSERT INTO RuleVariables VALUES (40,1,11,'?x',0,NULL,NULL),(40,2,15,'?y',0,NULL,NULL);
 INSERT INTO RuleStatements VALUES (40,1,1,21,1,1,'?x',11,0,NULL,NULL),(40,1,1,21,2,1,'?y',15,0,NULL,NULL);
 )SQL";
-    char *error = nullptr;
     if (sqlite3_exec(h, sql, nullptr, nullptr, &error) != SQLITE_OK)
         qFatal("paper schema: %s", error);
     sqlite3_close(h);

@@ -130,7 +130,7 @@ QString exec(sqlite3 *h, const QString &sql)
     return text;
 }
 
-// base.sql, then the case's SQL, into a new file; an empty string when it worked.
+// The paper's schema, base.sql, then the case's SQL, into a new file; an empty string when it worked.
 QString buildModel(const QString &path, const QString &caseSql)
 {
     sqlite3 *h = nullptr;
@@ -138,8 +138,11 @@ QString buildModel(const QString &path, const QString &caseSql)
         sqlite3_close(h);
         return QStringLiteral("cannot create ") + path;
     }
-    QString failure = exec(h, test::readText(basePath()));
+    QString failure =
+        exec(h, test::readText(test::sourcePath(QStringLiteral("tests/data/paper-schema.sql"))));
     if (!failure.isEmpty())
+        failure.prepend(QStringLiteral("paper-schema.sql: "));
+    else if (failure = exec(h, test::readText(basePath())); !failure.isEmpty())
         failure.prepend(QStringLiteral("base.sql: "));
     else if (failure = exec(h, caseSql); !failure.isEmpty())
         failure.prepend(QStringLiteral("the case's SQL: "));

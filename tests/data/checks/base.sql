@@ -11,26 +11,7 @@
 -- Volumes (объем): every leaf has a prop besides its ЭТО that tells it apart
 -- (Стул-1 в Кухне, Стул-2 в Спальне, Открыта at two doors, Закрыта at one).
 
-CREATE TABLE Terms (ID INTEGER, Name TEXT, "Desc" TEXT, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE TermTypes (TermTypeID INTEGER, TermID INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE PredicateTypes (ID INTEGER, Name TEXT);
-CREATE TABLE Predicates (ID INTEGER, Name TEXT, "Desc" TEXT, TypeID INTEGER, TermCount INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE PredicateTerms (PredicateID INTEGER, TermNo INTEGER, TermID INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE Props (ID INTEGER, PredicateID INTEGER, TermNo INTEGER, TermID INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE PropGroups (GroupID INTEGER, PropID INTEGER, PropValidity INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE RuleTypes (ID INTEGER, Name TEXT);
-CREATE TABLE Rules (ID INTEGER, Name TEXT, "Desc" TEXT, TypeID INTEGER, ParamCount INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE RuleVariables (RuleID INTEGER, VarNo INTEGER, VarTermID INTEGER, VarName TEXT, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE RuleStatementTypes (ID INTEGER, Name TEXT);
-CREATE TABLE RuleStatements (RuleID INTEGER, TypeID INTEGER, PredicateNo INTEGER, PredicateID INTEGER, TermNo INTEGER, VarOrTerm INTEGER, VarName TEXT, TermID INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE Scripts (ID INTEGER, Name TEXT, "Desc" TEXT, StepCount INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE ScriptActions (ScriptID INTEGER, StepNo INTEGER, RuleOrScript INTEGER, RuleOrScriptID INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE ScriptActionTerms (ScriptID INTEGER, StepNo INTEGER, TermNo INTEGER, TermID INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-CREATE TABLE ScriptConditions (ScriptID INTEGER, StepNo INTEGER, FactID INTEGER, Contr INTEGER, Deleted INTEGER, RecDate TEXT, RecUser TEXT);
-
-INSERT INTO PredicateTypes VALUES (1, 'Свойство'), (2, 'Классификация'), (3, 'Состояние'), (4, 'Позиция'), (5, 'Принадлежность');
-INSERT INTO RuleTypes VALUES (1, 'Логика'), (2, 'Действие'), (3, 'Событие');
-INSERT INTO RuleStatementTypes VALUES (1, 'Предусловие'), (2, 'Эффект+'), (3, 'Эффект-');
+-- The tables and the service rows come from tests/data/paper-schema.sql.
 
 -- Термы
 INSERT INTO Terms VALUES
