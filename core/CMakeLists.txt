@@ -38,6 +38,8 @@ add_library(sema_core STATIC
     check/catalog.cpp
     check/mirror.h
     check/mirror.cpp
+    check/mirror_rows.cpp
+    check/mirrorutil.h
     check/checks.h
     check/checks_terms.cpp
     check/checks_elements.cpp
