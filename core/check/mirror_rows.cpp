@@ -14,6 +14,8 @@ namespace sema::check {
 
 using detail::removeOne;
 
+// The tables the mirror reads, and where their columns are in the layout of
+// schema::Table::columns: looked up once, not per row.
 enum class Tab {
     Terms, TermTypes, PredicateTypes, Predicates, PredicateTerms, Props, Groups, PropGroups,
     RuleTypes, Rules, RuleVariables, RuleStatements, Scripts, ScriptActions, ScriptActionTerms,
