@@ -366,7 +366,7 @@ void Mirror::index(Touched *t, bool add)
                     named(g.factId);
 }
 
-void Mirror::rebuildIndexes()
+void Mirror::clearIndexes()
 {
     termsByName.clear();
     predicatesByName.clear();
@@ -382,37 +382,54 @@ void Mirror::rebuildIndexes()
     m_volume.clear();
     m_termsByVolume.clear();
     m_ancestors.clear();
+    for (auto it = predicates.cbegin(); it != predicates.cend(); ++it)
+        if (it->present && it->live && it->typeId == int(PredicateType::Classification))
+            classificationPredicates.insert(it.key());
+    m_bulk = true;
+}
 
+// Reads and writes only the props and their indexes (and the volumes, which
+// the other indexes add to only afterwards): it may run beside the reading
+// of the other tables.
+void Mirror::indexAllProps()
+{
+    Touched all;
+    for (auto it = props.cbegin(); it != props.cend(); ++it)
+        all.props.insert(it.key());
+    propsByKey.reserve(props.size());
+    propsByTerm.reserve(props.size() / 4);
+    m_volume.reserve(props.size() / 4);
+    for (Id id : all.props)
+        indexProp(id, true, &all);
+}
+
+void Mirror::indexTheRest()
+{
     Touched all;
     for (auto it = terms.cbegin(); it != terms.cend(); ++it)
         all.terms.insert(it.key());
-    for (auto it = predicates.cbegin(); it != predicates.cend(); ++it) {
+    for (auto it = predicates.cbegin(); it != predicates.cend(); ++it)
         all.predicates.insert(it.key());
-        if (it->present && it->live && it->typeId == int(PredicateType::Classification))
-            classificationPredicates.insert(it.key());
-    }
-    for (auto it = props.cbegin(); it != props.cend(); ++it)
-        all.props.insert(it.key());
-    for (auto it = groups.cbegin(); it != groups.cend(); ++it)
-        all.groups.insert(it.key());
     for (auto it = rules.cbegin(); it != rules.cend(); ++it)
         all.rules.insert(it.key());
     for (auto it = scripts.cbegin(); it != scripts.cend(); ++it)
         all.scripts.insert(it.key());
     for (auto it = tasks.cbegin(); it != tasks.cend(); ++it)
         all.tasks.insert(it.key());
-    propsByKey.reserve(props.size());
-    propsByPredicate.reserve(predicates.size());
-    propsByTerm.reserve(terms.size());
     termsByName.reserve(terms.size());
-    m_volume.reserve(terms.size());
-    // Volumes are summed in one pass, then bucketed.
-    m_bulk = true;
     index(&all, true);
     m_bulk = false;
+    // Volumes are summed in one pass, then bucketed.
     for (auto it = m_volume.cbegin(); it != m_volume.cend(); ++it)
         if (it->size > 0)
             m_termsByVolume[it->key()].append(it.key());
+}
+
+void Mirror::rebuildIndexes()
+{
+    clearIndexes();
+    indexAllProps();
+    indexTheRest();
 }
 
 } // namespace sema::check

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <optional>
 #include <unordered_map>
+#include <vector>
 
 namespace sema {
 
@@ -320,6 +321,12 @@ private:
     void deriveRule(Id id);
     void addVolume(Id term, quint64 item, int delta, Touched *touched);
     void rebuildIndexes();
+    // rebuildIndexes in three steps, so that read() can index the props on a
+    // second thread while it reads the other tables.
+    void clearIndexes();
+    void indexAllProps();
+    void indexTheRest();
+    void makePropRecords(std::vector<std::pair<Id, PropRow>> &rows);
 
     bool m_bulk = false; // rebuilding: volumes are bucketed at the end
     QHash<Id, Volume> m_volume;

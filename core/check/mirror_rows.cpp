@@ -8,7 +8,10 @@
 
 #include <QElapsedTimer>
 
+#include <QScopeGuard>
+
 #include <algorithm>
+#include <thread>
 
 namespace sema::check {
 
@@ -85,12 +88,27 @@ std::optional<qint64> optionalInt(const RowView &row, int column)
 
 } // namespace
 
+// Props come right after the predicates (whose types say which props are
+// classification edges); the props are then made records and indexed on a
+// second thread while this one reads the other tables.
 Result<Mirror> Mirror::read(const Database &db)
 {
     Mirror m;
     std::vector<std::pair<Id, Id>> termTypeRows; // (TermID, TermTypeID)
     std::vector<std::pair<Id, PropRow>> propRows;
-    for (const schema::Table &t : schema::tables()) {
+    QList<const schema::Table *> order;
+    for (const schema::Table &t : schema::tables())
+        if (t.name != QLatin1String("Props"))
+            order << &t;
+    order.insert(order.indexOf(&schema::table(QStringLiteral("PredicateTerms"))) + 1,
+                 &schema::table(QStringLiteral("Props")));
+    std::thread propThread;
+    auto joinProps = qScopeGuard([&] {
+        if (propThread.joinable())
+            propThread.join();
+    });
+    for (const schema::Table *table : order) {
+        const schema::Table &t = *table;
         const Columns &c = columnsOf(t.name);
         // A file without the schema's keys may repeat one; the element tables
         // report it themselves (numbering checks), these only here.
@@ -124,11 +142,18 @@ Result<Mirror> Mirror::read(const Database &db)
             } else {
                 m.addRow(c, row, true, nullptr);
             }
-        });
+        }, {QStringLiteral("RecDate"), QStringLiteral("RecUser")}); // never checked: not read
         if (!s)
             return Error{s.error()};
         if (qEnvironmentVariableIsSet("SEMA_PROFILE") && tableTimer.elapsed() > 20)
             qInfo("check: read %s %lld ms", qPrintable(t.name), tableTimer.elapsed());
+        if (c.tab == Tab::Props) {
+            m.clearIndexes();
+            propThread = std::thread([&m, &propRows] {
+                m.makePropRecords(propRows);
+                m.indexAllProps();
+            });
+        }
     }
     QElapsedTimer timer;
     timer.start();
@@ -141,28 +166,31 @@ Result<Mirror> Mirror::read(const Database &db)
         for (size_t k = i; k < j; ++k)
             ancestors << termTypeRows[k].second;
     }
-    // A Sema file yields Props in key order; a paper file in any.
-    auto byId = [](const auto &a, const auto &b) { return a.first < b.first; };
-    if (!std::is_sorted(propRows.begin(), propRows.end(), byId))
-        std::stable_sort(propRows.begin(), propRows.end(), byId);
-    m.props.reserve(qsizetype(propRows.size() / 2 + 1));
-    for (size_t i = 0, j = 0; i < propRows.size(); i = j) {
-        while (j < propRows.size() && propRows[j].first == propRows[i].first)
-            ++j;
-        PropRows &rows = m.props[propRows[i].first].rows;
-        for (size_t k = i; k < j; ++k)
-            rows << propRows[k].second;
-    }
-    if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
-        qInfo("check: rows to records %lld ms", timer.elapsed());
     // A paper file has no Groups table: every group it names exists and is live.
     if (!db.hasTable(QStringLiteral("Groups")))
         for (GroupRec &g : m.groups)
             g.present = g.live = true;
-    m.rebuildIndexes();
+    propThread.join();
+    m.indexTheRest();
     if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
-        qInfo("check: indexes %lld ms", timer.elapsed());
+        qInfo("check: records and indexes %lld ms after the last table", timer.elapsed());
     return m;
+}
+
+void Mirror::makePropRecords(std::vector<std::pair<Id, PropRow>> &rows)
+{
+    // A Sema file yields Props in key order; a paper file in any.
+    auto byId = [](const auto &a, const auto &b) { return a.first < b.first; };
+    if (!std::is_sorted(rows.begin(), rows.end(), byId))
+        std::stable_sort(rows.begin(), rows.end(), byId);
+    props.reserve(qsizetype(rows.size() / 2 + 1));
+    for (size_t i = 0, j = 0; i < rows.size(); i = j) {
+        while (j < rows.size() && rows[j].first == rows[i].first)
+            ++j;
+        PropRows &list = props[rows[i].first].rows;
+        for (size_t k = i; k < j; ++k)
+            list << rows[k].second;
+    }
 }
 
 void Mirror::addRow(const Columns &c, const RowView &row, bool insert, Touched *touched)

@@ -431,7 +431,8 @@ private:
 } // namespace
 
 Status Database::scanTable(const QString &table,
-                           const std::function<void(const RowView &)> &row) const
+                           const std::function<void(const RowView &)> &row,
+                           const QStringList &skip) const
 {
     if (!hasTable(table))
         return {};
@@ -440,7 +441,7 @@ Status Database::scanTable(const QString &table,
         return Error{QStringLiteral("%1: no SQLite handle to read %2").arg(m_path, table)};
     QStringList select;
     for (const QString &c : schema::table(table).columns) {
-        if (hasColumn(table, c))
+        if (hasColumn(table, c) && !skip.contains(c))
             select << QLatin1Char('"') + c + QLatin1Char('"');
         else
             select << (c == QLatin1String("Deleted") ? QStringLiteral("0") : QStringLiteral("NULL"));

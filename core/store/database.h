@@ -73,8 +73,11 @@ public:
 
     // Reads every row of a table in the layout of schema::Table::columns; a
     // column the file lacks (paper schema) reads as NULL, Deleted as 0, and a
-    // missing table has no rows. The checker's full read of a large model.
-    Status scanTable(const QString &table, const std::function<void(const RowView &)> &row) const;
+    // missing table has no rows. Columns named in skip read as NULL without being
+    // fetched (a scan that needs no audit columns). The checker's full read.
+    Status scanTable(const QString &table,
+                     const std::function<void(const RowView &)> &row,
+                     const QStringList &skip = {}) const;
 
     // SQLite's data_version: changes when another connection commits.
     qint64 dataVersion() const;
