@@ -84,14 +84,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>No chain of classification props leads from the term to %1, so no slot or parameter accepts it.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Add a superclass.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The term has the same volume as %1: it takes part in the same predicates and props in the same places, so the robot cannot tell them apart.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -340,10 +332,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Make the statement use the parameter&apos;s type %3.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The constant %1 in slot %2 of %3 is not a %4.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -464,10 +452,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Choose a term of type %4 (for a fixed parameter, %4 itself).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Step %1 names %2, which is not a live term.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -556,6 +540,82 @@
             <numerusform></numerusform>
             <numerusform></numerusform>
         </translation>
+    </message>
+    <message>
+        <source>The term has no superclass, so neither it nor the terms below it are under %1: no slot or parameter accepts them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a superclass: «%2» это %1, or это a type below %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make them agree: declare %1 as %2 in the parameters, or write %3 %1 in the statement.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a term of type %4, or classify %3 under %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1 binds parameter %2 to %3, but the rule fixes that parameter to %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write %4 there.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slot %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>prop %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>parameter %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>precondition %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>effect+ %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>effect- %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>precondition, prop %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1, prop %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>context %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>goal %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>key</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the robot itself</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

@@ -84,14 +84,6 @@
         <translation>Измените надклассы терма в Sema или выполните экспорт: export --robot пересчитывает TermTypes.</translation>
     </message>
     <message>
-        <source>No chain of classification props leads from the term to %1, so no slot or parameter accepts it.</source>
-        <translation>Ни одна цепочка высказываний классификации не ведёт от терма к %1, поэтому его не примет ни один слот и ни один параметр.</translation>
-    </message>
-    <message>
-        <source>Add a superclass.</source>
-        <translation>Добавьте надкласс.</translation>
-    </message>
-    <message>
         <source>The term has the same volume as %1: it takes part in the same predicates and props in the same places, so the robot cannot tell them apart.</source>
         <translation>У терма тот же объём, что и у %1: он входит в те же предикаты и высказывания на тех же местах, поэтому робот не может их различить.</translation>
     </message>
@@ -245,7 +237,7 @@
     </message>
     <message>
         <source>%1 and %2 are both facts here: two different states of %3.</source>
-        <translation>%1 и %2 здесь оба факты: это два разных состояния %3.</translation>
+        <translation>%1 и %2 оба здесь — факты: это два разных состояния %3.</translation>
     </message>
     <message>
         <source>Lower the validity of one of them, or move it to another group.</source>
@@ -337,11 +329,7 @@
     </message>
     <message>
         <source>The statement types %1 as %2, but the parameter is a %3.</source>
-        <translation>Утверждение задаёт %1 тип %2, а тип параметра — %3.</translation>
-    </message>
-    <message>
-        <source>Make the statement use the parameter&apos;s type %3.</source>
-        <translation>Укажите в утверждении тип параметра: %3.</translation>
+        <translation>Утверждение задаёт для %1 тип %2, а тип параметра — %3.</translation>
     </message>
     <message>
         <source>The constant %1 in slot %2 of %3 is not a %4.</source>
@@ -464,10 +452,6 @@
         <translation>Шаг %1 означивает параметр %2 термом %3, который не подходит к типу %4.</translation>
     </message>
     <message>
-        <source>Choose a term of type %4 (for a fixed parameter, %4 itself).</source>
-        <translation>Выберите терм типа %4 (для фиксированного параметра — сам %4).</translation>
-    </message>
-    <message>
         <source>Step %1 names %2, which is not a live term.</source>
         <translation>Шаг %1 ссылается на %2, а такого терма в модели нет.</translation>
     </message>
@@ -558,6 +542,82 @@
             <numerusform>%n предупреждения</numerusform>
             <numerusform>%n предупреждений</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>The term has no superclass, so neither it nor the terms below it are under %1: no slot or parameter accepts them.</source>
+        <translation>У терма нет надкласса, поэтому ни он, ни термы под ним не лежат под %1: их не примет ни один слот и ни один параметр.</translation>
+    </message>
+    <message>
+        <source>Add a superclass: «%2» это %1, or это a type below %1.</source>
+        <translation>Добавьте надкласс: «%2» это %1 или это тип под %1.</translation>
+    </message>
+    <message>
+        <source>Make them agree: declare %1 as %2 in the parameters, or write %3 %1 in the statement.</source>
+        <translation>Согласуйте их: объявите %1 как %2 в параметрах или напишите в утверждении %3 %1.</translation>
+    </message>
+    <message>
+        <source>Choose a term of type %4, or classify %3 under %4.</source>
+        <translation>Выберите терм типа %4 или сделайте %3 подклассом %4.</translation>
+    </message>
+    <message>
+        <source>Step %1 binds parameter %2 to %3, but the rule fixes that parameter to %4.</source>
+        <translation>Шаг %1 связывает параметр %2 с %3, но правило закрепляет этот параметр за %4.</translation>
+    </message>
+    <message>
+        <source>Write %4 there.</source>
+        <translation>Укажите там %4.</translation>
+    </message>
+    <message>
+        <source>slot %1</source>
+        <translation>слот %1</translation>
+    </message>
+    <message>
+        <source>prop %1</source>
+        <translation>высказывание %1</translation>
+    </message>
+    <message>
+        <source>parameter %1</source>
+        <translation>параметр %1</translation>
+    </message>
+    <message>
+        <source>precondition %1</source>
+        <translation>предусловие %1</translation>
+    </message>
+    <message>
+        <source>effect+ %1</source>
+        <translation>эффект+ %1</translation>
+    </message>
+    <message>
+        <source>effect- %1</source>
+        <translation>эффект- %1</translation>
+    </message>
+    <message>
+        <source>step %1</source>
+        <translation>шаг %1</translation>
+    </message>
+    <message>
+        <source>precondition, prop %1</source>
+        <translation>предусловие, высказывание %1</translation>
+    </message>
+    <message>
+        <source>step %1, prop %2</source>
+        <translation>шаг %1, высказывание %2</translation>
+    </message>
+    <message>
+        <source>context %1</source>
+        <translation>контекст %1</translation>
+    </message>
+    <message>
+        <source>goal %1</source>
+        <translation>цель %1</translation>
+    </message>
+    <message>
+        <source>key</source>
+        <translation>ключ</translation>
+    </message>
+    <message>
+        <source>the robot itself</source>
+        <translation>сам робот</translation>
     </message>
 </context>
 <context>

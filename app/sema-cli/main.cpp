@@ -179,7 +179,8 @@ QString diagnosticLine(const check::Checker &c, const check::Diagnostic &d)
     const check::CheckInfo &info = check::info(d.check);
     QString line = severityName(info.severity) + QLatin1Char(' ') + QLatin1String(info.id) +
                    QLatin1Char(' ') + c.location(d);
-    if (const QString field = check::Checker::fieldText(d.element.kind, d.field); !field.isEmpty())
+    if (const QString field = check::Checker::fieldText(d.element.kind, d.field, true);
+        !field.isEmpty())
         line += QStringLiteral(", ") + field;
     line += QStringLiteral(": ") + c.message(d);
     if (const QString fix = c.fix(d); !fix.isEmpty())
@@ -197,8 +198,9 @@ QJsonObject diagnosticJson(const check::Checker &c, const check::Diagnostic &d)
     QJsonObject o{{QStringLiteral("check"), QLatin1String(info.id)},
                   {QStringLiteral("severity"), severityName(info.severity)},
                   {QStringLiteral("element"), element},
-                  {QStringLiteral("field"), check::Checker::fieldText(d.element.kind, d.field)},
                   {QStringLiteral("message"), c.message(d)}};
+    if (const QString field = check::Checker::fieldText(d.element.kind, d.field); !field.isEmpty())
+        o.insert(QStringLiteral("field"), field);
     if (const QString fix = c.fix(d); !fix.isEmpty())
         o.insert(QStringLiteral("fix"), fix);
     return o;
@@ -236,8 +238,9 @@ int cmdCheck(const QStringList &args, bool json)
     return errors > 0 ? InputErrors : Ok;
 }
 
-// The export gate: errors the export does not repair itself refuse it.
-int refuseExportWithErrors(const Database &db, const QString &path)
+// The export gate: errors the export does not repair itself refuse it; with
+// --force they are only counted in a warning.
+int refuseExportWithErrors(const Database &db, const QString &path, bool force)
 {
     auto checker = check::Checker::run(db);
     if (!checker)
@@ -248,10 +251,16 @@ int refuseExportWithErrors(const Database &db, const QString &path)
         if (info.severity != check::Severity::Error || info.repairedByExport)
             continue;
         ++blocking;
-        err() << diagnosticLine(*checker, d) << '\n';
+        if (!force)
+            err() << diagnosticLine(*checker, d) << '\n';
     }
     if (blocking == 0)
         return Ok;
+    if (force) {
+        err() << "sema-cli: warning: " << path << ": exported with " << blocking
+              << " error(s) (--force); see sema-cli check" << Qt::endl;
+        return Ok;
+    }
     return fail(InputErrors,
                 QStringLiteral("%1: %2 error(s); not exported (fix them, or export with --force)")
                     .arg(path)
@@ -282,9 +291,9 @@ int cmdExport(const QStringList &args, const QCommandLineParser &p)
             return fail(Usage, s.error());
         return Ok;
     }
-    if (!p.isSet(QStringLiteral("force")))
-        if (int refused = refuseExportWithErrors(*db.value(), args[0]); refused != Ok)
-            return refused;
+    if (int refused = refuseExportWithErrors(*db.value(), args[0], p.isSet(QStringLiteral("force")));
+        refused != Ok)
+        return refused;
     auto report = exportRobotDatabase(model, p.value(QStringLiteral("robot")), userName());
     if (!report)
         return fail(Usage, report.error());

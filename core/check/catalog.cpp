@@ -28,9 +28,9 @@ const CheckInfo catalog[] = {
      QT_TRANSLATE_NOOP("Checks", "Edit the term's superclasses in Sema, or export: export --robot recomputes TermTypes."),
      true},
     {C::TermOutsideHierarchy, "term.outside-hierarchy", W,
-     QT_TRANSLATE_NOOP("Checks", "No chain of classification props leads from the term to %1, so no slot or parameter "
-       "accepts it."),
-     QT_TRANSLATE_NOOP("Checks", "Add a superclass.")},
+     QT_TRANSLATE_NOOP("Checks", "The term has no superclass, so neither it nor the terms below it are under %1: no "
+       "slot or parameter accepts them."),
+     QT_TRANSLATE_NOOP("Checks", "Add a superclass: «%2» это %1, or это a type below %1.")},
     {C::TermSameVolume, "term.same-volume", W,
      QT_TRANSLATE_NOOP("Checks", "The term has the same volume as %1: it takes part in the same predicates and props in "
        "the same places, so the robot cannot tell them apart."),
@@ -125,7 +125,7 @@ const CheckInfo catalog[] = {
      QT_TRANSLATE_NOOP("Checks", "Declare %1 in the parameters, or use a constant.")},
     {C::RuleVarTypeMismatch, "rule.var-type-mismatch", E,
      QT_TRANSLATE_NOOP("Checks", "The statement types %1 as %2, but the parameter is a %3."),
-     QT_TRANSLATE_NOOP("Checks", "Make the statement use the parameter's type %3.")},
+     QT_TRANSLATE_NOOP("Checks", "Make them agree: declare %1 as %2 in the parameters, or write %3 %1 in the statement.")},
     {C::RuleConstantSlotType, "rule.constant-slot-type", E,
      QT_TRANSLATE_NOOP("Checks", "The constant %1 in slot %2 of %3 is not a %4."), QT_TRANSLATE_NOOP("Checks", "Choose a term of type %4.")},
     {C::RuleVarSlotType, "rule.var-slot-type", E,
@@ -173,7 +173,10 @@ const CheckInfo catalog[] = {
      QT_TRANSLATE_NOOP("Checks", "Step %1 gives %2 %3 terms, but it has %4 parameters."), QT_TRANSLATE_NOOP("Checks", "Give one term per parameter.")},
     {C::ScriptStepTermType, "script.step-term-type", E,
      QT_TRANSLATE_NOOP("Checks", "Step %1 binds parameter %2 to %3, which does not fit %4."),
-     QT_TRANSLATE_NOOP("Checks", "Choose a term of type %4 (for a fixed parameter, %4 itself).")},
+     QT_TRANSLATE_NOOP("Checks", "Choose a term of type %4, or classify %3 under %4.")},
+    {C::ScriptStepFixedParam, "script.step-fixed-param", E,
+     QT_TRANSLATE_NOOP("Checks", "Step %1 binds parameter %2 to %3, but the rule fixes that parameter to %4."),
+     QT_TRANSLATE_NOOP("Checks", "Write %4 there.")},
     {C::ScriptMissingTerm, "script.missing-term", E,
      QT_TRANSLATE_NOOP("Checks", "Step %1 names %2, which is not a live term."), QT_TRANSLATE_NOOP("Checks", "Choose a live term.")},
     {C::ScriptSubscriptCycle, "script.subscript-cycle", E,

@@ -187,9 +187,9 @@ QSet<ElementRef> Checker::affected(const Touched &t) const
     QSet<QPair<Id, Id>> states = t.states;
     for (Id prop : t.memberProps)
         if (const PropView *v = m.propView(prop); v && v->live && !v->terms.isEmpty())
-            states.insert({v->predicateId, v->terms[0]});
+            states.insert({v->predicateId, stateObject(*v)});
     for (const auto &[predicate, object] : states)
-        for (Id prop : get(m.propsByTerm, object))
+        for (Id prop : stateCandidates(m, predicate, object))
             if (m.propView(prop)->predicateId == predicate)
                 memberOwners(prop);
     if (!t.groups.isEmpty() || !t.predicates.isEmpty())

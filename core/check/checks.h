@@ -37,6 +37,18 @@ void checkTerm(const Mirror &m, Id id, Sink &out);
 void checkPredicate(const Mirror &m, Id id, Sink &out);
 void checkProp(const Mirror &m, Id id, Sink &out);
 void checkMembership(const Mirror &m, Id groupId, Id propId, Sink &out);
+// The object a State prop is about: its slot 1; for a one-slot State predicate
+// (РБ-НАХОДИТСЯ-В-СОСТОЯНИИ_(Заряд-низкий)) the robot itself, 0, and slot 1 is the state.
+inline Id stateObject(const PropView &v)
+{
+    return v.terms.size() >= 2 ? v.terms[0] : 0;
+}
+// The props that may be states of the object: those about it, or for the robot
+// every prop of the predicate.
+inline const QList<Id> &stateCandidates(const Mirror &m, Id predicateId, Id object)
+{
+    return object ? get(m.propsByTerm, object) : get(m.propsByPredicate, predicateId);
+}
 // The lowest-numbered prop of the predicate about the object that the group holds as a fact.
 std::optional<Id> stateFact(const Mirror &m, Id groupId, Id predicateId, Id object);
 void checkRule(const Mirror &m, Id id, Sink &out);

@@ -87,7 +87,10 @@ void checkProp(const Mirror &m, Id id, Sink &out)
             out.add(CheckId::PropArity, {Part::Whole},
                     {number(v.terms.size()), ref(Arg::Predicate, v.predicateId),
                      number(slots.size())});
-        for (qsizetype i = 0; i < std::min(v.terms.size(), slots.size()); ++i)
+        // Classification props make the types, so they are not typed by them: a
+        // missing "это Терм" is term.outside-hierarchy, once, not an error per edge.
+        const bool classification = m.classificationPredicates.contains(v.predicateId);
+        for (qsizetype i = 0; i < std::min(v.terms.size(), slots.size()) && !classification; ++i)
             if (m.isLiveTerm(v.terms[i]) && m.isLiveTerm(slots[i]) && !m.fits(v.terms[i], slots[i]))
                 out.add(CheckId::PropSlotType, {Part::Slot, i + 1},
                         {number(i + 1), ref(Arg::Term, v.terms[i]), ref(Arg::Term, slots[i])});
@@ -138,21 +141,24 @@ void checkMembership(const Mirror &m, Id groupId, Id propId, Sink &out)
     }
     // Two states of one object as facts: reported on each but the lowest-numbered prop.
     const PropView &v = rec.view;
-    if (!fact || !v.live || v.terms.size() < 2 || !m.isLivePredicate(v.predicateId) ||
+    if (!fact || !v.live || v.terms.isEmpty() || !m.isLivePredicate(v.predicateId) ||
         get(m.predicates, v.predicateId).typeId != int(PredicateType::State))
         return;
-    const std::optional<Id> first = stateFact(m, groupId, v.predicateId, v.terms[0]);
+    const Id object = stateObject(v);
+    const std::optional<Id> first = stateFact(m, groupId, v.predicateId, object);
     if (first && *first != propId && m.propView(*first)->terms != v.terms)
         out.add(CheckId::GroupConflictingStates, {Part::Member, propId},
-                {ref(Arg::Prop, *first), ref(Arg::Prop, propId), ref(Arg::Term, v.terms[0])});
+                {ref(Arg::Prop, *first), ref(Arg::Prop, propId),
+                 object ? ref(Arg::Term, object) : ref(Arg::Robot, 0)});
 }
 
 std::optional<Id> stateFact(const Mirror &m, Id groupId, Id predicateId, Id object)
 {
     std::optional<Id> first;
-    for (Id prop : get(m.propsByTerm, object)) {
+    for (Id prop : stateCandidates(m, predicateId, object)) {
         const PropView &v = *m.propView(prop);
-        if (v.predicateId != predicateId || v.terms.value(0) != object || (first && *first < prop))
+        if (v.predicateId != predicateId || v.terms.isEmpty() || stateObject(v) != object ||
+            (first && *first < prop))
             continue;
         for (const MemberRow &r : get(m.memberships, prop))
             if (r.live && r.groupId == groupId && r.validity == 100) {

@@ -74,9 +74,9 @@ void checkRuleStep(const Mirror &m, const ScriptRec &s, const ActionRow &a, Sink
         if (i >= params.size() || !m.isLiveTerm(params[i]->termId))
             continue;
         const VarRow &p = *params[i];
-        const bool fits = p.name.isEmpty() ? t == p.termId : m.fits(t, p.termId);
-        if (!fits)
-            out.add(CheckId::ScriptStepTermType, where,
+        const bool fixed = p.name.isEmpty();
+        if (fixed ? t != p.termId : !m.fits(t, p.termId))
+            out.add(fixed ? CheckId::ScriptStepFixedParam : CheckId::ScriptStepTermType, where,
                     {number(a.stepNo), number(i + 1), ref(Arg::Term, t), ref(Arg::Term, p.termId)});
     }
 }

@@ -162,7 +162,9 @@ void checkRule(const Mirror &m, Id id, Sink &out)
                 continue;
             }
             auto type = types.constFind(a.varName);
-            if (type == types.cend() || !m.isLiveTerm(*type) || m.fits(*type, slots[i]))
+            // A statement that types the variable otherwise is already one error.
+            if (type == types.cend() || !m.isLiveTerm(*type) || m.fits(*type, slots[i]) ||
+                a.termId != *type)
                 continue;
             const QList<Arg> args{text(a.varName), ref(Arg::Term, *type), number(i + 1),
                                   ref(Arg::Predicate, st.predicateId), ref(Arg::Term, slots[i])};

@@ -113,8 +113,11 @@ void checkTerm(const Mirror &m, Id id, Sink &out)
         if (onCycle)
             out.add(CheckId::TermCycle, {Part::Whole}, {list(Arg::Path, cycleThrough(m, id))});
         const std::optional<Id> root = m.rootTerm();
-        if (root && id != *root && !onCycle && !m.fits(id, *root))
-            out.add(CheckId::TermOutsideHierarchy, {Part::Whole}, {ref(Arg::Term, *root)});
+        // Reported on the top of each subtree cut off from the root: the terms
+        // below it are cut off by the same missing edge.
+        if (root && id != *root && m.parents.value(id).isEmpty())
+            out.add(CheckId::TermOutsideHierarchy, {Part::Whole},
+                    {ref(Arg::Term, *root), text(t.name)});
         QList<Id> same = m.sameVolume(id);
         if (!same.isEmpty()) {
             const qsizetype total = same.size();

@@ -55,8 +55,9 @@ struct Field
 // diagnostic is shown, with the names and the language of that moment.
 struct Arg
 {
-    // Terms: a list of terms; Path: terms each это the next; Scripts: a chain of calls.
-    enum Type { Number, Text, Term, Terms, Path, Predicate, Prop, Group, Rule, Script, Scripts, Ids };
+    // Terms: a list of terms; Path: terms each это the next; Scripts: a chain of
+    // calls; Robot: the robot itself (the object of a one-slot State predicate).
+    enum Type { Number, Text, Term, Terms, Path, Predicate, Prop, Group, Rule, Script, Scripts, Ids, Robot };
     Type type = Number;
     qint64 n = 0;
     QString text;
@@ -156,6 +157,7 @@ enum class CheckId {
     ScriptStepNotAction,
     ScriptStepTermCount,
     ScriptStepTermType,
+    ScriptStepFixedParam,
     ScriptMissingTerm,
     ScriptSubscriptCycle,
     ScriptConditionMissingProp,

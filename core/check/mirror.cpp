@@ -224,7 +224,7 @@ void Mirror::indexProp(Id id, bool add, Touched *touched)
     if (!v.live)
         return;
     if (!m_bulk && !v.terms.isEmpty())
-        touched->states.insert({v.predicateId, v.terms[0]});
+        touched->states.insert({v.predicateId, v.terms.size() >= 2 ? v.terms[0] : 0});
     const PropKey key{v.predicateId, v.terms};
     QVarLengthArray<Id, 8> distinct;
     for (Id t : v.terms)

@@ -29,8 +29,12 @@ QString Checker::kindName(Kind kind)
     return {};
 }
 
-QString Checker::fieldText(Kind kind, const Field &f)
+QString Checker::fieldText(Kind kind, const Field &f, bool translated)
 {
+    // QT_TRANSLATE_NOOP marks the words for lupdate; they are translated only when asked.
+    auto word = [translated](const char *text) {
+        return translated ? QCoreApplication::translate("Checks", text) : QString::fromLatin1(text);
+    };
     const QString n = QString::number(f.index);
     switch (f.part) {
     case Part::Whole: return {};
@@ -42,22 +46,25 @@ QString Checker::fieldText(Kind kind, const Field &f)
                : kind == Kind::Rule    ? QStringLiteral("ParamCount")
                                        : QStringLiteral("StepCount");
     case Part::TermTypes: return QStringLiteral("TermTypes");
-    case Part::Slot: return QStringLiteral("slot ") + n;
-    case Part::Member: return QStringLiteral("prop ") + n;
-    case Part::Param: return QStringLiteral("parameter ") + n;
+    case Part::Slot: return word(QT_TRANSLATE_NOOP("Checks", "slot %1")).arg(n);
+    case Part::Member: return word(QT_TRANSLATE_NOOP("Checks", "prop %1")).arg(n);
+    case Part::Param: return word(QT_TRANSLATE_NOOP("Checks", "parameter %1")).arg(n);
     case Part::Statement: {
-        const char *section = f.index == 1 ? "precondition " : f.index == 2 ? "effect+ " : "effect- ";
-        return QLatin1String(section) + QString::number(f.sub);
+        const char *section = f.index == 1   ? QT_TRANSLATE_NOOP("Checks", "precondition %1")
+                              : f.index == 2 ? QT_TRANSLATE_NOOP("Checks", "effect+ %1")
+                                             : QT_TRANSLATE_NOOP("Checks", "effect- %1");
+        return word(section).arg(f.sub);
     }
     case Part::Threshold: return QStringLiteral("Threshold");
     case Part::Probability: return QStringLiteral("Probability");
-    case Part::Step: return QStringLiteral("step ") + n;
+    case Part::Step: return word(QT_TRANSLATE_NOOP("Checks", "step %1")).arg(n);
     case Part::Condition:
-        return (f.index == 0 ? QStringLiteral("precondition") : QStringLiteral("step ") + n) +
-               QStringLiteral(", prop ") + QString::number(f.sub);
-    case Part::Context: return QStringLiteral("context ") + n;
-    case Part::Goal: return QStringLiteral("goal ") + n;
-    case Part::Key: return QStringLiteral("key");
+        return f.index == 0
+                   ? word(QT_TRANSLATE_NOOP("Checks", "precondition, prop %1")).arg(f.sub)
+                   : word(QT_TRANSLATE_NOOP("Checks", "step %1, prop %2")).arg(n).arg(f.sub);
+    case Part::Context: return word(QT_TRANSLATE_NOOP("Checks", "context %1")).arg(n);
+    case Part::Goal: return word(QT_TRANSLATE_NOOP("Checks", "goal %1")).arg(n);
+    case Part::Key: return word(QT_TRANSLATE_NOOP("Checks", "key"));
     }
     return {};
 }
@@ -145,6 +152,7 @@ QString Checker::render(const Arg &a) const
         for (Id id : a.ids)
             parts << named(m.scripts, id, tr("script %1 (missing)"));
         return joined(parts, QStringLiteral(" → "));
+    case Arg::Robot: return tr("the robot itself");
     case Arg::Ids:
         for (Id id : a.ids)
             parts << QString::number(id);
@@ -158,17 +166,19 @@ QString Checker::fill(const char *source, const Diagnostic &d) const
 {
     const QString text = QCoreApplication::translate("Checks", source);
     QString out;
-    out.reserve(text.size() + 32);
-    for (qsizetype i = 0; i < text.size(); ++i) {
-        if (text[i] == QLatin1Char('%') && i + 1 < text.size() && text[i + 1] >= QLatin1Char('1') &&
-            text[i + 1] <= QLatin1Char('9')) {
-            const int n = text[i + 1].unicode() - '1';
-            out += n < d.args.size() ? render(d.args[n]) : QString();
-            ++i;
-        } else {
-            out += text[i];
-        }
+    out.reserve(text.size() + 64);
+    qsizetype from = 0;
+    for (qsizetype i = 0; i + 1 < text.size(); ++i) {
+        const QChar next = text[i + 1];
+        if (text[i] != QLatin1Char('%') || next < QLatin1Char('1') || next > QLatin1Char('9'))
+            continue;
+        out += QStringView(text).mid(from, i - from);
+        if (const int n = next.unicode() - '1'; n < d.args.size())
+            out += render(d.args[n]);
+        from = i + 2;
+        ++i;
     }
+    out += QStringView(text).mid(from);
     return out;
 }
 
