@@ -218,9 +218,15 @@ QList<Name> Parser::nameList(const QString &expected)
 
 void Parser::terms()
 {
+    Name previous; // one entry per line is the rule; two are usually a name with a space
     while (!atBlockEnd()) {
         TermAst t;
         t.name = name(tr("a term name"));
+        if (!previous.text.isEmpty() && previous.pos.line == t.name.pos.line)
+            warn(t.name.pos, tr("'%1' starts a second term on the line of '%2'; a name with "
+                                "spaces is written in quotes (\"%2 %1\")")
+                                 .arg(t.name.text, previous.text));
+        previous = t.name;
         if (peek().kind == Token::Word && keyword(peek().text) == Keyword::Is) {
             take();
             for (;;) {

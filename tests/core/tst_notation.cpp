@@ -36,6 +36,7 @@ private:
     static void roundTrip(const QString &dump, Language lang);
 
 private Q_SLOTS:
+    void twoTermsOnALineWarn();
     void everyPaperExampleLoadsVerbatim_data();
     void everyPaperExampleLoadsVerbatim();
     void paperRulesReadAsPrinted();
@@ -81,6 +82,18 @@ void TestNotation::roundTrip(const QString &dump, Language lang)
     QVERIFY(r->warnings.isEmpty());
     const QString again = Printer(*f.model, lang).model();
     QCOMPARE(again, dump);
+}
+
+// An unquoted name with a space reads as two entries: the parser says so.
+void TestNotation::twoTermsOnALineWarn()
+{
+    auto doc = parse(QString::fromUtf8("Термы:\n  Стул это Терм\n  Стул кухонный это Стул\n"),
+                     QStringLiteral("t.txt"));
+    QVERIFY2(doc, qPrintable(doc.error()));
+    QCOMPARE(doc->warnings.size(), 1);
+    QVERIFY2(doc->warnings.first().startsWith(QStringLiteral("t.txt:3:8: ")),
+             qPrintable(doc->warnings.first()));
+    QVERIFY(doc->warnings.first().contains(QString::fromUtf8("(\"Стул кухонный\")")));
 }
 
 void TestNotation::everyPaperExampleLoadsVerbatim_data()
