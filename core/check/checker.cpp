@@ -184,14 +184,28 @@ QSet<ElementRef> Checker::affected(const Touched &t) const
         out.insert({Kind::Group, g, prop});
     for (Id prop : t.props)
         memberOwners(prop);
-    QSet<QPair<Id, Id>> states = t.states;
-    for (Id prop : t.memberProps)
-        if (const PropView *v = m.propView(prop); v && v->live && !v->terms.isEmpty())
-            states.insert({v->predicateId, stateObject(*v)});
-    for (const auto &[predicate, object] : states)
-        for (Id prop : stateCandidates(m, predicate, object))
-            if (m.propView(prop)->predicateId == predicate)
-                memberOwners(prop);
+    // The state facts about one object are compared within one group: a changed
+    // membership re-checks that group's facts about the object, a changed prop
+    // those of every group.
+    QHash<QPair<Id, Id>, QSet<Id>> states; // (predicate, object) -> groups, or {} for all
+    for (const auto &key : t.states)
+        states[key].clear();
+    for (const auto &[g, prop] : t.memberships)
+        if (const PropView *v = m.propView(prop); v && v->live && !v->terms.isEmpty()) {
+            auto it = states.find({v->predicateId, stateObject(*v)});
+            if (it == states.end())
+                states.insert({v->predicateId, stateObject(*v)}, {g});
+            else if (!it->isEmpty())
+                it->insert(g);
+        }
+    for (auto it = states.cbegin(); it != states.cend(); ++it)
+        for (Id prop : stateCandidates(m, it.key().first, it.key().second)) {
+            if (m.propView(prop)->predicateId != it.key().first)
+                continue;
+            for (const MemberRow &r : get(m.memberships, prop))
+                if (it->isEmpty() || it->contains(r.groupId))
+                    out.insert({Kind::Group, r.groupId, prop});
+        }
     if (!t.groups.isEmpty() || !t.predicates.isEmpty())
         for (auto it = m.memberships.cbegin(); it != m.memberships.cend(); ++it)
             for (const MemberRow &r : *it)
