@@ -154,6 +154,9 @@ void checkMembership(const Mirror &m, Id groupId, Id propId, Sink &out)
 
 std::optional<Id> stateFact(const Mirror &m, Id groupId, Id predicateId, Id object)
 {
+    const Mirror::StateKey key{groupId, predicateId, object};
+    if (auto known = m.stateFacts.constFind(key); known != m.stateFacts.cend())
+        return *known;
     std::optional<Id> first;
     for (Id prop : stateCandidates(m, predicateId, object)) {
         const PropView &v = *m.propView(prop);
@@ -166,6 +169,7 @@ std::optional<Id> stateFact(const Mirror &m, Id groupId, Id predicateId, Id obje
                 break;
             }
     }
+    m.stateFacts.insert(key, first);
     return first;
 }
 

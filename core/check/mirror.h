@@ -282,6 +282,19 @@ public:
     QSet<Id> classificationPredicates;     // live predicates of type Классификация
     QHash<Id, QList<Id>> parents, children; // classification edges of live props
 
+    // Memo of detail::stateFact, (group, predicate, object) -> the first fact;
+    // cleared by every update. Only the thread that checks memberships uses it.
+    struct StateKey
+    {
+        Id group = 0, predicate = 0, object = 0;
+        friend bool operator==(const StateKey &, const StateKey &) = default;
+        friend size_t qHash(const StateKey &k, size_t seed = 0)
+        {
+            return qHashMulti(seed, k.group, k.predicate, k.object);
+        }
+    };
+    mutable QHash<StateKey, std::optional<Id>> stateFacts;
+
     std::optional<Id> rootTerm() const; // the live term named Терм
     bool isLiveTerm(Id id) const;
     bool isLivePredicate(Id id) const;

@@ -342,6 +342,7 @@ void Mirror::addRow(const Columns &c, const RowView &row, bool insert, Touched *
 
 Touched Mirror::apply(const ChangeSet &changes, bool forward)
 {
+    stateFacts.clear();
     Touched t;
     // First the keys: which elements the journal touches.
     for (const RowChange &rc : changes.rows) {

@@ -413,15 +413,18 @@ public:
     }
     qint64 integer(int column) const override
     {
-        const int type = sqlite3_column_type(m_stmt, column);
+        // One column call (each takes the connection's mutex), then the value's own.
+        sqlite3_value *v = sqlite3_column_value(m_stmt, column);
+        const int type = sqlite3_value_type(v);
         if (type != SQLITE_INTEGER && type != SQLITE_FLOAT)
             return 0; // text in an ID column names nothing, like NULL
-        return sqlite3_column_int64(m_stmt, column);
+        return sqlite3_value_int64(v);
     }
     QString text(int column) const override
     {
-        const auto *utf8 = reinterpret_cast<const char *>(sqlite3_column_text(m_stmt, column));
-        return utf8 ? QString::fromUtf8(utf8, sqlite3_column_bytes(m_stmt, column)) : QString();
+        sqlite3_value *v = sqlite3_column_value(m_stmt, column);
+        const auto *utf8 = reinterpret_cast<const char *>(sqlite3_value_text(v));
+        return utf8 ? QString::fromUtf8(utf8, sqlite3_value_bytes(v)) : QString();
     }
 
 private:
