@@ -218,19 +218,17 @@ void Mirror::indexProp(Id id, bool add, Touched *touched)
     PropRec &rec = props[id];
     if (add)
         rec.view = viewOf(rec.rows);
-    const PropView &v = rec.view;
-    if (!m_bulk)
-        touched->predicatesOfProps.insert(v.predicateId);
+    indexPropKey(id, add, touched);
+    indexPropTerms(id, add, touched);
+}
+
+// propsByKey only, so that a bulk load can build it beside the other prop indexes.
+void Mirror::indexPropKey(Id id, bool add, Touched *touched)
+{
+    const PropView &v = props.constFind(id)->view; // const: two threads may read props
     if (!v.live)
         return;
-    if (!m_bulk && !v.terms.isEmpty())
-        touched->states.insert({v.predicateId, v.terms.size() >= 2 ? v.terms[0] : 0});
     const PropKey key{v.predicateId, v.terms};
-    QVarLengthArray<Id, 8> distinct;
-    for (Id t : v.terms)
-        if (!distinct.contains(t))
-            distinct.append(t);
-    const bool edge = v.terms.size() == 2 && classificationPredicates.contains(v.predicateId);
     auto peers = [&] {
         if (auto it = propsByKey.constFind(key); it != propsByKey.cend())
             for (Id peer : *it)
@@ -238,10 +236,29 @@ void Mirror::indexProp(Id id, bool add, Touched *touched)
     };
     if (!m_bulk && !add)
         peers();
-    if (add) {
+    if (add)
         propsByKey[key].append(id);
-        if (!m_bulk)
-            peers();
+    else
+        unindex(propsByKey, key, id);
+    if (!m_bulk && add)
+        peers();
+}
+
+void Mirror::indexPropTerms(Id id, bool add, Touched *touched)
+{
+    const PropView &v = props.constFind(id)->view; // const: two threads may read props
+    if (!m_bulk)
+        touched->predicatesOfProps.insert(v.predicateId);
+    if (!v.live)
+        return;
+    if (!m_bulk && !v.terms.isEmpty())
+        touched->states.insert({v.predicateId, v.terms.size() >= 2 ? v.terms[0] : 0});
+    QVarLengthArray<Id, 8> distinct;
+    for (Id t : v.terms)
+        if (!distinct.contains(t))
+            distinct.append(t);
+    const bool edge = v.terms.size() == 2 && classificationPredicates.contains(v.predicateId);
+    if (add) {
         propsByPredicate[v.predicateId].append(id);
         for (Id t : distinct)
             propsByTerm[t].append(id);
@@ -250,7 +267,6 @@ void Mirror::indexProp(Id id, bool add, Touched *touched)
             children[v.terms[1]].append(v.terms[0]);
         }
     } else {
-        unindex(propsByKey, key, id);
         unindex(propsByPredicate, v.predicateId, id);
         for (Id t : distinct)
             unindex(propsByTerm, t, id);
@@ -259,17 +275,15 @@ void Mirror::indexProp(Id id, bool add, Touched *touched)
             unindex(children, v.terms[1], v.terms[0]);
         }
     }
-    if (touched) {
-        for (Id t : distinct) {
-            quint64 h = mix(quint64(v.predicateId));
-            for (Id u : v.terms)
-                h = mix(h ^ (u == t ? ~0ull : quint64(u)));
-            addVolume(t, h, add ? 1 : -1, touched);
-        }
-        if (edge && !m_bulk) {
-            touched->below.insert(v.terms[0]);
-            touched->typeStatusChanged.insert(v.terms[1]);
-        }
+    for (Id t : distinct) {
+        quint64 h = mix(quint64(v.predicateId));
+        for (Id u : v.terms)
+            h = mix(h ^ (u == t ? ~0ull : quint64(u)));
+        addVolume(t, h, add ? 1 : -1, touched);
+    }
+    if (edge && !m_bulk) {
+        touched->below.insert(v.terms[0]);
+        touched->typeStatusChanged.insert(v.terms[1]);
     }
 }
 
@@ -391,16 +405,30 @@ void Mirror::clearIndexes()
 // Reads and writes only the props and their indexes (and the volumes, which
 // the other indexes add to only afterwards): it may run beside the reading
 // of the other tables.
-void Mirror::indexAllProps()
+// Reads and writes only the props and their indexes but propsByKey (and the
+// volumes, which the other indexes add to only afterwards): it may run beside
+// the reading of the other tables, and indexPropKeys() beside it once the
+// views are made.
+void Mirror::indexAllProps(const std::function<void()> &viewsMade)
 {
     Touched all;
-    for (auto it = props.cbegin(); it != props.cend(); ++it)
+    for (auto it = props.begin(); it != props.end(); ++it) {
+        it->view = viewOf(it->rows);
         all.props.insert(it.key());
-    propsByKey.reserve(props.size());
+    }
+    if (viewsMade)
+        viewsMade();
     propsByTerm.reserve(props.size() / 4);
     m_volume.reserve(props.size() / 4);
     for (Id id : all.props)
-        indexProp(id, true, &all);
+        indexPropTerms(id, true, &all);
+}
+
+void Mirror::indexPropKeys()
+{
+    propsByKey.reserve(props.size());
+    for (auto it = props.cbegin(); it != props.cend(); ++it)
+        indexPropKey(it.key(), true, nullptr);
 }
 
 void Mirror::indexTheRest()
@@ -429,6 +457,7 @@ void Mirror::rebuildIndexes()
 {
     clearIndexes();
     indexAllProps();
+    indexPropKeys();
     indexTheRest();
 }
 

@@ -11,6 +11,7 @@
 #include <QVarLengthArray>
 
 #include <algorithm>
+#include <functional>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -330,6 +331,8 @@ private:
     void addRow(const Columns &columns, const RowView &row, bool insert, Touched *touched);
     void index(Touched *touched, bool add);
     void indexProp(Id id, bool add, Touched *touched);
+    void indexPropKey(Id id, bool add, Touched *touched);
+    void indexPropTerms(Id id, bool add, Touched *touched);
     void indexPredicate(Id id, bool add, Touched *touched);
     void deriveRule(Id id);
     void addVolume(Id term, quint64 item, int delta, Touched *touched);
@@ -337,7 +340,8 @@ private:
     // rebuildIndexes in three steps, so that read() can index the props on a
     // second thread while it reads the other tables.
     void clearIndexes();
-    void indexAllProps();
+    void indexAllProps(const std::function<void()> &viewsMade = {});
+    void indexPropKeys();
     void indexTheRest();
     void makePropRecords(std::vector<std::pair<Id, PropRow>> &rows);
 

@@ -11,6 +11,7 @@
 #include <QScopeGuard>
 
 #include <algorithm>
+#include <future>
 #include <thread>
 
 namespace sema::check {
@@ -102,6 +103,7 @@ Result<Mirror> Mirror::read(const Database &db)
             order << &t;
     order.insert(order.indexOf(&schema::table(QStringLiteral("PredicateTerms"))) + 1,
                  &schema::table(QStringLiteral("Props")));
+    std::promise<void> viewsMade;
     std::thread propThread;
     auto joinProps = qScopeGuard([&] {
         if (propThread.joinable())
@@ -149,9 +151,9 @@ Result<Mirror> Mirror::read(const Database &db)
             qInfo("check: read %s %lld ms", qPrintable(t.name), tableTimer.elapsed());
         if (c.tab == Tab::Props) {
             m.clearIndexes();
-            propThread = std::thread([&m, &propRows] {
+            propThread = std::thread([&m, &propRows, &viewsMade] {
                 m.makePropRecords(propRows);
-                m.indexAllProps();
+                m.indexAllProps([&] { viewsMade.set_value(); });
             });
         }
     }
@@ -170,6 +172,9 @@ Result<Mirror> Mirror::read(const Database &db)
     if (!db.hasTable(QStringLiteral("Groups")))
         for (GroupRec &g : m.groups)
             g.present = g.live = true;
+    // This thread, done reading, builds propsByKey while the other finishes.
+    viewsMade.get_future().wait();
+    m.indexPropKeys();
     propThread.join();
     m.indexTheRest();
     if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
