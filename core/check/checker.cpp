@@ -156,13 +156,20 @@ QSet<ElementRef> Checker::affected(const Touched &t) const
     addIds(out, Kind::Predicate, t.predicates);
     for (const QString &name : t.predicateNames)
         addIds(out, Kind::Predicate, m.predicatesByName.value(name));
-    QSet<Id> predicatesOfChangedSlots;
+    // A slot term that gained its first subclass or lost its last changes only
+    // the predicate; one that appeared or went away, its props too (they are
+    // typed only against live slot terms).
+    QSet<Id> predicatesOfChangedSlots, predicatesOfLiveSlots;
     if (!t.typeStatusChanged.isEmpty() || !t.termLiveness.isEmpty())
         for (auto it = m.predicates.cbegin(); it != m.predicates.cend(); ++it)
-            for (const SlotRow &s : it->slots)
-                if (t.typeStatusChanged.contains(s.termId) || t.termLiveness.contains(s.termId))
+            for (const SlotRow &s : it->slots) {
+                if (t.typeStatusChanged.contains(s.termId))
                     predicatesOfChangedSlots.insert(it.key());
+                if (t.termLiveness.contains(s.termId))
+                    predicatesOfLiveSlots.insert(it.key());
+            }
     addIds(out, Kind::Predicate, predicatesOfChangedSlots);
+    addIds(out, Kind::Predicate, predicatesOfLiveSlots);
 
     // Props.
     addIds(out, Kind::Prop, t.props);
@@ -171,7 +178,7 @@ QSet<ElementRef> Checker::affected(const Touched &t) const
     addIds(out, Kind::Prop, t.namedProps);
     for (Id term : retyped)
         addIds(out, Kind::Prop, m.propsByTerm.value(term));
-    for (Id p : t.predicates + predicatesOfChangedSlots)
+    for (Id p : t.predicates + predicatesOfLiveSlots)
         addIds(out, Kind::Prop, m.propsByPredicate.value(p));
 
     // Memberships: the touched ones, those of touched props, and the state facts

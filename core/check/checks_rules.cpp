@@ -28,15 +28,13 @@ bool satisfiable(const Mirror &m, Id ruleId, const Stmt &st, const QHash<QString
         if (v.terms.size() != st.args.size())
             continue;
         bool fits = true;
-        QHash<QString, Id> bound;
+        // The same variable twice in the statement takes the same term.
         for (qsizetype i = 0; fits && i < v.terms.size(); ++i) {
             const StatementRow &a = st.args[i];
             fits = argAccepts(m, a, types, v.terms[i]);
-            if (fits && a.isVar) {
-                auto it = bound.constFind(a.varName);
-                fits = it == bound.cend() ? (bound.insert(a.varName, v.terms[i]), true)
-                                          : *it == v.terms[i];
-            }
+            for (qsizetype j = 0; fits && a.isVar && j < i; ++j)
+                fits = !st.args[j].isVar || st.args[j].varName != a.varName ||
+                       v.terms[j] == v.terms[i];
         }
         if (!fits)
             continue;
