@@ -10,7 +10,6 @@
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QFileInfo>
-#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTextStream>
@@ -220,13 +219,15 @@ int cmdCheck(const QStringList &args, bool json)
     const int errors = checker->count(check::Severity::Error);
     const int warnings = checker->count(check::Severity::Warning);
     if (json) {
-        QJsonArray list;
-        for (const check::Diagnostic &d : all)
-            list.append(diagnosticJson(*checker, d));
-        const QJsonObject doc{{QStringLiteral("diagnostics"), list},
-                              {QStringLiteral("errors"), errors},
-                              {QStringLiteral("warnings"), warnings}};
-        out() << QString::fromUtf8(QJsonDocument(doc).toJson(QJsonDocument::Indented));
+        // One document, written a diagnostic at a time: a large model's tens of
+        // thousands of diagnostics never sit in memory as one QJsonDocument.
+        out() << "{\n  \"diagnostics\": [";
+        for (qsizetype i = 0; i < all.size(); ++i)
+            out() << (i ? ",\n    " : "\n    ")
+                  << QString::fromUtf8(
+                         QJsonDocument(diagnosticJson(*checker, all[i])).toJson(QJsonDocument::Compact));
+        out() << (all.isEmpty() ? "],\n" : "\n  ],\n") << "  \"errors\": " << errors
+              << ",\n  \"warnings\": " << warnings << "\n}\n";
     } else {
         for (const check::Diagnostic &d : all)
             out() << diagnosticLine(*checker, d) << '\n';
