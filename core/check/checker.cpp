@@ -7,7 +7,9 @@
 #include <QVarLengthArray>
 
 #include <algorithm>
+#include <atomic>
 #include <thread>
+#include <vector>
 
 namespace sema::check {
 
@@ -86,45 +88,60 @@ QSet<ElementRef> everyOwner(const Mirror &m)
 // Every element checked once. The checks only read the mirror, so after the
 // ancestors are memoised (the one thing a check would write) the props are
 // checked on a second thread while this one checks everything else.
+// Every element checked once. The checks only read the mirror, so once the
+// ancestors are memoised (the one thing most checks would write) two threads
+// take chunks of the elements; the memberships, whose check memoises state
+// facts, stay on this thread, which joins the others when done with them.
 void Checker::checkAll()
 {
     const Mirror &m = m_mirror;
     QElapsedTimer timer;
     timer.start();
     m.memoiseAncestors();
-    using Found = QList<std::pair<ElementRef, QList<Diagnostic>>>;
-    auto checkEach = [this](Found &found, Kind kind, const auto &hash) {
+    std::vector<ElementRef> pool{{Kind::Model, 0}};
+    pool.reserve(size_t(m.terms.size() + m.props.size() + m.predicates.size() + 64));
+    auto add = [&pool](Kind kind, const auto &hash) {
         for (auto it = hash.cbegin(); it != hash.cend(); ++it)
-            if (QList<Diagnostic> d = checkOne({kind, it.key()}); !d.isEmpty())
-                found.append({{kind, it.key()}, std::move(d)});
+            pool.push_back({kind, it.key()});
     };
-    Found props, rest;
-    std::thread propThread([&] { checkEach(props, Kind::Prop, m.props); });
-    checkEach(rest, Kind::Model, QHash<Id, int>{{0, 0}});
-    checkEach(rest, Kind::Term, m.terms);
+    add(Kind::Term, m.terms);
     for (auto it = m.termTypes.cbegin(); it != m.termTypes.cend(); ++it)
         if (!m.terms.contains(it.key()))
-            if (QList<Diagnostic> d = checkOne({Kind::Term, it.key()}); !d.isEmpty())
-                rest.append({{Kind::Term, it.key()}, std::move(d)});
-    checkEach(rest, Kind::Predicate, m.predicates);
+            pool.push_back({Kind::Term, it.key()});
+    add(Kind::Predicate, m.predicates);
+    add(Kind::Prop, m.props);
+    add(Kind::Rule, m.rules);
+    add(Kind::Script, m.scripts);
+    add(Kind::Task, m.tasks);
+
+    using Found = QList<std::pair<ElementRef, QList<Diagnostic>>>;
+    auto keep = [this](Found &found, const ElementRef &e) {
+        if (QList<Diagnostic> d = checkOne(e); !d.isEmpty())
+            found.append({e, std::move(d)});
+    };
+    std::atomic<size_t> nextChunk{0};
+    auto checkPool = [&](Found &found) {
+        constexpr size_t Chunk = 4096;
+        for (size_t from; (from = nextChunk.fetch_add(Chunk)) < pool.size();)
+            for (size_t i = from; i < std::min(from + Chunk, pool.size()); ++i)
+                keep(found, pool[i]);
+    };
+    Found theirs, mine;
+    std::thread other([&] { checkPool(theirs); });
     for (auto it = m.memberships.cbegin(); it != m.memberships.cend(); ++it) {
         QVarLengthArray<Id, 8> seen;
         for (const MemberRow &r : *it) {
-            if (seen.contains(r.groupId))
-                continue;
-            seen.append(r.groupId);
-            const ElementRef e{Kind::Group, r.groupId, it.key()};
-            if (QList<Diagnostic> d = checkOne(e); !d.isEmpty())
-                rest.append({e, std::move(d)});
+            if (!seen.contains(r.groupId)) {
+                seen.append(r.groupId);
+                keep(mine, {Kind::Group, r.groupId, it.key()});
+            }
         }
     }
-    checkEach(rest, Kind::Rule, m.rules);
-    checkEach(rest, Kind::Script, m.scripts);
-    checkEach(rest, Kind::Task, m.tasks);
-    propThread.join();
+    checkPool(mine);
+    other.join();
     m_byOwner.clear();
-    m_byOwner.reserve(props.size() + rest.size());
-    for (Found *found : {&props, &rest})
+    m_byOwner.reserve(theirs.size() + mine.size());
+    for (Found *found : {&theirs, &mine})
         for (auto &[e, d] : *found)
             m_byOwner.insert(e, std::move(d));
     if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
