@@ -4,6 +4,7 @@
 #include "store/database.h"
 
 #include <QElapsedTimer>
+#include <QScopeGuard>
 #include <QVarLengthArray>
 
 #include <algorithm>
@@ -128,6 +129,7 @@ void Checker::checkAll()
     };
     Found theirs, mine;
     std::thread other([&] { checkPool(theirs); });
+    auto joinOther = qScopeGuard([&] { other.join(); });
     for (auto it = m.memberships.cbegin(); it != m.memberships.cend(); ++it) {
         QVarLengthArray<Id, 8> seen;
         for (const MemberRow &r : *it) {
@@ -138,6 +140,7 @@ void Checker::checkAll()
         }
     }
     checkPool(mine);
+    joinOther.dismiss();
     other.join();
     m_byOwner.clear();
     m_byOwner.reserve(theirs.size() + mine.size());
@@ -148,12 +151,19 @@ void Checker::checkAll()
         qInfo("check: all checks %lld ms", timer.elapsed());
 }
 
+// A change of the classification predicates, of the service rows, or of the
+// root Терм changes what every check reads.
+bool Checker::recheckEverything(const Touched &t)
+{
+    return t.everything || t.termNames.contains(QStringLiteral("Терм"));
+}
+
 // Every element whose diagnostics the touched rows can change (docs/checks.md
 // says what each check reads; this is the same list read backwards).
 QSet<ElementRef> Checker::affected(const Touched &t) const
 {
     const Mirror &m = m_mirror;
-    if (t.everything || t.termNames.contains(QStringLiteral("Терм")))
+    if (recheckEverything(t))
         return everyOwner(m);
     QSet<ElementRef> out;
     if (!t.terms.isEmpty())
@@ -166,6 +176,8 @@ QSet<ElementRef> Checker::affected(const Touched &t) const
     addIds(out, Kind::Term, t.below);
     addIds(out, Kind::Term, t.volumeChanged);
     addIds(out, Kind::Term, t.volumePeers);
+    for (Id term : t.termLiveness) // a look-alike that went away or came back
+        addIds(out, Kind::Term, m.volumeBucket(term));
     for (const QString &name : t.termNames)
         addIds(out, Kind::Term, m.termsByName.value(name));
 
@@ -239,9 +251,11 @@ QSet<ElementRef> Checker::affected(const Touched &t) const
                     out.insert({Kind::Prop, it.key()});
                 }
 
-    // Rules: few, so any change to what typing or names depend on re-checks all;
-    // a prop or membership change re-checks the rules that use its predicate.
-    if (!t.rules.isEmpty() || !t.predicates.isEmpty() || !retyped.isEmpty()) {
+    // Rules: few, so any change to what typing, names or groups depend on
+    // re-checks all; a prop or membership change re-checks the rules that use
+    // its predicate.
+    if (!t.rules.isEmpty() || !t.predicates.isEmpty() || !retyped.isEmpty() ||
+        !t.groups.isEmpty()) {
         addAll(out, Kind::Rule, m.rules);
     } else {
         QSet<Id> predicates = t.predicatesOfProps;
@@ -300,8 +314,8 @@ Checker::Delta Checker::update(const ChangeSet &changes, bool forward)
 {
     const Touched touched = m_mirror.apply(changes, forward);
     QSet<ElementRef> owners = affected(touched);
-    // Owners that had diagnostics but whose element is gone altogether.
-    if (touched.everything)
+    // When everything is re-checked, also the owners whose element is gone altogether.
+    if (recheckEverything(touched))
         for (auto it = m_byOwner.cbegin(); it != m_byOwner.cend(); ++it)
             owners.insert(it.key());
     return recheck(owners);

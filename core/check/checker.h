@@ -55,6 +55,7 @@ private:
     void checkAll();
     QList<Diagnostic> checkOne(const ElementRef &e) const;
     QSet<ElementRef> affected(const Touched &t) const;
+    static bool recheckEverything(const Touched &t);
     Delta recheck(const QSet<ElementRef> &owners);
     QString render(const Arg &a) const;
     QString fill(const char *text, const Diagnostic &d) const;

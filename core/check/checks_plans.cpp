@@ -17,6 +17,7 @@ QList<Id> subscripts(const Mirror &m, Id id)
     for (const ActionRow &a : it->actions)
         if (a.live && a.isScript && !out.contains(a.id))
             out << a.id;
+    std::sort(out.begin(), out.end()); // the same cycle path whatever the rows' order
     return out;
 }
 

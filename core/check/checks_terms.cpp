@@ -62,7 +62,9 @@ QList<Id> cycleThrough(const Mirror &m, Id id)
     QList<Id> queue{id};
     for (qsizetype i = 0; i < queue.size(); ++i) {
         const Id t = queue[i];
-        for (Id p : m.parents.value(t)) {
+        QList<Id> parents = m.parents.value(t);
+        std::sort(parents.begin(), parents.end()); // the same path whatever the edges' order
+        for (Id p : parents) {
             if (p == id) {
                 QList<Id> path{id};
                 for (Id x = t; x != id; x = cameFrom.value(x))

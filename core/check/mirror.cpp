@@ -72,11 +72,13 @@ quint64 Mirror::Volume::key() const
     return mix(sum ^ mix(quint64(size)));
 }
 
+// The lowest-numbered, should two live terms be named Терм (term.duplicate-name).
 std::optional<Id> Mirror::rootTerm() const
 {
-    for (Id id : termsByName.value(QStringLiteral("Терм")))
-        return id;
-    return std::nullopt;
+    const QList<Id> named = termsByName.value(QStringLiteral("Терм"));
+    if (named.isEmpty())
+        return std::nullopt;
+    return *std::min_element(named.begin(), named.end());
 }
 
 bool Mirror::isLiveTerm(Id id) const

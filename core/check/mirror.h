@@ -316,9 +316,9 @@ public:
     QSet<Id> below(const QSet<Id> &terms) const;
 
     // Volume: the multiset of (predicate, slot pattern) the term takes part in.
-    quint64 volumeKey(Id term) const { return m_volume.value(term).key(); }
     QList<Id> sameVolume(Id term) const; // other live terms with exactly the same volume
-    bool hasVolume(Id term) const { return m_volume.value(term).size > 0; }
+    // The terms, live or not, whose volume hashes like the term's.
+    QList<Id> volumeBucket(Id term) const { return m_termsByVolume.value(m_volume.value(term).key()); }
 
 private:
     struct Volume

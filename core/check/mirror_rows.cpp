@@ -228,11 +228,16 @@ void Mirror::addRow(const Columns &c, const RowView &row, bool insert, Touched *
     case Tab::Other:
         return;
     case Tab::PredicateTypes:
-        predicateTypes.insert(id);
+    case Tab::RuleTypes: {
+        QSet<qint64> &types = c.tab == Tab::PredicateTypes ? predicateTypes : ruleTypes;
+        if (insert)
+            types.insert(id);
+        else
+            types.remove(id);
+        if (touched) // every predicate or rule may now name an unknown type
+            touched->everything = true;
         return;
-    case Tab::RuleTypes:
-        ruleTypes.insert(id);
-        return;
+    }
     case Tab::Terms:
         header(terms, touched ? &touched->terms : nullptr);
         return;
@@ -349,22 +354,24 @@ Touched Mirror::apply(const ChangeSet &changes, bool forward)
 {
     stateFacts.clear();
     Touched t;
-    // First the keys: which elements the journal touches.
-    for (const RowChange &rc : changes.rows) {
+    // First the keys: which elements the journal touches (read off the rows by
+    // adding them to a scratch mirror).
+    {
+        Mirror probe;
         Touched scratch;
-        for (const QVariantList *row : {&rc.before, &rc.after})
-            if (!row->isEmpty()) {
-                Mirror probe;
-                probe.addRow(columnsOf(rc.table->name), VariantRow(*row), true, &scratch);
-            }
-        t.terms += scratch.terms;
-        t.termTypes += scratch.termTypes;
-        t.predicates += scratch.predicates;
-        t.props += scratch.props;
-        t.groups += scratch.groups;
-        t.rules += scratch.rules;
-        t.scripts += scratch.scripts;
-        t.tasks += scratch.tasks;
+        for (const RowChange &rc : changes.rows)
+            for (const QVariantList *row : {&rc.before, &rc.after})
+                if (!row->isEmpty())
+                    probe.addRow(columnsOf(rc.table->name), VariantRow(*row), true, &scratch);
+        t.terms = scratch.terms;
+        t.termTypes = scratch.termTypes;
+        t.predicates = scratch.predicates;
+        t.props = scratch.props;
+        t.groups = scratch.groups;
+        t.rules = scratch.rules;
+        t.scripts = scratch.scripts;
+        t.tasks = scratch.tasks;
+        t.everything = scratch.everything;
     }
     QSet<Id> below0;
     for (Id id : t.props)
@@ -377,7 +384,10 @@ Touched Mirror::apply(const ChangeSet &changes, bool forward)
     for (Id id : t.terms)
         wasLive.insert(id, isLiveTerm(id));
     index(&t, false);
-    for (const RowChange &rc : changes.rows) {
+    // Undone, the journal is replayed last row first, as Writer::revert does: a
+    // row changed twice must come back to its first state.
+    for (qsizetype k = 0; k < changes.rows.size(); ++k) {
+        const RowChange &rc = changes.rows[forward ? k : changes.rows.size() - 1 - k];
         const QVariantList &gone = forward ? rc.before : rc.after;
         const QVariantList &come = forward ? rc.after : rc.before;
         if (!gone.isEmpty())
@@ -393,7 +403,7 @@ Touched Mirror::apply(const ChangeSet &changes, bool forward)
         if (now != classificationPredicates.contains(id))
             classificationChanged = true;
     }
-    if (classificationChanged) {
+    if (classificationChanged || t.everything) {
         rebuildIndexes();
         t.everything = true;
         return t;

@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QSqlDriver>
 #include <QSqlError>
+#include <QScopeGuard>
 #include <QSqlQuery>
 #include <QVariant>
 
@@ -455,6 +456,8 @@ Status Database::scanTable(const QString &table,
     // A scan reads each page once: the large cache of configure() would only copy
     // every page of the table into memory (100+ MB for a large model).
     sqlite3_exec(h, "PRAGMA cache_size = -2048", nullptr, nullptr, nullptr);
+    const auto restoreCache =
+        qScopeGuard([h] { sqlite3_exec(h, CacheSizePragma, nullptr, nullptr, nullptr); });
     if (sqlite3_prepare_v2(h, text.constData(), int(text.size()), &stmt, nullptr) != SQLITE_OK)
         return Error{QStringLiteral("%1: cannot read %2: %3")
                          .arg(m_path, table, QString::fromUtf8(sqlite3_errmsg(h)))};
@@ -463,7 +466,6 @@ Status Database::scanTable(const QString &table,
     while ((rc = sqlite3_step(stmt)) == SQLITE_ROW)
         row(view);
     sqlite3_finalize(stmt);
-    sqlite3_exec(h, CacheSizePragma, nullptr, nullptr, nullptr);
     if (rc != SQLITE_DONE)
         return Error{QStringLiteral("%1: cannot read %2: %3")
                          .arg(m_path, table, QString::fromUtf8(sqlite3_errmsg(h)))};

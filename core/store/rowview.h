@@ -28,9 +28,16 @@ public:
     {
         return column >= m_values.size() || m_values[column].isNull();
     }
+    // As the file would hold it: a number, or text that reads as an integer
+    // (SQLite's INTEGER affinity); other text names nothing, like NULL.
     qint64 integer(int column) const override
     {
-        return column < m_values.size() ? m_values[column].toLongLong() : 0;
+        if (column >= m_values.size())
+            return 0;
+        const QVariant &v = m_values[column];
+        bool ok = false;
+        const qint64 n = v.toLongLong(&ok);
+        return ok ? n : 0;
     }
     QString text(int column) const override
     {

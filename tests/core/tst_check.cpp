@@ -71,6 +71,7 @@ private Q_SLOTS:
     void sampleChecksClean();
     void editsRaiseAndClearDiagnostics();
     void messagesNameTheElements();
+    void updatesThatOnceLeftStaleDiagnostics();
     void incrementalAgreesWithFull_data();
     void incrementalAgreesWithFull();
 };
@@ -190,6 +191,83 @@ void TestCheck::messagesNameTheElements()
     QVERIFY(renamed);
     QVERIFY(c.update(renamed->changes).isEmpty());
     QCOMPARE(c.message(all[0]), L("Slot 2 holds «Стол-обеденный», which is not a «Помещение»."));
+}
+
+// Edits a review found the incremental check missed; each now equals a full check.
+void TestCheck::updatesThatOnceLeftStaleDiagnostics()
+{
+    test::Fixture f;
+    QVERIFY(f.load(QString::fromUtf8(R"(
+Предикаты:
+  Позиция _НАХОДИТСЯ-В_(Объект, Помещение)
+Термы:
+  Объект это Терм
+  Стол это Объект
+  Стул это Объект
+  Помещение это Терм
+  Кухня это Помещение
+  Спальня это Помещение
+Группа: Утро
+  _НАХОДИТСЯ-В_(Стол, Кухня)
+  _НАХОДИТСЯ-В_(Стул, Спальня)
+Действие: Убрать
+(Параметры: Объект ?x, Помещение ?y)
+(Предусловие: _НАХОДИТСЯ-В_(Объект ?x, Помещение ?y))
+(Эффект-: _НАХОДИТСЯ-В_(Объект ?x, Помещение ?y))
+)")));
+    Model &m = *f.model;
+    Checker c = checked(*f.db);
+    auto same = [&] { return describe(c, c.diagnostics()) == describe(c, checked(*f.db).diagnostics()); };
+    QVERIFY(same());
+
+    // Deleting the only group makes the rule's precondition unsatisfiable.
+    auto deleted = m.deleteGroup(*m.groupId(L("Утро")));
+    QVERIFY2(deleted, qPrintable(deleted.error()));
+    QCOMPARE(ids(c.update(deleted->changes).added).count(QStringLiteral("rule.never-applicable")), 1);
+    QVERIFY(same());
+    QVERIFY(m.undo(*deleted));
+    c.update(deleted->changes, false);
+    QVERIFY(same());
+
+    // A raw delete of a term with no cascade: its look-alike is alone again.
+    auto twin = m.createTerm(L("Стул-2"));
+    QVERIFY(twin);
+    c.update(twin->changes);
+    auto up = m.addSuperclass(twin->id, *m.termId(L("Объект")));
+    QVERIFY(up);
+    c.update(up->changes);
+    auto lone = m.createTerm(L("Стул-3"));
+    QVERIFY(lone);
+    c.update(lone->changes);
+    auto up3 = m.addSuperclass(lone->id, *m.termId(L("Объект")));
+    QVERIFY(up3);
+    c.update(up3->changes);
+    QCOMPARE(ids(c.diagnostics({Kind::Term, twin->id})), QStringList{QStringLiteral("term.same-volume")});
+    auto raw = m.edit(QStringLiteral("raw"), [&](Writer &w) -> Result<Id> {
+        if (Status s = w.update(L("Terms"), {lone->id}, {{L("Deleted"), 1}}); !s)
+            return Error{s.error()};
+        return lone->id;
+    });
+    QVERIFY(raw);
+    c.update(raw->changes);
+    QVERIFY(c.diagnostics({Kind::Term, twin->id}).isEmpty());
+    QVERIFY(same());
+
+    // One journal that changes a row twice, undone: the first state comes back.
+    const Id table = *m.termId(L("Стол"));
+    auto twice = m.edit(QStringLiteral("raw"), [&](Writer &w) -> Result<Id> {
+        for (const char *name : {"Табурет", "Стол 2"})
+            if (Status s = w.update(L("Terms"), {table}, {{L("Name"), L(name)}}); !s)
+                return Error{s.error()};
+        return table;
+    });
+    QVERIFY(twice);
+    c.update(twice->changes);
+    QCOMPARE(c.mirror().terms.value(table).name, L("Стол 2"));
+    QVERIFY(m.undo(*twice));
+    c.update(twice->changes, false);
+    QCOMPARE(c.mirror().terms.value(table).name, L("Стол"));
+    QVERIFY(same());
 }
 
 void TestCheck::incrementalAgreesWithFull_data()
