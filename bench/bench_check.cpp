@@ -81,7 +81,7 @@ int main(int argc, char **argv)
 
     QList<double> full;
     std::optional<check::Checker> checker;
-    for (int i = 0; i < p.value(QStringLiteral("repeat")).toInt(); ++i) {
+    for (int i = 0; i < std::max(1, p.value(QStringLiteral("repeat")).toInt()); ++i) {
         QElapsedTimer t;
         t.start();
         auto c = check::Checker::run(db);
@@ -107,6 +107,11 @@ int main(int argc, char **argv)
     const QList<Id> groups = ids(db, L("SELECT ID FROM Groups WHERE Deleted = 0 ORDER BY ID"));
     const QList<Id> memberProps =
         ids(db, L("SELECT PropID FROM PropGroups WHERE GroupID = %1 ORDER BY PropID").arg(groups.value(0)));
+    if (leaves.isEmpty() || types.isEmpty() || memberProps.isEmpty()) {
+        QTextStream(stderr) << "sema-bench-check: the model needs leaf terms, type-terms and a "
+                               "group with props to edit\n";
+        return 2;
+    }
     auto any = [&](const QList<Id> &list) { return list[rng.below(list.size())]; };
 
     const int edits = p.value(QStringLiteral("edits")).toInt();

@@ -24,10 +24,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>group %1 (missing)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>rule %1 (missing)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -49,10 +45,6 @@
     </message>
     <message>
         <source>Rename one of them.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The name has white space; names are words joined by hyphens.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -615,6 +607,10 @@
     </message>
     <message>
         <source>the robot itself</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The name has white space or control characters; names are words joined by hyphens.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -24,10 +24,6 @@
         <translation>высказывание %1 (отсутствует)</translation>
     </message>
     <message>
-        <source>group %1 (missing)</source>
-        <translation>группа %1 (отсутствует)</translation>
-    </message>
-    <message>
         <source>rule %1 (missing)</source>
         <translation>правило %1 (отсутствует)</translation>
     </message>
@@ -50,10 +46,6 @@
     <message>
         <source>Rename one of them.</source>
         <translation>Дайте одному из них другое имя.</translation>
-    </message>
-    <message>
-        <source>The name has white space; names are words joined by hyphens.</source>
-        <translation>В имени есть пробелы; имя — это слова, соединённые дефисами.</translation>
     </message>
     <message>
         <source>Rename it «%1».</source>
@@ -618,6 +610,10 @@
     <message>
         <source>the robot itself</source>
         <translation>сам робот</translation>
+    </message>
+    <message>
+        <source>The name has white space or control characters; names are words joined by hyphens.</source>
+        <translation>В имени есть пробелы или управляющие символы; имя — это слова, соединённые дефисами.</translation>
     </message>
 </context>
 <context>

@@ -2,7 +2,6 @@
 #include "diagnostic.h"
 
 #include <QCoreApplication>
-#include <QHash>
 
 namespace sema::check {
 
@@ -17,7 +16,7 @@ const CheckInfo catalog[] = {
     {C::TermDuplicateName, "term.duplicate-name", E,
      QT_TRANSLATE_NOOP("Checks", "Another live term has the same name «%1» (ID %2)."), QT_TRANSLATE_NOOP("Checks", "Rename one of them.")},
     {C::TermNaming, "term.naming", W,
-     QT_TRANSLATE_NOOP("Checks", "The name has white space; names are words joined by hyphens."), QT_TRANSLATE_NOOP("Checks", "Rename it «%1».")},
+     QT_TRANSLATE_NOOP("Checks", "The name has white space or control characters; names are words joined by hyphens."), QT_TRANSLATE_NOOP("Checks", "Rename it «%1».")},
     {C::TermDescTooLong, "term.desc-too-long", E,
      QT_TRANSLATE_NOOP("Checks", "The description has %1 characters; the robot's database allows 255."),
      QT_TRANSLATE_NOOP("Checks", "Shorten it to 255 characters.")},
@@ -218,17 +217,6 @@ const CheckInfo &info(CheckId check)
 {
     Q_ASSERT(catalog[int(check)].check == check);
     return catalog[int(check)];
-}
-
-const CheckInfo *findCheck(const QString &id)
-{
-    static const QHash<QString, const CheckInfo *> byId = [] {
-        QHash<QString, const CheckInfo *> h;
-        for (const CheckInfo &c : catalog)
-            h.insert(QString::fromLatin1(c.id), &c);
-        return h;
-    }();
-    return byId.value(id);
 }
 
 size_t qHash(const ElementRef &e, size_t seed)

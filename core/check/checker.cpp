@@ -86,9 +86,6 @@ QSet<ElementRef> everyOwner(const Mirror &m)
 
 } // namespace
 
-// Every element checked once. The checks only read the mirror, so after the
-// ancestors are memoised (the one thing a check would write) the props are
-// checked on a second thread while this one checks everything else.
 // Every element checked once. The checks only read the mirror, so once the
 // ancestors are memoised (the one thing most checks would write) two threads
 // take chunks of the elements; the memberships, whose check memoises state

@@ -49,6 +49,7 @@ void checkProp(const Mirror &m, Id id, Sink &out)
     const PropView &v = rec.view;
     if (!v.live)
         return;
+    const bool classification = m.classificationPredicates.contains(v.predicateId);
     // Usually the rows are numbered 1..N in order, with one predicate: say so cheaply.
     bool numbered = true, onePredicate = true;
     qint64 expected = 1;
@@ -70,9 +71,10 @@ void checkProp(const Mirror &m, Id id, Sink &out)
         for (const PropRow &r : rec.rows)
             if (r.live)
                 numbers << r.no;
-        numbered = badNumbering(numbers).isEmpty(); // in order or not, 1..N is fine
+        const QList<Id> bad = badNumbering(numbers); // in order or not, 1..N is fine
+        numbered = bad.isEmpty();
         if (!numbered)
-            out.add(CheckId::PropSlotNumbering, {Part::Slot, badNumbering(numbers).first()},
+            out.add(CheckId::PropSlotNumbering, {Part::Slot, bad.first()},
                     {list(Arg::Ids, sorted(numbers)), number(numbers.size())});
     }
     for (qsizetype i = 0; i < v.terms.size(); ++i)
@@ -89,7 +91,6 @@ void checkProp(const Mirror &m, Id id, Sink &out)
                      number(slots.size())});
         // Classification props make the types, so they are not typed by them: a
         // missing "это Терм" is term.outside-hierarchy, once, not an error per edge.
-        const bool classification = m.classificationPredicates.contains(v.predicateId);
         for (qsizetype i = 0; i < std::min(v.terms.size(), slots.size()) && !classification; ++i)
             if (m.isLiveTerm(v.terms[i]) && m.isLiveTerm(slots[i]) && !m.fits(v.terms[i], slots[i]))
                 out.add(CheckId::PropSlotType, {Part::Slot, i + 1},
@@ -107,7 +108,6 @@ void checkProp(const Mirror &m, Id id, Sink &out)
         return r.live && m.isLiveGroup(r.groupId);
     });
     // Typing reads classification props whatever the groups, so they are never "false".
-    const bool classification = m.classificationPredicates.contains(v.predicateId);
     if (!grouped && !classification && m.namedBy.value(id) == 0)
         out.add(CheckId::PropNoGroup);
 }

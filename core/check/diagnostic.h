@@ -57,7 +57,7 @@ struct Arg
 {
     // Terms: a list of terms; Path: terms each это the next; Scripts: a chain of
     // calls; Robot: the robot itself (the object of a one-slot State predicate).
-    enum Type { Number, Text, Term, Terms, Path, Predicate, Prop, Group, Rule, Script, Scripts, Ids, Robot };
+    enum Type { Number, Text, Term, Terms, Path, Predicate, Prop, Rule, Script, Scripts, Ids, Robot };
     Type type = Number;
     qint64 n = 0;
     QString text;
@@ -204,7 +204,6 @@ struct CheckInfo
     bool repairedByExport = false;
 };
 const CheckInfo &info(CheckId check);
-// nullptr for an unknown id.
-const CheckInfo *findCheck(const QString &id);
+
 
 } // namespace sema::check

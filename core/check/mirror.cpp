@@ -404,9 +404,6 @@ void Mirror::clearIndexes()
     m_bulk = true;
 }
 
-// Reads and writes only the props and their indexes (and the volumes, which
-// the other indexes add to only afterwards): it may run beside the reading
-// of the other tables.
 // Reads and writes only the props and their indexes but propsByKey (and the
 // volumes, which the other indexes add to only afterwards): it may run beside
 // the reading of the other tables, and indexPropKeys() beside it once the

@@ -337,7 +337,7 @@ private:
     void deriveRule(Id id);
     void addVolume(Id term, quint64 item, int delta, Touched *touched);
     void rebuildIndexes();
-    // rebuildIndexes in three steps, so that read() can index the props on a
+    // rebuildIndexes in four steps, so that read() can index the props on a
     // second thread while it reads the other tables.
     void clearIndexes();
     void indexAllProps(const std::function<void()> &viewsMade = {});

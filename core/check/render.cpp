@@ -145,7 +145,6 @@ QString Checker::render(const Arg &a) const
                              terms.join(QStringLiteral(", ")) + QLatin1Char(')');
         return v->live ? text : tr("%1 (deleted)").arg(text);
     }
-    case Arg::Group: return named(m.groups, a.n, tr("group %1 (missing)"));
     case Arg::Rule: return named(m.rules, a.n, tr("rule %1 (missing)"));
     case Arg::Script: return named(m.scripts, a.n, tr("script %1 (missing)"));
     case Arg::Scripts:
