@@ -182,8 +182,8 @@ QSet<ElementRef> Checker::affected(const Touched &t) const
     addIds(out, Kind::Predicate, t.predicates);
     for (const QString &name : t.predicateNames)
         addIds(out, Kind::Predicate, m.predicatesByName.value(name));
-    // A slot term that gained its first subclass or lost its last changes only
-    // the predicate; one that appeared or went away, its props too (they are
+    // A slot term whose subclasses changed (maybe its first gained or its last
+    // lost) changes only the predicate; one that appeared or went away, its props too (they are
     // typed only against live slot terms).
     QSet<Id> predicatesOfChangedSlots, predicatesOfLiveSlots;
     if (!t.typeStatusChanged.isEmpty() || !t.termLiveness.isEmpty())

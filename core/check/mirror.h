@@ -242,7 +242,8 @@ struct Touched
     QSet<Id> volumePeers;                    // terms that shared a volume with them, before or after
     QSet<Id> propPeers;                      // props with the same predicate and terms, before or after
     QSet<Id> below;                          // terms whose classification changed, and all below them
-    QSet<Id> typeStatusChanged;              // terms that gained their first or lost their last subclass
+    QSet<Id> typeStatusChanged;              // parents of changed classification edges (a first
+                                             // subclass gained or a last one lost, maybe)
     QSet<Id> predicatesOfProps;              // predicates of the touched props, before and after
     QSet<QPair<Id, Id>> memberships;         // (group, prop) of the touched PropGroups rows
     QSet<Id> memberProps;                    // their props
