@@ -16,10 +16,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>predicate %1 (missing)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>prop %1 (missing)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -611,6 +607,10 @@
     </message>
     <message>
         <source>The name has white space or control characters; names are words joined by hyphens.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ID %1 (missing)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -16,10 +16,6 @@
         <translation>%1 (среди удалённых)</translation>
     </message>
     <message>
-        <source>predicate %1 (missing)</source>
-        <translation>предикат %1 (отсутствует)</translation>
-    </message>
-    <message>
         <source>prop %1 (missing)</source>
         <translation>высказывание %1 (отсутствует)</translation>
     </message>
@@ -614,6 +610,10 @@
     <message>
         <source>The name has white space or control characters; names are words joined by hyphens.</source>
         <translation>В имени есть пробелы или управляющие символы; имя — это слова, соединённые дефисами.</translation>
+    </message>
+    <message>
+        <source>ID %1 (missing)</source>
+        <translation>ID %1 (отсутствует)</translation>
     </message>
 </context>
 <context>

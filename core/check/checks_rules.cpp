@@ -130,7 +130,7 @@ void checkRule(const Mirror &m, Id id, Sink &out)
                 reported.insert(arg.varName);
                 out.add(st.section == int(Section::Precondition) ? CheckId::RuleUndeclaredVar
                                                                  : CheckId::RuleEffectVarNotParam,
-                        where, {text(arg.varName)});
+                        where, {text(arg.varName.isEmpty() ? QStringLiteral("?") : arg.varName)});
             } else if (types.contains(arg.varName) && arg.termId != types[arg.varName]) {
                 out.add(CheckId::RuleVarTypeMismatch, where,
                         {text(arg.varName), ref(Arg::Term, arg.termId),

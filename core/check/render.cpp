@@ -131,7 +131,7 @@ QString Checker::render(const Arg &a) const
     case Arg::Predicate: {
         auto p = m.predicates.constFind(a.n);
         if (p == m.predicates.cend() || !p->present)
-            return tr("predicate %1 (missing)").arg(a.n);
+            return tr("ID %1 (missing)").arg(a.n); // the messages say "predicate" already
         return p->live ? p->name : tr("%1 (deleted)").arg(p->name);
     }
     case Arg::Prop: {
@@ -141,7 +141,9 @@ QString Checker::render(const Arg &a) const
         QStringList terms;
         for (Id t : v->terms)
             terms << (m.terms.value(t).present ? m.terms.value(t).name : QString::number(t));
-        const QString text = m.predicates.value(v->predicateId).name + QLatin1Char('(') +
+        const QString predicate = m.predicates.value(v->predicateId).name;
+        const QString text = (predicate.isEmpty() ? QStringLiteral("?") : predicate) +
+                             QLatin1Char('(') +
                              terms.join(QStringLiteral(", ")) + QLatin1Char(')');
         return v->live ? text : tr("%1 (deleted)").arg(text);
     }
