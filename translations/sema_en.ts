@@ -613,6 +613,10 @@
         <source>ID %1 (missing)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>the check was cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Document</name>

@@ -615,6 +615,10 @@
         <source>ID %1 (missing)</source>
         <translation>ID %1 (отсутствует)</translation>
     </message>
+    <message>
+        <source>the check was cancelled</source>
+        <translation>проверка отменена</translation>
+    </message>
 </context>
 <context>
     <name>Document</name>

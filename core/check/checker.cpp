@@ -21,16 +21,23 @@ Checker::Checker(Mirror mirror)
     : m_mirror(std::move(mirror))
 {}
 
-Result<Checker> Checker::run(const Database &db)
+// Reading is the first half of the progress, checking the second.
+Result<Checker> Checker::run(const Database &db, const Progress &progress)
 {
+    const Error cancelled{tr("the check was cancelled")};
     QElapsedTimer timer;
     timer.start();
-    Result<Mirror> mirror = Mirror::read(db);
+    Result<Mirror> mirror = Mirror::read(db, progress ? [&](int percent) {
+        return progress(percent / 2);
+    } : std::function<bool(int)>());
     if (!mirror)
-        return Error{mirror.error()};
+        return mirror.error().isEmpty() ? cancelled : Error{mirror.error()};
     const qint64 read = timer.elapsed();
     Checker c(std::move(mirror).value());
-    c.checkAll();
+    if (!c.checkAll(progress))
+        return cancelled;
+    if (progress)
+        progress(100);
     if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
         qInfo("check: read %lld ms, checks %lld ms", read, timer.elapsed() - read);
     return c;
@@ -90,7 +97,7 @@ QSet<ElementRef> everyOwner(const Mirror &m)
 // ancestors are memoised (the one thing most checks would write) two threads
 // take chunks of the elements; the memberships, whose check memoises state
 // facts, stay on this thread, which joins the others when done with them.
-void Checker::checkAll()
+bool Checker::checkAll(const Progress &progress)
 {
     const Mirror &m = m_mirror;
     QElapsedTimer timer;
@@ -118,14 +125,18 @@ void Checker::checkAll()
             found.append({e, std::move(d)});
     };
     std::atomic<size_t> nextChunk{0};
-    auto checkPool = [&](Found &found) {
+    std::atomic<bool> stop{false};
+    auto checkPool = [&](Found &found, bool reports) {
         constexpr size_t Chunk = 4096;
-        for (size_t from; (from = nextChunk.fetch_add(Chunk)) < pool.size();)
+        for (size_t from; !stop && (from = nextChunk.fetch_add(Chunk)) < pool.size();) {
             for (size_t i = from; i < std::min(from + Chunk, pool.size()); ++i)
                 keep(found, pool[i]);
+            if (reports && progress && !progress(50 + int(50 * std::min(from, pool.size()) / pool.size())))
+                stop = true;
+        }
     };
     Found theirs, mine;
-    std::thread other([&] { checkPool(theirs); });
+    std::thread other([&] { checkPool(theirs, false); });
     auto joinOther = qScopeGuard([&] { other.join(); });
     for (auto it = m.memberships.cbegin(); it != m.memberships.cend(); ++it) {
         QVarLengthArray<Id, 8> seen;
@@ -136,9 +147,13 @@ void Checker::checkAll()
             }
         }
     }
-    checkPool(mine);
+    if (progress && !progress(50))
+        stop = true;
+    checkPool(mine, true);
     joinOther.dismiss();
     other.join();
+    if (stop)
+        return false;
     m_byOwner.clear();
     m_byOwner.reserve(theirs.size() + mine.size());
     for (Found *found : {&theirs, &mine})
@@ -146,6 +161,7 @@ void Checker::checkAll()
             m_byOwner.insert(e, std::move(d));
     if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
         qInfo("check: all checks %lld ms", timer.elapsed());
+    return true;
 }
 
 // A change of the classification predicates, of the service rows, or of the

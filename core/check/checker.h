@@ -5,6 +5,8 @@
 
 #include <QCoreApplication>
 
+#include <functional>
+
 namespace sema {
 
 class Database;
@@ -20,7 +22,10 @@ class Checker final
     Q_DECLARE_TR_FUNCTIONS(Checks)
 
 public:
-    static Result<Checker> run(const Database &db);
+    // progress(percent) is called now and then on this thread; returning false
+    // cancels the check, which then fails with "the check was cancelled".
+    using Progress = std::function<bool(int percent)>;
+    static Result<Checker> run(const Database &db, const Progress &progress = {});
 
     struct Delta
     {
@@ -52,7 +57,7 @@ public:
 
 private:
     explicit Checker(Mirror mirror);
-    void checkAll();
+    bool checkAll(const Progress &progress = {}); // false: cancelled
     QList<Diagnostic> checkOne(const ElementRef &e) const;
     QSet<ElementRef> affected(const Touched &t) const;
     static bool recheckEverything(const Touched &t);

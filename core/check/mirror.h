@@ -257,7 +257,10 @@ class Mirror final
 {
 public:
     // Reads every table of the model.
-    static Result<Mirror> read(const Database &db);
+    // progress(percent of the read) is called now and then on this thread; when
+    // it returns false the read stops and returns an empty error (cancelled).
+    static Result<Mirror> read(const Database &db,
+                               const std::function<bool(int)> &progress = {});
 
     // Applies an edit's journal (forward = as done; backward = as undone).
     Touched apply(const ChangeSet &changes, bool forward);

@@ -92,8 +92,10 @@ std::optional<qint64> optionalInt(const RowView &row, int column)
 // Props come right after the predicates (whose types say which props are
 // classification edges); the props are then made records and indexed on a
 // second thread while this one reads the other tables.
-Result<Mirror> Mirror::read(const Database &db)
+Result<Mirror> Mirror::read(const Database &db, const std::function<bool(int)> &progress)
 {
+    bool cancelled = false;
+    qint64 rowsRead = 0;
     Mirror m;
     std::vector<std::pair<Id, Id>> termTypeRows; // (TermID, TermTypeID)
     std::vector<std::pair<Id, PropRow>> propRows;
@@ -111,6 +113,9 @@ Result<Mirror> Mirror::read(const Database &db)
     });
     for (const schema::Table *table : order) {
         const schema::Table &t = *table;
+        const int percent = int(100 * order.indexOf(table) / order.size());
+        if (progress && !progress(percent))
+            return Error{QString()};
         const Columns &c = columnsOf(t.name);
         // A file without the schema's keys may repeat one; the element tables
         // report it themselves (numbering checks), these only here.
@@ -122,6 +127,11 @@ Result<Mirror> Mirror::read(const Database &db)
         QElapsedTimer tableTimer;
         tableTimer.start();
         Status s = db.scanTable(t.name, [&](const RowView &row) {
+            // A large table asks now and then too, so that a cancel is heard soon.
+            if (progress && ++rowsRead % 65536 == 0 && !cancelled && !progress(percent))
+                cancelled = true;
+            if (cancelled)
+                return;
             if (keyless) {
                 QStringList key;
                 for (qsizetype i = 0; i < t.keys.size(); ++i)
@@ -147,6 +157,8 @@ Result<Mirror> Mirror::read(const Database &db)
         }, {QStringLiteral("RecDate"), QStringLiteral("RecUser")}); // never checked: not read
         if (!s)
             return Error{s.error()};
+        if (cancelled)
+            return Error{QString()};
         if (qEnvironmentVariableIsSet("SEMA_PROFILE") && tableTimer.elapsed() > 20)
             qInfo("check: read %s %lld ms", qPrintable(t.name), tableTimer.elapsed());
         if (c.tab == Tab::Props) {

@@ -72,6 +72,7 @@ private Q_SLOTS:
     void editsRaiseAndClearDiagnostics();
     void messagesNameTheElements();
     void updatesThatOnceLeftStaleDiagnostics();
+    void fullCheckReportsProgressAndCancels();
     void incrementalAgreesWithFull_data();
     void incrementalAgreesWithFull();
 };
@@ -268,6 +269,29 @@ void TestCheck::updatesThatOnceLeftStaleDiagnostics()
     c.update(twice->changes, false);
     QCOMPARE(c.mirror().terms.value(table).name, L("Стол"));
     QVERIFY(same());
+}
+
+void TestCheck::fullCheckReportsProgressAndCancels()
+{
+    auto db = Database::open(QStringLiteral(SEMA_SAMPLE_DB), Database::Mode::ReadOnly);
+    QVERIFY(db);
+    QList<int> seen;
+    auto c = Checker::run(*db.value(), [&](int percent) {
+        seen << percent;
+        return true;
+    });
+    QVERIFY(c);
+    QVERIFY(seen.size() > 3);
+    QVERIFY(std::is_sorted(seen.begin(), seen.end()));
+    QCOMPARE(seen.first(), 0);
+    QCOMPARE(seen.last(), 100);
+    QCOMPARE(c->diagnostics(), checked(*db.value()).diagnostics());
+    // Cancelled while reading, and while checking.
+    for (int at : {0, 50}) {
+        auto cancelled = Checker::run(*db.value(), [at](int percent) { return percent < at; });
+        QVERIFY(!cancelled);
+        QCOMPARE(cancelled.error(), QStringLiteral("the check was cancelled"));
+    }
 }
 
 void TestCheck::incrementalAgreesWithFull_data()
