@@ -4,6 +4,7 @@
 // each followed by the incremental re-check, by kind of edit.
 #include "check/checker.h"
 #include "model/model.h"
+#include "bench_util.h"
 #include "rng.h"
 #include "stats.h"
 #include "store/database.h"
@@ -19,14 +20,10 @@
 #include <functional>
 
 using namespace sema;
+using sema::bench::ms;
 using sema::bench::Rng;
 
 namespace {
-
-double ms(const QElapsedTimer &t)
-{
-    return double(t.nsecsElapsed()) / 1e6;
-}
 
 QList<Id> ids(const Database &db, const QString &sql)
 {
