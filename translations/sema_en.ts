@@ -756,6 +756,188 @@
     </message>
 </context>
 <context>
+    <name>Loader</name>
+    <message>
+        <source>term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>term &apos;%1&apos; is already defined differently: here &quot;%2&quot;, %3 &quot;%4&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown predicate type &apos;%1&apos; (expected Свойство, Классификация, Состояние, Позиция or Принадлежность)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicate &apos;%1&apos; is defined differently at %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicate &apos;%1&apos; is already defined differently (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicate &apos;%1&apos; has no slots (expected at least one type-term)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classification predicate &apos;%1&apos; has %2 slots (expected 2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>group &apos;%1&apos; is already described differently: here &quot;%2&quot;, %3 &quot;%4&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;это&apos; needs a classification predicate such as ЭТО in the model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 takes %2 terms, found %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>internal: classification prop %1 was not created first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; does not fit slot %2 of %3 (expected %4 or a term below it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this prop is already in group &apos;%1&apos; at %2 with validity %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this prop has validity %1 in group &apos;%2&apos; of %3; here %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not valid UTF-8 text (the notation is UTF-8)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>parameter %1 is declared twice in rule &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>variable %1 is not a parameter of rule &apos;%2&apos; and has no type here (expected Type %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule &apos;%1&apos; is defined differently at %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule &apos;%1&apos; is already defined differently (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1 found where step %2 was expected (steps are numbered 1, 2, …)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown plan &apos;%1&apos; (expected a plan defined in the model or in this file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown action &apos;%1&apos; (expected an Action rule defined in the model or in this file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not an Action rule (a plan step is an action or a sub-plan)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 takes %n term(s) (its parameters), found %2</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>plan &apos;%1&apos; is defined differently at %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan &apos;%1&apos; is already defined differently (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown group &apos;%1&apos; (expected a group defined in the model or in this file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>task &apos;%1&apos; is defined differently at %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>task &apos;%1&apos; is already defined differently (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>task</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>line %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 in %2 (%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown term &apos;%1&apos; (expected a term defined in the model or in this file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown predicate &apos;%1&apos; (expected a predicate defined in the model or in this file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 &apos;%2&apos; is described differently at %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>Model</name>
     <message>
         <source>the description of %1 &apos;%2&apos; has %3 characters (at most %4)</source>
@@ -1237,6 +1419,205 @@
     </message>
     <message>
         <source>term</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>Notation</name>
+    <message>
+        <source>a quoted string</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the end of the file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>found %1, expected %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the section opened at line %1 is not closed; &apos;)&apos; assumed before %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;)&apos; closing the section opened at line %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a fact such as _НАХОДИТСЯ-В_(Стол, Кабинет)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the superclass after &apos;это&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;(&apos; after the predicate name %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;,&apos; or &apos;)&apos; in the terms of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a validity 0..100 after &apos;:&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a validity 0..100</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a term name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; starts a second term on the line of &apos;%2&apos;; a name with spaces is written in quotes (&quot;%2 %1&quot;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a superclass after &apos;это&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a predicate type (Свойство, Классификация, Состояние, Позиция, Принадлежность)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a predicate name after its type</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;(&apos; and the slots of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a slot type-term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;,&apos; or &apos;)&apos; in the slots of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a group name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a prop without validity (props in no group have none)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;(&apos; and a section</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;:&apos; after the section name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the rule&apos;s name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the parameter&apos;s type before %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a parameter: Type ?name, or a constant term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a statement such as _НАХОДИТСЯ-В_(Объект ?r, Помещение ?x)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;(&apos; after %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a term, or Type ?variable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;,&apos; or &apos;)&apos; in %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a number 0..100</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a quoted description</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a rule section (Параметры, Предусловие, Эффект+, Эффект-, Порог, Вероятность, Описание)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the plan&apos;s name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the sub-plan&apos;s name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an action such as Движение-РБ-в_от_до_(…), or План: Name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;(&apos; and the terms of action %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a plan section (Предусловие, a step number, Описание)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the task&apos;s name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>план or нет-плана</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a number of steps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a success rate in percent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a number of runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a task section (Контекст, Цель, Ожидание, Макс-шагов, Мин-достоверность, Мин-успех, Прогонов, Описание)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a section header (Термы:, Предикаты:, Группа:, Высказывания:, Логика:, Действие:, Событие:, План:, Задача:)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a section header such as Термы: or Действие:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the next section header or the end of the file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the end of the fact</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -763,6 +763,189 @@
     </message>
 </context>
 <context>
+    <name>Loader</name>
+    <message>
+        <source>term</source>
+        <translation>терм</translation>
+    </message>
+    <message>
+        <source>term &apos;%1&apos; is already defined differently: here &quot;%2&quot;, %3 &quot;%4&quot;</source>
+        <translation>терм «%1» уже определён иначе: здесь «%2», %3 — «%4»</translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation>Терм</translation>
+    </message>
+    <message>
+        <source>unknown predicate type &apos;%1&apos; (expected Свойство, Классификация, Состояние, Позиция or Принадлежность)</source>
+        <translation>неизвестный тип предиката «%1» (ожидается Свойство, Классификация, Состояние, Позиция или Принадлежность)</translation>
+    </message>
+    <message>
+        <source>predicate &apos;%1&apos; is defined differently at %2</source>
+        <translation>предикат «%1» определён иначе в другом месте (%2)</translation>
+    </message>
+    <message>
+        <source>predicate &apos;%1&apos; is already defined differently (%2)</source>
+        <translation>предикат «%1» уже определён иначе (%2)</translation>
+    </message>
+    <message>
+        <source>predicate</source>
+        <translation>предикат</translation>
+    </message>
+    <message>
+        <source>Predicate</source>
+        <translation>Предикат</translation>
+    </message>
+    <message>
+        <source>predicate &apos;%1&apos; has no slots (expected at least one type-term)</source>
+        <translation>у предиката «%1» нет слотов (нужен хотя бы один терм-тип)</translation>
+    </message>
+    <message>
+        <source>classification predicate &apos;%1&apos; has %2 slots (expected 2)</source>
+        <translation>у предиката классификации «%1» слотов: %2 (ожидается 2)</translation>
+    </message>
+    <message>
+        <source>group</source>
+        <translation>группа</translation>
+    </message>
+    <message>
+        <source>group &apos;%1&apos; is already described differently: here &quot;%2&quot;, %3 &quot;%4&quot;</source>
+        <translation>группа «%1» уже описана иначе: здесь «%2», %3 — «%4»</translation>
+    </message>
+    <message>
+        <source>Group</source>
+        <translation>Группа</translation>
+    </message>
+    <message>
+        <source>&apos;это&apos; needs a classification predicate such as ЭТО in the model</source>
+        <translation>для &apos;это&apos; в модели нужен предикат классификации, например ЭТО</translation>
+    </message>
+    <message>
+        <source>%1 takes %2 terms, found %3</source>
+        <translation>слотов у %1: %2, а термов найдено: %3</translation>
+    </message>
+    <message>
+        <source>internal: classification prop %1 was not created first</source>
+        <translation>внутренняя ошибка: высказывание классификации %1 не было создано заранее</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; does not fit slot %2 of %3 (expected %4 or a term below it)</source>
+        <translation>«%1» не подходит к слоту %2 предиката %3 (ожидается %4 или терм ниже него)</translation>
+    </message>
+    <message>
+        <source>this prop is already in group &apos;%1&apos; at %2 with validity %3</source>
+        <translation>это высказывание уже входит в группу «%1» (%2) с достоверностью %3</translation>
+    </message>
+    <message>
+        <source>this prop has validity %1 in group &apos;%2&apos; of %3; here %4</source>
+        <translation>в группе «%2» модели %3 у этого высказывания достоверность %1, а здесь — %4</translation>
+    </message>
+    <message>
+        <source>Import %1</source>
+        <translation>Импортировать %1</translation>
+    </message>
+    <message>
+        <source>%1: not valid UTF-8 text (the notation is UTF-8)</source>
+        <translation>%1: текст не в кодировке UTF-8 (нотация записывается в UTF-8)</translation>
+    </message>
+    <message>
+        <source>parameter %1 is declared twice in rule &apos;%2&apos;</source>
+        <translation>параметр %1 объявлен в правиле «%2» дважды</translation>
+    </message>
+    <message>
+        <source>variable %1 is not a parameter of rule &apos;%2&apos; and has no type here (expected Type %1)</source>
+        <translation>переменная %1 не является параметром правила «%2», и здесь у неё не указан тип (ожидается Тип %1)</translation>
+    </message>
+    <message>
+        <source>rule &apos;%1&apos; is defined differently at %2</source>
+        <translation>правило «%1» определено иначе в другом месте (%2)</translation>
+    </message>
+    <message>
+        <source>rule &apos;%1&apos; is already defined differently (%2)</source>
+        <translation>правило «%1» уже определено иначе (%2)</translation>
+    </message>
+    <message>
+        <source>rule</source>
+        <translation>правило</translation>
+    </message>
+    <message>
+        <source>Script</source>
+        <translation>Сценарий</translation>
+    </message>
+    <message>
+        <source>step %1 found where step %2 was expected (steps are numbered 1, 2, …)</source>
+        <translation>найден шаг %1, а ожидался шаг %2 (шаги нумеруются 1, 2, …)</translation>
+    </message>
+    <message>
+        <source>unknown plan &apos;%1&apos; (expected a plan defined in the model or in this file)</source>
+        <translation>неизвестный план «%1» (ожидается план, определённый в модели или в этом файле)</translation>
+    </message>
+    <message>
+        <source>unknown action &apos;%1&apos; (expected an Action rule defined in the model or in this file)</source>
+        <translation>неизвестное действие «%1» (ожидается правило типа Действие, определённое в модели или в этом файле)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not an Action rule (a plan step is an action or a sub-plan)</source>
+        <translation>«%1» — не правило типа Действие (шаг плана — это действие или подплан)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 takes %n term(s) (its parameters), found %2</source>
+        <translation>
+            <numerusform>%1 принимает %n терм (по числу параметров), а найдено: %2</numerusform>
+            <numerusform>%1 принимает %n терма (по числу параметров), а найдено: %2</numerusform>
+            <numerusform>%1 принимает %n термов (по числу параметров), а найдено: %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>plan &apos;%1&apos; is defined differently at %2</source>
+        <translation>план «%1» определён иначе в другом месте (%2)</translation>
+    </message>
+    <message>
+        <source>plan &apos;%1&apos; is already defined differently (%2)</source>
+        <translation>план «%1» уже определён иначе (%2)</translation>
+    </message>
+    <message>
+        <source>script</source>
+        <translation>сценарий</translation>
+    </message>
+    <message>
+        <source>unknown group &apos;%1&apos; (expected a group defined in the model or in this file)</source>
+        <translation>неизвестная группа «%1» (ожидается группа, определённая в модели или в этом файле)</translation>
+    </message>
+    <message>
+        <source>task &apos;%1&apos; is defined differently at %2</source>
+        <translation>задача «%1» определена иначе в другом месте (%2)</translation>
+    </message>
+    <message>
+        <source>task &apos;%1&apos; is already defined differently (%2)</source>
+        <translation>задача «%1» уже определена иначе (%2)</translation>
+    </message>
+    <message>
+        <source>task</source>
+        <translation>задача</translation>
+    </message>
+    <message>
+        <source>line %1</source>
+        <translation>строка %1</translation>
+    </message>
+    <message>
+        <source>%1 in %2 (%3)</source>
+        <translation>%1 в %2 (ID %3)</translation>
+    </message>
+    <message>
+        <source>unknown term &apos;%1&apos; (expected a term defined in the model or in this file)</source>
+        <translation>неизвестный терм «%1» (ожидается терм, определённый в модели или в этом файле)</translation>
+    </message>
+    <message>
+        <source>unknown predicate &apos;%1&apos; (expected a predicate defined in the model or in this file)</source>
+        <translation>неизвестный предикат «%1» (ожидается предикат, определённый в модели или в этом файле)</translation>
+    </message>
+    <message>
+        <source>%1 &apos;%2&apos; is described differently at %3</source>
+        <translation>%1 «%2»: описание расходится с данным в другом месте (%3)</translation>
+    </message>
+</context>
+<context>
     <name>Model</name>
     <message>
         <source>the description of %1 &apos;%2&apos; has %3 characters (at most %4)</source>
@@ -1247,6 +1430,205 @@
     <message>
         <source>term</source>
         <translation>терм</translation>
+    </message>
+</context>
+<context>
+    <name>Notation</name>
+    <message>
+        <source>a quoted string</source>
+        <translation>строка в кавычках</translation>
+    </message>
+    <message>
+        <source>the end of the file</source>
+        <translation>конец файла</translation>
+    </message>
+    <message>
+        <source>found %1, expected %2</source>
+        <translation>найдено: %1, ожидалось: %2</translation>
+    </message>
+    <message>
+        <source>the section opened at line %1 is not closed; &apos;)&apos; assumed before %2</source>
+        <translation>раздел, открытый в строке %1, не закрыт; &apos;)&apos; подразумевается перед тем, что здесь найдено: %2</translation>
+    </message>
+    <message>
+        <source>&apos;)&apos; closing the section opened at line %1</source>
+        <translation>&apos;)&apos;, закрывающая раздел, открытый в строке %1</translation>
+    </message>
+    <message>
+        <source>a fact such as _НАХОДИТСЯ-В_(Стол, Кабинет)</source>
+        <translation>факт вида _НАХОДИТСЯ-В_(Стол, Кабинет)</translation>
+    </message>
+    <message>
+        <source>the superclass after &apos;это&apos;</source>
+        <translation>надкласс после &apos;это&apos;</translation>
+    </message>
+    <message>
+        <source>&apos;(&apos; after the predicate name %1</source>
+        <translation>&apos;(&apos; после имени предиката %1</translation>
+    </message>
+    <message>
+        <source>a term</source>
+        <translation>терм</translation>
+    </message>
+    <message>
+        <source>&apos;,&apos; or &apos;)&apos; in the terms of %1</source>
+        <translation>&apos;,&apos; или &apos;)&apos; в списке термов %1</translation>
+    </message>
+    <message>
+        <source>a validity 0..100 after &apos;:&apos;</source>
+        <translation>достоверность 0..100 после &apos;:&apos;</translation>
+    </message>
+    <message>
+        <source>a validity 0..100</source>
+        <translation>достоверность 0..100</translation>
+    </message>
+    <message>
+        <source>a term name</source>
+        <translation>имя терма</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; starts a second term on the line of &apos;%2&apos;; a name with spaces is written in quotes (&quot;%2 %1&quot;)</source>
+        <translation>«%1» начинает второй терм в строке терма «%2»; имя с пробелами записывается в кавычках (&quot;%2 %1&quot;)</translation>
+    </message>
+    <message>
+        <source>a superclass after &apos;это&apos;</source>
+        <translation>надкласс после &apos;это&apos;</translation>
+    </message>
+    <message>
+        <source>a predicate type (Свойство, Классификация, Состояние, Позиция, Принадлежность)</source>
+        <translation>тип предиката (Свойство, Классификация, Состояние, Позиция, Принадлежность)</translation>
+    </message>
+    <message>
+        <source>a predicate name after its type</source>
+        <translation>имя предиката после его типа</translation>
+    </message>
+    <message>
+        <source>&apos;(&apos; and the slots of %1</source>
+        <translation>&apos;(&apos; и слоты предиката %1</translation>
+    </message>
+    <message>
+        <source>a slot type-term</source>
+        <translation>терм-тип слота</translation>
+    </message>
+    <message>
+        <source>&apos;,&apos; or &apos;)&apos; in the slots of %1</source>
+        <translation>&apos;,&apos; или &apos;)&apos; в списке слотов %1</translation>
+    </message>
+    <message>
+        <source>a group name</source>
+        <translation>имя группы</translation>
+    </message>
+    <message>
+        <source>a prop without validity (props in no group have none)</source>
+        <translation>высказывание без достоверности (у высказываний вне групп её нет)</translation>
+    </message>
+    <message>
+        <source>&apos;(&apos; and a section</source>
+        <translation>&apos;(&apos; и раздел</translation>
+    </message>
+    <message>
+        <source>&apos;:&apos; after the section name</source>
+        <translation>&apos;:&apos; после имени раздела</translation>
+    </message>
+    <message>
+        <source>the rule&apos;s name</source>
+        <translation>имя правила</translation>
+    </message>
+    <message>
+        <source>the parameter&apos;s type before %1</source>
+        <translation>тип параметра перед %1</translation>
+    </message>
+    <message>
+        <source>a parameter: Type ?name, or a constant term</source>
+        <translation>параметр: Тип ?имя или терм-константа</translation>
+    </message>
+    <message>
+        <source>a statement such as _НАХОДИТСЯ-В_(Объект ?r, Помещение ?x)</source>
+        <translation>утверждение вида _НАХОДИТСЯ-В_(Объект ?r, Помещение ?x)</translation>
+    </message>
+    <message>
+        <source>&apos;(&apos; after %1</source>
+        <translation>&apos;(&apos; после %1</translation>
+    </message>
+    <message>
+        <source>a term, or Type ?variable</source>
+        <translation>терм или Тип ?переменная</translation>
+    </message>
+    <message>
+        <source>&apos;,&apos; or &apos;)&apos; in %1</source>
+        <translation>&apos;,&apos; или &apos;)&apos; в %1</translation>
+    </message>
+    <message>
+        <source>a number 0..100</source>
+        <translation>число 0..100</translation>
+    </message>
+    <message>
+        <source>a quoted description</source>
+        <translation>описание в кавычках</translation>
+    </message>
+    <message>
+        <source>a rule section (Параметры, Предусловие, Эффект+, Эффект-, Порог, Вероятность, Описание)</source>
+        <translation>раздел правила (Параметры, Предусловие, Эффект+, Эффект-, Порог, Вероятность, Описание)</translation>
+    </message>
+    <message>
+        <source>the plan&apos;s name</source>
+        <translation>имя плана</translation>
+    </message>
+    <message>
+        <source>the sub-plan&apos;s name</source>
+        <translation>имя подплана</translation>
+    </message>
+    <message>
+        <source>an action such as Движение-РБ-в_от_до_(…), or План: Name</source>
+        <translation>действие вида Движение-РБ-в_от_до_(…) или План: Имя</translation>
+    </message>
+    <message>
+        <source>&apos;(&apos; and the terms of action %1</source>
+        <translation>&apos;(&apos; и термы действия %1</translation>
+    </message>
+    <message>
+        <source>a plan section (Предусловие, a step number, Описание)</source>
+        <translation>раздел плана (Предусловие, номер шага, Описание)</translation>
+    </message>
+    <message>
+        <source>the task&apos;s name</source>
+        <translation>имя задачи</translation>
+    </message>
+    <message>
+        <source>план or нет-плана</source>
+        <translation>план или нет-плана</translation>
+    </message>
+    <message>
+        <source>a number of steps</source>
+        <translation>число шагов</translation>
+    </message>
+    <message>
+        <source>a success rate in percent</source>
+        <translation>доля успехов в процентах</translation>
+    </message>
+    <message>
+        <source>a number of runs</source>
+        <translation>число прогонов</translation>
+    </message>
+    <message>
+        <source>a task section (Контекст, Цель, Ожидание, Макс-шагов, Мин-достоверность, Мин-успех, Прогонов, Описание)</source>
+        <translation>раздел задачи (Контекст, Цель, Ожидание, Макс-шагов, Мин-достоверность, Мин-успех, Прогонов, Описание)</translation>
+    </message>
+    <message>
+        <source>a section header (Термы:, Предикаты:, Группа:, Высказывания:, Логика:, Действие:, Событие:, План:, Задача:)</source>
+        <translation>заголовок раздела (Термы:, Предикаты:, Группа:, Высказывания:, Логика:, Действие:, Событие:, План:, Задача:)</translation>
+    </message>
+    <message>
+        <source>a section header such as Термы: or Действие:</source>
+        <translation>заголовок раздела, например Термы: или Действие:</translation>
+    </message>
+    <message>
+        <source>the next section header or the end of the file</source>
+        <translation>заголовок следующего раздела или конец файла</translation>
+    </message>
+    <message>
+        <source>the end of the fact</source>
+        <translation>конец факта</translation>
     </message>
 </context>
 <context>
