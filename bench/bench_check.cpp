@@ -2,9 +2,9 @@
 //   sema-bench-check --db MODEL.db [--repeat 3] [--edits 100] [--seed 1]
 // Times the full check (read + all checks), then edits of a copy of the model,
 // each followed by the incremental re-check, by kind of edit.
+#include "bench_util.h"
 #include "check/checker.h"
 #include "model/model.h"
-#include "bench_util.h"
 #include "rng.h"
 #include "stats.h"
 #include "store/database.h"
@@ -97,19 +97,23 @@ int main(int argc, char **argv)
 
     Model model(db, QStringLiteral("bench"));
     Rng rng(p.value(QStringLiteral("seed")).toULongLong());
-    const QList<Id> leaves = ids(db, L("SELECT ID FROM Terms t WHERE Deleted = 0 AND ID > 1 AND NOT "
-                                       "EXISTS (SELECT 1 FROM TermTypes WHERE TermTypeID = t.ID) "
-                                       "ORDER BY ID"));
+    const QList<Id> leaves =
+        ids(db, L("SELECT ID FROM Terms t WHERE Deleted = 0 AND ID > 1 AND NOT "
+                  "EXISTS (SELECT 1 FROM TermTypes WHERE TermTypeID = t.ID) "
+                  "ORDER BY ID"));
     const QList<Id> types = ids(db, L("SELECT DISTINCT TermTypeID FROM TermTypes ORDER BY 1"));
     const QList<Id> groups = ids(db, L("SELECT ID FROM Groups WHERE Deleted = 0 ORDER BY ID"));
-    const QList<Id> memberProps =
-        ids(db, L("SELECT PropID FROM PropGroups WHERE GroupID = %1 ORDER BY PropID").arg(groups.value(0)));
+    const QList<Id> memberProps = ids(
+        db,
+        L("SELECT PropID FROM PropGroups WHERE GroupID = %1 ORDER BY PropID").arg(groups.value(0)));
     if (leaves.isEmpty() || types.isEmpty() || memberProps.isEmpty()) {
         QTextStream(stderr) << "sema-bench-check: the model needs leaf terms, type-terms and a "
                                "group with props to edit\n";
         return 2;
     }
-    auto any = [&](const QList<Id> &list) { return list[rng.below(list.size())]; };
+    auto any = [&](const QList<Id> &list) {
+        return list[rng.below(list.size())];
+    };
 
     const int edits = p.value(QStringLiteral("edits")).toInt();
     struct Kind
@@ -119,13 +123,21 @@ int main(int argc, char **argv)
     };
     const QList<Kind> kinds{
         {"rename a leaf term",
-         [&](int i) { return model.renameTerm(any(leaves), L("Переименован-%1").arg(i)); }},
+         [&](int i) {
+             return model.renameTerm(any(leaves), L("Переименован-%1").arg(i));
+         }},
         {"add a superclass to a leaf",
-         [&](int) { return model.addSuperclass(any(leaves), any(types), groups.value(0)); }},
-        {"set a validity", [&](int) {
+         [&](int) {
+             return model.addSuperclass(any(leaves), any(types), groups.value(0));
+         }},
+        {"set a validity",
+         [&](int) {
              return model.setValidity(groups.value(0), any(memberProps), int(rng.below(101)));
          }},
-        {"create a term", [&](int i) { return model.createTerm(L("Новый-терм-%1").arg(i)); }},
+        {"create a term",
+         [&](int i) {
+             return model.createTerm(L("Новый-терм-%1").arg(i));
+         }},
     };
     for (const Kind &k : kinds) {
         if (!QString::fromUtf8(k.name).contains(p.value(QStringLiteral("only"))))

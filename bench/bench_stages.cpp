@@ -1,8 +1,8 @@
 // sema-bench's stages: each runs in a child process of its own (see bench_core.cpp)
 // and prints one JSON object with its timings.
 #include "bench_stages.h"
-#include "bench_util.h"
 
+#include "bench_util.h"
 #include "export/robotexport.h"
 #include "model/model.h"
 #include "notation/loader.h"
@@ -22,7 +22,6 @@
 namespace sema::bench {
 
 namespace {
-
 
 // `sema-cli init` then `sema-cli load`, split into reading, parsing and loading.
 // What-if experiments only (--sql): statements on the stage's connection that the core

@@ -6,7 +6,9 @@
 namespace sema::bench {
 
 // The stages sema-bench runs in child processes (--stage NAME).
-void stageLoad(const QString &dbPath, const QString &file, const QStringList &sql,
+void stageLoad(const QString &dbPath,
+               const QString &file,
+               const QStringList &sql,
                const QStringList &sqlAfter);
 void stageOpen(const QString &dbPath);
 void stageDump(const QString &dbPath, const QString &target);

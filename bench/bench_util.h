@@ -28,7 +28,6 @@ inline QTextStream &err()
 
 inline const QString User = QStringLiteral("bench");
 
-
 inline double ms(const QElapsedTimer &t)
 {
     return double(t.nsecsElapsed()) / 1e6;

@@ -224,15 +224,14 @@ int cmdCheck(const QStringList &args, bool json)
         out() << "{\n  \"diagnostics\": [";
         for (qsizetype i = 0; i < all.size(); ++i)
             out() << (i ? ",\n    " : "\n    ")
-                  << QString::fromUtf8(
-                         QJsonDocument(diagnosticJson(*checker, all[i])).toJson(QJsonDocument::Compact));
+                  << QString::fromUtf8(QJsonDocument(diagnosticJson(*checker, all[i]))
+                                           .toJson(QJsonDocument::Compact));
         out() << (all.isEmpty() ? "],\n" : "\n  ],\n") << "  \"errors\": " << errors
               << ",\n  \"warnings\": " << warnings << "\n}\n";
     } else {
         for (const check::Diagnostic &d : all)
             out() << diagnosticLine(*checker, d) << '\n';
-        out() << args[0] << ": "
-              << check::Checker::tr("%n error(s)", nullptr, errors) << ", "
+        out() << args[0] << ": " << check::Checker::tr("%n error(s)", nullptr, errors) << ", "
               << check::Checker::tr("%n warning(s)", nullptr, warnings) << Qt::endl;
     }
     out().flush();
@@ -292,7 +291,8 @@ int cmdExport(const QStringList &args, const QCommandLineParser &p)
             return fail(Usage, s.error());
         return Ok;
     }
-    if (int refused = refuseExportWithErrors(*db.value(), args[0], p.isSet(QStringLiteral("force")));
+    if (int refused =
+            refuseExportWithErrors(*db.value(), args[0], p.isSet(QStringLiteral("force")));
         refused != Ok)
         return refused;
     auto report = exportRobotDatabase(model, p.value(QStringLiteral("robot")), userName());

@@ -48,14 +48,30 @@ QList<Diagnostic> Checker::checkOne(const ElementRef &e) const
     QList<Diagnostic> out;
     Sink sink(e, out);
     switch (e.kind) {
-    case Kind::Model: checkModel(m_mirror, sink); break;
-    case Kind::Term: checkTerm(m_mirror, e.id, sink); break;
-    case Kind::Predicate: checkPredicate(m_mirror, e.id, sink); break;
-    case Kind::Prop: checkProp(m_mirror, e.id, sink); break;
-    case Kind::Group: checkMembership(m_mirror, e.id, e.member, sink); break;
-    case Kind::Rule: checkRule(m_mirror, e.id, sink); break;
-    case Kind::Script: checkScript(m_mirror, e.id, sink); break;
-    case Kind::Task: checkTask(m_mirror, e.id, sink); break;
+    case Kind::Model:
+        checkModel(m_mirror, sink);
+        break;
+    case Kind::Term:
+        checkTerm(m_mirror, e.id, sink);
+        break;
+    case Kind::Predicate:
+        checkPredicate(m_mirror, e.id, sink);
+        break;
+    case Kind::Prop:
+        checkProp(m_mirror, e.id, sink);
+        break;
+    case Kind::Group:
+        checkMembership(m_mirror, e.id, e.member, sink);
+        break;
+    case Kind::Rule:
+        checkRule(m_mirror, e.id, sink);
+        break;
+    case Kind::Script:
+        checkScript(m_mirror, e.id, sink);
+        break;
+    case Kind::Task:
+        checkTask(m_mirror, e.id, sink);
+        break;
     }
     std::sort(out.begin(), out.end());
     return out;
@@ -131,7 +147,8 @@ bool Checker::checkAll(const Progress &progress)
         for (size_t from; !stop && (from = nextChunk.fetch_add(Chunk)) < pool.size();) {
             for (size_t i = from; i < std::min(from + Chunk, pool.size()); ++i)
                 keep(found, pool[i]);
-            if (reports && progress && !progress(50 + int(50 * std::min(from, pool.size()) / pool.size())))
+            if (reports && progress &&
+                !progress(50 + int(50 * std::min(from, pool.size()) / pool.size())))
                 stop = true;
         }
     };

@@ -46,14 +46,14 @@ public:
 
     // Texts, made now: current names, current language.
     QString message(const Diagnostic &d) const;
-    QString fix(const Diagnostic &d) const; // empty when there is none
+    QString fix(const Diagnostic &d) const;      // empty when there is none
     QString location(const Diagnostic &d) const; // "Terms 17 «Шкаф»"
     QString elementName(const ElementRef &e) const;
     // "slot 2", "step 3", "TermCount", …; empty for the whole element. Column
     // names stay as they are; translated, the words around them are in the
     // current language (for people), otherwise English (for JSON and scripts).
     static QString fieldText(Kind kind, const Field &f, bool translated = false);
-    static QString kindName(Kind kind);      // "term", "prop", … (stable, for JSON)
+    static QString kindName(Kind kind); // "term", "prop", … (stable, for JSON)
 
 private:
     explicit Checker(Mirror mirror);

@@ -86,9 +86,9 @@ void checkProp(const Mirror &m, Id id, Sink &out)
     } else if (numbered) { // slots are known by position only when numbered 1..N
         const QList<Id> slots = get(m.predicates, v.predicateId).slotList;
         if (v.terms.size() != slots.size())
-            out.add(CheckId::PropArity, {Part::Whole},
-                    {number(v.terms.size()), ref(Arg::Predicate, v.predicateId),
-                     number(slots.size())});
+            out.add(
+                CheckId::PropArity, {Part::Whole},
+                {number(v.terms.size()), ref(Arg::Predicate, v.predicateId), number(slots.size())});
         // Classification props make the types, so they are not typed by them: a
         // missing "это Терм" is term.outside-hierarchy, once, not an error per edge.
         for (qsizetype i = 0; i < std::min(v.terms.size(), slots.size()) && !classification; ++i)

@@ -63,9 +63,9 @@ void checkRuleStep(const Mirror &m, const ScriptRec &s, const ActionRow &a, Sink
     std::sort(terms.begin(), terms.end(), [](auto *x, auto *y) { return x->termNo < y->termNo; });
     const QList<const VarRow *> params = liveInOrder(rule->vars, &VarRow::no);
     if (terms.size() != params.size())
-        out.add(CheckId::ScriptStepTermCount, where,
-                {number(a.stepNo), ref(Arg::Rule, a.id), number(terms.size()),
-                 number(params.size())});
+        out.add(
+            CheckId::ScriptStepTermCount, where,
+            {number(a.stepNo), ref(Arg::Rule, a.id), number(terms.size()), number(params.size())});
     for (qsizetype i = 0; i < terms.size(); ++i) {
         const Id t = terms[i]->termId;
         if (!m.isLiveTerm(t)) {
@@ -90,16 +90,16 @@ void checkScript(const Mirror &m, Id id, Sink &out)
     if (found == m.scripts.cend() || !found->present || !found->live)
         return;
     const ScriptRec &s = *found;
-    checkNameAndDesc(s.name, s.desc, m.scriptsByName.value(s.name), id,
-                     {CheckId::ScriptEmptyName, CheckId::ScriptDuplicateName,
-                      CheckId::ScriptDescTooLong},
-                     out);
+    checkNameAndDesc(
+        s.name, s.desc, m.scriptsByName.value(s.name), id,
+        {CheckId::ScriptEmptyName, CheckId::ScriptDuplicateName, CheckId::ScriptDescTooLong}, out);
     const QList<const ActionRow *> steps = liveInOrder(s.actions, &ActionRow::stepNo);
     QList<qint64> numbers;
     for (const ActionRow *a : steps)
         numbers << a->stepNo;
     if (s.stepCount != steps.size())
-        out.add(CheckId::ScriptStepCount, {Part::Count}, {number(s.stepCount), number(steps.size())});
+        out.add(CheckId::ScriptStepCount, {Part::Count},
+                {number(s.stepCount), number(steps.size())});
     QList<Id> bad = badNumbering(numbers);
     for (const ConditionRow &c : s.conditions)
         if (c.live && (c.stepNo < 0 || c.stepNo > steps.size()) && !bad.contains(c.stepNo))

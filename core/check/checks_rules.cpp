@@ -20,8 +20,8 @@ bool argAccepts(const Mirror &m, const StatementRow &arg, const QHash<QString, I
 
 // Some prop in some live group, with a validity at the threshold or above, fits
 // the statement; or some other rule's Effect+ could make one.
-bool satisfiable(const Mirror &m, Id ruleId, const Stmt &st, const QHash<QString, Id> &types,
-                 qint64 threshold)
+bool satisfiable(
+    const Mirror &m, Id ruleId, const Stmt &st, const QHash<QString, Id> &types, qint64 threshold)
 {
     for (Id propId : m.propsByPredicate.value(st.predicateId)) {
         const PropView &v = get(m.props, propId).view;
@@ -88,7 +88,8 @@ void checkRule(const Mirror &m, Id id, Sink &out)
     for (const VarRow *v : vars)
         numbers << v->no;
     if (r.paramCount != vars.size())
-        out.add(CheckId::RuleParamCount, {Part::Count}, {number(r.paramCount), number(vars.size())});
+        out.add(CheckId::RuleParamCount, {Part::Count},
+                {number(r.paramCount), number(vars.size())});
     if (const QList<Id> bad = badNumbering(numbers); !bad.isEmpty())
         out.add(CheckId::RuleParamNumbering, {Part::Param, bad.first()},
                 {list(Arg::Ids, sorted(numbers)), number(vars.size())});

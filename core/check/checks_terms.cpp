@@ -1,5 +1,4 @@
 #include "checks.h"
-
 #include "model/validation.h"
 
 #include <algorithm>
@@ -103,10 +102,9 @@ void checkTerm(const Mirror &m, Id id, Sink &out)
     const bool onCycle = std::binary_search(ancestors.begin(), ancestors.end(), id);
     if (m.isLiveTerm(id)) {
         const TermRec &t = get(m.terms, id);
-        checkNameAndDesc(t.name, t.desc, m.termsByName.value(t.name), id,
-                         {CheckId::TermEmptyName, CheckId::TermDuplicateName,
-                          CheckId::TermDescTooLong},
-                         out);
+        checkNameAndDesc(
+            t.name, t.desc, m.termsByName.value(t.name), id,
+            {CheckId::TermEmptyName, CheckId::TermDuplicateName, CheckId::TermDescTooLong}, out);
         if (hasBadSpace(t.name)) {
             QString suggested = t.name.simplified();
             suggested.replace(QLatin1Char(' '), QLatin1Char('-'));

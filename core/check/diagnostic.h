@@ -57,7 +57,20 @@ struct Arg
 {
     // Terms: a list of terms; Path: terms each это the next; Scripts: a chain of
     // calls; Robot: the robot itself (the object of a one-slot State predicate).
-    enum Type { Number, Text, Term, Terms, Path, Predicate, Prop, Rule, Script, Scripts, Ids, Robot };
+    enum Type {
+        Number,
+        Text,
+        Term,
+        Terms,
+        Path,
+        Predicate,
+        Prop,
+        Rule,
+        Script,
+        Scripts,
+        Ids,
+        Robot
+    };
     Type type = Number;
     qint64 n = 0;
     QString text;
@@ -187,8 +200,8 @@ struct Diagnostic
             return c;
         if (auto c = a.check <=> b.check; c != 0)
             return c;
-        return std::lexicographical_compare_three_way(a.args.begin(), a.args.end(),
-                                                      b.args.begin(), b.args.end());
+        return std::lexicographical_compare_three_way(a.args.begin(), a.args.end(), b.args.begin(),
+                                                      b.args.end());
     }
 };
 
@@ -204,6 +217,5 @@ struct CheckInfo
     bool repairedByExport = false;
 };
 const CheckInfo &info(CheckId check);
-
 
 } // namespace sema::check

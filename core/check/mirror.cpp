@@ -1,5 +1,6 @@
 // The mirror's indexes and the queries the checks ask of it.
 #include "mirror.h"
+
 #include "mirrorutil.h"
 
 #include <QVarLengthArray>

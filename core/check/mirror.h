@@ -239,18 +239,18 @@ struct Touched
     QSet<Id> terms, termTypes, predicates, props, groups, rules, scripts, tasks;
     QSet<QString> termNames, predicateNames; // before and after
     QSet<Id> volumeChanged;                  // terms whose volume changed
-    QSet<Id> volumePeers;                    // terms that shared a volume with them, before or after
-    QSet<Id> propPeers;                      // props with the same predicate and terms, before or after
-    QSet<Id> below;                          // terms whose classification changed, and all below them
-    QSet<Id> typeStatusChanged;              // parents of changed classification edges (a first
-                                             // subclass gained or a last one lost, maybe)
-    QSet<Id> predicatesOfProps;              // predicates of the touched props, before and after
-    QSet<QPair<Id, Id>> memberships;         // (group, prop) of the touched PropGroups rows
-    QSet<Id> memberProps;                    // their props
-    QSet<QPair<Id, Id>> states;              // (predicate, slot-1 term) of the touched props, before and after
-    QSet<Id> namedProps;                     // props the touched scripts and tasks name
-    QSet<Id> termLiveness;                   // terms that appeared, disappeared, were deleted or restored
-    bool everything = false;                 // the classification predicates changed: re-check all
+    QSet<Id> volumePeers;            // terms that shared a volume with them, before or after
+    QSet<Id> propPeers;              // props with the same predicate and terms, before or after
+    QSet<Id> below;                  // terms whose classification changed, and all below them
+    QSet<Id> typeStatusChanged;      // parents of changed classification edges (a first
+                                     // subclass gained or a last one lost, maybe)
+    QSet<Id> predicatesOfProps;      // predicates of the touched props, before and after
+    QSet<QPair<Id, Id>> memberships; // (group, prop) of the touched PropGroups rows
+    QSet<Id> memberProps;            // their props
+    QSet<QPair<Id, Id>> states; // (predicate, slot-1 term) of the touched props, before and after
+    QSet<Id> namedProps;        // props the touched scripts and tasks name
+    QSet<Id> termLiveness;      // terms that appeared, disappeared, were deleted or restored
+    bool everything = false;    // the classification predicates changed: re-check all
 };
 
 class Mirror final
@@ -259,8 +259,7 @@ public:
     // Reads every table of the model.
     // progress(percent of the read) is called now and then on this thread; when
     // it returns false the read stops and returns an empty error (cancelled).
-    static Result<Mirror> read(const Database &db,
-                               const std::function<bool(int)> &progress = {});
+    static Result<Mirror> read(const Database &db, const std::function<bool(int)> &progress = {});
 
     // Applies an edit's journal (forward = as done; backward = as undone).
     Touched apply(const ChangeSet &changes, bool forward);
@@ -282,9 +281,10 @@ public:
     QHash<PropKey, QVarLengthArray<Id, 1>> propsByKey;
     QHash<Id, QList<Id>> propsByTerm;      // each live prop once per distinct term in it
     QHash<Id, QList<Id>> propsByPredicate; // live props
-    QHash<Id, MemberRows> memberships; // PropGroups by prop
-    QHash<Id, int> namedBy; // prop -> how many conditions and goals of live scripts and tasks name it
-    QSet<Id> classificationPredicates;     // live predicates of type Классификация
+    QHash<Id, MemberRows> memberships;     // PropGroups by prop
+    QHash<Id, int>
+        namedBy; // prop -> how many conditions and goals of live scripts and tasks name it
+    QSet<Id> classificationPredicates;      // live predicates of type Классификация
     QHash<Id, QList<Id>> parents, children; // classification edges of live props
 
     // Memo of detail::stateFact, (group, predicate, object) -> the first fact;
@@ -322,7 +322,10 @@ public:
     // Volume: the multiset of (predicate, slot pattern) the term takes part in.
     QList<Id> sameVolume(Id term) const; // other live terms with exactly the same volume
     // The terms, live or not, whose volume hashes like the term's.
-    QList<Id> volumeBucket(Id term) const { return m_termsByVolume.value(m_volume.value(term).key()); }
+    QList<Id> volumeBucket(Id term) const
+    {
+        return m_termsByVolume.value(m_volume.value(term).key());
+    }
 
 private:
     struct Volume

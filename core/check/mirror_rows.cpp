@@ -1,13 +1,11 @@
 // The mirror's rows: reading the tables, and applying an edit's journal.
 #include "mirror.h"
 #include "mirrorutil.h"
-
 #include "store/changeset.h"
 #include "store/database.h"
 #include "store/schema.h"
 
 #include <QElapsedTimer>
-
 #include <QScopeGuard>
 
 #include <algorithm>
@@ -21,9 +19,26 @@ using detail::removeOne;
 // The tables the mirror reads, and where their columns are in the layout of
 // schema::Table::columns: looked up once, not per row.
 enum class Tab {
-    Terms, TermTypes, PredicateTypes, Predicates, PredicateTerms, Props, Groups, PropGroups,
-    RuleTypes, Rules, RuleVariables, RuleStatements, Scripts, ScriptActions, ScriptActionTerms,
-    ScriptConditions, Tasks, TaskGroups, TaskGoals, Other
+    Terms,
+    TermTypes,
+    PredicateTypes,
+    Predicates,
+    PredicateTerms,
+    Props,
+    Groups,
+    PropGroups,
+    RuleTypes,
+    Rules,
+    RuleVariables,
+    RuleStatements,
+    Scripts,
+    ScriptActions,
+    ScriptActionTerms,
+    ScriptConditions,
+    Tasks,
+    TaskGroups,
+    TaskGoals,
+    Other
 };
 
 struct Columns
@@ -32,27 +47,52 @@ struct Columns
     QString table;
     int deleted, name, desc, typeId, termCount, termNo, termId, predicateId, propId, validity,
         paramCount, threshold, probability, varNo, varTermId, varName, predicateNo, varOrTerm,
-        stepCount, stepNo, ruleOrScript, ruleOrScriptId, factId, contr, factNo, pos, groupId, goalNo;
+        stepCount, stepNo, ruleOrScript, ruleOrScriptId, factId, contr, factNo, pos, groupId,
+        goalNo;
 };
 
 const Columns &columnsOf(const QString &table)
 {
     static const QHash<QString, Columns> all = [] {
-        const char *names[] = {"Terms", "TermTypes", "PredicateTypes", "Predicates",
-                               "PredicateTerms", "Props", "Groups", "PropGroups", "RuleTypes",
-                               "Rules", "RuleVariables", "RuleStatements", "Scripts",
-                               "ScriptActions", "ScriptActionTerms", "ScriptConditions", "Tasks",
-                               "TaskGroups", "TaskGoals"};
+        const char *names[] = {"Terms",
+                               "TermTypes",
+                               "PredicateTypes",
+                               "Predicates",
+                               "PredicateTerms",
+                               "Props",
+                               "Groups",
+                               "PropGroups",
+                               "RuleTypes",
+                               "Rules",
+                               "RuleVariables",
+                               "RuleStatements",
+                               "Scripts",
+                               "ScriptActions",
+                               "ScriptActionTerms",
+                               "ScriptConditions",
+                               "Tasks",
+                               "TaskGroups",
+                               "TaskGoals"};
         QHash<QString, Columns> h;
         for (const schema::Table &t : schema::tables()) {
-            auto at = [&](const char *c) { return int(t.columns.indexOf(QLatin1String(c))); };
-            Columns c{Tab::Other, t.name, at("Deleted"), at("Name"), at("Desc"), at("TypeID"),
-                      at("TermCount"), at("TermNo"), at("TermID"), at("PredicateID"),
-                      at("PropID"), at("PropValidity"), at("ParamCount"), at("Threshold"),
-                      at("Probability"), at("VarNo"), at("VarTermID"), at("VarName"),
-                      at("PredicateNo"), at("VarOrTerm"), at("StepCount"), at("StepNo"),
-                      at("RuleOrScript"), at("RuleOrScriptID"), at("FactID"), at("Contr"),
-                      at("FactNo"), at("Pos"), at("GroupID"), at("GoalNo")};
+            auto at = [&](const char *c) {
+                return int(t.columns.indexOf(QLatin1String(c)));
+            };
+            Columns c{Tab::Other,         t.name,
+                      at("Deleted"),      at("Name"),
+                      at("Desc"),         at("TypeID"),
+                      at("TermCount"),    at("TermNo"),
+                      at("TermID"),       at("PredicateID"),
+                      at("PropID"),       at("PropValidity"),
+                      at("ParamCount"),   at("Threshold"),
+                      at("Probability"),  at("VarNo"),
+                      at("VarTermID"),    at("VarName"),
+                      at("PredicateNo"),  at("VarOrTerm"),
+                      at("StepCount"),    at("StepNo"),
+                      at("RuleOrScript"), at("RuleOrScriptID"),
+                      at("FactID"),       at("Contr"),
+                      at("FactNo"),       at("Pos"),
+                      at("GroupID"),      at("GoalNo")};
             for (int i = 0; i < int(std::size(names)); ++i)
                 if (t.name == QLatin1String(names[i]))
                     c.tab = Tab(i);
@@ -119,42 +159,44 @@ Result<Mirror> Mirror::read(const Database &db, const std::function<bool(int)> &
         const Columns &c = columnsOf(t.name);
         // A file without the schema's keys may repeat one; the element tables
         // report it themselves (numbering checks), these only here.
-        const bool keyless = db.flavour() == Database::Flavour::Paper &&
-                             (c.tab == Tab::TermTypes || c.tab == Tab::ScriptActionTerms ||
-                              c.tab == Tab::ScriptConditions || c.tab == Tab::TaskGroups ||
-                              c.tab == Tab::TaskGoals);
+        const bool keyless =
+            db.flavour() == Database::Flavour::Paper &&
+            (c.tab == Tab::TermTypes || c.tab == Tab::ScriptActionTerms ||
+             c.tab == Tab::ScriptConditions || c.tab == Tab::TaskGroups || c.tab == Tab::TaskGoals);
         QSet<QString> keys;
         QElapsedTimer tableTimer;
         tableTimer.start();
-        Status s = db.scanTable(t.name, [&](const RowView &row) {
-            // A large table asks now and then too, so that a cancel is heard soon.
-            if (progress && ++rowsRead % 65536 == 0 && !cancelled && !progress(percent))
-                cancelled = true;
-            if (cancelled)
-                return;
-            if (keyless) {
-                QStringList key;
-                for (qsizetype i = 0; i < t.keys.size(); ++i)
-                    key << QString::number(row.integer(int(i)));
-                const QString text = key.join(QStringLiteral(", "));
-                if (keys.contains(text))
-                    m.duplicateKeys.append({t.name, text});
-                keys.insert(text);
-            }
-            // The two big tables go to flat arrays first, then into the hashes at
-            // their final size: no rehashing, no list regrowing.
-            if (c.tab == Tab::TermTypes) {
-                if (!isDeleted(row, c))
-                    termTypeRows.push_back({row.integer(c.termId), row.integer(0)});
-            } else if (c.tab == Tab::Props) {
-                propRows.push_back({row.integer(0), PropRow{row.integer(c.termNo),
-                                                            row.integer(c.predicateId),
-                                                            row.integer(c.termId),
-                                                            !isDeleted(row, c)}});
-            } else {
-                m.addRow(c, row, true, nullptr);
-            }
-        }, {QStringLiteral("RecDate"), QStringLiteral("RecUser")}); // never checked: not read
+        Status s = db.scanTable(
+            t.name,
+            [&](const RowView &row) {
+                // A large table asks now and then too, so that a cancel is heard soon.
+                if (progress && ++rowsRead % 65536 == 0 && !cancelled && !progress(percent))
+                    cancelled = true;
+                if (cancelled)
+                    return;
+                if (keyless) {
+                    QStringList key;
+                    for (qsizetype i = 0; i < t.keys.size(); ++i)
+                        key << QString::number(row.integer(int(i)));
+                    const QString text = key.join(QStringLiteral(", "));
+                    if (keys.contains(text))
+                        m.duplicateKeys.append({t.name, text});
+                    keys.insert(text);
+                }
+                // The two big tables go to flat arrays first, then into the hashes at
+                // their final size: no rehashing, no list regrowing.
+                if (c.tab == Tab::TermTypes) {
+                    if (!isDeleted(row, c))
+                        termTypeRows.push_back({row.integer(c.termId), row.integer(0)});
+                } else if (c.tab == Tab::Props) {
+                    propRows.push_back(
+                        {row.integer(0), PropRow{row.integer(c.termNo), row.integer(c.predicateId),
+                                                 row.integer(c.termId), !isDeleted(row, c)}});
+                } else {
+                    m.addRow(c, row, true, nullptr);
+                }
+            },
+            {QStringLiteral("RecDate"), QStringLiteral("RecUser")}); // never checked: not read
         if (!s)
             return Error{s.error()};
         if (cancelled)
@@ -197,7 +239,9 @@ Result<Mirror> Mirror::read(const Database &db, const std::function<bool(int)> &
 void Mirror::makePropRecords(std::vector<std::pair<Id, PropRow>> &rows)
 {
     // A Sema file yields Props in key order; a paper file in any.
-    auto byId = [](const auto &a, const auto &b) { return a.first < b.first; };
+    auto byId = [](const auto &a, const auto &b) {
+        return a.first < b.first;
+    };
     if (!std::is_sorted(rows.begin(), rows.end(), byId))
         std::stable_sort(rows.begin(), rows.end(), byId);
     props.reserve(qsizetype(rows.size() / 2 + 1));
@@ -214,7 +258,8 @@ void Mirror::addRow(const Columns &c, const RowView &row, bool insert, Touched *
 {
     const Id id = row.integer(0);
     const bool live = !isDeleted(row, c);
-    auto header = [&](auto &hash, QSet<Id> *touchedSet) -> auto * {
+    auto header = [&](auto &hash, QSet<Id> *touchedSet) -> auto *
+    {
         if (touchedSet)
             touchedSet->insert(id);
         auto &rec = hash[id];
@@ -279,10 +324,10 @@ void Mirror::addRow(const Columns &c, const RowView &row, bool insert, Touched *
         return;
     case Tab::Props:
         mark(&Touched::props);
-        insertOrRemove(props[id].rows,
-                       PropRow{row.integer(c.termNo), row.integer(c.predicateId),
-                               row.integer(c.termId), live},
-                       insert);
+        insertOrRemove(
+            props[id].rows,
+            PropRow{row.integer(c.termNo), row.integer(c.predicateId), row.integer(c.termId), live},
+            insert);
         return;
     case Tab::Groups:
         header(groups, touched ? &touched->groups : nullptr);
@@ -307,10 +352,10 @@ void Mirror::addRow(const Columns &c, const RowView &row, bool insert, Touched *
         return;
     case Tab::RuleVariables:
         mark(&Touched::rules);
-        insertOrRemove(rules[id].vars,
-                       VarRow{row.integer(c.varNo), row.integer(c.varTermId), row.text(c.varName),
-                              live},
-                       insert);
+        insertOrRemove(
+            rules[id].vars,
+            VarRow{row.integer(c.varNo), row.integer(c.varTermId), row.text(c.varName), live},
+            insert);
         return;
     case Tab::RuleStatements:
         mark(&Touched::rules);
@@ -351,13 +396,13 @@ void Mirror::addRow(const Columns &c, const RowView &row, bool insert, Touched *
         return;
     case Tab::TaskGroups:
         mark(&Touched::tasks);
-        insertOrRemove(tasks[id].groups, TaskGroupRow{row.integer(c.pos), row.integer(c.groupId), live},
-                       insert);
+        insertOrRemove(tasks[id].groups,
+                       TaskGroupRow{row.integer(c.pos), row.integer(c.groupId), live}, insert);
         return;
     case Tab::TaskGoals:
         mark(&Touched::tasks);
-        insertOrRemove(tasks[id].goals, TaskGoalRow{row.integer(c.goalNo), row.integer(c.factId), live},
-                       insert);
+        insertOrRemove(tasks[id].goals,
+                       TaskGoalRow{row.integer(c.goalNo), row.integer(c.factId), live}, insert);
         return;
     }
 }

@@ -1,6 +1,5 @@
 // The texts of diagnostics, made when they are shown.
 #include "checker.h"
-
 #include "util/text.h"
 
 namespace sema::check {
@@ -17,14 +16,22 @@ QString joined(const QStringList &parts, const QString &separator)
 QString Checker::kindName(Kind kind)
 {
     switch (kind) {
-    case Kind::Model: return QStringLiteral("model");
-    case Kind::Term: return QStringLiteral("term");
-    case Kind::Predicate: return QStringLiteral("predicate");
-    case Kind::Prop: return QStringLiteral("prop");
-    case Kind::Group: return QStringLiteral("group");
-    case Kind::Rule: return QStringLiteral("rule");
-    case Kind::Script: return QStringLiteral("script");
-    case Kind::Task: return QStringLiteral("task");
+    case Kind::Model:
+        return QStringLiteral("model");
+    case Kind::Term:
+        return QStringLiteral("term");
+    case Kind::Predicate:
+        return QStringLiteral("predicate");
+    case Kind::Prop:
+        return QStringLiteral("prop");
+    case Kind::Group:
+        return QStringLiteral("group");
+    case Kind::Rule:
+        return QStringLiteral("rule");
+    case Kind::Script:
+        return QStringLiteral("script");
+    case Kind::Task:
+        return QStringLiteral("task");
     }
     return {};
 }
@@ -37,34 +44,48 @@ QString Checker::fieldText(Kind kind, const Field &f, bool translated)
     };
     const QString n = QString::number(f.index);
     switch (f.part) {
-    case Part::Whole: return {};
-    case Part::Name: return QStringLiteral("Name");
-    case Part::Desc: return QStringLiteral("Desc");
-    case Part::Type: return QStringLiteral("TypeID");
+    case Part::Whole:
+        return {};
+    case Part::Name:
+        return QStringLiteral("Name");
+    case Part::Desc:
+        return QStringLiteral("Desc");
+    case Part::Type:
+        return QStringLiteral("TypeID");
     case Part::Count:
         return kind == Kind::Predicate ? QStringLiteral("TermCount")
                : kind == Kind::Rule    ? QStringLiteral("ParamCount")
                                        : QStringLiteral("StepCount");
-    case Part::TermTypes: return QStringLiteral("TermTypes");
-    case Part::Slot: return word(QT_TRANSLATE_NOOP("Checks", "slot %1")).arg(n);
-    case Part::Member: return word(QT_TRANSLATE_NOOP("Checks", "prop %1")).arg(n);
-    case Part::Param: return word(QT_TRANSLATE_NOOP("Checks", "parameter %1")).arg(n);
+    case Part::TermTypes:
+        return QStringLiteral("TermTypes");
+    case Part::Slot:
+        return word(QT_TRANSLATE_NOOP("Checks", "slot %1")).arg(n);
+    case Part::Member:
+        return word(QT_TRANSLATE_NOOP("Checks", "prop %1")).arg(n);
+    case Part::Param:
+        return word(QT_TRANSLATE_NOOP("Checks", "parameter %1")).arg(n);
     case Part::Statement: {
         const char *section = f.index == 1   ? QT_TRANSLATE_NOOP("Checks", "precondition %1")
                               : f.index == 2 ? QT_TRANSLATE_NOOP("Checks", "effect+ %1")
                                              : QT_TRANSLATE_NOOP("Checks", "effect- %1");
         return word(section).arg(f.sub);
     }
-    case Part::Threshold: return QStringLiteral("Threshold");
-    case Part::Probability: return QStringLiteral("Probability");
-    case Part::Step: return word(QT_TRANSLATE_NOOP("Checks", "step %1")).arg(n);
+    case Part::Threshold:
+        return QStringLiteral("Threshold");
+    case Part::Probability:
+        return QStringLiteral("Probability");
+    case Part::Step:
+        return word(QT_TRANSLATE_NOOP("Checks", "step %1")).arg(n);
     case Part::Condition:
         return f.index == 0
                    ? word(QT_TRANSLATE_NOOP("Checks", "precondition, prop %1")).arg(f.sub)
                    : word(QT_TRANSLATE_NOOP("Checks", "step %1, prop %2")).arg(n).arg(f.sub);
-    case Part::Context: return word(QT_TRANSLATE_NOOP("Checks", "context %1")).arg(n);
-    case Part::Goal: return word(QT_TRANSLATE_NOOP("Checks", "goal %1")).arg(n);
-    case Part::Key: return word(QT_TRANSLATE_NOOP("Checks", "key"));
+    case Part::Context:
+        return word(QT_TRANSLATE_NOOP("Checks", "context %1")).arg(n);
+    case Part::Goal:
+        return word(QT_TRANSLATE_NOOP("Checks", "goal %1")).arg(n);
+    case Part::Key:
+        return word(QT_TRANSLATE_NOOP("Checks", "key"));
     }
     return {};
 }
@@ -73,22 +94,30 @@ QString Checker::elementName(const ElementRef &e) const
 {
     const Mirror &m = m_mirror;
     switch (e.kind) {
-    case Kind::Model: return {};
-    case Kind::Term: return m.terms.value(e.id).name;
-    case Kind::Predicate: return m.predicates.value(e.id).name;
-    case Kind::Prop: return render(ref(Arg::Prop, e.id));
-    case Kind::Group: return m.groups.value(e.id).name;
-    case Kind::Rule: return m.rules.value(e.id).name;
-    case Kind::Script: return m.scripts.value(e.id).name;
-    case Kind::Task: return m.tasks.value(e.id).name;
+    case Kind::Model:
+        return {};
+    case Kind::Term:
+        return m.terms.value(e.id).name;
+    case Kind::Predicate:
+        return m.predicates.value(e.id).name;
+    case Kind::Prop:
+        return render(ref(Arg::Prop, e.id));
+    case Kind::Group:
+        return m.groups.value(e.id).name;
+    case Kind::Rule:
+        return m.rules.value(e.id).name;
+    case Kind::Script:
+        return m.scripts.value(e.id).name;
+    case Kind::Task:
+        return m.tasks.value(e.id).name;
     }
     return {};
 }
 
 QString Checker::location(const Diagnostic &d) const
 {
-    static const char *tables[] = {"", "Terms", "Predicates", "Props", "Groups",
-                                   "Rules", "Scripts", "Tasks"};
+    static const char *tables[] = {"",       "Terms", "Predicates", "Props",
+                                   "Groups", "Rules", "Scripts",    "Tasks"};
     if (d.element.kind == Kind::Model)
         return tr("the model");
     QString where = QLatin1String(tables[int(d.element.kind)]) + QLatin1Char(' ') +
@@ -120,9 +149,12 @@ QString Checker::render(const Arg &a) const
     };
     QStringList parts;
     switch (a.type) {
-    case Arg::Number: return QString::number(a.n);
-    case Arg::Text: return a.text;
-    case Arg::Term: return termText(a.n);
+    case Arg::Number:
+        return QString::number(a.n);
+    case Arg::Text:
+        return a.text;
+    case Arg::Term:
+        return termText(a.n);
     case Arg::Terms:
     case Arg::Path:
         for (Id id : a.ids)
@@ -143,17 +175,19 @@ QString Checker::render(const Arg &a) const
             terms << (m.terms.value(t).present ? m.terms.value(t).name : QString::number(t));
         const QString predicate = m.predicates.value(v->predicateId).name;
         const QString text = (predicate.isEmpty() ? QStringLiteral("?") : predicate) +
-                             QLatin1Char('(') +
-                             terms.join(QStringLiteral(", ")) + QLatin1Char(')');
+                             QLatin1Char('(') + terms.join(QStringLiteral(", ")) + QLatin1Char(')');
         return v->live ? text : tr("%1 (deleted)").arg(text);
     }
-    case Arg::Rule: return named(m.rules, a.n, tr("rule %1 (missing)"));
-    case Arg::Script: return named(m.scripts, a.n, tr("script %1 (missing)"));
+    case Arg::Rule:
+        return named(m.rules, a.n, tr("rule %1 (missing)"));
+    case Arg::Script:
+        return named(m.scripts, a.n, tr("script %1 (missing)"));
     case Arg::Scripts:
         for (Id id : a.ids)
             parts << named(m.scripts, id, tr("script %1 (missing)"));
         return joined(parts, QStringLiteral(" → "));
-    case Arg::Robot: return tr("the robot itself");
+    case Arg::Robot:
+        return tr("the robot itself");
     case Arg::Ids:
         for (Id id : a.ids)
             parts << QString::number(id);

@@ -5,9 +5,9 @@
 #include <QDateTime>
 #include <QFile>
 #include <QFileInfo>
+#include <QScopeGuard>
 #include <QSqlDriver>
 #include <QSqlError>
-#include <QScopeGuard>
 #include <QSqlQuery>
 #include <QVariant>
 
@@ -448,7 +448,8 @@ Status Database::scanTable(const QString &table,
         if (hasColumn(table, c) && !skip.contains(c))
             select << QLatin1Char('"') + c + QLatin1Char('"');
         else
-            select << (c == QLatin1String("Deleted") ? QStringLiteral("0") : QStringLiteral("NULL"));
+            select << (c == QLatin1String("Deleted") ? QStringLiteral("0")
+                                                     : QStringLiteral("NULL"));
     }
     const QByteArray text =
         QStringLiteral("SELECT %1 FROM \"%2\"").arg(select.join(QLatin1Char(',')), table).toUtf8();

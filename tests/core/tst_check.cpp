@@ -8,10 +8,9 @@
 #include "testutil.h"
 #include "util/text.h"
 
-#include <QSqlRecord>
-
 #include <QRandomGenerator>
 #include <QSqlQuery>
+#include <QSqlRecord>
 #include <QTest>
 
 using namespace sema;
@@ -88,7 +87,8 @@ void TestCheck::sampleChecksClean()
     QCOMPARE(describe(c, all).size(), 1);
     QCOMPARE(ids(all), QStringList{QStringLiteral("rule.never-applicable")});
     QCOMPARE(c.elementName(all[0].element), L("Движение-в_от-двери_до-позиции_объекта_"));
-    QCOMPARE(Checker::fieldText(all[0].element.kind, all[0].field), QStringLiteral("precondition 2"));
+    QCOMPARE(Checker::fieldText(all[0].element.kind, all[0].field),
+             QStringLiteral("precondition 2"));
 }
 
 void TestCheck::editsRaiseAndClearDiagnostics()
@@ -150,8 +150,8 @@ void TestCheck::editsRaiseAndClearDiagnostics()
     auto t2up = m.addSuperclass(t2->id, *m.termId(L("Дверь")), group);
     QVERIFY(t2up);
     d = c.update(t2up->changes);
-    QCOMPARE(ids(d.added), (QStringList{QStringLiteral("term.same-volume"),
-                                        QStringLiteral("term.same-volume")}));
+    QCOMPARE(ids(d.added),
+             (QStringList{QStringLiteral("term.same-volume"), QStringLiteral("term.same-volume")}));
     QCOMPARE(ids(c.diagnostics({Kind::Term, t2->id})),
              (QStringList{QStringLiteral("term.same-volume"), QStringLiteral("term.naming")}));
     QCOMPARE(c.diagnostics(), checked(*f.db).diagnostics());
@@ -186,7 +186,8 @@ void TestCheck::messagesNameTheElements()
     QCOMPARE(ids(all), QStringList{QStringLiteral("prop.slot-type")});
     QCOMPARE(c.location(all[0]), L("Props %1 _НАХОДИТСЯ-В_(Стол, Стол)").arg(prop));
     QCOMPARE(c.message(all[0]), L("Slot 2 holds «Стол», which is not a «Помещение»."));
-    QCOMPARE(c.fix(all[0]), L("Choose a term of type «Помещение», or classify «Стол» under «Помещение»."));
+    QCOMPARE(c.fix(all[0]),
+             L("Choose a term of type «Помещение», or classify «Стол» under «Помещение»."));
     // Names are looked up when shown: a rename shows at once.
     auto renamed = m.renameTerm(*m.termId(L("Стол")), L("Стол-обеденный"));
     QVERIFY(renamed);
@@ -218,13 +219,16 @@ void TestCheck::updatesThatOnceLeftStaleDiagnostics()
 )")));
     Model &m = *f.model;
     Checker c = checked(*f.db);
-    auto same = [&] { return describe(c, c.diagnostics()) == describe(c, checked(*f.db).diagnostics()); };
+    auto same = [&] {
+        return describe(c, c.diagnostics()) == describe(c, checked(*f.db).diagnostics());
+    };
     QVERIFY(same());
 
     // Deleting the only group makes the rule's precondition unsatisfiable.
     auto deleted = m.deleteGroup(*m.groupId(L("Утро")));
     QVERIFY2(deleted, qPrintable(deleted.error()));
-    QCOMPARE(ids(c.update(deleted->changes).added).count(QStringLiteral("rule.never-applicable")), 1);
+    QCOMPARE(ids(c.update(deleted->changes).added).count(QStringLiteral("rule.never-applicable")),
+             1);
     QVERIFY(same());
     QVERIFY(m.undo(*deleted));
     c.update(deleted->changes, false);
@@ -243,7 +247,8 @@ void TestCheck::updatesThatOnceLeftStaleDiagnostics()
     auto up3 = m.addSuperclass(lone->id, *m.termId(L("Объект")));
     QVERIFY(up3);
     c.update(up3->changes);
-    QCOMPARE(ids(c.diagnostics({Kind::Term, twin->id})), QStringList{QStringLiteral("term.same-volume")});
+    QCOMPARE(ids(c.diagnostics({Kind::Term, twin->id})),
+             QStringList{QStringLiteral("term.same-volume")});
     auto raw = m.edit(QStringLiteral("raw"), [&](Writer &w) -> Result<Id> {
         if (Status s = w.update(L("Terms"), {lone->id}, {{L("Deleted"), 1}}); !s)
             return Error{s.error()};
@@ -331,7 +336,10 @@ void TestCheck::incrementalAgreesWithFull()
         });
     };
     auto randomTerm = [&] {
-        return pick(db, rng, L("SELECT ID FROM Terms WHERE Deleted = 0 ORDER BY ID")).toList().value(0).toLongLong();
+        return pick(db, rng, L("SELECT ID FROM Terms WHERE Deleted = 0 ORDER BY ID"))
+            .toList()
+            .value(0)
+            .toLongLong();
     };
     auto randomName = [&] {
         return pick(db, rng, L("SELECT Name FROM Terms ORDER BY ID")).toList().value(0).toString();
@@ -343,39 +351,44 @@ void TestCheck::incrementalAgreesWithFull()
         const int op = rng.bounded(18);
         switch (op) {
         case 0:
-            e = m.renameTerm(randomTerm(), rng.bounded(2) ? randomName() + L(" копия")
-                                                          : L("Терм-%1").arg(step));
+            e = m.renameTerm(randomTerm(),
+                             rng.bounded(2) ? randomName() + L(" копия") : L("Терм-%1").arg(step));
             break;
         case 1:
             e = m.addSuperclass(randomTerm(), randomTerm(), m.groupId(L("Стационарная-модель")));
             break;
         case 2: {
-            const QVariantList edge = pick(db, rng,
-                                           L("SELECT a.TermID, b.TermID FROM Props a JOIN Props b ON "
-                                             "b.ID = a.ID AND b.TermNo = 2 WHERE a.TermNo = 1 AND "
-                                             "a.PredicateID = 1 AND a.Deleted = 0 ORDER BY a.ID"))
-                                          .toList();
+            const QVariantList edge =
+                pick(db, rng,
+                     L("SELECT a.TermID, b.TermID FROM Props a JOIN Props b ON "
+                       "b.ID = a.ID AND b.TermNo = 2 WHERE a.TermNo = 1 AND "
+                       "a.PredicateID = 1 AND a.Deleted = 0 ORDER BY a.ID"))
+                    .toList();
             if (!edge.isEmpty())
                 e = m.removeSuperclass(edge[0].toLongLong(), edge[1].toLongLong());
             break;
         }
         case 3: { // a prop row now names another term: types, volumes, maybe the classification
             const QVariantList row =
-                pick(db, rng, L("SELECT ID, TermNo FROM Props WHERE Deleted = 0 ORDER BY ID, TermNo")).toList();
+                pick(db, rng,
+                     L("SELECT ID, TermNo FROM Props WHERE Deleted = 0 ORDER BY ID, TermNo"))
+                    .toList();
             if (!row.isEmpty())
                 e = raw(L("Props"), row, {{L("TermID"), randomTerm()}});
             break;
         }
         case 4: {
             const QVariantList row =
-                pick(db, rng, L("SELECT GroupID, PropID FROM PropGroups ORDER BY GroupID, PropID")).toList();
+                pick(db, rng, L("SELECT GroupID, PropID FROM PropGroups ORDER BY GroupID, PropID"))
+                    .toList();
             if (!row.isEmpty())
                 e = raw(L("PropGroups"), row, {{L("PropValidity"), rng.bounded(101)}});
             break;
         }
         case 5: {
             const QVariantList row =
-                pick(db, rng, L("SELECT GroupID, PropID FROM PropGroups ORDER BY GroupID, PropID")).toList();
+                pick(db, rng, L("SELECT GroupID, PropID FROM PropGroups ORDER BY GroupID, PropID"))
+                    .toList();
             if (!row.isEmpty())
                 e = m.removeFromGroup(row[0].toLongLong(), row[1].toLongLong());
             break;
@@ -385,7 +398,9 @@ void TestCheck::incrementalAgreesWithFull()
             break;
         case 7: {
             const QVariantList row =
-                pick(db, rng, L("SELECT ID FROM Predicates WHERE Deleted = 0 AND ID > 1 ORDER BY ID")).toList();
+                pick(db, rng,
+                     L("SELECT ID FROM Predicates WHERE Deleted = 0 AND ID > 1 ORDER BY ID"))
+                    .toList();
             if (!row.isEmpty())
                 e = raw(L("Predicates"), row,
                         {{rng.bounded(2) ? L("TypeID") : L("TermCount"), 1 + rng.bounded(5)}});
@@ -403,10 +418,11 @@ void TestCheck::incrementalAgreesWithFull()
             break;
         }
         case 9: {
-            const QVariantList row = pick(db, rng,
-                                          L("SELECT ScriptID, StepNo, TermNo FROM ScriptActionTerms "
-                                            "ORDER BY 1, 2, 3"))
-                                         .toList();
+            const QVariantList row =
+                pick(db, rng,
+                     L("SELECT ScriptID, StepNo, TermNo FROM ScriptActionTerms "
+                       "ORDER BY 1, 2, 3"))
+                    .toList();
             if (!row.isEmpty())
                 e = raw(L("ScriptActionTerms"), row, {{L("TermID"), randomTerm()}});
             break;
@@ -421,14 +437,18 @@ void TestCheck::incrementalAgreesWithFull()
         }
         case 11: {
             const QVariantList row =
-                pick(db, rng, L("SELECT ID FROM Props WHERE Deleted = 0 AND TermNo = 1 ORDER BY ID")).toList();
+                pick(db, rng,
+                     L("SELECT ID FROM Props WHERE Deleted = 0 AND TermNo = 1 ORDER BY ID"))
+                    .toList();
             if (!row.isEmpty())
                 e = m.deleteProp(row[0].toLongLong());
             break;
         }
         case 12: {
             const QVariantList row =
-                pick(db, rng, L("SELECT ID FROM Predicates WHERE Deleted = 0 AND ID > 1 ORDER BY ID")).toList();
+                pick(db, rng,
+                     L("SELECT ID FROM Predicates WHERE Deleted = 0 AND ID > 1 ORDER BY ID"))
+                    .toList();
             if (!row.isEmpty()) {
                 const Id p = row[0].toLongLong();
                 QList<Id> terms;
@@ -458,14 +478,17 @@ void TestCheck::incrementalAgreesWithFull()
             Q_FALLTHROUGH();
         case 15: {
             const QVariantList row =
-                pick(db, rng, L("SELECT ScriptID, StepNo FROM ScriptActions ORDER BY 1, 2")).toList();
+                pick(db, rng, L("SELECT ScriptID, StepNo FROM ScriptActions ORDER BY 1, 2"))
+                    .toList();
             if (!row.isEmpty())
                 e = raw(L("ScriptActions"), row, {{L("RuleOrScriptID"), 1 + rng.bounded(16)}});
             break;
         }
         case 16: { // the same prop once more under a new ID
             const QVariantList row =
-                pick(db, rng, L("SELECT ID FROM Props WHERE Deleted = 0 AND TermNo = 1 ORDER BY ID")).toList();
+                pick(db, rng,
+                     L("SELECT ID FROM Props WHERE Deleted = 0 AND TermNo = 1 ORDER BY ID"))
+                    .toList();
             if (row.isEmpty())
                 break;
             const Prop p = *m.prop(row[0].toLongLong());
@@ -493,7 +516,8 @@ void TestCheck::incrementalAgreesWithFull()
         }
         const Checker full = checked(db);
         if (c.diagnostics() != full.diagnostics()) {
-            const QStringList inc = describe(c, c.diagnostics()), ful = describe(full, full.diagnostics());
+            const QStringList inc = describe(c, c.diagnostics()),
+                              ful = describe(full, full.diagnostics());
             QStringList onlyInc, onlyFull;
             for (const QString &s : inc)
                 if (!ful.contains(s))

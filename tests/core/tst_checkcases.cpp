@@ -61,9 +61,9 @@ QList<Case> readCases(QString *error)
             c.line = i + 1;
             for (const Case &o : std::as_const(out))
                 if (o.name == c.name) {
-                    *error = where + QStringLiteral("case %1 is already at line %2")
-                                         .arg(c.name)
-                                         .arg(o.line);
+                    *error =
+                        where +
+                        QStringLiteral("case %1 is already at line %2").arg(c.name).arg(o.line);
                     return {};
                 }
             out << c;
@@ -110,8 +110,9 @@ QList<Case> readCases(QString *error)
 QHash<QString, QString> documentedChecks()
 {
     QHash<QString, QString> out;
-    static const QRegularExpression row(QStringLiteral("^\\| `([a-z-]+\\.[a-z-]+)` \\| (error|warning) \\|"),
-                                        QRegularExpression::MultilineOption);
+    static const QRegularExpression row(
+        QStringLiteral("^\\| `([a-z-]+\\.[a-z-]+)` \\| (error|warning) \\|"),
+        QRegularExpression::MultilineOption);
     const QString doc = test::readText(test::sourcePath(QStringLiteral("docs/checks.md")));
     for (auto it = row.globalMatch(doc); it.hasNext();) {
         const auto m = it.next();
@@ -130,7 +131,8 @@ QString exec(sqlite3 *h, const QString &sql)
     return text;
 }
 
-// The paper's schema, base.sql, then the case's SQL, into a new file; an empty string when it worked.
+// The paper's schema, base.sql, then the case's SQL, into a new file; an empty string when it
+// worked.
 QString buildModel(const QString &path, const QString &caseSql)
 {
     sqlite3 *h = nullptr;
@@ -208,17 +210,19 @@ void TestCheckCases::everyCheckHasACase()
             expected << id;
         }
         if (!c.name.startsWith(QLatin1String("ok/")))
-            QVERIFY2(c.want.join(QLatin1Char('\n')).contains(c.name.section(QLatin1Char('/'), 0, 0)),
-                     qPrintable(QStringLiteral("cases.txt:%1: case %2 does not expect its own check")
-                                    .arg(c.line)
-                                    .arg(c.name)));
+            QVERIFY2(
+                c.want.join(QLatin1Char('\n')).contains(c.name.section(QLatin1Char('/'), 0, 0)),
+                qPrintable(QStringLiteral("cases.txt:%1: case %2 does not expect its own check")
+                               .arg(c.line)
+                               .arg(c.name)));
     }
     QStringList missing;
     for (auto it = m_severity.cbegin(); it != m_severity.cend(); ++it)
         if (!expected.contains(it.key()))
             missing << it.key();
     missing.sort();
-    QVERIFY2(missing.isEmpty(), qPrintable(QStringLiteral("checks without a case: ") + missing.join(QLatin1String(", "))));
+    QVERIFY2(missing.isEmpty(), qPrintable(QStringLiteral("checks without a case: ") +
+                                           missing.join(QLatin1String(", "))));
 }
 
 void TestCheckCases::checkFindsTheBrokenRule_data()
@@ -246,16 +250,18 @@ void TestCheckCases::checkFindsTheBrokenRule()
     QVERIFY(!before.isEmpty());
 
     QString out, err;
-    const int code = test::runCli({QStringLiteral("check"), path, QStringLiteral("--json")}, &out, &err);
+    const int code =
+        test::runCli({QStringLiteral("check"), path, QStringLiteral("--json")}, &out, &err);
     QCOMPARE(test::readBytes(path), before); // check never modifies the file
     QVERIFY2(code == 0 || code == 1,
              qPrintable(QStringLiteral("exit %1; stderr: %2").arg(code).arg(err)));
 
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(out.toUtf8(), &parseError);
-    QVERIFY2(parseError.error == QJsonParseError::NoError && doc.isObject(),
-             qPrintable(QStringLiteral("not one JSON document (%1): %2")
-                            .arg(parseError.errorString(), out)));
+    QVERIFY2(
+        parseError.error == QJsonParseError::NoError && doc.isObject(),
+        qPrintable(
+            QStringLiteral("not one JSON document (%1): %2").arg(parseError.errorString(), out)));
     const QJsonObject root = doc.object();
     QVERIFY2(root.value(QLatin1String("diagnostics")).isArray(), qPrintable(out));
 
@@ -271,12 +277,13 @@ void TestCheckCases::checkFindsTheBrokenRule()
         const qint64 id = element.value(QLatin1String("id")).toInteger(0);
         const QString key = QStringLiteral("%1 %2 %3").arg(check, kind).arg(id);
         gotSet << key;
-        details << QStringLiteral("%1 [%2, %3] %4").arg(key, severity,
-                                                        d.value(QLatin1String("field")).toString(),
-                                                        d.value(QLatin1String("message")).toString());
+        details << QStringLiteral("%1 [%2, %3] %4")
+                       .arg(key, severity, d.value(QLatin1String("field")).toString(),
+                            d.value(QLatin1String("message")).toString());
         QVERIFY2(m_severity.value(check) == severity,
                  qPrintable(QStringLiteral("%1 is reported as %2; docs/checks.md says %3")
-                                .arg(check, severity, m_severity.value(check, QStringLiteral("nothing")))));
+                                .arg(check, severity,
+                                     m_severity.value(check, QStringLiteral("nothing")))));
         QVERIFY2(!d.value(QLatin1String("message")).toString().isEmpty(), qPrintable(key));
         (severity == QLatin1String("error") ? errors : warnings) += 1;
     }
@@ -290,18 +297,20 @@ void TestCheckCases::checkFindsTheBrokenRule()
     for (const QString &g : std::as_const(got))
         if (!want.contains(g))
             extra << g;
-    QVERIFY2(missing.isEmpty() && extra.isEmpty(),
-             qPrintable(QStringLiteral("cases.txt:%1\n  missing: %2\n  extra:   %3\n  reported:\n    %4")
-                            .arg(line)
-                            .arg(describe(missing), describe(extra),
-                                 details.isEmpty() ? QStringLiteral("(nothing)")
-                                                   : details.join(QStringLiteral("\n    ")))));
+    QVERIFY2(
+        missing.isEmpty() && extra.isEmpty(),
+        qPrintable(QStringLiteral("cases.txt:%1\n  missing: %2\n  extra:   %3\n  reported:\n    %4")
+                       .arg(line)
+                       .arg(describe(missing), describe(extra),
+                            details.isEmpty() ? QStringLiteral("(nothing)")
+                                              : details.join(QStringLiteral("\n    ")))));
 
     QCOMPARE(root.value(QLatin1String("errors")).toInt(-1), errors);
     QCOMPARE(root.value(QLatin1String("warnings")).toInt(-1), warnings);
     bool anError = false;
     for (const QString &w : std::as_const(want))
-        anError = anError || m_severity.value(w.section(QLatin1Char(' '), 0, 0)) == QLatin1String("error");
+        anError = anError ||
+                  m_severity.value(w.section(QLatin1Char(' '), 0, 0)) == QLatin1String("error");
     QCOMPARE(code, anError ? 1 : 0);
 }
 
@@ -340,15 +349,16 @@ void TestCheckCases::textOutputNamesSeverityCheckAndElement()
     QVERIFY2(lineWith(QStringLiteral("error"), QStringLiteral("term.duplicate-name"),
                       QStringLiteral("17"), QStringLiteral("Стул-1")),
              qPrintable(out));
-    QVERIFY2(lineWith(QStringLiteral("warning"), QStringLiteral("term.naming"), QStringLiteral("13"),
-                      QStringLiteral("Шкаф Платяной")),
+    QVERIFY2(lineWith(QStringLiteral("warning"), QStringLiteral("term.naming"),
+                      QStringLiteral("13"), QStringLiteral("Шкаф Платяной")),
              qPrintable(out));
     // The summary: the last line counts the errors and the warnings.
     const QString summary = lines.last();
     QVERIFY2(!summary.startsWith(QLatin1String("error")) &&
                  !summary.startsWith(QLatin1String("warning")),
              qPrintable(out));
-    QVERIFY2(summary.contains(QLatin1String("error")) && summary.contains(QLatin1String("warning")) &&
+    QVERIFY2(summary.contains(QLatin1String("error")) &&
+                 summary.contains(QLatin1String("warning")) &&
                  summary.contains(QRegularExpression(QStringLiteral("\\b2\\b"))) &&
                  summary.contains(QRegularExpression(QStringLiteral("\\b1\\b"))),
              qPrintable(summary));

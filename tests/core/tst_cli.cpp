@@ -94,8 +94,8 @@ void TestCli::badUsage_data()
         << QStringLiteral("bogus");
     QTest::newRow("export target") << QStringList{QStringLiteral("export"), QStringLiteral("x.db")}
                                    << QStringLiteral("exactly one of --robot");
-    QTest::newRow("check arguments") << QStringList{QStringLiteral("check")}
-                                     << QStringLiteral("check takes one argument");
+    QTest::newRow("check arguments")
+        << QStringList{QStringLiteral("check")} << QStringLiteral("check takes one argument");
     QTest::newRow("language") << QStringList{QStringLiteral("dump"), QStringLiteral("x.db"),
                                              QStringLiteral("--lang"), QStringLiteral("fr")}
                               << QStringLiteral("--lang takes ru or en");
@@ -354,12 +354,14 @@ void TestCli::checkReportsAndGatesTheExport()
              0);
     QString out, err;
     QCOMPARE(test::runCli({QStringLiteral("check"), db}, &out, &err), 0);
-    QVERIFY2(out.startsWith(QStringLiteral("warning rule.never-applicable Rules ")), qPrintable(out));
+    QVERIFY2(out.startsWith(QStringLiteral("warning rule.never-applicable Rules ")),
+             qPrintable(out));
     QVERIFY2(out.endsWith(QStringLiteral(": 0 error(s), 1 warning(s)\n")), qPrintable(out));
     QVERIFY(err.isEmpty());
-    QCOMPARE(test::runCli({QStringLiteral("check"), db, QStringLiteral("--lang"), QStringLiteral("ru")},
-                          &out),
-             0);
+    QCOMPARE(
+        test::runCli({QStringLiteral("check"), db, QStringLiteral("--lang"), QStringLiteral("ru")},
+                     &out),
+        0);
     QVERIFY2(out.contains(QString::fromUtf8("никогда не выполнится")), qPrintable(out));
     QVERIFY2(out.endsWith(QString::fromUtf8(": 0 ошибок, 1 предупреждение\n")), qPrintable(out));
 
@@ -389,8 +391,9 @@ void TestCli::checkReportsAndGatesTheExport()
                           &err),
              1);
     QVERIFY2(err.contains(QStringLiteral("error prop.missing-term Props ")), qPrintable(err));
-    QVERIFY2(err.trimmed().endsWith(QStringLiteral("not exported (fix them, or export with --force)")),
-             qPrintable(err));
+    QVERIFY2(
+        err.trimmed().endsWith(QStringLiteral("not exported (fix them, or export with --force)")),
+        qPrintable(err));
     QVERIFY(!QFile::exists(robot));
     QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--robot"), robot,
                            QStringLiteral("--force")}),
