@@ -37,7 +37,7 @@ void checkPredicate(const Mirror &m, Id id, Sink &out)
         if (!m.isLiveTerm(slots[i]))
             out.add(CheckId::PredicateMissingTerm, {Part::Slot, i + 1},
                     {number(i + 1), ref(Arg::Term, slots[i])});
-        else if (!m.isTypeTerm(slots[i]) && slots[i] != m.rootTerm()) // Терм is the type of all
+        else if (!m.isTypeTerm(slots[i]))
             out.add(CheckId::PredicateConstantSlot, {Part::Slot, i + 1},
                     {number(i + 1), ref(Arg::Term, slots[i])});
     }

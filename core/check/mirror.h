@@ -315,7 +315,8 @@ public:
     void memoiseAncestors() const;
     // t fits T: t = T or T is an ancestor of t.
     bool fits(Id term, Id type) const;
-    bool isTypeTerm(Id term) const { return !children.value(term).isEmpty(); }
+    // A type-term has subclasses; the root Терм is the type of all, with or without.
+    bool isTypeTerm(Id term) const { return !children.value(term).isEmpty() || term == rootTerm(); }
     // The terms below the given ones, and they themselves.
     QSet<Id> below(const QSet<Id> &terms) const;
 
