@@ -144,7 +144,9 @@ public:
     Status redo(const Edit &edit);
 
     // Runs body as one edit: one transaction, journalled. Bulk edits (a load,
-    // a macro of the GUI) use it to make many changes one undoable step.
+    // a macro of the GUI) use it to make many changes one undoable step. Edits
+    // made inside body (any of the edits above) join it: their changes go into
+    // this edit's journal and commit or roll back with it.
     Result<Edit> edit(const QString &description,
                       const std::function<Result<Id>(Writer &)> &body,
                       bool journal = true);
@@ -177,6 +179,7 @@ private:
 
     Database &m_db;
     QString m_user;
+    Writer *m_openWriter = nullptr; // while edit() runs its body
 };
 
 } // namespace sema

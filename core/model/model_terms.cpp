@@ -31,13 +31,24 @@ Result<Edit> Model::edit(const QString &description,
 {
     if (Status s = requireWritable(); !s)
         return Error{s.error()};
-    if (Status s = m_db.begin(); !s)
-        return Error{s.error()};
     Edit e;
     e.description = description;
+    if (m_openWriter) {
+        // Nested: the outer edit's transaction and journal take these changes.
+        Result<Id> r = body(*m_openWriter);
+        if (!r)
+            return Error{r.error()};
+        e.id = r.value();
+        return e;
+    }
+    if (Status s = m_db.begin(); !s)
+        return Error{s.error()};
     Result<Id> r = [&] {
         Writer w(m_db, m_user, journal ? &e.changes : nullptr);
-        return body(w);
+        m_openWriter = &w;
+        Result<Id> out = body(w);
+        m_openWriter = nullptr;
+        return out;
     }();
     if (!r) {
         m_db.rollback();

@@ -1,5 +1,6 @@
 #include "model/model.h"
 #include "store/database.h"
+#include "store/writer.h"
 #include "testutil.h"
 
 #include <QSqlQuery>
@@ -67,6 +68,8 @@ private Q_SLOTS:
     void taskEdits();
     void auditColumnsAreStamped();
     void failedEditChangesNothing();
+    void nestedEditsAreOneStep();
+    void failedNestedEditRollsBackAll();
 };
 
 void TestModel::init()
@@ -349,6 +352,48 @@ void TestModel::failedEditChangesNothing()
     QVERIFY(!f->model->addSuperclass(id("Объект"), id("Шкаф")));
     QCOMPARE(test::snapshot(*f->db), before);
     QVERIFY(!f->db->inTransaction());
+}
+
+void TestModel::nestedEditsAreOneStep()
+{
+    // A macro of the editor: a new term, classified, with a fact, as one undoable step.
+    revertsExactly([&] {
+        return f->model->edit(QStringLiteral("Add Кресло"), [&](Writer &) -> Result<Id> {
+            Result<Edit> created = f->model->createTerm(QStringLiteral("Кресло"));
+            if (!created)
+                return Error{created.error()};
+            // Its rows are in the outer edit's journal, not in its own.
+            if (!created->changes.isEmpty())
+                return Error{QStringLiteral("a nested edit kept its own journal")};
+            if (Result<Edit> e = f->model->addSuperclass(created->id, id("Мебель")); !e)
+                return Error{e.error()};
+            if (Result<Edit> e =
+                    f->model->createProp(pred("_НАХОДИТСЯ-В_"), {created->id, id("Кабинет")});
+                !e)
+                return Error{e.error()};
+            return created->id;
+        });
+    });
+    QVERIFY(f->model->fits(id("Кресло"), id("Объект")));
+    QVERIFY(!f->db->inTransaction());
+}
+
+void TestModel::failedNestedEditRollsBackAll()
+{
+    const QString before = test::snapshot(*f->db);
+    Result<Edit> e = f->model->edit(QStringLiteral("Broken macro"), [&](Writer &) -> Result<Id> {
+        if (Result<Edit> c = f->model->createTerm(QStringLiteral("Кресло")); !c)
+            return Error{c.error()};
+        // Refused (a cycle): the term created above must go too.
+        if (Result<Edit> c = f->model->addSuperclass(id("Мебель"), id("Шкаф")); !c)
+            return Error{c.error()};
+        return Id(0);
+    });
+    QVERIFY(!e);
+    QVERIFY2(e.error().contains(QStringLiteral("cycle")), qPrintable(e.error()));
+    QCOMPARE(test::snapshot(*f->db), before);
+    QVERIFY(!f->db->inTransaction());
+    QVERIFY(f->model->createTerm(QStringLiteral("Кресло"))); // the model still edits
 }
 
 QTEST_GUILESS_MAIN(TestModel)
