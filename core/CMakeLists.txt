@@ -34,6 +34,12 @@ add_library(sema_core STATIC
     notation/loader.cpp
     notation/loaderimpl.h
     notation/loader_plans.cpp
+    notation/resolver.h
+    notation/resolver.cpp
+    notation/apply.h
+    notation/apply.cpp
+    notation/applier.h
+    notation/applier.cpp
     check/diagnostic.h
     check/catalog.cpp
     check/mirror.h

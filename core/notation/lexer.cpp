@@ -4,8 +4,9 @@
 
 namespace sema::notation {
 
-Lexer::Lexer(const QString &text)
+Lexer::Lexer(const QString &text, Mode mode)
     : m_text(text)
+    , m_mode(mode)
 {}
 
 bool Lexer::isNameChar(QChar c)
@@ -46,11 +47,18 @@ QList<Token> Lexer::tokens()
         }
         Token t;
         t.pos = {line, col};
+        t.offset = i;
         t.lineStart = lineStart;
         lineStart = false;
         if (c == QLatin1Char('#')) {
             while (i < n && m_text[i] != QLatin1Char('\n') && m_text[i] != QLatin1Char('\r'))
                 advance(1);
+            if (m_mode == KeepComments) {
+                t.kind = Token::Comment;
+                t.length = i - t.offset;
+                t.text = m_text.mid(t.offset, t.length);
+                out << std::move(t);
+            }
             lineStart = true;
             continue;
         }
@@ -61,6 +69,7 @@ QList<Token> Lexer::tokens()
                      : c == QLatin1Char(',') ? Token::Comma
                                              : Token::Colon;
             t.text = c;
+            t.length = 1;
             advance(1);
             out << std::move(t);
             continue;
@@ -91,10 +100,11 @@ QList<Token> Lexer::tokens()
             if (!closed) {
                 m_error = QStringLiteral("unterminated string (expected a closing \")");
                 m_errorPos = t.pos;
-                out << Token{Token::End, {}, {line, col}, false};
+                out << Token{Token::End, {}, {line, col}, false, i, 0};
                 return out;
             }
             t.text = s;
+            t.length = i - t.offset;
             out << t;
             continue;
         }
@@ -103,9 +113,10 @@ QList<Token> Lexer::tokens()
         while (i < n && isNameChar(m_text[i]))
             advance(1);
         t.text = m_text.mid(start, i - start);
+        t.length = i - start;
         out << t;
     }
-    out << Token{Token::End, {}, {line, col}, lineStart};
+    out << Token{Token::End, {}, {line, col}, lineStart, n, 0};
     return out;
 }
 

@@ -9,10 +9,13 @@ namespace sema::notation {
 
 struct Token
 {
-    enum Kind { Word, String, LParen, RParen, Comma, Colon, End } kind = End;
+    // Comment only with Lexer::KeepComments (for the editor's highlighting).
+    enum Kind { Word, String, LParen, RParen, Comma, Colon, Comment, End } kind = End;
     QString text; // Word: the name; String: the unescaped text
     Pos pos;
     bool lineStart = false; // first token on its line
+    qsizetype offset = 0;   // where it starts in the text, in UTF-16 units
+    qsizetype length = 0;   // how many UTF-16 units it spans (quotes included)
 };
 
 // Splits notation text into tokens. Names are runs of anything but white
@@ -21,7 +24,8 @@ struct Token
 class Lexer final
 {
 public:
-    explicit Lexer(const QString &text);
+    enum Mode { DropComments, KeepComments };
+    explicit Lexer(const QString &text, Mode mode = DropComments);
     // The tokens, ending with End; on an unterminated string, error is set.
     QList<Token> tokens();
     const QString &error() const { return m_error; }
@@ -34,6 +38,7 @@ public:
 
 private:
     QString m_text;
+    Mode m_mode;
     QString m_error;
     Pos m_errorPos;
 };

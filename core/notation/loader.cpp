@@ -46,28 +46,8 @@ void Loader::loadPredicates(Writer &w)
         m_predicates.insert(p.name, p.id);
         m_predicateDefs.insert(p.id, p);
     }
-    QHash<QString, int> types;
-    const QHash<int, QString> dbTypes = m_model.predicateTypes();
-    for (auto it = dbTypes.cbegin(); it != dbTypes.cend(); ++it)
-        types.insert(it.value(), it.key());
-    for (int id = 1; id <= 5; ++id)
-        types.insert(englishPredicateType(id), id);
     for (const PredicateAst &p : m_doc.predicates) {
-        Predicate def;
-        def.name = p.name.text;
-        def.desc = p.desc.value_or(QString());
-        bool numeric = false;
-        const int typeNo = p.type.text.toInt(&numeric);
-        if (numeric && dbTypes.contains(typeNo))
-            def.typeId = typeNo;
-        else if (types.contains(p.type.text))
-            def.typeId = types.value(p.type.text);
-        else
-            fail(p.type.pos, tr("unknown predicate type '%1' (expected Свойство, Классификация, "
-                                "Состояние, Позиция or Принадлежность)")
-                                 .arg(p.type.text));
-        for (const Name &s : p.slots)
-            def.slots << termId(s);
+        Predicate def = predicate(p);
         const QString key = L("predicate:") + def.name;
         auto same = [&](const Predicate &other) {
             return other.typeId == def.typeId && other.slots == def.slots &&
@@ -86,25 +66,14 @@ void Loader::loadPredicates(Writer &w)
                                      .arg(def.name, inModel(tr("predicate"), *e)));
             continue;
         }
-        check(p.name.pos, m_model.checkName(tr("Predicate"), def.name));
-        if (def.slots.isEmpty())
-            fail(p.name.pos,
-                 tr("predicate '%1' has no slots (expected at least one type-term)").arg(def.name));
-        if (def.typeId == int(PredicateType::Classification) && def.slots.size() != 2)
-            fail(p.name.pos, tr("classification predicate '%1' has %2 slots (expected 2)")
-                                 .arg(def.name)
-                                 .arg(def.slots.size()));
-        check(p.name.pos, validation::checkDesc(tr("predicate"), def.name, def.desc));
+        checkNewPredicate(p, def);
         def.id = nextId(L("Predicates"));
         check(p.name.pos, rows::insertPredicate(w, def));
         m_predicates.insert(def.name, def.id);
         m_predicateDefs.insert(def.id, def);
         ++report.predicates;
     }
-    const QList<Id> cls = m_model.classificationPredicates();
-    m_classification = cls.contains(ClassificationPredicateId) ? ClassificationPredicateId
-                       : cls.isEmpty()                         ? 0
-                                                               : cls.first();
+    readClassification();
 }
 
 void Loader::loadGroups(Writer &w)
@@ -138,28 +107,6 @@ void Loader::loadGroups(Writer &w)
     }
 }
 
-std::pair<Id, QList<Id>> Loader::resolveFact(const FactAst &f) const
-{
-    Id predicate = 0;
-    if (f.isClassification) {
-        if (!m_classification)
-            fail(f.pos, tr("'это' needs a classification predicate such as ЭТО in the model"));
-        predicate = m_classification;
-    } else {
-        predicate = predicateId(f.predicate);
-    }
-    const Predicate &def = m_predicateDefs[predicate];
-    if (f.terms.size() != def.slots.size())
-        fail(f.pos, tr("%1 takes %2 terms, found %3")
-                        .arg(def.name)
-                        .arg(def.slots.size())
-                        .arg(f.terms.size()));
-    QList<Id> terms;
-    for (const Name &n : f.terms)
-        terms << termId(n);
-    return {predicate, terms};
-}
-
 Id Loader::insertProp(Writer &w, Id predicate, const QList<Id> &terms)
 {
     const Id id = nextId(L("Props"));
@@ -174,7 +121,7 @@ Id Loader::insertProp(Writer &w, Id predicate, const QList<Id> &terms)
 // props exist already (loadProps makes them first); others must fit their slots.
 Id Loader::prop(Writer &w, const FactAst &f)
 {
-    const auto [predicate, terms] = resolveFact(f);
+    const auto [predicate, terms] = fact(f);
     if (auto it = m_props.find(propKey(predicate, terms)); it != m_props.end())
         return *it;
     const Predicate &def = m_predicateDefs[predicate];
@@ -223,9 +170,8 @@ void Loader::loadProps(Writer &w)
     };
     for (const TermAst &t : m_doc.terms)
         for (const Name &p : t.parents) {
-            if (!m_classification)
-                fail(p.pos, tr("'это' needs a classification predicate such as ЭТО in the model"));
-            edge(m_classification, {termId(t.name), termId(p)}, p.pos);
+            const Id cls = classification(p.pos);
+            edge(cls, {termId(t.name), termId(p)}, p.pos);
         }
     for (const FactAst *f : std::as_const(all)) {
         // Only classification facts are resolved here; the rest once, below.
@@ -235,13 +181,13 @@ void Loader::loadProps(Writer &w)
                 m_predicateDefs.value(*it).typeId != int(PredicateType::Classification))
                 continue;
         }
-        const auto [predicate, terms] = resolveFact(*f);
+        const auto [predicate, terms] = fact(*f);
         edge(predicate, terms, f->pos);
     }
     QElapsedTimer t;
     t.start();
     QList<Id> cycle;
-    if (Status s = m_model.closureRebuild(w, changed, &cycle); !s) {
+    if (Status s = m_writable.closureRebuild(w, changed, &cycle); !s) {
         // Point at an edge of the cycle that this file adds.
         for (qsizetype i = 0; i + 1 < cycle.size(); ++i)
             if (auto at = edgeAt.find({cycle[i], cycle[i + 1]}); at != edgeAt.end())

@@ -8,6 +8,7 @@
 #include "model/validation.h"
 #include "notation/loader.h"
 #include "notation/parser.h"
+#include "notation/resolver.h"
 #include "store/database.h"
 #include "store/schema.h"
 #include "store/writer.h"
@@ -19,24 +20,20 @@
 
 namespace sema::notation::detail {
 
-struct Failure
-{
-    QString message;
-};
-
 // Where an element was first defined in the file, for conflict messages.
 struct Seen
 {
     Pos pos;
 };
 
-class Loader
+class Loader : public Resolver
 {
     Q_DECLARE_TR_FUNCTIONS(Loader)
 
 public:
     Loader(Model &m, const Document &doc)
-        : m_model(m)
+        : Resolver(m, doc.file)
+        , m_writable(m)
         , m_db(m.database())
         , m_doc(doc)
     {}
@@ -44,16 +41,6 @@ public:
     LoadReport report;
 
 private:
-    [[noreturn]] void fail(const Pos &p, const QString &message) const
-    {
-        throw Failure{
-            QStringLiteral("%1:%2:%3: %4").arg(m_doc.file).arg(p.line).arg(p.column).arg(message)};
-    }
-    void check(const Pos &p, const Status &s) const
-    {
-        if (!s)
-            fail(p, s.error());
-    }
     Id nextId(const QString &table)
     {
         auto it = m_next.find(table);
@@ -63,30 +50,11 @@ private:
         }
         return (*it)++;
     }
-    QString here(const Pos &p) const { return tr("line %1").arg(p.line); }
     QString inModel(const QString &what, Id id) const
     {
         return tr("%1 in %2 (%3)").arg(what, m_db.path()).arg(id);
     }
 
-    Id termId(const Name &n) const
-    {
-        auto it = m_terms.find(n.text);
-        if (it == m_terms.end())
-            fail(n.pos,
-                 tr("unknown term '%1' (expected a term defined in the model or in this file)")
-                     .arg(n.text));
-        return *it;
-    }
-    Id predicateId(const Name &n) const
-    {
-        auto it = m_predicates.find(n.text);
-        if (it == m_predicates.end())
-            fail(n.pos, tr("unknown predicate '%1' (expected a predicate defined in the model or "
-                           "in this file)")
-                            .arg(n.text));
-        return *it;
-    }
     static QList<Id> propKey(Id predicate, const QList<Id> &terms)
     {
         QList<Id> k;
@@ -141,21 +109,17 @@ private:
     void loadRules(Writer &w);
     void loadScripts(Writer &w);
     void loadTasks(Writer &w);
-    std::pair<Id, QList<Id>> resolveFact(const FactAst &f) const;
     Id prop(Writer &w, const FactAst &f);
     Id insertProp(Writer &w, Id predicate, const QList<Id> &terms);
 
-    Model &m_model;
+    Model &m_writable; // the model's reads go through the Resolver's m_model
     Database &m_db;
     const Document &m_doc;
     QHash<QString, Id> m_next;
-    QHash<QString, Id> m_terms, m_predicates, m_groups, m_rules, m_scripts;
-    QHash<Id, Predicate> m_predicateDefs;
     QHash<QList<Id>, Id> m_props; // propKey -> id
     QHash<Id, QSet<Id>> m_ancestors;
     QHash<QString, Seen> m_seen; // kind:name -> first place in this file
     QSet<QString> m_new;         // kind:name created by this load
-    Id m_classification = 0;
 };
 
 } // namespace sema::notation::detail

@@ -9,6 +9,13 @@ namespace sema::notation {
 
 namespace {
 
+// "file:line:column", or "line:column" for text that is no file (one element in the editor).
+QString place(const QString &file, const Pos &p)
+{
+    const QString lc = QStringLiteral("%1:%2").arg(p.line).arg(p.column);
+    return file.isEmpty() ? lc : file + QLatin1Char(':') + lc;
+}
+
 class Parser
 {
     Q_DECLARE_TR_FUNCTIONS(Notation)
@@ -53,10 +60,7 @@ private:
         return atEnd() || (peek().kind == Token::Word && peek(1).kind == Token::Colon);
     }
 
-    QString where(const Pos &p) const
-    {
-        return QStringLiteral("%1:%2:%3").arg(m_file).arg(p.line).arg(p.column);
-    }
+    QString where(const Pos &p) const { return place(m_file, p); }
     static QString describe(const Token &t)
     {
         switch (t.kind) {
@@ -544,11 +548,7 @@ Result<Document> parse(const QString &text, const QString &fileName)
     Lexer lexer(text);
     QList<Token> tokens = lexer.tokens();
     if (!lexer.error().isEmpty())
-        return Error{QStringLiteral("%1:%2:%3: %4")
-                         .arg(fileName)
-                         .arg(lexer.errorPos().line)
-                         .arg(lexer.errorPos().column)
-                         .arg(lexer.error())};
+        return Error{place(fileName, lexer.errorPos()) + QStringLiteral(": ") + lexer.error()};
     return Parser(std::move(tokens), fileName).document();
 }
 

@@ -6,7 +6,8 @@
 namespace sema::notation {
 
 // Parses a whole notation file. On the first error, returns
-// "file:line:column: found …, expected …" and nothing else.
+// "file:line:column: found …, expected …" and nothing else; with an empty
+// fileName, "line:column: …" (the warnings likewise).
 Result<Document> parse(const QString &text, const QString &fileName);
 
 // One fact, as on the command line: `РБ-НАХОДИТСЯ-НА_(Позиция-Кухня)`.

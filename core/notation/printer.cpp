@@ -215,45 +215,19 @@ QString Printer::task(const Task &t) const
     return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
 }
 
-QString Printer::model() const
+const Printer::Layout &Printer::layout() const
 {
-    QStringList out;
-    out << (m_lang == Language::Russian
-                ? QStringLiteral("# Семантическая модель Sema (нотация: docs/notation.md)\n")
-                : QStringLiteral("# Sema semantic model (notation: docs/notation.md)\n"));
-
-    const QList<Predicate> predicates = m_model.predicates();
-    if (!predicates.isEmpty()) {
-        QStringList lines{kw(Keyword::Predicates) + QLatin1Char(':')};
-        for (const Predicate &p : predicates) {
-            QStringList slots;
-            for (Id s : p.slots)
-                slots << name(m_names.term(s));
-            QString line =
-                QStringLiteral("  ") +
-                name(m_lang == Language::English && !englishPredicateType(p.typeId).isEmpty()
-                         ? englishPredicateType(p.typeId)
-                         : m_names.predicateType(p.typeId)) +
-                QLatin1Char(' ') + name(p.name) + QLatin1Char('(') +
-                slots.join(QStringLiteral(", ")) + QLatin1Char(')');
-            if (!p.desc.isEmpty())
-                line += QLatin1Char(' ') + Lexer::quoted(p.desc);
-            lines << line;
-        }
-        out << lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
-    }
-
-    // Props by group; a prop in no group is printed once, outside the groups.
-    const QList<Group> groups = m_model.groups();
+    if (m_layout)
+        return *m_layout;
+    Layout out;
     QSet<Id> liveGroups;
-    for (const Group &g : groups)
+    for (const Group &g : m_model.groups())
         liveGroups.insert(g.id);
-    QHash<Id, QList<Membership>> byGroup;
     QSet<Id> grouped;
     for (const Membership &mb : m_model.memberships()) {
         if (!liveGroups.contains(mb.groupId) || !m_names.prop(mb.propId))
             continue;
-        byGroup[mb.groupId] << mb;
+        out.byGroup[mb.groupId] << mb;
         grouped.insert(mb.propId);
     }
     // One order for every list of props: by predicate, then terms. Ranked once,
@@ -274,64 +248,133 @@ QString Printer::model() const
     rank.reserve(ordered.size());
     for (qsizetype i = 0; i < ordered.size(); ++i)
         rank.insert(ordered[i]->id, i);
-    const Id cls = m_names.defaultClassification();
-    auto isEdge = [&](const Prop *p) {
-        return p->predicateId == cls && cls != 0 && p->terms.size() == 2;
-    };
-    auto factText = [&](Id propId) -> QString {
-        const Prop *p = m_names.prop(propId);
-        if (isEdge(p))
-            return name(m_names.term(p->terms[0])) + QLatin1Char(' ') + kw(Keyword::Is) +
-                   QLatin1Char(' ') + name(m_names.term(p->terms[1]));
-        return m_names.fact(propId);
-    };
-
-    QHash<Id, QStringList> ungroupedParents;
-    QList<Id> ungrouped;
+    for (QList<Membership> &members : out.byGroup)
+        std::sort(members.begin(), members.end(), [&](const Membership &a, const Membership &b) {
+            return rank.value(a.propId) < rank.value(b.propId);
+        });
     for (const Prop *p : std::as_const(ordered)) {
         if (grouped.contains(p->id))
             continue;
-        if (isEdge(p))
-            ungroupedParents[p->terms[0]] << name(m_names.term(p->terms[1]));
+        if (isEdge(*p))
+            out.parents[p->terms[0]] << p->terms[1];
         else
-            ungrouped << p->id;
+            out.ungrouped << p->id;
+    }
+    m_layout = std::move(out);
+    return *m_layout;
+}
+
+bool Printer::isEdge(const Prop &p) const
+{
+    const Id cls = m_names.defaultClassification();
+    return p.predicateId == cls && cls != 0 && p.terms.size() == 2;
+}
+
+QString Printer::factText(Id propId) const
+{
+    const Prop *p = m_names.prop(propId);
+    if (p && isEdge(*p))
+        return name(m_names.term(p->terms[0])) + QLatin1Char(' ') + kw(Keyword::Is) +
+               QLatin1Char(' ') + name(m_names.term(p->terms[1]));
+    return m_names.fact(propId);
+}
+
+QString Printer::termEntry(const Term &t) const
+{
+    QString line = QStringLiteral("  ") + name(t.name);
+    if (auto it = layout().parents.find(t.id); it != layout().parents.end()) {
+        QStringList parents;
+        for (Id p : *it)
+            parents << name(m_names.term(p));
+        line += QLatin1Char(' ') + kw(Keyword::Is) + QLatin1Char(' ') +
+                parents.join(QStringLiteral(", "));
+    }
+    if (!t.desc.isEmpty())
+        line += QLatin1Char(' ') + Lexer::quoted(t.desc);
+    return line;
+}
+
+QString Printer::predicateEntry(const Predicate &p) const
+{
+    QStringList slots;
+    for (Id s : p.slots)
+        slots << name(m_names.term(s));
+    QString line = QStringLiteral("  ") +
+                   name(m_lang == Language::English && !englishPredicateType(p.typeId).isEmpty()
+                            ? englishPredicateType(p.typeId)
+                            : m_names.predicateType(p.typeId)) +
+                   QLatin1Char(' ') + name(p.name) + QLatin1Char('(') +
+                   slots.join(QStringLiteral(", ")) + QLatin1Char(')');
+    if (!p.desc.isEmpty())
+        line += QLatin1Char(' ') + Lexer::quoted(p.desc);
+    return line;
+}
+
+QString Printer::groupText(const Group &g) const
+{
+    QString head = kw(Keyword::Group) + QStringLiteral(": ") +
+                   name(g.name.isEmpty() ? QString::number(g.id) : g.name);
+    if (!g.desc.isEmpty())
+        head += QLatin1Char(' ') + Lexer::quoted(g.desc);
+    QStringList lines{head};
+    for (const Membership &mb : layout().byGroup.value(g.id))
+        lines << QStringLiteral("  ") + factText(mb.propId) +
+                     (mb.validity == 100 ? QString() : QStringLiteral(" : %1").arg(mb.validity));
+    return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
+}
+
+QString Printer::term(Id id) const
+{
+    const std::optional<Term> t = m_model.term(id);
+    if (!t || t->deleted)
+        return {};
+    return kw(Keyword::Terms) + QStringLiteral(":\n") + termEntry(*t) + QLatin1Char('\n');
+}
+
+QString Printer::predicate(Id id) const
+{
+    const std::optional<Predicate> p = m_model.predicate(id);
+    if (!p || p->deleted)
+        return {};
+    return kw(Keyword::Predicates) + QStringLiteral(":\n") + predicateEntry(*p) + QLatin1Char('\n');
+}
+
+QString Printer::group(Id id) const
+{
+    const std::optional<Group> g = m_model.group(id);
+    return g ? groupText(*g) : QString();
+}
+
+QString Printer::model() const
+{
+    QStringList out;
+    out << (m_lang == Language::Russian
+                ? QStringLiteral("# Семантическая модель Sema (нотация: docs/notation.md)\n")
+                : QStringLiteral("# Sema semantic model (notation: docs/notation.md)\n"));
+
+    const QList<Predicate> predicates = m_model.predicates();
+    if (!predicates.isEmpty()) {
+        QStringList lines{kw(Keyword::Predicates) + QLatin1Char(':')};
+        for (const Predicate &p : predicates)
+            lines << predicateEntry(p);
+        out << lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
     }
 
     const QList<Term> terms = m_model.terms();
     if (!terms.isEmpty()) {
         QStringList lines{kw(Keyword::Terms) + QLatin1Char(':')};
-        for (const Term &t : terms) {
-            QString line = QStringLiteral("  ") + name(t.name);
-            if (auto it = ungroupedParents.find(t.id); it != ungroupedParents.end())
-                line += QLatin1Char(' ') + kw(Keyword::Is) + QLatin1Char(' ') +
-                        it->join(QStringLiteral(", "));
-            if (!t.desc.isEmpty())
-                line += QLatin1Char(' ') + Lexer::quoted(t.desc);
-            lines << line;
-        }
+        for (const Term &t : terms)
+            lines << termEntry(t);
         out << lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
     }
 
-    for (const Group &g : groups) {
-        QString head = kw(Keyword::Group) + QStringLiteral(": ") +
-                       name(g.name.isEmpty() ? QString::number(g.id) : g.name);
-        if (!g.desc.isEmpty())
-            head += QLatin1Char(' ') + Lexer::quoted(g.desc);
-        QStringList lines{head};
-        QList<Membership> members = byGroup.value(g.id);
-        std::sort(members.begin(), members.end(), [&](const Membership &a, const Membership &b) {
-            return rank.value(a.propId) < rank.value(b.propId);
-        });
-        for (const Membership &mb : std::as_const(members))
-            lines << QStringLiteral("  ") + factText(mb.propId) +
-                         (mb.validity == 100 ? QString()
-                                             : QStringLiteral(" : %1").arg(mb.validity));
-        out << lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
-    }
+    // Props by group; a prop in no group is printed once, outside the groups.
+    for (const Group &g : m_model.groups())
+        out << groupText(g);
 
-    if (!ungrouped.isEmpty()) {
+    if (const QList<Id> &ungrouped = layout().ungrouped; !ungrouped.isEmpty()) {
         QStringList lines{kw(Keyword::Props) + QLatin1Char(':')};
-        for (Id id : std::as_const(ungrouped))
+        for (Id id : ungrouped)
             lines << QStringLiteral("  ") + m_names.fact(id);
         out << lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
     }
