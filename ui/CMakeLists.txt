@@ -18,14 +18,46 @@ add_library(sema_ui STATIC
     navigator.cpp
     summaryview.h
     summaryview.cpp
-    detailsview.h
-    detailsview.cpp
+    termpicker.h
+    termpicker.cpp
+    notationhighlighter.h
+    notationhighlighter.cpp
+    notationpane.h
+    notationpane.cpp
+    elementform.h
+    elementform.cpp
+    termform.h
+    termform.cpp
+    groupform.h
+    groupform.cpp
+    elementeditor.h
+    elementeditor.cpp
+    settingsdialog.h
+    settingsdialog.cpp
+    graphviz.h
+    graphviz.cpp
+    svggraphview.h
+    svggraphview.cpp
+    classgraph.h
+    classgraph.cpp
+    problemsmodel.h
+    problemsmodel.cpp
+    problemsdock.h
+    problemsdock.cpp
+    tableinspector.h
+    tableinspector.cpp
     mainwindow.h
     mainwindow.cpp
+    mainwindow_files.cpp
 )
 target_include_directories(sema_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Qt6::Svg: the icons are SVG, drawn by the SVG icon engine plugin that Qt6::Svg backs.
 target_link_libraries(sema_ui PUBLIC sema_core sema_common Qt6::Widgets PRIVATE Qt6::Svg)
+# Graphviz in-process (DESIGN §1): the graph docks lay out DOT and render SVG with
+# libgvc; Qt6::SvgWidgets shows it (QGraphicsSvgItem).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc libcgraph)
+target_link_libraries(sema_ui PRIVATE PkgConfig::GVC Qt6::SvgWidgets)
 
 set(sema_icons
     sema.svg

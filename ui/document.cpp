@@ -6,19 +6,65 @@
 #include <QFileInfo>
 #include <QLocale>
 #include <QSet>
+#include <QUndoCommand>
+#include <QUndoStack>
 
 #include <algorithm>
 
 namespace sema::ui {
 
-Document::Document(std::unique_ptr<Database> db)
+// One edit on the undo stack. The model applied it before the command was
+// made, so the first redo (QUndoStack::push calls it) does nothing.
+class EditCommand final : public QUndoCommand
+{
+public:
+    EditCommand(Document &document, Edit edit)
+        : QUndoCommand(edit.description)
+        , m_document(document)
+        , m_edit(std::move(edit))
+    {}
+
+    void undo() override { replay(false); }
+    void redo() override
+    {
+        if (m_applied) {
+            m_applied = false; // pushed: the edit is already in the file
+            return;
+        }
+        replay(true);
+    }
+
+private:
+    void replay(bool forward)
+    {
+        Model &model = m_document.model();
+        const Status s = forward ? model.redo(m_edit) : model.undo(m_edit);
+        if (!s) {
+            // The file is as it was before this step; a command that cannot be
+            // replayed leaves the stack rather than pretend it was.
+            setObsolete(true);
+            Q_EMIT m_document.editFailed(s.error());
+            return;
+        }
+        m_document.notify(m_edit.changes, forward);
+    }
+
+    Document &m_document;
+    Edit m_edit;
+    bool m_applied = true;
+};
+
+Document::Document(std::unique_ptr<Database> db, QString readOnlyReason)
     : m_db(std::move(db))
     , m_model(std::make_unique<Model>(*m_db))
+    , m_readOnlyReason(std::move(readOnlyReason))
+    , m_undo(new QUndoStack(this))
 {}
 
 Document::~Document()
 {
-    // The printer and the model refer to the database: release them first.
+    // The commands, the printer and the model refer to the database: release them first.
+    m_undo->clear();
     m_printer.reset();
     m_names.reset();
     m_model.reset();
@@ -27,10 +73,58 @@ Document::~Document()
 
 Result<std::unique_ptr<Document>> Document::open(const QString &path)
 {
+    // Read-only first: a file from another tool must not be touched, and only a
+    // Sema model the user may write is reopened for editing.
     Result<std::unique_ptr<Database>> db = Database::open(path, Database::Mode::ReadOnly);
     if (!db)
         return Error{db.error()};
-    return std::unique_ptr<Document>(new Document(std::move(db.value())));
+    QString reason;
+    if ((*db)->flavour() != Database::Flavour::Sema) {
+        reason = tr("This database is in the paper's schema, written by another tool. Sema shows "
+                    "it as it is; save it as a Sema model to edit it.");
+    } else if (!QFileInfo(path).isWritable() ||
+               !QFileInfo(QFileInfo(path).absolutePath()).isWritable()) {
+        reason = tr("You may not write to this file (or to its folder, where SQLite keeps its "
+                    "journal), so it is open read-only.");
+    } else {
+        db.value().reset();
+        db = Database::open(path, Database::Mode::ReadWrite);
+        if (!db)
+            return Error{db.error()};
+    }
+    return std::unique_ptr<Document>(new Document(std::move(db.value()), reason));
+}
+
+Status Document::perform(const Result<Edit> &edit)
+{
+    if (!edit)
+        return Error{edit.error()};
+    if (edit->changes.isEmpty())
+        return {};
+    m_undo->push(new EditCommand(*this, *edit));
+    notify(edit->changes, true);
+    return {};
+}
+
+void Document::notify(const ChangeSet &changes, bool forward)
+{
+    invalidate();
+    Q_EMIT changed(changes, forward);
+}
+
+void Document::invalidate()
+{
+    m_termNames.reset();
+    m_subclasses.clear();
+    m_superclasses.clear();
+    m_ancestors.clear();
+    m_propsIndexed = false;
+    m_propsByTerm.clear();
+    m_propsByPredicate.clear();
+    m_membershipsByProp.clear();
+    m_groupSizes.reset();
+    m_printer.reset();
+    m_names.reset();
 }
 
 QString Document::path() const
@@ -45,7 +139,17 @@ QString Document::fileName() const
 
 bool Document::isReadOnly() const
 {
-    return m_db->isReadOnly();
+    return !m_readOnlyReason.isEmpty();
+}
+
+QString Document::readOnlyReason() const
+{
+    return m_readOnlyReason;
+}
+
+bool Document::isPaperSchema() const
+{
+    return m_db->flavour() != Database::Flavour::Sema;
 }
 
 QString Document::flavourText() const

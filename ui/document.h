@@ -6,16 +6,19 @@
 #include "util/result.h"
 
 #include <QCollator>
-#include <QCoreApplication>
 #include <QHash>
 #include <QList>
+#include <QObject>
 #include <QString>
 
 #include <memory>
 #include <optional>
 
+class QUndoStack;
+
 namespace sema {
 class Database;
+struct ChangeSet;
 namespace notation {
 class NameTable;
 class Printer;
@@ -24,25 +27,29 @@ class Printer;
 
 namespace sema::ui {
 
-// One model file open in the editor: the database, the model over it, and
-// the read caches the views share. For this milestone the file is opened
-// read-only, so the caches never go stale; the editor will invalidate them
-// from the core's change events.
+// One model file open in the editor: the database, the model over it, the
+// undo stack of the edits made since it was opened, and the read caches the
+// views share.
+//
+// Every edit goes through perform(): the model has already committed it to
+// the file (no edit is ever lost), the document pushes it on the undo stack,
+// drops its caches and tells the views with changed(). Undo and redo go the
+// same way.
 //
 // Everything is read through the core Model API; the caches only exist so
 // that a view asking the same question many times (a tree asking for the
 // children of each visible row) does not run the same query each time, and so
 // that whole-model reads (names, props) happen once and only when needed.
-class Document final
+class Document final : public QObject
 {
-    Q_DECLARE_TR_FUNCTIONS(Document)
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(Document)
 
 public:
-    ~Document();
-    Document(const Document &) = delete;
-    Document &operator=(const Document &) = delete;
+    ~Document() override;
 
-    // Opens an existing model read-only; the error is the core's message.
+    // Opens an existing model, for editing when it is a Sema model the user may
+    // write; otherwise read-only (readOnlyReason says why). The error is the core's.
     static Result<std::unique_ptr<Document>> open(const QString &path);
 
     QString path() const;
@@ -50,8 +57,19 @@ public:
     Database &database() const { return *m_db; }
     Model &model() const { return *m_model; }
     bool isReadOnly() const;
+    // Why the model cannot be edited: empty when it can.
+    QString readOnlyReason() const;
+    // A database in the paper's schema from another tool: "Save as Sema model" makes it editable.
+    bool isPaperSchema() const;
     // "Sema" or "the paper's schema", for the summary.
     QString flavourText() const;
+
+    // --- edits ---
+    QUndoStack *undoStack() const { return m_undo; }
+    // Records an edit the model has made and committed: on the undo stack, the
+    // caches dropped, changed() sent. A failed edit changes nothing and returns
+    // its error; an edit that changed nothing is not recorded.
+    Status perform(const Result<Edit> &edit);
 
     // --- terms and classification (cached) ---
     // Every live term's name, read in one query on first use.
@@ -86,14 +104,26 @@ public:
     // numbers in numeric order (Комната-2 before Комната-10).
     static QCollator nameCollator();
 
+Q_SIGNALS:
+    // After an edit (forward), its undo (backward) or its redo (forward).
+    void changed(const sema::ChangeSet &changes, bool forward);
+    // An undo or redo the database refused (another program holds the file, …).
+    void editFailed(const QString &message);
+
 private:
-    Document(std::unique_ptr<Database> db);
+    friend class EditCommand;
+    Document(std::unique_ptr<Database> db, QString readOnlyReason);
+    // Drops every cache: the next read sees the file as it is now.
+    void invalidate();
+    void notify(const ChangeSet &changes, bool forward);
     void indexProps() const;
     static QList<Id> sortedByName(QList<Id> ids, const QHash<Id, QString> &names);
 
     std::unique_ptr<Database> m_db;
     std::unique_ptr<Model> m_model;
     notation::Language m_language = notation::Language::Russian;
+    QString m_readOnlyReason;
+    QUndoStack *m_undo;
 
     mutable std::optional<QHash<Id, QString>> m_termNames;
     mutable QHash<Id, QList<Id>> m_subclasses, m_superclasses, m_ancestors;

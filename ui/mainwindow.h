@@ -1,5 +1,6 @@
 #pragma once
 
+#include "check/diagnostic.h"
 #include "elementref.h"
 #include "util/result.h"
 
@@ -9,21 +10,34 @@
 
 class QAction;
 class QDockWidget;
+class QFrame;
 class QLabel;
 class QMenu;
 class QMimeData;
+class QPushButton;
 class QStackedWidget;
+class QUndoGroup;
+class QUndoView;
+
+namespace sema {
+struct ChangeSet;
+}
 
 namespace sema::ui {
 
-class DetailsView;
+class ClassGraphWidget;
 class Document;
+class ElementEditor;
 class Navigator;
+class ProblemsWidget;
 class SummaryView;
+class TableInspector;
 
-// The editor's main window. For this milestone it shows one model read-only:
-// the navigator dock on the left, the summary or the selected element in the
-// middle. Window geometry, dock layout and recent files persist in QSettings.
+// The editor's main window: the navigator on the left, the selected element's
+// editor in the middle, the Problems and Tables docks at the bottom, the
+// Graph and Undo History docks on the right. Every edit is committed to the
+// file as it is made and can be undone; window layout, recent files and
+// preferences persist in QSettings.
 class MainWindow final : public QMainWindow
 {
     Q_OBJECT
@@ -40,12 +54,36 @@ public:
     // Opens the model that was open when Sema last quit, if it still exists.
     bool openLastFile();
     void closeFile();
+    // Makes a new empty model at path (which must not exist) and opens it.
+    Status newFile(const QString &path);
+    // Loads a notation file into the open model as one undoable edit.
+    Status importNotation(const QString &path);
+    Status exportNotation(const QString &path);
+    Status exportRobot(const QString &path);
+    // Copies a paper-schema file to a new Sema model at path and opens that.
+    Status saveAsSemaModel(const QString &path);
 
     Document *document() const { return m_document.get(); }
     Navigator *navigator() const { return m_navigator; }
     SummaryView *summaryView() const { return m_summary; }
-    DetailsView *detailsView() const { return m_details; }
+    ElementEditor *editor() const { return m_editor; }
+    ProblemsWidget *problems() const { return m_problems; }
+    ClassGraphWidget *graph() const { return m_graph; }
+    TableInspector *tables() const { return m_tables; }
+    QUndoGroup *undoGroup() const { return m_undoGroup; }
+    QFrame *readOnlyBanner() const { return m_banner; }
     QStringList recentFiles() const;
+    // The element shown in the editor; null when the summary is shown.
+    ElementRef currentElement() const;
+    // Shows an element: in the navigator, the editor and the graph; recorded in
+    // the history that Alt+Left and Alt+Right walk.
+    void openElement(const ElementRef &element);
+    void goBack();
+    void goForward();
+    // Soft-deletes the element shown (undoable).
+    bool deleteCurrentElement();
+    // Opens the element a diagnostic is about, with the offending field focused.
+    void openProblem(const check::ElementRef &element, const check::Field &field);
 
     static constexpr int MaxRecentFiles = 8;
     // Files the window accepts when dropped on it.
@@ -58,30 +96,76 @@ protected:
 
 private:
     void createActions();
+    void createFileActions();
+    void createEditActions();
     void createMenus();
+    void createDocks();
+    QDockWidget *
+    addDock(QWidget *widget, const QString &title, const QString &name, Qt::DockWidgetArea area);
     void readSettings();
     void writeSettings() const;
+    void applyPreferences();
     void showOpenDialog();
+    void showNewDialog();
+    void showImportDialog();
+    void showExportNotationDialog();
+    void showExportRobotDialog();
+    void showSaveAsSemaDialog();
+    void showSettings();
     void showAbout();
+    void showError(const QString &title, const QString &text, const QString &detail);
     void addRecentFile(const QString &path);
     void updateRecentFilesMenu();
     void updateTitle();
+    void updateActions();
+    void setDocument(std::unique_ptr<Document> document);
     void showElement(const ElementRef &element);
+    void onDocumentChanged(const ChangeSet &changes, bool forward);
+    void refreshViews();
+    void onSuperclassDropped(Id child, Id oldParent, Id parent, bool move);
+    void createElement(ElementKind kind);
     void setEnglishNotation(bool english);
     static QString droppedModelFile(const QMimeData *mime);
 
     std::unique_ptr<Document> m_document;
     Navigator *m_navigator;
-    QDockWidget *m_navigatorDock;
+    QDockWidget *m_navigatorDock = nullptr;
+    QWidget *m_centralArea;
+    QFrame *m_banner;
+    QLabel *m_bannerText;
+    QPushButton *m_bannerButton;
     QStackedWidget *m_central;
     SummaryView *m_summary;
-    DetailsView *m_details;
+    ElementEditor *m_editor;
+    ProblemsWidget *m_problems;
+    ClassGraphWidget *m_graph;
+    TableInspector *m_tables;
+    QUndoGroup *m_undoGroup;
+    QUndoView *m_undoView;
+    QList<QDockWidget *> m_docks;
     QLabel *m_readOnlyLabel;
+    QLabel *m_problemCounts;
 
+    QAction *m_newAction = nullptr;
     QAction *m_openAction = nullptr;
     QAction *m_closeAction = nullptr;
     QAction *m_reloadAction = nullptr;
+    QAction *m_importAction = nullptr;
+    QAction *m_exportNotationAction = nullptr;
+    QAction *m_exportRobotAction = nullptr;
+    QAction *m_saveAsSemaAction = nullptr;
     QAction *m_quitAction = nullptr;
+    QAction *m_undoAction = nullptr;
+    QAction *m_redoAction = nullptr;
+    QAction *m_renameAction = nullptr;
+    QAction *m_deleteAction = nullptr;
+    QAction *m_findAction = nullptr;
+    QAction *m_backAction = nullptr;
+    QAction *m_forwardAction = nullptr;
+    QAction *m_newTermAction = nullptr;
+    QAction *m_newGroupAction = nullptr;
+    QAction *m_recheckAction = nullptr;
+    QAction *m_settingsAction = nullptr;
     QAction *m_englishNotationAction = nullptr;
     QAction *m_clearRecentAction = nullptr;
     QAction *m_aboutAction = nullptr;
@@ -89,6 +173,10 @@ private:
     QMenu *m_recentMenu = nullptr;
     ElementRef m_pendingElement;
     bool m_showingElement = false;
+    bool m_refreshPending = false;
+    QList<ElementRef> m_history;
+    qsizetype m_historyPos = -1;
+    bool m_walkingHistory = false;
 };
 
 } // namespace sema::ui

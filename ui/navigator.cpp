@@ -5,6 +5,7 @@
 #include "navigatorpage.h"
 #include "termtreemodel.h"
 
+#include <QLineEdit>
 #include <QLocale>
 #include <QMap>
 #include <QSet>
@@ -120,6 +121,11 @@ Navigator::Navigator(QWidget *parent)
                 Q_EMIT elementSelected(e);
         });
     }
+    // Drag a term onto another to make it a subclass; Shift moves it instead.
+    QTreeView *termView = m_pages[Terms]->view();
+    termView->setDragDropMode(QAbstractItemView::DragDrop);
+    termView->setDefaultDropAction(Qt::CopyAction);
+    termView->setDropIndicatorShown(true);
     m_pages[Terms]->setPrepareFilter(
         [this](const QString &text) { return prepareTermFilter(text); });
     connect(m_toolBox, &QToolBox::currentChanged, this, [this](int p) {
@@ -189,31 +195,107 @@ void Navigator::build(Page page)
 {
     if (!m_document || m_models[page])
         return;
-    QAbstractItemModel *m = nullptr;
+    m_models[page] = create(page);
+    m_pages[page]->setModel(m_models[page]);
+}
+
+QAbstractItemModel *Navigator::create(Page page)
+{
     switch (page) {
     case Terms:
-        m = m_termModel = new TermTreeModel(*m_document, this);
-        break;
+        m_termModel = new TermTreeModel(*m_document, this);
+        connect(m_termModel, &TermTreeModel::superclassDropped, this,
+                &Navigator::superclassDropped);
+        return m_termModel;
     case Predicates:
-        m = buildPredicates();
-        break;
+        return buildPredicates();
     case Groups:
-        m = buildGroups();
-        break;
+        return buildGroups();
     case Rules:
-        m = buildRules();
-        break;
+        return buildRules();
     case Scripts:
-        m = buildScripts();
-        break;
+        return buildScripts();
     case Tasks:
-        m = buildTasks();
-        break;
+        return buildTasks();
     case PageCount:
-        return;
+        break;
     }
-    m_models[page] = m;
-    m_pages[page]->setModel(m);
+    return nullptr;
+}
+
+void Navigator::refresh()
+{
+    if (!m_document)
+        return;
+    const Stats s = m_document->model().stats();
+    m_counts = {s.terms,   s.predicates, s.groups, s.rules[0] + s.rules[1] + s.rules[2],
+                s.scripts, s.tasks};
+    updateTitles();
+    for (int p = 0; p < PageCount; ++p) {
+        if (!m_models[p])
+            continue;
+        NavigatorPage *page = m_pages[p];
+        const NavigatorPage::ViewState state = page->saveState();
+        const ElementRef current = page->currentElement();
+        const QString filter = page->filterEdit()->text();
+        QAbstractItemModel *old = m_models[p];
+        m_models[p] = create(Page(p));
+        page->setModel(m_models[p]);
+        delete old;
+        if (!filter.isEmpty()) {
+            const QSignalBlocker quiet(page->filterEdit());
+            page->filterEdit()->setText(filter);
+            page->applyFilter();
+        }
+        // An element the edit moved (a term under another superclass) is followed to its
+        // new row; one that went away leaves its nearest parent current.
+        if (!page->restoreState(state, false) &&
+            (p != currentPage() || current.isNull() || !selectElement(current)))
+            page->restoreState(state, true);
+    }
+}
+
+Navigator::Page Navigator::pageOf(ElementKind kind)
+{
+    switch (kind) {
+    case ElementKind::Predicate:
+        return Predicates;
+    case ElementKind::Group:
+        return Groups;
+    case ElementKind::Rule:
+        return Rules;
+    case ElementKind::Script:
+        return Scripts;
+    case ElementKind::Task:
+        return Tasks;
+    case ElementKind::Term:
+    case ElementKind::None:
+        break;
+    }
+    return Terms;
+}
+
+bool Navigator::selectElement(const ElementRef &element)
+{
+    if (!m_document || element.isNull())
+        return false;
+    const Page page = pageOf(element.kind);
+    setCurrentPage(page);
+    build(page);
+    if (page == Terms && m_termModel) {
+        QSet<Id> path{element.id};
+        for (Id a : m_document->ancestors(element.id))
+            path.insert(a);
+        m_termModel->fetchWhere(path);
+    }
+    return m_pages[page]->selectElement(element);
+}
+
+void Navigator::focusFilter()
+{
+    QLineEdit *filter = m_pages[currentPage()]->filterEdit();
+    filter->setFocus(Qt::ShortcutFocusReason);
+    filter->selectAll();
 }
 
 QString Navigator::prepareTermFilter(const QString &text)

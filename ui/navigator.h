@@ -40,12 +40,25 @@ public:
     Page currentPage() const;
     void setCurrentPage(Page page);
     ElementRef currentElement() const;
+    static Page pageOf(ElementKind kind);
+
+    // Reads the lists again after the model changed, keeping what is open,
+    // the current row and the filter.
+    void refresh();
+    // Shows the element: its page, its row (reading the term tree down to it).
+    bool selectElement(const ElementRef &element);
+    // Ctrl+F: the current page's filter.
+    void focusFilter();
 
 Q_SIGNALS:
     void elementSelected(const sema::ui::ElementRef &element);
+    // A term dropped on another: add child → parent as a superclass, or (move)
+    // also remove child → oldParent. The window makes the edit.
+    void superclassDropped(sema::Id child, sema::Id oldParent, sema::Id parent, bool move);
 
 private:
     void build(Page page);
+    QAbstractItemModel *create(Page page);
     void updateTitles();
     QString prepareTermFilter(const QString &text);
     QAbstractItemModel *buildPredicates();

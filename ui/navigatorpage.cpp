@@ -5,12 +5,14 @@
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QLineEdit>
+#include <QScrollBar>
 #include <QSortFilterProxyModel>
 #include <QTimer>
 #include <QTreeView>
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <functional>
 
 namespace sema::ui {
 
@@ -139,6 +141,8 @@ void NavigatorPage::expandMatches(const QModelIndex &parent, int &budget)
 
 void NavigatorPage::onCurrentChanged(const QModelIndex &current)
 {
+    if (m_restoring)
+        return;
     Q_EMIT elementActivated(
         current.isValid()
             ? ElementRef{static_cast<ElementKind>(current.data(ElementKindRole).toInt()),
@@ -153,6 +157,103 @@ ElementRef NavigatorPage::currentElement() const
         return {};
     return {static_cast<ElementKind>(current.data(ElementKindRole).toInt()),
             current.data(ElementIdRole).toLongLong()};
+}
+
+bool NavigatorPage::selectElement(const ElementRef &element)
+{
+    const QModelIndex i = findElement({}, element);
+    if (!i.isValid())
+        return false;
+    m_view->setCurrentIndex(i);
+    m_view->scrollTo(i);
+    return true;
+}
+
+QModelIndex NavigatorPage::findElement(const QModelIndex &parent, const ElementRef &element) const
+{
+    // Only rows already read: a lazy tree is asked to read the path first.
+    for (int r = 0; r < m_proxy->rowCount(parent); ++r) {
+        const QModelIndex i = m_proxy->index(r, 0, parent);
+        if (i.data(ElementKindRole).toInt() == int(element.kind) &&
+            i.data(ElementIdRole).toLongLong() == element.id)
+            return i;
+        if (const QModelIndex below = findElement(i, element); below.isValid())
+            return below;
+    }
+    return {};
+}
+
+QList<ElementRef> NavigatorPage::pathOf(QModelIndex index) const
+{
+    QList<ElementRef> path;
+    for (; index.isValid(); index = index.parent()) {
+        const auto kind = static_cast<ElementKind>(index.data(ElementKindRole).toInt());
+        path.prepend(kind == ElementKind::None
+                         ? ElementRef{kind, index.row()}
+                         : ElementRef{kind, index.data(ElementIdRole).toLongLong()});
+    }
+    return path;
+}
+
+QModelIndex NavigatorPage::indexAt(const QList<ElementRef> &path)
+{
+    QModelIndex at;
+    for (const ElementRef &step : path) {
+        if (m_proxy->canFetchMore(at))
+            m_proxy->fetchMore(at);
+        QModelIndex next;
+        for (int r = 0; r < m_proxy->rowCount(at) && !next.isValid(); ++r) {
+            const QModelIndex i = m_proxy->index(r, 0, at);
+            const auto kind = static_cast<ElementKind>(i.data(ElementKindRole).toInt());
+            if (kind == step.kind &&
+                (kind == ElementKind::None ? r == step.id
+                                           : i.data(ElementIdRole).toLongLong() == step.id))
+                next = i;
+        }
+        if (!next.isValid())
+            return {};
+        at = next;
+    }
+    return at;
+}
+
+NavigatorPage::ViewState NavigatorPage::saveState() const
+{
+    ViewState state;
+    state.current = pathOf(m_view->currentIndex());
+    state.scroll = m_view->verticalScrollBar()->value();
+    const std::function<void(const QModelIndex &)> walk = [&](const QModelIndex &parent) {
+        for (int r = 0; r < m_proxy->rowCount(parent); ++r) {
+            const QModelIndex i = m_proxy->index(r, 0, parent);
+            if (m_view->isExpanded(i)) {
+                state.expanded << pathOf(i);
+                walk(i);
+            }
+        }
+    };
+    walk({});
+    return state;
+}
+
+bool NavigatorPage::restoreState(const ViewState &state, bool fallBack)
+{
+    for (const QList<ElementRef> &path : state.expanded)
+        if (const QModelIndex i = indexAt(path); i.isValid())
+            m_view->expand(i);
+    m_view->verticalScrollBar()->setValue(state.scroll);
+    QList<ElementRef> current = state.current;
+    QModelIndex i = current.isEmpty() ? QModelIndex() : indexAt(current);
+    const bool exact = i.isValid() || current.isEmpty();
+    if (!exact && fallBack)
+        while (!current.isEmpty() && !(i = indexAt(current)).isValid())
+            current.removeLast();
+    if (i.isValid()) {
+        // The same element stays current: the editor need not hear of it.
+        m_restoring = exact;
+        m_view->setCurrentIndex(i);
+        m_restoring = false;
+    }
+    return exact;
 }
 
 void NavigatorPage::clearSelection()

@@ -45,6 +45,21 @@ public:
 
     ElementRef currentElement() const;
     void clearSelection();
+    // Makes the first row showing the element current; false when no row shows it
+    // (a lazy model must have read the row first).
+    bool selectElement(const ElementRef &element);
+
+    // What the user sees of the list, kept across a rebuild of its model after an edit.
+    struct ViewState
+    {
+        QList<QList<ElementRef>> expanded; // paths from the top, headings by row
+        QList<ElementRef> current;
+        int scroll = 0;
+    };
+    ViewState saveState() const;
+    // Returns false when the current row is not where it was (the element moved or
+    // went away); with fallBack, the nearest surviving parent is made current then.
+    bool restoreState(const ViewState &state, bool fallBack = true);
 
 Q_SIGNALS:
     void elementActivated(const sema::ui::ElementRef &element);
@@ -54,6 +69,10 @@ protected:
 
 private:
     void onCurrentChanged(const QModelIndex &current);
+    QList<ElementRef> pathOf(QModelIndex index) const;
+    // The row at the end of the path, reading lazy rows on the way; invalid when gone.
+    QModelIndex indexAt(const QList<ElementRef> &path);
+    QModelIndex findElement(const QModelIndex &parent, const ElementRef &element) const;
     void expandMatches(const QModelIndex &parent, int &budget);
 
     QLineEdit *m_filter;
@@ -63,6 +82,7 @@ private:
     QTimer *m_filterTimer;
     QAbstractItemModel *m_source = nullptr;
     std::function<QString(const QString &)> m_prepare;
+    bool m_restoring = false;
 };
 
 } // namespace sema::ui

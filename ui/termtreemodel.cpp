@@ -3,6 +3,8 @@
 #include "document.h"
 #include "icons.h"
 
+#include <QMimeData>
+
 #include <optional>
 
 namespace sema::ui {
@@ -219,7 +221,78 @@ Qt::ItemFlags TermTreeModel::flags(const QModelIndex &index) const
 {
     if (!index.isValid())
         return Qt::NoItemFlags;
-    return Qt::ItemIsEnabled | Qt::ItemIsSelectable;
+    Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
+    if (!m_document.isReadOnly())
+        f |= Qt::ItemIsDragEnabled | Qt::ItemIsDropEnabled;
+    return f;
+}
+
+QStringList TermTreeModel::mimeTypes() const
+{
+    return {QLatin1String(MimeType)};
+}
+
+QMimeData *TermTreeModel::mimeData(const QModelIndexList &indexes) const
+{
+    if (indexes.isEmpty() || !indexes.first().isValid())
+        return nullptr;
+    const Node *n = nodeOf(indexes.first());
+    const Id parent = n->parent && n->parent != &m_root ? n->parent->term : 0;
+    auto *mime = new QMimeData;
+    mime->setData(QLatin1String(MimeType),
+                  QByteArray::number(n->term) + ' ' + QByteArray::number(parent));
+    mime->setText(m_document.termName(n->term));
+    return mime;
+}
+
+Qt::DropActions TermTreeModel::supportedDropActions() const
+{
+    return Qt::CopyAction | Qt::MoveAction;
+}
+
+Qt::DropActions TermTreeModel::supportedDragActions() const
+{
+    return Qt::CopyAction | Qt::MoveAction;
+}
+
+namespace {
+
+std::optional<std::pair<Id, Id>> droppedTerm(const QMimeData *data)
+{
+    if (!data || !data->hasFormat(QLatin1String(TermTreeModel::MimeType)))
+        return std::nullopt;
+    const QList<QByteArray> parts = data->data(QLatin1String(TermTreeModel::MimeType)).split(' ');
+    if (parts.size() != 2)
+        return std::nullopt;
+    bool ok1 = false, ok2 = false;
+    const Id term = parts[0].toLongLong(&ok1), parent = parts[1].toLongLong(&ok2);
+    if (!ok1 || !ok2)
+        return std::nullopt;
+    return std::pair{term, parent};
+}
+
+} // namespace
+
+bool TermTreeModel::canDropMimeData(
+    const QMimeData *data, Qt::DropAction action, int, int, const QModelIndex &parent) const
+{
+    // Only onto a term (not between rows), and never onto itself.
+    const std::optional<std::pair<Id, Id>> dropped = droppedTerm(data);
+    return dropped && parent.isValid() && !m_document.isReadOnly() &&
+           (action == Qt::CopyAction || action == Qt::MoveAction) &&
+           nodeOf(parent)->term != dropped->first;
+}
+
+bool TermTreeModel::dropMimeData(
+    const QMimeData *data, Qt::DropAction action, int row, int column, const QModelIndex &parent)
+{
+    if (!canDropMimeData(data, action, row, column, parent))
+        return false;
+    const auto [child, oldParent] = *droppedTerm(data);
+    // The window makes the edit (and says why when the model refuses it); this model
+    // is rebuilt from the document's change notice.
+    Q_EMIT superclassDropped(child, oldParent, nodeOf(parent)->term, action == Qt::MoveAction);
+    return true;
 }
 
 } // namespace sema::ui

@@ -43,6 +43,23 @@ public:
     headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
     Qt::ItemFlags flags(const QModelIndex &index) const override;
     bool canFetchMore(const QModelIndex &parent) const override;
+    // Drag a term onto another: it becomes a subclass (copy action: the edge is
+    // added; move action, with Shift: it also leaves the parent it was dragged from).
+    QStringList mimeTypes() const override;
+    QMimeData *mimeData(const QModelIndexList &indexes) const override;
+    Qt::DropActions supportedDropActions() const override;
+    Qt::DropActions supportedDragActions() const override;
+    bool canDropMimeData(const QMimeData *data,
+                         Qt::DropAction action,
+                         int row,
+                         int column,
+                         const QModelIndex &parent) const override;
+    bool dropMimeData(const QMimeData *data,
+                      Qt::DropAction action,
+                      int row,
+                      int column,
+                      const QModelIndex &parent) override;
+    static constexpr const char *MimeType = "application/x-sema-term";
     void fetchMore(const QModelIndex &parent) override;
 
     // Reads the children of every row, at any depth, whose term is in terms;
@@ -50,6 +67,9 @@ public:
     void fetchWhere(const QSet<Id> &terms);
     // The rows of a term read so far (a term may appear under several parents).
     QModelIndexList indexesOf(Id term) const;
+
+Q_SIGNALS:
+    void superclassDropped(sema::Id child, sema::Id oldParent, sema::Id parent, bool move);
 
 private:
     struct Node

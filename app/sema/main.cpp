@@ -1,6 +1,7 @@
 // The Sema editor: a thin main over sema_ui (DESIGN §1).
 #include "icons.h"
 #include "mainwindow.h"
+#include "settingsdialog.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -17,13 +18,16 @@ int main(int argc, char *argv[])
     QApplication::setWindowIcon(sema::ui::Icons::app());
     QGuiApplication::setDesktopFileName(QStringLiteral("sema"));
 
-    // English is the source language; sema_ru.qm makes the UI Russian in a Russian locale.
-    // Qt's own strings (dialog buttons) come from Qt's translations.
+    // English is the source language; sema_ru.qm makes the UI Russian in a Russian locale
+    // or when Settings ask for Russian. Qt's own strings (dialog buttons) come from Qt's
+    // translations.
+    const QLocale uiLocale = sema::ui::SettingsDialog::uiLocale();
+    QLocale::setDefault(uiLocale);
     QTranslator qtTranslator, semaTranslator;
-    if (qtTranslator.load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
+    if (qtTranslator.load(uiLocale, QStringLiteral("qtbase"), QStringLiteral("_"),
                           QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
         QApplication::installTranslator(&qtTranslator);
-    if (semaTranslator.load(QLocale(), QStringLiteral("sema"), QStringLiteral("_"),
+    if (semaTranslator.load(uiLocale, QStringLiteral("sema"), QStringLiteral("_"),
                             QStringLiteral(":/i18n")))
         QApplication::installTranslator(&semaTranslator);
 

@@ -16,3 +16,56 @@ add_test(NAME tst_mainwindow COMMAND tst_mainwindow)
 set_tests_properties(tst_mainwindow PROPERTIES
     LABELS gui
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8;LANG=C.UTF-8")
+
+# The editor's flows: edits through the forms, the tree and the text pane, undo, problems.
+add_executable(tst_editor tst_editor.cpp)
+set_target_properties(tst_editor PROPERTIES AUTOMOC ON)
+target_link_libraries(tst_editor PRIVATE sema_ui sema_common Qt6::Test)
+target_compile_definitions(tst_editor PRIVATE
+    SEMA_PAPER_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/paper"
+    SEMA_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+    SEMA_QM_DIR="$<TARGET_FILE_DIR:sema>")
+add_dependencies(tst_editor sema)
+add_test(NAME tst_editor COMMAND tst_editor)
+set_tests_properties(tst_editor PROPERTIES
+    LABELS gui
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8;LANG=C.UTF-8")
+
+# The Problems dock: the checker's diagnostics live, a full check on a worker thread.
+add_executable(tst_problems tst_problems.cpp)
+set_target_properties(tst_problems PROPERTIES AUTOMOC ON)
+target_link_libraries(tst_problems PRIVATE sema_ui sema_common Qt6::Test)
+target_compile_definitions(tst_problems PRIVATE
+    SEMA_PAPER_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/paper"
+    SEMA_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+add_test(NAME tst_problems COMMAND tst_problems)
+set_tests_properties(tst_problems PROPERTIES
+    LABELS gui
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8;LANG=C.UTF-8")
+
+# The Graph dock: classification DOT, Graphviz in-process, the SVG view, export.
+add_executable(tst_graph tst_graph.cpp)
+set_target_properties(tst_graph PROPERTIES AUTOMOC ON)
+target_link_libraries(tst_graph PRIVATE sema_ui sema_common Qt6::Test Qt6::Svg)
+target_compile_definitions(tst_graph PRIVATE
+    SEMA_PAPER_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/paper"
+    SEMA_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+add_test(NAME tst_graph COMMAND tst_graph)
+set_tests_properties(tst_graph PROPERTIES
+    LABELS gui
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8;LANG=C.UTF-8")
+
+# The raw tables inspector: the tables as stored, filtered and sorted in SQL.
+add_executable(tst_tableinspector tst_tableinspector.cpp)
+set_target_properties(tst_tableinspector PROPERTIES AUTOMOC ON)
+target_link_libraries(tst_tableinspector PRIVATE sema_ui sema_common Qt6::Test)
+target_compile_definitions(tst_tableinspector PRIVATE
+    SEMA_PAPER_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/paper"
+    SEMA_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+add_test(NAME tst_tableinspector COMMAND tst_tableinspector)
+set_tests_properties(tst_tableinspector PROPERTIES
+    LABELS gui
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8;LANG=C.UTF-8")

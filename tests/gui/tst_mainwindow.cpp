@@ -1,22 +1,27 @@
 // The main window over a real model, offscreen: the navigator's trees, the
 // filter, the details, errors for a file that is not a model, settings, and a
 // screenshot of the window in English and in Russian.
-#include "detailsview.h"
 #include "document.h"
+#include "elementeditor.h"
+#include "groupform.h"
 #include "grouppropsmodel.h"
 #include "mainwindow.h"
 #include "model/model.h"
 #include "navigator.h"
 #include "navigatorpage.h"
 #include "notation/loader.h"
+#include "notationpane.h"
 #include "store/database.h"
 #include "summaryview.h"
+#include "termform.h"
 #include "termtreemodel.h"
 
 #include <QAbstractItemModelTester>
 #include <QAction>
 #include <QApplication>
+#include <QFrame>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
@@ -170,7 +175,7 @@ void TestMainWindow::opensModel()
     const Status s = m_window->loadFile(m_modelPath);
     QVERIFY2(s.ok(), qPrintable(s.error()));
     QVERIFY(m_window->document());
-    QVERIFY(m_window->document()->isReadOnly());
+    QVERIFY(!m_window->document()->isReadOnly()); // a Sema model the user may write
     QCOMPARE(m_window->windowTitle(), QStringLiteral("apartment.db[*] — Sema"));
     QCOMPARE(m_window->windowFilePath(), m_modelPath);
     const QStringList rows = m_window->summaryView()->rows();
@@ -271,8 +276,8 @@ void TestMainWindow::everyModelPassesTester()
         test(nav->model(Navigator::Page(p)));
         test(nav->page(Navigator::Page(p))->proxy());
     }
-    test(m_window->detailsView()->propsModel());
-    test(m_window->detailsView()->propsTable()->model());
+    test(m_window->editor()->groupForm()->propsModel());
+    test(m_window->editor()->groupForm()->propsTable()->model());
     // Exercise them: read everything, filter, select a group.
     for (int p = 0; p < Navigator::PageCount; ++p) {
         NavigatorPage *page = nav->page(Navigator::Page(p));
@@ -284,20 +289,20 @@ void TestMainWindow::everyModelPassesTester()
         page->applyFilter();
     }
     select(Navigator::Groups, L("Стационарная-модель"));
-    QVERIFY(m_window->detailsView()->propsModel()->rowCount() > 0);
-    m_window->detailsView()->propsTable()->sortByColumn(GroupPropsModel::ValidityColumn,
-                                                        Qt::DescendingOrder);
+    QVERIFY(m_window->editor()->groupForm()->propsModel()->rowCount() > 0);
+    m_window->editor()->groupForm()->propsTable()->sortByColumn(GroupPropsModel::ValidityColumn,
+                                                                Qt::DescendingOrder);
 }
 
 void TestMainWindow::selectionShowsNotation()
 {
     QVERIFY(m_window->loadFile(m_modelPath).ok());
-    QPlainTextEdit *text = m_window->detailsView()->textEdit();
-    QVERIFY(text->isReadOnly());
+    QPlainTextEdit *text = m_window->editor()->notationPane()->editor();
     QVERIFY(text->font().fixedPitch() || QFontInfo(text->font()).fixedPitch());
 
     select(Navigator::Rules, L("Движение-РБ-из_в_через_"));
-    QVERIFY(m_window->detailsView()->isVisible());
+    QVERIFY(m_window->editor()->isVisible());
+    QVERIFY(!text->isReadOnly()); // a Sema model the user may write: the text is editable
     const QString rule = text->toPlainText();
     QVERIFY2(rule.startsWith(L("Действие: Движение-РБ-из_в_через_\n(Параметры: ")),
              qPrintable(rule));
@@ -309,9 +314,14 @@ void TestMainWindow::selectionShowsNotation()
     select(Navigator::Terms, L("Шкаф-Платяной"));
     const QString term = text->toPlainText();
     QVERIFY2(term.contains(L("Шкаф-Платяной это Шкаф")), qPrintable(term));
-    QVERIFY(term.contains(QStringLiteral("Superclasses (1):")));
-    QVERIFY(term.contains(QStringLiteral("Subclasses: —")));
-    QVERIFY(term.contains(L("ЭТО(Шкаф-Платяной, Шкаф)")));
+    TermForm *form = m_window->editor()->termForm();
+    QVERIFY(form->isVisible());
+    QCOMPARE(form->nameEdit()->text(), L("Шкаф-Платяной"));
+    QCOMPARE(form->superclassList()->count(), 1);
+    QCOMPARE(form->superclassList()->item(0)->text(), L("Шкаф"));
+    QCOMPARE(form->subclassList()->count(), 0);
+    QVERIFY(
+        !form->volumeList()->findItems(L("ЭТО(Шкаф-Платяной, Шкаф)"), Qt::MatchContains).isEmpty());
 
     select(Navigator::Predicates, L("_НАХОДИТСЯ-В_"));
     QVERIFY(text->toPlainText().contains(
@@ -329,13 +339,13 @@ void TestMainWindow::groupShowsPropsTable()
 {
     QVERIFY(m_window->loadFile(m_modelPath).ok());
     select(Navigator::Groups, L("Стационарная-модель"));
-    QTableView *table = m_window->detailsView()->propsTable();
+    QTableView *table = m_window->editor()->groupForm()->propsTable();
     QVERIFY(table->isVisible());
     const std::optional<Id> g = m_window->document()->model().groupId(L("Стационарная-модель"));
     QVERIFY(g);
     QCOMPARE(table->model()->rowCount(), int(m_window->document()->model().memberships(*g).size()));
     QCOMPARE(table->model()->columnCount(), int(GroupPropsModel::ColumnCount));
-    QVERIFY(m_window->detailsView()->textEdit()->toPlainText().startsWith(
+    QVERIFY(m_window->editor()->notationPane()->editor()->toPlainText().startsWith(
         L("Группа: Стационарная-модель")));
 }
 
@@ -423,8 +433,19 @@ void TestMainWindow::opensPaperSchemaFile()
     for (int p = 0; p < Navigator::PageCount; ++p)
         QVERIFY(nav->model(Navigator::Page(p)));
     select(Navigator::Groups, QStringLiteral("7")); // a group with no name is named by its ID
-    QCOMPARE(m_window->detailsView()->propsModel()->rowCount(), 1);
+    QCOMPARE(m_window->editor()->groupForm()->propsModel()->rowCount(), 1);
     QVERIFY(m_window->summaryView()->isHidden());
+    // Read-only, with a banner that offers to make it a Sema model.
+    QVERIFY(m_window->document()->isReadOnly());
+    QVERIFY(m_window->readOnlyBanner()->isVisible());
+    QVERIFY(m_window->editor()->groupForm()->nameEdit()->isReadOnly());
+    const QString copy = m_dir.filePath(QStringLiteral("robot-sema.db"));
+    const Status saved = m_window->saveAsSemaModel(copy);
+    QVERIFY2(saved.ok(), qPrintable(saved.error()));
+    QCOMPARE(m_window->document()->path(), copy);
+    QVERIFY(!m_window->document()->isReadOnly());
+    QVERIFY(!m_window->readOnlyBanner()->isVisible());
+    QVERIFY(m_window->document()->model().termId(L("Сам-по-себе")));
 }
 
 void TestMainWindow::dropOpensModel()
@@ -467,7 +488,7 @@ void TestMainWindow::englishNotation()
     auto *english = m_window->findChild<QAction *>(QStringLiteral("englishNotationAction"));
     QVERIFY(english);
     english->setChecked(true);
-    QPlainTextEdit *text = m_window->detailsView()->textEdit();
+    QPlainTextEdit *text = m_window->editor()->notationPane()->editor();
     QVERIFY2(text->toPlainText().startsWith(L("Action: Движение-РБ-из_в_через_\n(Parameters: ")),
              qPrintable(text->toPlainText()));
     english->setChecked(false);
@@ -503,10 +524,10 @@ void TestMainWindow::screenshots()
     m_window->navigator()->page(Navigator::Terms)->filterEdit()->setText(L("шкаф"));
     m_window->navigator()->page(Navigator::Terms)->applyFilter();
     select(Navigator::Terms, L("Шкаф"));
-    QVERIFY(m_window->detailsView()->textEdit()->toPlainText().contains(L("Подклассы")));
+    QVERIFY(m_window->editor()->termForm()->subclassList()->count() > 0);
     shoot(*m_window, QStringLiteral("mainwindow_ru.png"));
     select(Navigator::Groups, L("Стационарная-модель"));
-    QVERIFY(m_window->detailsView()->propsTable()->isVisible());
+    QVERIFY(m_window->editor()->groupForm()->propsTable()->isVisible());
     shoot(*m_window, QStringLiteral("mainwindow_ru_group.png"));
     m_window.reset();
     QApplication::removeTranslator(&ru);

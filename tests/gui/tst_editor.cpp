@@ -1,0 +1,627 @@
+// The editor's flows on a real model, offscreen, through the real widgets: a
+// new term classified by the form and by drag and drop, undo and redo with
+// readable history, the Problems dock following edits, a rule edited in the
+// text pane, validities edited in a group, delete with undo, navigation
+// history, and screenshots of each main view in both languages.
+#include "check/checker.h"
+#include "document.h"
+#include "elementeditor.h"
+#include "groupform.h"
+#include "grouppropsmodel.h"
+#include "mainwindow.h"
+#include "model/model.h"
+#include "navigator.h"
+#include "navigatorpage.h"
+#include "notation/loader.h"
+#include "notationhighlighter.h"
+#include "notationpane.h"
+#include "problemsdock.h"
+#include "problemsmodel.h"
+#include "store/database.h"
+#include "termform.h"
+#include "termpicker.h"
+#include "termtreemodel.h"
+
+#include <QAbstractItemModelTester>
+#include <QAction>
+#include <QApplication>
+#include <QKeyEvent>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPushButton>
+#include <QSettings>
+#include <QSortFilterProxyModel>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBlock>
+#include <QTextLayout>
+#include <QTimer>
+#include <QTranslator>
+#include <QTreeView>
+#include <QUndoGroup>
+#include <QUndoStack>
+
+#include <functional>
+#include <memory>
+
+using namespace sema;
+using namespace sema::ui;
+
+namespace {
+
+QString L(const char *s)
+{
+    return QString::fromUtf8(s);
+}
+
+// Types text as key presses; QTest::keyClicks knows only ASCII, and names are Cyrillic.
+void typeText(QWidget *widget, const QString &text)
+{
+    for (const QChar c : text) {
+        QKeyEvent press(QEvent::KeyPress, Qt::Key_unknown, Qt::NoModifier, QString(c));
+        QApplication::sendEvent(widget, &press);
+        QKeyEvent release(QEvent::KeyRelease, Qt::Key_unknown, Qt::NoModifier, QString(c));
+        QApplication::sendEvent(widget, &release);
+    }
+}
+
+// Runs what and accepts the message box it opens; returns the box's details.
+QString acceptMessageBox(const std::function<void()> &what)
+{
+    QString shown;
+    QTimer closer;
+    QObject::connect(&closer, &QTimer::timeout, [&] {
+        if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget())) {
+            shown = box->informativeText();
+            box->accept();
+        }
+    });
+    closer.start(20);
+    what();
+    QTest::qWaitFor([&] { return !shown.isEmpty(); }, 2000);
+    return shown;
+}
+
+} // namespace
+
+class TestEditor final : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase();
+    void init();
+    void cleanup();
+
+    void newTermClassifiedByFormWithUndo();
+    void dragAddsAndMovesSuperclass();
+    void problemsFollowEdits();
+    void ruleEditedInTextPane();
+    void textPaneUnderlinesErrors();
+    void groupValiditiesEdited();
+    void deleteAndUndo();
+    void renameWithF2FollowsEverywhere();
+    void backAndForward();
+    void modelsPassTester();
+    void screenshots();
+
+private:
+    Model &model() const { return m_window->document()->model(); }
+    Id termId(const char *name) const { return model().termId(L(name)).value_or(0); }
+    QAction *action(const char *name) const
+    {
+        return m_window->findChild<QAction *>(QLatin1String(name));
+    }
+    QUndoStack *undo() const { return m_window->document()->undoStack(); }
+    // The rows of the term tree that show the term (reading the tree down to it).
+    QModelIndexList termRows(Id term) const;
+    bool waitForChecks() const;
+    QList<check::CheckId> problems() const;
+    void shoot(const QString &name, QSize size);
+
+    QTemporaryDir m_dir;
+    QString m_template;
+    QString m_modelPath;
+    std::unique_ptr<MainWindow> m_window;
+    int m_copies = 0;
+};
+
+void TestEditor::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("SemaTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_editor"));
+    QSettings().clear();
+    QSettings().setValue(QStringLiteral("user/name"), L("инженер"));
+
+    QVERIFY(m_dir.isValid());
+    m_template = m_dir.filePath(QStringLiteral("template.db"));
+    Result<std::unique_ptr<Database>> db = Database::create(m_template, QStringLiteral("test"));
+    QVERIFY2(db.ok(), qPrintable(db.error()));
+    Model model(*db.value(), QStringLiteral("test"));
+    const QString data = QStringLiteral(SEMA_PAPER_DATA_DIR);
+    for (const char *file :
+         {"vocabulary.txt", "classification.txt", "facts.txt", "inheritance_type.txt",
+          "action_door_to_position.txt", "event_door_closed.txt", "plan_room_a_to_b.txt"}) {
+        Result<notation::LoadReport> r =
+            notation::loadFile(model, data + QLatin1Char('/') + QLatin1String(file));
+        QVERIFY2(r.ok(), qPrintable(r.error()));
+    }
+    // A WAL file is folded back in when the last connection closes: the copies are whole.
+}
+
+void TestEditor::init()
+{
+    // Every test edits its own copy of the sample.
+    m_modelPath = m_dir.filePath(QStringLiteral("apartment-%1.db").arg(++m_copies));
+    QVERIFY(QFile::copy(m_template, m_modelPath));
+    m_window = std::make_unique<MainWindow>();
+    m_window->resize(1280, 800);
+    m_window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    const Status s = m_window->loadFile(m_modelPath);
+    QVERIFY2(s.ok(), qPrintable(s.error()));
+    QVERIFY(!m_window->document()->isReadOnly());
+}
+
+void TestEditor::cleanup()
+{
+    m_window.reset();
+}
+
+QModelIndexList TestEditor::termRows(Id term) const
+{
+    TermTreeModel *tree = m_window->navigator()->termModel();
+    QSet<Id> path{term};
+    for (Id a : model().ancestors(term))
+        path.insert(a);
+    tree->fetchWhere(path);
+    return tree->indexesOf(term);
+}
+
+bool TestEditor::waitForChecks() const
+{
+    ProblemsWidget *p = m_window->problems();
+    return QTest::qWaitFor([&] { return !p->isChecking() && p->model()->checker(); }, 20000);
+}
+
+QList<check::CheckId> TestEditor::problems() const
+{
+    QList<check::CheckId> out;
+    ProblemsModel *m = m_window->problems()->model();
+    for (int r = 0; r < m->rowCount(); ++r)
+        out << m->at(r).check;
+    return out;
+}
+
+void TestEditor::newTermClassifiedByFormWithUndo()
+{
+    action("newTermAction")->trigger();
+    TermForm *form = m_window->editor()->termForm();
+    QVERIFY(form->isVisible());
+    // The new term opens with its name selected: typing replaces it.
+    QTRY_VERIFY(form->nameEdit()->hasFocus());
+    typeText(form->nameEdit(), L("Кресло-мягкое"));
+    QTest::keyClick(form->nameEdit(), Qt::Key_Return);
+    const Id chair = termId("Кресло-мягкое");
+    QVERIFY2(chair, "the new term was not renamed");
+    QCOMPARE(m_window->editor()->element(), (ElementRef{ElementKind::Term, chair}));
+
+    // Add a superclass with the picker: it completes names and refuses what would loop.
+    TermPicker *picker = form->superclassPicker();
+    picker->setFocus();
+    typeText(picker, L("Мебель"));
+    QTest::keyClick(picker, Qt::Key_Return);
+    QTRY_VERIFY(model().fits(chair, termId("Мебель")));
+    QTRY_COMPARE(form->superclassList()->count(), 2); // Терм (new terms go under it) and Мебель
+    QVERIFY(!form->superclassList()->findItems(L("Мебель"), Qt::MatchExactly).isEmpty());
+
+    // The tree shows it under Мебель (twice: Мебель has two places in the sample).
+    QTRY_VERIFY(!termRows(chair).isEmpty());
+    QStringList parents;
+    for (const QModelIndex &i : termRows(chair))
+        parents << i.parent().data(ElementNameRole).toString();
+    QVERIFY2(parents.contains(L("Мебель")), qPrintable(parents.join(QLatin1Char(','))));
+
+    // Readable history, every step committed to the file.
+    QCOMPARE(undo()->count(), 3);
+    QCOMPARE(undo()->text(0), L("Create term Новый-терм").replace(L("Новый-терм"), L("New-term")));
+    QCOMPARE(undo()->text(1), L("Rename term New-term to Кресло-мягкое"));
+    QCOMPARE(undo()->text(2), L("Add superclass Кресло-мягкое → Мебель"));
+    QVERIFY(m_window->isWindowModified());
+    {
+        Result<std::unique_ptr<Database>> other =
+            Database::open(m_modelPath, Database::Mode::ReadOnly);
+        QVERIFY(other.ok());
+        Model reader(*other.value());
+        QVERIFY(reader.fits(*reader.termId(L("Кресло-мягкое")), *reader.termId(L("Мебель"))));
+    }
+
+    // Undo and redo, as the user would: the shortcut.
+    QTest::keySequence(m_window.get(), QKeySequence::Undo);
+    QTRY_VERIFY(!model().fits(chair, termId("Мебель")));
+    QTRY_COMPARE(form->superclassList()->count(), 1);
+    QTest::keySequence(m_window.get(), QKeySequence::Redo);
+    QTRY_VERIFY(model().fits(chair, termId("Мебель")));
+    QTRY_COMPARE(form->superclassList()->count(), 2);
+
+    // A superclass that would make a cycle is not offered, and refused if typed.
+    picker->setFocus();
+    picker->setText(L("Кресло-мягкое"));
+    QVERIFY(!picker->term());
+    QVERIFY(!picker->problem().isEmpty());
+    // Remove one with the form: Терм goes, Мебель stays.
+    QListWidgetItem *root = form->superclassList()->findItems(L("Терм"), Qt::MatchExactly).value(0);
+    QVERIFY(root);
+    form->superclassList()->clearSelection();
+    root->setSelected(true);
+    form->removeSelectedSuperclasses();
+    QTRY_COMPARE(form->superclassList()->count(), 1);
+    QVERIFY(model().fits(chair, RootTermId)); // still, through Мебель
+    QCOMPARE(undo()->text(undo()->count() - 1), L("Remove superclass Кресло-мягкое → Терм"));
+}
+
+void TestEditor::dragAddsAndMovesSuperclass()
+{
+    TermTreeModel *tree = m_window->navigator()->termModel();
+    const Id wardrobe = termId("Шкаф-Платяной"), table = termId("Стол"), closet = termId("Шкаф");
+    QVERIFY(wardrobe && table && closet);
+    const QModelIndex from = termRows(wardrobe).value(0);
+    QVERIFY(from.isValid());
+    QCOMPARE(from.parent().data(ElementIdRole).toLongLong(), closet);
+    const QModelIndex onto = termRows(table).value(0);
+    QVERIFY(onto.isValid());
+
+    // A plain drop adds the superclass.
+    std::unique_ptr<QMimeData> mime(tree->mimeData({from}));
+    QVERIFY(tree->canDropMimeData(mime.get(), Qt::CopyAction, -1, -1, onto));
+    QVERIFY(tree->dropMimeData(mime.get(), Qt::CopyAction, -1, -1, onto));
+    QTRY_VERIFY(model().superclasses(wardrobe).contains(table));
+    QVERIFY(model().superclasses(wardrobe).contains(closet));
+    QCOMPARE(undo()->text(undo()->count() - 1), L("Add superclass Шкаф-Платяной → Стол"));
+    QTest::keySequence(m_window.get(), QKeySequence::Undo);
+    QTRY_VERIFY(!model().superclasses(wardrobe).contains(table));
+
+    // Shift (a move) also takes it from the parent it was dragged from: one step.
+    tree = m_window->navigator()->termModel(); // rebuilt after the edit
+    const QModelIndex again = termRows(wardrobe).value(0);
+    mime.reset(tree->mimeData({again}));
+    QVERIFY(tree->dropMimeData(mime.get(), Qt::MoveAction, -1, -1, termRows(table).value(0)));
+    QTRY_COMPARE(model().superclasses(wardrobe), QList<Id>{table});
+    QCOMPARE(undo()->text(undo()->count() - 1), L("Move Шкаф-Платяной from Шкаф to Стол"));
+    QTest::keySequence(m_window.get(), QKeySequence::Undo);
+    QTRY_COMPARE(model().superclasses(wardrobe), QList<Id>{closet});
+
+    // A drop that makes a cycle is refused with a message; nothing changes.
+    tree = m_window->navigator()->termModel();
+    const int steps = undo()->count();
+    mime.reset(tree->mimeData({termRows(closet).value(0)}));
+    const QString shown = acceptMessageBox([&] {
+        QVERIFY(
+            tree->dropMimeData(mime.get(), Qt::CopyAction, -1, -1, termRows(wardrobe).value(0)));
+    });
+    QVERIFY2(shown.contains(QStringLiteral("cycle")), qPrintable(shown));
+    QCOMPARE(undo()->count(), steps);
+}
+
+void TestEditor::problemsFollowEdits()
+{
+    QVERIFY(waitForChecks());
+    // The paper's examples, as they are, have warnings (never-applicable rules, …) and no error.
+    const QList<check::CheckId> baseline = problems();
+    QCOMPARE(m_window->problems()->model()->count(check::Severity::Error), 0);
+    QVERIFY(!baseline.contains(check::CheckId::PropSlotType));
+
+    // Кабинет stops being a Комната: the props that put it in a Помещение slot are wrong.
+    m_window->openElement({ElementKind::Term, termId("Кабинет")});
+    TermForm *form = m_window->editor()->termForm();
+    QListWidgetItem *room =
+        form->superclassList()->findItems(L("Комната"), Qt::MatchExactly).value(0);
+    QVERIFY(room);
+    room->setSelected(true);
+    form->removeSelectedSuperclasses();
+    QTRY_VERIFY(problems().contains(check::CheckId::PropSlotType));
+    ProblemsModel *pm = m_window->problems()->model();
+    QVERIFY(pm->count(check::Severity::Error) > 0);
+    int row = -1;
+    for (int r = 0; r < pm->rowCount() && row < 0; ++r)
+        if (pm->at(r).check == check::CheckId::PropSlotType)
+            row = r;
+    const QString message = pm->index(row, 0).data().toString();
+    QVERIFY2(message.contains(L("Кабинет")), qPrintable(message));
+
+    // Double-click opens the element: a prop opens in its group, on its row.
+    QTreeView *view = m_window->problems()->view();
+    const QModelIndex shownRow =
+        qobject_cast<QSortFilterProxyModel *>(view->model())->mapFromSource(pm->index(row, 0));
+    view->scrollTo(shownRow);
+    // Qt 6.4's mouseDClick sends the double-click alone: press and release first, as a mouse does.
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, view->visualRect(shownRow).center());
+    QTest::mouseDClick(view->viewport(), Qt::LeftButton, {}, view->visualRect(shownRow).center());
+    QTRY_COMPARE(m_window->editor()->element().kind, ElementKind::Group);
+    QTableView *table = m_window->editor()->groupForm()->propsTable();
+    QTRY_VERIFY(table->hasFocus());
+    QVERIFY(table->currentIndex().data().toString().isEmpty() ||
+            table->model()
+                ->index(table->currentIndex().row(), 0)
+                .data()
+                .toString()
+                .contains(L("Кабинет")));
+
+    // Fix it (classify Кабинет again): the errors go.
+    m_window->openElement({ElementKind::Term, termId("Кабинет")});
+    form->superclassPicker()->setFocus();
+    form->superclassPicker()->setText(L("Комната"));
+    QTest::keyClick(form->superclassPicker(), Qt::Key_Return);
+    QTRY_COMPARE(problems(), baseline);
+    // Undo brings the problem back; a full re-check agrees with the incremental one.
+    QTest::keySequence(m_window.get(), QKeySequence::Undo);
+    QTRY_VERIFY(problems().contains(check::CheckId::PropSlotType));
+    const QList<check::CheckId> incremental = problems();
+    action("undoAction")->trigger(); // back to the sample
+    QTRY_COMPARE(problems(), baseline);
+    m_window->problems()->startFullCheck(m_modelPath);
+    QVERIFY(waitForChecks());
+    QCOMPARE(problems(), baseline);
+    QVERIFY(incremental.count(check::CheckId::PropSlotType) >= 1);
+}
+
+void TestEditor::ruleEditedInTextPane()
+{
+    QVERIFY(waitForChecks());
+    const Id rule = *model().ruleId(L("Дверь_закрылась"));
+    m_window->openElement({ElementKind::Rule, rule});
+    NotationPane *pane = m_window->editor()->notationPane();
+    NotationEdit *edit = pane->editor();
+    const QString printed = edit->toPlainText();
+    QVERIFY2(printed.contains(L("Закрота")), qPrintable(printed));
+
+    // Fix the paper's misprint in the text and apply it with Ctrl+Enter.
+    QString fixed = printed;
+    fixed.replace(L("Закрота"), L("Закрыта"));
+    edit->setFocus();
+    edit->selectAll();
+    typeText(edit, fixed);
+    QVERIFY(pane->isModified());
+    QTest::keyClick(edit, Qt::Key_Return, Qt::ControlModifier);
+    QTRY_VERIFY(!pane->isModified());
+    const std::optional<Rule> r = model().rule(rule);
+    QVERIFY(r);
+    QCOMPARE(r->section(Section::EffectAdd).value(0).args.value(1).termId, termId("Закрыта"));
+    QCOMPARE(undo()->text(undo()->count() - 1), L("Change rule Дверь_закрылась"));
+
+    // A constant that does not fit its slot: applied (the text is valid notation), and the
+    // Problems dock says what is wrong; the fix clears it.
+    QString wrong = edit->toPlainText();
+    wrong.replace(L("(Дверь-Х, Открыта))\n(Эффект+"), L("(Дверь-Х, Кабинет))\n(Эффект+"));
+    QVERIFY(wrong != edit->toPlainText());
+    edit->setPlainText(wrong);
+    QVERIFY(pane->apply());
+    QTRY_VERIFY(problems().contains(check::CheckId::RuleConstantSlotType));
+    QTest::keySequence(m_window.get(), QKeySequence::Undo);
+    QTRY_VERIFY(!problems().contains(check::CheckId::RuleConstantSlotType));
+    QTRY_VERIFY(edit->toPlainText().contains(L("(Дверь-Х, Открыта)")));
+}
+
+void TestEditor::textPaneUnderlinesErrors()
+{
+    const Id rule = *model().ruleId(L("Дверь_закрылась"));
+    m_window->openElement({ElementKind::Rule, rule});
+    NotationPane *pane = m_window->editor()->notationPane();
+    NotationEdit *edit = pane->editor();
+    QString text = edit->toPlainText();
+    text.replace(L("Открыта"), L("Открытая-настежь"));
+    edit->setPlainText(text);
+    pane->checkNow();
+    // An unknown term: underlined on its line, the message under the text; nothing applied.
+    QVERIFY(edit->highlighter()->errorLine() > 0);
+    QVERIFY2(edit->errorMessage().contains(L("Открытая-настежь")),
+             qPrintable(edit->errorMessage()));
+    QVERIFY(pane->statusText().contains(L("unknown term")));
+    const int steps = undo()->count();
+    QVERIFY(!pane->apply());
+    QCOMPARE(undo()->count(), steps);
+    const QTextBlock bad =
+        edit->document()->findBlockByNumber(edit->highlighter()->errorLine() - 1);
+    QVERIFY(bad.text().contains(L("Открытая-настежь")));
+    bool underlined = false;
+    for (const QTextLayout::FormatRange &f : bad.layout()->formats())
+        underlined = underlined || f.format.underlineStyle() == QTextCharFormat::WaveUnderline;
+    QVERIFY(underlined);
+
+    // Revert brings back the model's text and clears the error.
+    pane->revert();
+    QVERIFY(!pane->isModified());
+    QCOMPARE(edit->highlighter()->errorLine(), 0);
+}
+
+void TestEditor::groupValiditiesEdited()
+{
+    const Id group = *model().groupId(L("Стационарная-модель"));
+    m_window->openElement({ElementKind::Group, group});
+    GroupForm *form = m_window->editor()->groupForm();
+    QTableView *table = form->propsTable();
+    QAbstractItemModel *shown = table->model();
+    QVERIFY(shown->rowCount() > 3);
+
+    // Edit one validity in place (what the spin box delegate does).
+    const QModelIndex v = shown->index(0, GroupPropsModel::ValidityColumn);
+    const Id prop = shown->index(0, 0).data(GroupPropsModel::PropIdRole).toLongLong();
+    QVERIFY(shown->flags(v) & Qt::ItemIsEditable);
+    QVERIFY(shown->setData(v, 80));
+    QCOMPARE(model().validity(group, prop), std::optional<int>(80));
+    const QString fact = m_window->document()->factText(prop);
+    QCOMPARE(undo()->text(undo()->count() - 1),
+             L("Set validity of %1 in Стационарная-модель to 80").arg(fact));
+    QTRY_COMPARE(shown->index(0, GroupPropsModel::MeaningColumn).data().toString(),
+                 QStringLiteral("assumption"));
+    QVERIFY(!shown->setData(v, 150)); // the spin box never offers it; the model refuses it
+
+    // Bulk: three rows at once, one undo step.
+    table->selectionModel()->clearSelection();
+    for (int r = 1; r <= 3; ++r)
+        table->selectionModel()->select(shown->index(r, 0),
+                                        QItemSelectionModel::Select | QItemSelectionModel::Rows);
+    const int steps = undo()->count();
+    form->bulkValidity()->setValue(0);
+    QVERIFY(form->setSelectedValidity(0));
+    QCOMPARE(undo()->count(), steps + 1);
+    QCOMPARE(undo()->text(steps), L("Set validity of 3 prop(s) in Стационарная-модель to 0"));
+    QTRY_COMPARE(shown->index(2, GroupPropsModel::MeaningColumn).data().toString(),
+                 QStringLiteral("false"));
+    action("undoAction")->trigger();
+    QTRY_COMPARE(shown->index(2, GroupPropsModel::ValidityColumn).data().toInt(), 100);
+
+    // The filter narrows by predicate or term, Cyrillic in any case.
+    form->filterEdit()->setText(L("кабинет"));
+    QTRY_VERIFY(shown->rowCount() > 0);
+    for (int r = 0; r < shown->rowCount(); ++r)
+        QVERIFY(shown->index(r, 0).data().toString().contains(L("Кабинет")));
+    form->filterEdit()->clear();
+
+    // Del removes the selected props from the group (and Undo puts them back).
+    const int before = shown->rowCount();
+    table->setFocus();
+    table->selectionModel()->clearSelection();
+    table->selectRow(0);
+    QTest::keyClick(table, Qt::Key_Delete);
+    QTRY_COMPARE(shown->rowCount(), before - 1);
+    action("undoAction")->trigger();
+    QTRY_COMPARE(shown->rowCount(), before);
+}
+
+void TestEditor::deleteAndUndo()
+{
+    action("newTermAction")->trigger();
+    const Id fresh = m_window->editor()->element().id;
+    QVERIFY(fresh);
+    QVERIFY(model().term(fresh));
+    m_window->navigator()->setFocus();
+    QVERIFY(m_window->deleteCurrentElement());
+    QVERIFY(model().term(fresh)->deleted);
+    QTRY_VERIFY(termRows(fresh).isEmpty());
+    action("undoAction")->trigger();
+    QTRY_VERIFY(!model().term(fresh)->deleted);
+    QTRY_VERIFY(!termRows(fresh).isEmpty());
+
+    // A term still in use is not deleted: the dialog says why, and nothing changes.
+    m_window->openElement({ElementKind::Term, termId("Помещение")});
+    const QString shown = acceptMessageBox([&] { QVERIFY(!m_window->deleteCurrentElement()); });
+    QVERIFY(!shown.isEmpty());
+    QVERIFY(!model().term(termId("Помещение"))->deleted);
+}
+
+void TestEditor::renameWithF2FollowsEverywhere()
+{
+    const Id door = termId("Дверь-Х");
+    m_window->openElement({ElementKind::Term, door});
+    QTest::keyClick(m_window.get(), Qt::Key_F2);
+    TermForm *form = m_window->editor()->termForm();
+    QTRY_VERIFY(form->nameEdit()->hasFocus());
+    QCOMPARE(form->nameEdit()->selectedText(), L("Дверь-Х"));
+    typeText(form->nameEdit(), L("Дверь-Прихожая"));
+    QTest::keyClick(form->nameEdit(), Qt::Key_Return);
+    QTRY_COMPARE(model().termName(door), L("Дверь-Прихожая"));
+    // The rule that uses it prints the new name; the tree shows it.
+    m_window->openElement({ElementKind::Rule, *model().ruleId(L("Дверь_закрылась"))});
+    QVERIFY(
+        m_window->editor()->notationPane()->editor()->toPlainText().contains(L("Дверь-Прихожая")));
+    QVERIFY(!termRows(door).isEmpty());
+    QCOMPARE(termRows(door).first().data(ElementNameRole).toString(), L("Дверь-Прихожая"));
+}
+
+void TestEditor::backAndForward()
+{
+    const Id a = termId("Шкаф"), b = termId("Стол");
+    const Id rule = *model().ruleId(L("Дверь_закрылась"));
+    m_window->openElement({ElementKind::Term, a});
+    m_window->openElement({ElementKind::Term, b});
+    m_window->openElement({ElementKind::Rule, rule});
+    QTest::keyClick(m_window.get(), Qt::Key_Left, Qt::AltModifier);
+    QCOMPARE(m_window->editor()->element(), (ElementRef{ElementKind::Term, b}));
+    QTest::keyClick(m_window.get(), Qt::Key_Left, Qt::AltModifier);
+    QCOMPARE(m_window->editor()->element(), (ElementRef{ElementKind::Term, a}));
+    QTest::keyClick(m_window.get(), Qt::Key_Right, Qt::AltModifier);
+    QTest::keyClick(m_window.get(), Qt::Key_Right, Qt::AltModifier);
+    QCOMPARE(m_window->editor()->element(), (ElementRef{ElementKind::Rule, rule}));
+    QCOMPARE(m_window->navigator()->currentElement(), (ElementRef{ElementKind::Rule, rule}));
+}
+
+void TestEditor::modelsPassTester()
+{
+    QVERIFY(waitForChecks());
+    const QList<check::CheckId> baseline = problems();
+    std::vector<std::unique_ptr<QAbstractItemModelTester>> testers;
+    for (QAbstractItemModel *m : std::initializer_list<QAbstractItemModel *>{
+             m_window->problems()->model(), m_window->problems()->proxy(),
+             m_window->editor()->groupForm()->propsModel(),
+             m_window->editor()->groupForm()->propsProxy()})
+        testers.push_back(std::make_unique<QAbstractItemModelTester>(
+            m, QAbstractItemModelTester::FailureReportingMode::QtTest));
+    // Edits that add and remove rows in both.
+    const Id group = *model().groupId(L("Стационарная-модель"));
+    m_window->openElement({ElementKind::Group, group});
+    m_window->openElement({ElementKind::Term, termId("Кабинет")});
+    TermForm *form = m_window->editor()->termForm();
+    form->superclassList()->findItems(L("Комната"), Qt::MatchExactly).value(0)->setSelected(true);
+    form->removeSelectedSuperclasses();
+    QTRY_VERIFY(problems().contains(check::CheckId::PropSlotType));
+    m_window->openElement({ElementKind::Group, group});
+    GroupForm *groupForm = m_window->editor()->groupForm();
+    groupForm->propsTable()->selectRow(0);
+    QVERIFY(groupForm->removeSelected());
+    action("undoAction")->trigger();
+    action("undoAction")->trigger();
+    QTRY_COMPARE(problems(), baseline);
+}
+
+void TestEditor::shoot(const QString &name, QSize size)
+{
+    m_window->resize(size);
+    QApplication::processEvents();
+    QTest::qWait(50);
+    const QString file = QStringLiteral(SEMA_SCREENSHOT_DIR "/") + name;
+    QVERIFY2(m_window->grab().save(file), qPrintable(file));
+    qInfo("screenshot: %s", qPrintable(file));
+}
+
+void TestEditor::screenshots()
+{
+    for (const bool russian : {false, true}) {
+        QTranslator ru;
+        if (russian) {
+            if (!ru.load(QStringLiteral(SEMA_QM_DIR "/sema_ru.qm")))
+                QSKIP("sema_ru.qm is not built");
+            QApplication::installTranslator(&ru);
+            m_window = std::make_unique<MainWindow>();
+            m_window->show();
+            QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+            QVERIFY(m_window->loadFile(m_modelPath).ok());
+        }
+        const QString lang = russian ? QStringLiteral("ru") : QStringLiteral("en");
+        QVERIFY(waitForChecks());
+        for (const QSize size : {QSize(1280, 800), QSize(1920, 1080)}) {
+            const QString suffix =
+                QStringLiteral("_%1_%2x%3.png").arg(lang).arg(size.width()).arg(size.height());
+            m_window->openElement({ElementKind::Term, termId("Шкаф")});
+            shoot(QStringLiteral("editor_term") + suffix, size);
+            m_window->openElement({ElementKind::Group, *model().groupId(L("Стационарная-модель"))});
+            shoot(QStringLiteral("editor_group") + suffix, size);
+            m_window->openElement(
+                {ElementKind::Rule, *model().ruleId(L("Движение-РБ-из_в_через_"))});
+            shoot(QStringLiteral("editor_rule") + suffix, size);
+        }
+        if (russian) {
+            m_window.reset();
+            QApplication::removeTranslator(&ru);
+        }
+    }
+}
+
+QTEST_MAIN(TestEditor)
+#include "tst_editor.moc"

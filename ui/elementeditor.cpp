@@ -1,0 +1,189 @@
+#include "elementeditor.h"
+
+#include "document.h"
+#include "elementtext.h"
+#include "groupform.h"
+#include "icons.h"
+#include "notationpane.h"
+#include "termform.h"
+
+#include <QFontDatabase>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QStackedWidget>
+#include <QVBoxLayout>
+
+namespace sema::ui {
+
+namespace {
+
+QIcon iconOf(const Document &doc, const ElementRef &e)
+{
+    switch (e.kind) {
+    case ElementKind::Term:
+        return doc.subclasses(e.id).isEmpty() ? Icons::constantTerm() : Icons::typeTerm();
+    case ElementKind::Predicate:
+        return Icons::predicate();
+    case ElementKind::Group:
+        return Icons::group();
+    case ElementKind::Rule:
+        if (std::optional<Rule> r = doc.model().rule(e.id))
+            return Icons::rule(r->typeId);
+        return Icons::rules();
+    case ElementKind::Script:
+        return Icons::script();
+    case ElementKind::Task:
+        return Icons::task();
+    case ElementKind::None:
+        break;
+    }
+    return {};
+}
+
+} // namespace
+
+ElementEditor::ElementEditor(QWidget *parent)
+    : QWidget(parent)
+    , m_icon(new QLabel(this))
+    , m_title(new QLabel(this))
+    , m_subtitle(new QLabel(this))
+    , m_splitter(new QSplitter(Qt::Vertical, this))
+    , m_formScroll(new QScrollArea(m_splitter))
+    , m_forms(new QStackedWidget(m_formScroll))
+    , m_info(new QPlainTextEdit(m_forms))
+    , m_termForm(new TermForm(m_forms))
+    , m_groupForm(new GroupForm(m_forms))
+    , m_notation(new NotationPane(m_splitter))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(12, 10, 12, 12);
+    layout->setSpacing(8);
+
+    auto *header = new QHBoxLayout;
+    header->setSpacing(10);
+    m_icon->setFixedSize(32, 32);
+    header->addWidget(m_icon, 0, Qt::AlignTop);
+    auto *titles = new QVBoxLayout;
+    titles->setSpacing(2);
+    QFont titleFont = m_title->font();
+    titleFont.setPointSizeF(titleFont.pointSizeF() * 1.35);
+    titleFont.setBold(true);
+    m_title->setFont(titleFont);
+    m_title->setObjectName(QStringLiteral("elementTitle"));
+    m_title->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_subtitle->setForegroundRole(QPalette::PlaceholderText);
+    m_subtitle->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    titles->addWidget(m_title);
+    titles->addWidget(m_subtitle);
+    header->addLayout(titles, 1);
+    layout->addLayout(header);
+
+    QFont mono = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+    mono.setStyleHint(QFont::Monospace);
+    mono.setFixedPitch(true);
+    m_info->setFont(mono);
+    m_info->setReadOnly(true);
+    m_info->setLineWrapMode(QPlainTextEdit::NoWrap);
+    m_info->setObjectName(QStringLiteral("elementInfo"));
+    m_info->document()->setDocumentMargin(8);
+    m_forms->addWidget(m_info);
+    m_forms->addWidget(m_termForm);
+    m_forms->addWidget(m_groupForm);
+    // The form scrolls when the window is small, instead of making the window's minimum tall.
+    m_formScroll->setWidget(m_forms);
+    m_formScroll->setWidgetResizable(true);
+    m_formScroll->setFrameShape(QFrame::NoFrame);
+
+    m_splitter->setChildrenCollapsible(false);
+    m_splitter->setStretchFactor(0, 3);
+    m_splitter->setStretchFactor(1, 2);
+    layout->addWidget(m_splitter, 1);
+
+    for (ElementForm *form : std::initializer_list<ElementForm *>{m_termForm, m_groupForm})
+        connect(form, &ElementForm::openElement, this, &ElementEditor::openElement);
+    connect(m_notation, &NotationPane::elementApplied, this, [this](const ElementRef &e) {
+        if (!(e == m_element))
+            Q_EMIT openElement(e);
+    });
+}
+
+ElementEditor::~ElementEditor() = default;
+
+void ElementEditor::setDocument(Document *document)
+{
+    m_document = document;
+    m_element = {};
+    m_termForm->setDocument(document);
+    m_groupForm->setDocument(document);
+    m_notation->setDocument(document);
+    refresh();
+}
+
+ElementForm *ElementEditor::currentForm() const
+{
+    switch (m_element.kind) {
+    case ElementKind::Term:
+        return m_termForm;
+    case ElementKind::Group:
+        return m_groupForm;
+    default:
+        return nullptr;
+    }
+}
+
+void ElementEditor::showElement(const ElementRef &element)
+{
+    m_element = element;
+    if (ElementForm *form = currentForm()) {
+        form->showElement(element.id);
+        m_forms->setCurrentWidget(form);
+    }
+    m_notation->showElement(element);
+    refresh();
+}
+
+void ElementEditor::refresh()
+{
+    if (!m_document || m_element.isNull()) {
+        m_title->clear();
+        m_subtitle->clear();
+        m_icon->clear();
+        m_info->clear();
+        return;
+    }
+    const ElementText text(*m_document);
+    m_icon->setPixmap(iconOf(*m_document, m_element).pixmap(32, 32));
+    m_title->setText(text.title(m_element));
+    m_subtitle->setText(text.subtitle(m_element));
+    ElementForm *form = currentForm();
+    if (form) {
+        form->refresh();
+    } else if (m_element.kind == ElementKind::Predicate) {
+        m_info->setPlainText(text.text(m_element));
+        m_forms->setCurrentWidget(m_info);
+    }
+    // Rules, scripts and tasks are edited in their text for now: it gets the room.
+    const bool rulesAndPlans = !form && m_element.kind != ElementKind::Predicate;
+    m_formScroll->setVisible(!rulesAndPlans);
+    m_notation->refresh();
+}
+
+void ElementEditor::focusField(const check::Field &field)
+{
+    if (ElementForm *form = currentForm(); form && form->focusField(field))
+        return;
+    m_notation->editor()->setFocus();
+}
+
+void ElementEditor::startRename()
+{
+    if (ElementForm *form = currentForm())
+        form->startRename();
+    else
+        m_notation->editor()->setFocus();
+}
+
+} // namespace sema::ui

@@ -1,0 +1,71 @@
+#pragma once
+
+#include "check/diagnostic.h"
+#include "elementref.h"
+
+#include <QWidget>
+
+class QLabel;
+class QPlainTextEdit;
+class QScrollArea;
+class QSplitter;
+class QStackedWidget;
+
+namespace sema::ui {
+
+class Document;
+class ElementForm;
+class GroupForm;
+class NotationPane;
+class TermForm;
+
+// The editor area: the selected element's title, its form (the fields of the
+// paper's tables for it) and, under it, the same element in the paper's
+// notation, editable. Both edit the model through the document, so either
+// shows what the other did.
+class ElementEditor final : public QWidget
+{
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(ElementEditor)
+
+public:
+    explicit ElementEditor(QWidget *parent = nullptr);
+    ~ElementEditor() override;
+
+    void setDocument(Document *document);
+    void showElement(const ElementRef &element);
+    // Reads the element again (after an edit, an undo, a change of language).
+    void refresh();
+    const ElementRef &element() const { return m_element; }
+    // Focuses the field a diagnostic names (the form's, else the text).
+    void focusField(const check::Field &field);
+    // F2: rename in the form.
+    void startRename();
+
+    TermForm *termForm() const { return m_termForm; }
+    GroupForm *groupForm() const { return m_groupForm; }
+    NotationPane *notationPane() const { return m_notation; }
+    // The read-only facts about elements that have no form yet.
+    QPlainTextEdit *infoText() const { return m_info; }
+
+Q_SIGNALS:
+    void openElement(const sema::ui::ElementRef &element);
+
+private:
+    ElementForm *currentForm() const;
+
+    Document *m_document = nullptr;
+    ElementRef m_element;
+    QLabel *m_icon;
+    QLabel *m_title;
+    QLabel *m_subtitle;
+    QSplitter *m_splitter;
+    QScrollArea *m_formScroll;
+    QStackedWidget *m_forms;
+    QPlainTextEdit *m_info;
+    TermForm *m_termForm;
+    GroupForm *m_groupForm;
+    NotationPane *m_notation;
+};
+
+} // namespace sema::ui

@@ -1,0 +1,76 @@
+#include "elementform.h"
+
+#include "document.h"
+
+#include <QLabel>
+#include <QVBoxLayout>
+
+namespace sema::ui {
+
+ElementForm::ElementForm(QWidget *parent)
+    : QWidget(parent)
+    , m_message(new QLabel(this))
+    , m_body(new QVBoxLayout)
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    m_message->setObjectName(QStringLiteral("formMessage"));
+    m_message->setWordWrap(true);
+    m_message->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_message->setStyleSheet(
+        QStringLiteral("QLabel { background: #fde8e8; color: #8a1c1c; border: 1px solid #f3b4b4; "
+                       "border-radius: 3px; padding: 4px 6px; }"));
+    m_message->hide();
+    layout->addWidget(m_message);
+    layout->addLayout(m_body, 1);
+}
+
+ElementForm::~ElementForm() = default;
+
+void ElementForm::setDocument(Document *document)
+{
+    m_document = document;
+    m_id = 0;
+    clearMessage();
+}
+
+void ElementForm::showElement(Id id)
+{
+    if (id != m_id)
+        clearMessage();
+    m_id = id;
+    refresh();
+}
+
+bool ElementForm::perform(const Result<Edit> &edit)
+{
+    if (!m_document)
+        return false;
+    const Status s = m_document->perform(edit);
+    if (s) {
+        clearMessage();
+        return true;
+    }
+    showMessage(s.error());
+    refresh();
+    return false;
+}
+
+Model &ElementForm::model() const
+{
+    return m_document->model();
+}
+
+void ElementForm::showMessage(const QString &message)
+{
+    m_message->setText(message);
+    m_message->show();
+}
+
+void ElementForm::clearMessage()
+{
+    m_message->clear();
+    m_message->hide();
+}
+
+} // namespace sema::ui

@@ -1,0 +1,75 @@
+#pragma once
+
+#include "check/diagnostic.h"
+#include "elementref.h"
+#include "model/model.h"
+
+#include <QWidget>
+
+class QLabel;
+class QVBoxLayout;
+
+namespace sema::ui {
+
+class Document;
+
+// The form of one kind of element: the fields of the paper's tables for it,
+// each edit made through the model and recorded by the document (undoable).
+// A refused edit keeps the form as it was and says why in a line at the top.
+class ElementForm : public QWidget
+{
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(ElementForm)
+
+public:
+    explicit ElementForm(QWidget *parent = nullptr);
+    ~ElementForm() override;
+
+    void setDocument(Document *document);
+    Document *document() const { return m_document; }
+    // Shows the element (of this form's kind) with the given ID.
+    void showElement(Id id);
+    Id elementId() const { return m_id; }
+    // Reads the element again (after an edit, an undo, a change of language).
+    virtual void refresh() = 0;
+    // Moves the keyboard focus to the field a diagnostic names; false when the
+    // form has no such field.
+    virtual bool focusField(const check::Field &field) = 0;
+    // F2: the name field, selected.
+    virtual void startRename() = 0;
+
+Q_SIGNALS:
+    // The user asked to go to another element (a double-click on a superclass, …).
+    void openElement(const sema::ui::ElementRef &element);
+
+protected:
+    // The form's fields go in here, under the message line.
+    QVBoxLayout *body() const { return m_body; }
+    // Records the edit; on failure shows the message and refreshes the form.
+    bool perform(const Result<Edit> &edit);
+    // One edit per item, recorded as one undoable step (a single item keeps its
+    // own description).
+    template<class T, class EditOne>
+    bool performEach(const QString &description, const QList<T> &items, EditOne editOne)
+    {
+        if (items.size() == 1)
+            return perform(editOne(items.first()));
+        return perform(model().edit(description, [&](Writer &) -> Result<Id> {
+            for (const T &item : items)
+                if (Result<Edit> e = editOne(item); !e)
+                    return Error{e.error()};
+            return elementId();
+        }));
+    }
+    Model &model() const;
+    void showMessage(const QString &message);
+    void clearMessage();
+
+private:
+    Document *m_document = nullptr;
+    Id m_id = 0;
+    QLabel *m_message;
+    QVBoxLayout *m_body;
+};
+
+} // namespace sema::ui

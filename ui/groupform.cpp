@@ -1,0 +1,242 @@
+#include "groupform.h"
+
+#include "document.h"
+#include "grouppropsmodel.h"
+
+#include <QAction>
+#include <QFontDatabase>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSortFilterProxyModel>
+#include <QSpinBox>
+#include <QStyledItemDelegate>
+#include <QTableView>
+
+namespace sema::ui {
+
+namespace {
+
+// The validity is 0..100 (DESIGN §3); the default spin box would allow any int.
+class ValidityDelegate final : public QStyledItemDelegate
+{
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+    QWidget *
+    createEditor(QWidget *parent, const QStyleOptionViewItem &, const QModelIndex &) const override
+    {
+        auto *spin = new QSpinBox(parent);
+        spin->setRange(0, 100);
+        spin->setAccelerated(true);
+        spin->setFrame(false);
+        return spin;
+    }
+};
+
+} // namespace
+
+GroupForm::GroupForm(QWidget *parent)
+    : ElementForm(parent)
+    , m_name(new QLineEdit(this))
+    , m_desc(new QLineEdit(this))
+    , m_filter(new QLineEdit(this))
+    , m_table(new QTableView(this))
+    , m_props(new GroupPropsModel(this))
+    , m_sorted(new QSortFilterProxyModel(this))
+    , m_bulkValidity(new QSpinBox(this))
+    , m_bulkSet(new QPushButton(tr("Set for Selected"), this))
+    , m_remove(new QPushButton(tr("Remove from Group"), this))
+{
+    m_name->setObjectName(QStringLiteral("groupName"));
+    m_desc->setObjectName(QStringLiteral("groupDesc"));
+    m_desc->setMaxLength(255);
+    m_filter->setObjectName(QStringLiteral("groupFilter"));
+    m_filter->setPlaceholderText(tr("Filter by predicate or term"));
+    m_filter->setClearButtonEnabled(true);
+    m_table->setObjectName(QStringLiteral("groupPropsTable"));
+    m_bulkValidity->setObjectName(QStringLiteral("bulkValidity"));
+    m_bulkValidity->setRange(0, 100);
+    m_bulkValidity->setValue(100);
+    m_bulkValidity->setToolTip(tr("100: a fact; 0: false; in between: an assumption"));
+
+    auto *fields = new QFormLayout;
+    fields->addRow(tr("&Name:"), m_name);
+    fields->addRow(tr("&Description:"), m_desc);
+    body()->addLayout(fields);
+
+    auto *tools = new QHBoxLayout;
+    tools->addWidget(m_filter, 1);
+    auto *validityLabel = new QLabel(tr("&Validity:"), this);
+    validityLabel->setBuddy(m_bulkValidity);
+    tools->addWidget(validityLabel);
+    tools->addWidget(m_bulkValidity);
+    tools->addWidget(m_bulkSet);
+    tools->addWidget(m_remove);
+    body()->addLayout(tools);
+
+    m_sorted->setSourceModel(m_props);
+    m_sorted->setSortRole(GroupPropsModel::SortRole);
+    m_sorted->setSortCaseSensitivity(Qt::CaseInsensitive);
+    m_sorted->setSortLocaleAware(true);
+    m_sorted->setFilterKeyColumn(GroupPropsModel::FactColumn);
+    m_sorted->setFilterCaseSensitivity(Qt::CaseInsensitive);
+    QFont mono = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+    mono.setStyleHint(QFont::Monospace);
+    mono.setFixedPitch(true);
+    m_table->setModel(m_sorted);
+    m_table->setFont(mono);
+    m_table->setItemDelegateForColumn(GroupPropsModel::ValidityColumn,
+                                      new ValidityDelegate(m_table));
+    m_table->setSortingEnabled(true);
+    m_table->sortByColumn(-1, Qt::AscendingOrder);
+    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_table->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
+                             QAbstractItemView::AnyKeyPressed);
+    m_table->setWordWrap(false);
+    m_table->verticalHeader()->hide();
+    m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 8);
+    QHeaderView *header = m_table->horizontalHeader();
+    header->setSectionResizeMode(GroupPropsModel::FactColumn, QHeaderView::Stretch);
+    header->setSectionResizeMode(GroupPropsModel::ValidityColumn, QHeaderView::ResizeToContents);
+    header->setSectionResizeMode(GroupPropsModel::MeaningColumn, QHeaderView::ResizeToContents);
+    header->setFont(font());
+    body()->addWidget(m_table, 1);
+
+    auto *del = new QAction(m_table);
+    del->setShortcut(QKeySequence::Delete);
+    del->setShortcutContext(Qt::WidgetShortcut);
+    m_table->addAction(del);
+    connect(del, &QAction::triggered, this, &GroupForm::removeSelected);
+
+    connect(m_filter, &QLineEdit::textChanged, m_sorted,
+            &QSortFilterProxyModel::setFilterFixedString);
+    connect(m_name, &QLineEdit::editingFinished, this, &GroupForm::applyName);
+    connect(m_desc, &QLineEdit::editingFinished, this, &GroupForm::applyDesc);
+    connect(m_bulkSet, &QPushButton::clicked, this,
+            [this] { setSelectedValidity(m_bulkValidity->value()); });
+    connect(m_remove, &QPushButton::clicked, this, &GroupForm::removeSelected);
+    connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            &GroupForm::updateButtons);
+    connect(m_props, &GroupPropsModel::editRefused, this, &GroupForm::showMessage);
+}
+
+GroupForm::~GroupForm() = default;
+
+void GroupForm::refresh()
+{
+    Document *doc = document();
+    const std::optional<Group> g = doc ? doc->model().group(elementId()) : std::nullopt;
+    setEnabled(g.has_value());
+    if (!g) {
+        m_props->setGroup(nullptr, 0);
+        return;
+    }
+    m_name->setReadOnly(doc->isReadOnly());
+    m_desc->setReadOnly(doc->isReadOnly());
+    m_name->setText(g->name.isEmpty() ? QString::number(g->id) : g->name);
+    m_desc->setText(g->desc);
+    if (m_props->groupId() == g->id && m_props->rowCount() > 0)
+        m_props->reload();
+    else
+        m_props->setGroup(doc, g->id);
+    updateButtons();
+}
+
+void GroupForm::updateButtons()
+{
+    const bool editable = document() && !document()->isReadOnly();
+    const bool any = m_table->selectionModel()->hasSelection();
+    m_bulkSet->setEnabled(editable && any);
+    m_bulkValidity->setEnabled(editable);
+    m_remove->setEnabled(editable && any);
+}
+
+bool GroupForm::focusField(const check::Field &field)
+{
+    switch (field.part) {
+    case check::Part::Name:
+        startRename();
+        return true;
+    case check::Part::Desc:
+        m_desc->setFocus();
+        m_desc->selectAll();
+        return true;
+    case check::Part::Member:
+        for (int r = 0; r < m_props->rowCount(); ++r)
+            if (m_props->propId(r) == field.index) {
+                m_filter->clear();
+                const QModelIndex i =
+                    m_sorted->mapFromSource(m_props->index(r, GroupPropsModel::ValidityColumn));
+                m_table->setCurrentIndex(i);
+                m_table->scrollTo(i);
+                m_table->setFocus();
+                return true;
+            }
+        return false;
+    default:
+        return false;
+    }
+}
+
+void GroupForm::startRename()
+{
+    m_name->setFocus();
+    m_name->selectAll();
+}
+
+QList<Id> GroupForm::selectedProps() const
+{
+    QList<Id> props;
+    for (const QModelIndex &i : m_table->selectionModel()->selectedRows())
+        props << m_props->propId(m_sorted->mapToSource(i).row());
+    return props;
+}
+
+bool GroupForm::setSelectedValidity(int validity)
+{
+    Document *doc = document();
+    const QList<Id> props = selectedProps();
+    if (!doc || props.isEmpty())
+        return false;
+    const Id group = elementId();
+    return performEach(tr("Set validity of %n prop(s) in %1 to %2", nullptr, int(props.size()))
+                           .arg(model().groupLabel(group))
+                           .arg(validity),
+                       props, [&](Id p) { return model().setValidity(group, p, validity); });
+}
+
+bool GroupForm::removeSelected()
+{
+    Document *doc = document();
+    const QList<Id> props = selectedProps();
+    if (!doc || doc->isReadOnly() || props.isEmpty())
+        return false;
+    const Id group = elementId();
+    return performEach(
+        tr("Remove %n prop(s) from %1", nullptr, int(props.size())).arg(model().groupLabel(group)),
+        props, [&](Id p) { return model().removeFromGroup(group, p); });
+}
+
+void GroupForm::applyName()
+{
+    Document *doc = document();
+    const std::optional<Group> g = doc ? doc->model().group(elementId()) : std::nullopt;
+    if (!g || doc->isReadOnly() || m_name->text().trimmed() == g->name)
+        return;
+    perform(doc->model().updateGroup(g->id, m_name->text().trimmed(), g->desc));
+}
+
+void GroupForm::applyDesc()
+{
+    Document *doc = document();
+    const std::optional<Group> g = doc ? doc->model().group(elementId()) : std::nullopt;
+    if (!g || doc->isReadOnly() || m_desc->text() == g->desc)
+        return;
+    perform(doc->model().updateGroup(g->id, g->name, m_desc->text()));
+}
+
+} // namespace sema::ui

@@ -1,0 +1,60 @@
+#pragma once
+
+#include "elementform.h"
+
+class QLineEdit;
+class QPushButton;
+class QSortFilterProxyModel;
+class QSpinBox;
+class QTableView;
+
+namespace sema::ui {
+
+class GroupPropsModel;
+
+// A group of props: its name and description, and its props in a table with
+// their validity, edited in place; a filter by predicate or term; a bulk set
+// of the validity of the selected props (one undoable step); Del removes the
+// selected props from the group.
+class GroupForm final : public ElementForm
+{
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(GroupForm)
+
+public:
+    explicit GroupForm(QWidget *parent = nullptr);
+    ~GroupForm() override;
+
+    void refresh() override;
+    bool focusField(const check::Field &field) override;
+    void startRename() override;
+
+    QLineEdit *nameEdit() const { return m_name; }
+    QTableView *propsTable() const { return m_table; }
+    GroupPropsModel *propsModel() const { return m_props; }
+    QSortFilterProxyModel *propsProxy() const { return m_sorted; }
+    QLineEdit *filterEdit() const { return m_filter; }
+    QSpinBox *bulkValidity() const { return m_bulkValidity; }
+
+    // Sets the validity of the selected props (one step); false when refused.
+    bool setSelectedValidity(int validity);
+    bool removeSelected();
+
+private:
+    QList<Id> selectedProps() const;
+    void applyName();
+    void applyDesc();
+    void updateButtons();
+
+    QLineEdit *m_name;
+    QLineEdit *m_desc;
+    QLineEdit *m_filter;
+    QTableView *m_table;
+    GroupPropsModel *m_props;
+    QSortFilterProxyModel *m_sorted;
+    QSpinBox *m_bulkValidity;
+    QPushButton *m_bulkSet;
+    QPushButton *m_remove;
+};
+
+} // namespace sema::ui

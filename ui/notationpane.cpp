@@ -1,0 +1,290 @@
+#include "notationpane.h"
+
+#include "document.h"
+#include "notation/apply.h"
+#include "notation/printer.h"
+#include "notationhighlighter.h"
+
+#include <QAction>
+#include <QFontDatabase>
+#include <QHBoxLayout>
+#include <QHelpEvent>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollBar>
+#include <QTimer>
+#include <QToolTip>
+#include <QVBoxLayout>
+
+#include <optional>
+
+namespace sema::ui {
+
+namespace {
+
+constexpr int CheckPauseMs = 300;
+
+std::optional<notation::ElementType> elementType(ElementKind kind)
+{
+    switch (kind) {
+    case ElementKind::Term:
+        return notation::ElementType::Term;
+    case ElementKind::Predicate:
+        return notation::ElementType::Predicate;
+    case ElementKind::Group:
+        return notation::ElementType::Group;
+    case ElementKind::Rule:
+        return notation::ElementType::Rule;
+    case ElementKind::Script:
+        return notation::ElementType::Script;
+    case ElementKind::Task:
+        return notation::ElementType::Task;
+    case ElementKind::None:
+        break;
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------- NotationEdit
+
+NotationEdit::NotationEdit(QWidget *parent)
+    : QPlainTextEdit(parent)
+    , m_highlighter(new NotationHighlighter(document()))
+{
+    QFont mono = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+    mono.setStyleHint(QFont::Monospace);
+    mono.setFixedPitch(true);
+    setFont(mono);
+    setLineWrapMode(QPlainTextEdit::NoWrap);
+    setTabChangesFocus(false);
+    document()->setDocumentMargin(8);
+}
+
+NotationEdit::~NotationEdit() = default;
+
+void NotationEdit::setError(int line, int column, const QString &message)
+{
+    m_errorLine = line;
+    m_errorMessage = message;
+    m_highlighter->setError(line, column, message);
+}
+
+bool NotationEdit::event(QEvent *event)
+{
+    if (event->type() == QEvent::ToolTip) {
+        auto *help = static_cast<QHelpEvent *>(event);
+        const QTextCursor c = cursorForPosition(viewport()->mapFromParent(help->pos()));
+        if (m_errorLine > 0 && c.blockNumber() + 1 == m_errorLine)
+            QToolTip::showText(help->globalPos(), m_errorMessage, this);
+        else
+            QToolTip::hideText();
+        return true;
+    }
+    return QPlainTextEdit::event(event);
+}
+
+// ---------------------------------------------------------------- NotationPane
+
+NotationPane::NotationPane(QWidget *parent)
+    : QWidget(parent)
+    , m_edit(new NotationEdit(this))
+    , m_status(new QLabel(this))
+    , m_apply(new QPushButton(tr("&Apply"), this))
+    , m_revert(new QPushButton(tr("Re&vert"), this))
+    , m_checkTimer(new QTimer(this))
+{
+    m_edit->setObjectName(QStringLiteral("notationText"));
+    m_status->setObjectName(QStringLiteral("notationStatus"));
+    m_status->setWordWrap(true);
+    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_apply->setToolTip(tr("Apply the text to the model as one undoable edit (Ctrl+Enter)"));
+    m_revert->setToolTip(tr("Show the element as it is in the model again"));
+
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_edit, 1);
+    auto *row = new QHBoxLayout;
+    row->addWidget(m_status, 1);
+    row->addWidget(m_revert);
+    row->addWidget(m_apply);
+    layout->addLayout(row);
+
+    // Ctrl+Enter (and Ctrl+Return on the main keyboard) while the text has the focus.
+    auto *applyAction = new QAction(tr("Apply Text"), m_edit);
+    applyAction->setShortcuts(
+        {QKeySequence(Qt::CTRL | Qt::Key_Return), QKeySequence(Qt::CTRL | Qt::Key_Enter)});
+    applyAction->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    addAction(applyAction);
+    connect(applyAction, &QAction::triggered, this, &NotationPane::apply);
+    connect(m_apply, &QPushButton::clicked, this, &NotationPane::apply);
+    connect(m_revert, &QPushButton::clicked, this, &NotationPane::revert);
+
+    m_checkTimer->setSingleShot(true);
+    m_checkTimer->setInterval(CheckPauseMs);
+    connect(m_checkTimer, &QTimer::timeout, this, &NotationPane::checkNow);
+    connect(m_edit, &QPlainTextEdit::textChanged, this, [this] {
+        updateButtons();
+        m_checkTimer->start();
+    });
+    updateButtons();
+}
+
+NotationPane::~NotationPane() = default;
+
+void NotationPane::setDocument(Document *document)
+{
+    m_document = document;
+    showElement({});
+}
+
+QString NotationPane::definition() const
+{
+    if (!m_document || m_element.isNull())
+        return {};
+    const Model &m = m_document->model();
+    const notation::Printer &p = m_document->printer();
+    switch (m_element.kind) {
+    case ElementKind::Term:
+        return p.term(m_element.id);
+    case ElementKind::Predicate:
+        return p.predicate(m_element.id);
+    case ElementKind::Group:
+        return p.group(m_element.id);
+    case ElementKind::Rule:
+        if (std::optional<Rule> r = m.rule(m_element.id))
+            return p.rule(*r);
+        break;
+    case ElementKind::Script:
+        if (std::optional<Script> s = m.script(m_element.id))
+            return p.script(*s);
+        break;
+    case ElementKind::Task:
+        if (std::optional<Task> t = m.task(m_element.id))
+            return p.task(*t);
+        break;
+    case ElementKind::None:
+        break;
+    }
+    return {};
+}
+
+void NotationPane::showElement(const ElementRef &element)
+{
+    m_element = element;
+    m_stale = false;
+    m_shown = definition();
+    m_edit->setPlainText(m_shown);
+    m_edit->setReadOnly(!m_document || m_document->isReadOnly() || element.isNull());
+    m_edit->setError(0, 0, {});
+    m_checkTimer->stop();
+    setStatus({}, false);
+    updateButtons();
+}
+
+void NotationPane::refresh()
+{
+    if (m_element.isNull())
+        return;
+    if (!isModified()) {
+        const int position = m_edit->textCursor().position();
+        const int scroll = m_edit->verticalScrollBar()->value();
+        showElement(m_element);
+        QTextCursor c = m_edit->textCursor();
+        c.setPosition(std::min(position, int(m_edit->document()->characterCount() - 1)));
+        m_edit->setTextCursor(c);
+        m_edit->verticalScrollBar()->setValue(scroll);
+        return;
+    }
+    if (definition() != m_shown) {
+        m_stale = true;
+        setStatus(tr("The element was changed elsewhere; your text is kept. Revert to see the "
+                     "model's version."),
+                  false);
+    }
+    checkNow();
+}
+
+bool NotationPane::isModified() const
+{
+    return m_edit->toPlainText() != m_shown;
+}
+
+QString NotationPane::statusText() const
+{
+    return m_status->text();
+}
+
+void NotationPane::setStatus(const QString &text, bool error)
+{
+    m_status->setText(text);
+    m_status->setStyleSheet(error ? QStringLiteral("QLabel { color: #c62828; }") : QString());
+}
+
+void NotationPane::updateButtons()
+{
+    const bool editable = m_document && !m_document->isReadOnly() && !m_element.isNull();
+    m_apply->setEnabled(editable && isModified());
+    m_revert->setEnabled(editable && (isModified() || m_stale));
+}
+
+void NotationPane::checkNow()
+{
+    m_checkTimer->stop();
+    const std::optional<notation::ElementType> type = elementType(m_element.kind);
+    if (!m_document || !type || !isModified()) {
+        m_edit->setError(0, 0, {});
+        if (!m_stale)
+            setStatus({}, false);
+        return;
+    }
+    const Status s =
+        notation::checkDefinition(m_document->model(), *type, m_element.id, m_edit->toPlainText());
+    if (s) {
+        m_edit->setError(0, 0, {});
+        setStatus(m_stale ? statusText() : tr("Ctrl+Enter applies the text."), false);
+        return;
+    }
+    const std::optional<notation::TextPosition> at = notation::errorPosition(s.error());
+    if (at)
+        m_edit->setError(at->line, at->column, at->message);
+    else
+        m_edit->setError(0, 0, {});
+    setStatus(s.error(), true);
+}
+
+bool NotationPane::apply()
+{
+    const std::optional<notation::ElementType> type = elementType(m_element.kind);
+    if (!m_document || !type || m_document->isReadOnly() || !isModified())
+        return false;
+    const Result<Edit> edit =
+        notation::applyDefinition(m_document->model(), *type, m_element.id, m_edit->toPlainText());
+    if (!edit) {
+        const std::optional<notation::TextPosition> at = notation::errorPosition(edit.error());
+        if (at)
+            m_edit->setError(at->line, at->column, at->message);
+        setStatus(edit.error(), true);
+        return false;
+    }
+    const ElementRef applied{m_element.kind, edit->id ? edit->id : m_element.id};
+    // Shown as printed now (the printer's layout), so the pane is not "modified".
+    m_element = applied;
+    m_shown = m_edit->toPlainText(); // refresh() from the change notice reprints it
+    if (Status s = m_document->perform(edit); !s) {
+        setStatus(s.error(), true);
+        return false;
+    }
+    showElement(applied);
+    setStatus(tr("Applied: %1").arg(edit->description), false);
+    Q_EMIT elementApplied(applied);
+    return true;
+}
+
+void NotationPane::revert()
+{
+    showElement(m_element);
+}
+
+} // namespace sema::ui

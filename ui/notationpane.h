@@ -1,0 +1,88 @@
+#pragma once
+
+#include "elementref.h"
+
+#include <QPlainTextEdit>
+
+class QLabel;
+class QPushButton;
+class QTimer;
+
+namespace sema::ui {
+
+class Document;
+class NotationHighlighter;
+
+// The notation editor: shows the tooltip of the error under the mouse.
+class NotationEdit final : public QPlainTextEdit
+{
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(NotationEdit)
+
+public:
+    explicit NotationEdit(QWidget *parent = nullptr);
+    ~NotationEdit() override;
+    void setError(int line, int column, const QString &message);
+    NotationHighlighter *highlighter() const { return m_highlighter; }
+    const QString &errorMessage() const { return m_errorMessage; }
+
+protected:
+    bool event(QEvent *event) override;
+
+private:
+    NotationHighlighter *m_highlighter;
+    int m_errorLine = 0;
+    QString m_errorMessage;
+};
+
+// One element in the paper's notation, editable: highlighted as you type,
+// checked against the model a moment after you stop (the error underlined,
+// its message in the tooltip and under the text), and applied with
+// Ctrl+Enter as one undoable edit. An edit made elsewhere while the text has
+// unapplied changes does not overwrite them: the pane says so and offers Revert.
+class NotationPane final : public QWidget
+{
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(NotationPane)
+
+public:
+    explicit NotationPane(QWidget *parent = nullptr);
+    ~NotationPane() override;
+
+    void setDocument(Document *document);
+    // Shows the element's definition; a null element empties the pane.
+    void showElement(const ElementRef &element);
+    // After the model changed: the new definition, unless the user's text has
+    // unapplied changes.
+    void refresh();
+    // Applies the text; false (and the message shown) when the model refused it.
+    bool apply();
+    void revert();
+    bool isModified() const;
+    // Checks the text now, without waiting for the typing pause.
+    void checkNow();
+
+    NotationEdit *editor() const { return m_edit; }
+    QString statusText() const;
+
+Q_SIGNALS:
+    // Applying created or renamed an element: the editor should show it.
+    void elementApplied(const sema::ui::ElementRef &element);
+
+private:
+    QString definition() const;
+    void setStatus(const QString &text, bool error);
+    void updateButtons();
+
+    Document *m_document = nullptr;
+    ElementRef m_element;
+    QString m_shown; // the definition as printed when shown: what "modified" compares to
+    bool m_stale = false;
+    NotationEdit *m_edit;
+    QLabel *m_status;
+    QPushButton *m_apply;
+    QPushButton *m_revert;
+    QTimer *m_checkTimer;
+};
+
+} // namespace sema::ui
