@@ -83,7 +83,8 @@ QString acceptMessageBox(const std::function<void()> &what)
     });
     closer.start(20);
     what();
-    QTest::qWaitFor([&] { return !shown.isEmpty(); }, 2000);
+    if (!QTest::qWaitFor([&] { return !shown.isEmpty(); }, 2000))
+        qWarning("no message box was shown");
     return shown;
 }
 
