@@ -142,7 +142,32 @@ void ElementEditor::showElement(const ElementRef &element)
         m_forms->setCurrentWidget(form);
     }
     m_notation->showElement(element);
+    // Rules, scripts and tasks are edited in their text for now: it gets the room.
+    layoutFor(element.kind, currentForm() || element.kind == ElementKind::Predicate);
     refresh();
+}
+
+void ElementEditor::showNew(ElementKind kind, int ruleType)
+{
+    m_element = {};
+    m_notation->showNew(kind, ruleType);
+    m_icon->setPixmap(kind == ElementKind::Rule ? Icons::rule(ruleType).pixmap(32, 32) : QPixmap());
+    m_title->setText(kind == ElementKind::Predicate ? tr("New predicate")
+                     : kind == ElementKind::Rule    ? tr("New rule")
+                     : kind == ElementKind::Script  ? tr("New script")
+                                                    : tr("New task"));
+    m_subtitle->setText(tr("Write it in the paper's notation; Ctrl+Enter creates it."));
+    m_formScroll->hide();
+}
+
+void ElementEditor::layoutFor(ElementKind kind, bool hasForm)
+{
+    m_formScroll->setVisible(hasForm);
+    if (!hasForm)
+        return;
+    const int total = std::max(200, m_splitter->height());
+    const int text = kind == ElementKind::Term ? total / 4 : total / 3;
+    m_splitter->setSizes({total - text, text});
 }
 
 void ElementEditor::refresh()
@@ -165,9 +190,6 @@ void ElementEditor::refresh()
         m_info->setPlainText(text.text(m_element));
         m_forms->setCurrentWidget(m_info);
     }
-    // Rules, scripts and tasks are edited in their text for now: it gets the room.
-    const bool rulesAndPlans = !form && m_element.kind != ElementKind::Predicate;
-    m_formScroll->setVisible(!rulesAndPlans);
     m_notation->refresh();
 }
 

@@ -34,6 +34,8 @@ public:
 
     void setDocument(Document *document);
     void showElement(const ElementRef &element);
+    // A new predicate, rule, script or task, written in the text pane from a template.
+    void showNew(ElementKind kind, int ruleType = int(RuleType::Action));
     // Reads the element again (after an edit, an undo, a change of language).
     void refresh();
     const ElementRef &element() const { return m_element; }
@@ -53,6 +55,8 @@ Q_SIGNALS:
 
 private:
     ElementForm *currentForm() const;
+    // The room the form and the text get: a term's text is a line, a rule's is all of it.
+    void layoutFor(ElementKind kind, bool hasForm);
 
     Document *m_document = nullptr;
     ElementRef m_element;

@@ -5,6 +5,7 @@
 #include "elementeditor.h"
 #include "icons.h"
 #include "navigator.h"
+#include "navigatorpage.h"
 #include "problemsdock.h"
 #include "settingsdialog.h"
 #include "store/changeset.h"
@@ -221,6 +222,31 @@ void MainWindow::createEditActions()
     connect(m_newGroupAction, &QAction::triggered, this,
             [this] { createElement(ElementKind::Group); });
 
+    struct NewInText
+    {
+        QString text;
+        ElementKind kind;
+        int ruleType;
+        const char *name;
+    };
+    const NewInText newInText[] = {
+        {tr("New &Predicate"), ElementKind::Predicate, 0, "newPredicateAction"},
+        {tr("New &Logic Rule"), ElementKind::Rule, int(RuleType::Logic), "newLogicRuleAction"},
+        {tr("New &Action Rule"), ElementKind::Rule, int(RuleType::Action), "newActionRuleAction"},
+        {tr("New &Event Rule"), ElementKind::Rule, int(RuleType::Event), "newEventRuleAction"},
+        {tr("New &Script"), ElementKind::Script, 0, "newScriptAction"},
+        {tr("New Tas&k"), ElementKind::Task, 0, "newTaskAction"},
+    };
+    for (const NewInText &n : newInText) {
+        auto *a = new QAction(n.text, this);
+        a->setObjectName(QLatin1String(n.name));
+        a->setStatusTip(tr("Write the new element in the paper's notation; Ctrl+Enter creates it"));
+        connect(a, &QAction::triggered, this,
+                [this, kind = n.kind, type = n.ruleType] { writeNewElement(kind, type); });
+        m_newInTextActions << a;
+    }
+    m_newInTextActions[2]->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
+
     const std::pair<QAction *, const char *> named[] = {
         {m_renameAction, "renameAction"},     {m_deleteAction, "deleteAction"},
         {m_findAction, "findAction"},         {m_backAction, "backAction"},
@@ -283,8 +309,11 @@ void MainWindow::createMenus()
     edit->addAction(m_undoAction);
     edit->addAction(m_redoAction);
     edit->addSeparator();
-    edit->addAction(m_newTermAction);
-    edit->addAction(m_newGroupAction);
+    QMenu *newMenu = edit->addMenu(tr("&New"));
+    newMenu->addAction(m_newTermAction);
+    newMenu->addAction(m_newGroupAction);
+    newMenu->addSeparator();
+    newMenu->addActions(m_newInTextActions);
     edit->addAction(m_renameAction);
     edit->addAction(m_deleteAction);
     edit->addSeparator();
@@ -519,6 +548,9 @@ void MainWindow::openElement(const ElementRef &element)
 {
     if (!m_document || element.isNull())
         return;
+    // A new element is in the lists only once they have been read again.
+    if (m_refreshPending)
+        refreshViews();
     // The navigator's selection shows it; when no row can (a deleted element), show it anyway.
     if (!m_navigator->selectElement(element) || !(currentElement() == element))
         showElement(element);
@@ -697,6 +729,15 @@ void MainWindow::createElement(ElementKind kind)
     refreshViews();
     openElement({kind, edit->id});
     m_editor->startRename();
+}
+
+void MainWindow::writeNewElement(ElementKind kind, int ruleType)
+{
+    if (!m_document || m_document->isReadOnly())
+        return;
+    m_navigator->page(Navigator::pageOf(kind))->clearSelection();
+    m_central->setCurrentWidget(m_editor);
+    m_editor->showNew(kind, ruleType);
 }
 
 void MainWindow::setEnglishNotation(bool english)

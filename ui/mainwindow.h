@@ -124,6 +124,8 @@ private:
     void refreshViews();
     void onSuperclassDropped(Id child, Id oldParent, Id parent, bool move);
     void createElement(ElementKind kind);
+    // A predicate, rule, script or task: its template in the text pane.
+    void writeNewElement(ElementKind kind, int ruleType = 0);
     void setEnglishNotation(bool english);
     static QString droppedModelFile(const QMimeData *mime);
 
@@ -164,6 +166,7 @@ private:
     QAction *m_forwardAction = nullptr;
     QAction *m_newTermAction = nullptr;
     QAction *m_newGroupAction = nullptr;
+    QList<QAction *> m_newInTextActions;
     QAction *m_recheckAction = nullptr;
     QAction *m_settingsAction = nullptr;
     QAction *m_englishNotationAction = nullptr;

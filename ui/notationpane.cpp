@@ -16,6 +16,7 @@
 #include <QToolTip>
 #include <QVBoxLayout>
 
+#include <functional>
 #include <optional>
 
 namespace sema::ui {
@@ -147,7 +148,7 @@ QString NotationPane::definition() const
     const notation::Printer &p = m_document->printer();
     switch (m_element.kind) {
     case ElementKind::Term:
-        return p.term(m_element.id);
+        return p.term(m_element.id) + groupHeldNote();
     case ElementKind::Predicate:
         return p.predicate(m_element.id);
     case ElementKind::Group:
@@ -170,6 +171,96 @@ QString NotationPane::definition() const
     return {};
 }
 
+QString NotationPane::groupHeldNote() const
+{
+    // A term's entry lists the superclasses no group holds (as a dump prints it); the
+    // others are facts of their groups, edited there or in the form. A comment says so.
+    const Model &m = m_document->model();
+    QStringList held;
+    for (Id parent : m_document->superclasses(m_element.id))
+        for (Id predicate : m.classificationPredicates()) {
+            const std::optional<Id> prop = m.findProp(predicate, {m_element.id, parent});
+            if (!prop)
+                continue;
+            QStringList groups;
+            for (const Membership &g : m_document->membershipsOfProp(*prop))
+                groups << m_document->names().group(g.groupId);
+            if (!groups.isEmpty())
+                held << tr("%1 (in %2)")
+                            .arg(m_document->termName(parent), groups.join(QStringLiteral(", ")));
+        }
+    if (held.isEmpty())
+        return {};
+    return QStringLiteral("  # ") +
+           tr("also a subclass of %1: edit those in the group or the form")
+               .arg(held.join(QStringLiteral(", "))) +
+           QLatin1Char('\n');
+}
+
+QString NotationPane::templateText(ElementKind kind) const
+{
+    const Model &m = m_document->model();
+    const notation::Printer &p = m_document->printer();
+    const notation::Language lang = m_document->notationLanguage();
+    // A free name: Base, Base-2, Base-3, …
+    auto freeName = [](const QString &base, const std::function<bool(const QString &)> &taken) {
+        QString name = base;
+        for (int n = 2; taken(name); ++n)
+            name = QStringLiteral("%1-%2").arg(base).arg(n);
+        return name;
+    };
+    switch (kind) {
+    case ElementKind::Predicate: {
+        const QString name = freeName(QStringLiteral("НОВЫЙ-ПРЕДИКАТ"), [&](const QString &n) {
+            return m.predicateId(n + QLatin1Char('_')).has_value();
+        });
+        return notation::spelling(notation::Keyword::Predicates, lang) + QStringLiteral(":\n  ") +
+               m_document->names().predicateType(int(PredicateType::Property)) + QLatin1Char(' ') +
+               name + QStringLiteral("_(") + m_document->termName(RootTermId) +
+               QStringLiteral(")\n");
+    }
+    case ElementKind::Rule: {
+        Rule r;
+        r.typeId = m_newRuleType;
+        r.name = freeName(r.typeId == int(RuleType::Logic) ? QStringLiteral("Новое-правило")
+                          : r.typeId == int(RuleType::Event) ? QStringLiteral("Новое-событие")
+                                                             : QStringLiteral("Новое-действие"),
+                          [&](const QString &n) { return m.ruleId(n).has_value(); });
+        r.params << RuleParam{RootTermId, QStringLiteral("?x")};
+        return p.rule(r);
+    }
+    case ElementKind::Script: {
+        Script sc;
+        sc.name = freeName(QStringLiteral("Новый-план"),
+                           [&](const QString &n) { return m.scriptId(n).has_value(); });
+        return p.script(sc);
+    }
+    case ElementKind::Task: {
+        Task t;
+        t.name = freeName(QStringLiteral("Новая-задача"),
+                          [&](const QString &n) { return m.taskId(n).has_value(); });
+        return p.task(t);
+    }
+    default:
+        return {};
+    }
+}
+
+void NotationPane::showNew(ElementKind kind, int ruleType)
+{
+    showElement({});
+    m_newRuleType = ruleType;
+    if (!m_document || m_document->isReadOnly())
+        return;
+    m_element = {kind, 0};
+    m_shown.clear(); // a template is new text: Ctrl+Enter creates the element
+    m_edit->setReadOnly(false);
+    m_edit->setPlainText(templateText(kind));
+    setStatus(tr("A new element: edit the text, then Ctrl+Enter creates it."), false);
+    m_edit->setFocus();
+    updateButtons();
+}
+
 void NotationPane::showElement(const ElementRef &element)
 {
     m_element = element;
@@ -185,7 +276,7 @@ void NotationPane::showElement(const ElementRef &element)
 
 void NotationPane::refresh()
 {
-    if (m_element.isNull())
+    if (m_element.isNull() || isNew())
         return;
     if (!isModified()) {
         const int position = m_edit->textCursor().position();
@@ -284,7 +375,10 @@ bool NotationPane::apply()
 
 void NotationPane::revert()
 {
-    showElement(m_element);
+    if (isNew())
+        showNew(m_element.kind, m_newRuleType);
+    else
+        showElement(m_element);
 }
 
 } // namespace sema::ui

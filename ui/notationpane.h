@@ -52,6 +52,9 @@ public:
     void setDocument(Document *document);
     // Shows the element's definition; a null element empties the pane.
     void showElement(const ElementRef &element);
+    // A new element of the kind, from a template: applying the text creates it.
+    void showNew(ElementKind kind, int ruleType = int(RuleType::Action));
+    bool isNew() const { return !m_element.isNull() && m_element.id == 0; }
     // After the model changed: the new definition, unless the user's text has
     // unapplied changes.
     void refresh();
@@ -71,6 +74,9 @@ Q_SIGNALS:
 
 private:
     QString definition() const;
+    QString templateText(ElementKind kind) const;
+    // For a term: the superclass edges its groups hold, which its entry does not list.
+    QString groupHeldNote() const;
     void setStatus(const QString &text, bool error);
     void updateButtons();
 
@@ -78,6 +84,7 @@ private:
     ElementRef m_element;
     QString m_shown; // the definition as printed when shown: what "modified" compares to
     bool m_stale = false;
+    int m_newRuleType = int(RuleType::Action);
     NotationEdit *m_edit;
     QLabel *m_status;
     QPushButton *m_apply;

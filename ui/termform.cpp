@@ -11,8 +11,8 @@
 #include <QHBoxLayout>
 #include <QLineEdit>
 #include <QListWidget>
-#include <QPushButton>
 #include <QSet>
+#include <QToolButton>
 
 #include <algorithm>
 
@@ -37,10 +37,10 @@ TermForm::TermForm(QWidget *parent)
     , m_subs(new QListWidget(this))
     , m_superPicker(new TermPicker(this))
     , m_subPicker(new TermPicker(this))
-    , m_addSuper(new QPushButton(tr("Add"), this))
-    , m_removeSuper(new QPushButton(tr("Remove"), this))
-    , m_addSub(new QPushButton(tr("Add"), this))
-    , m_removeSub(new QPushButton(tr("Remove"), this))
+    , m_addSuper(new QToolButton(this))
+    , m_removeSuper(new QToolButton(this))
+    , m_addSub(new QToolButton(this))
+    , m_removeSub(new QToolButton(this))
     , m_volume(new QListWidget(this))
 {
     m_name->setObjectName(QStringLiteral("termName"));
@@ -52,8 +52,21 @@ TermForm::TermForm(QWidget *parent)
     m_superPicker->setObjectName(QStringLiteral("superclassPicker"));
     m_subPicker->setObjectName(QStringLiteral("subclassPicker"));
     m_volume->setObjectName(QStringLiteral("termVolume"));
-    m_superPicker->setPlaceholderText(tr("Add a superclass: type its name"));
-    m_subPicker->setPlaceholderText(tr("Add a subclass: type its name"));
+    m_superPicker->setPlaceholderText(tr("Add a superclass…"));
+    m_subPicker->setPlaceholderText(tr("Add a subclass…"));
+    // Compact + and − buttons: the two lists share the form's width.
+    for (QToolButton *b : {m_addSuper, m_addSub}) {
+        b->setText(QStringLiteral("+"));
+        b->setToolTip(tr("Add the term typed on the left (Enter)"));
+    }
+    for (QToolButton *b : {m_removeSuper, m_removeSub}) {
+        b->setText(QStringLiteral("−"));
+        b->setToolTip(tr("Remove the selected terms (Del)"));
+    }
+    m_addSuper->setObjectName(QStringLiteral("addSuperclass"));
+    m_removeSuper->setObjectName(QStringLiteral("removeSuperclass"));
+    m_addSub->setObjectName(QStringLiteral("addSubclass"));
+    m_removeSub->setObjectName(QStringLiteral("removeSubclass"));
 
     auto *fields = new QFormLayout;
     fields->addRow(tr("&Name:"), m_name);
@@ -81,20 +94,20 @@ TermForm::TermForm(QWidget *parent)
     connect(m_desc, &QLineEdit::editingFinished, this, &TermForm::applyDesc);
     connect(m_superPicker, &TermPicker::termChosen, this, &TermForm::addSuperclass);
     connect(m_subPicker, &TermPicker::termChosen, this, &TermForm::addSubclass);
-    connect(m_addSuper, &QPushButton::clicked, this, [this] {
+    connect(m_addSuper, &QToolButton::clicked, this, [this] {
         if (std::optional<Id> t = m_superPicker->term())
             addSuperclass(*t);
         else
             showMessage(m_superPicker->problem());
     });
-    connect(m_addSub, &QPushButton::clicked, this, [this] {
+    connect(m_addSub, &QToolButton::clicked, this, [this] {
         if (std::optional<Id> t = m_subPicker->term())
             addSubclass(*t);
         else
             showMessage(m_subPicker->problem());
     });
-    connect(m_removeSuper, &QPushButton::clicked, this, &TermForm::removeSelectedSuperclasses);
-    connect(m_removeSub, &QPushButton::clicked, this, &TermForm::removeSelectedSubclasses);
+    connect(m_removeSuper, &QToolButton::clicked, this, &TermForm::removeSelectedSuperclasses);
+    connect(m_removeSub, &QToolButton::clicked, this, &TermForm::removeSelectedSubclasses);
     for (QListWidget *list : {m_supers, m_subs})
         connect(list, &QListWidget::itemActivated, this, [this](QListWidgetItem *item) {
             Q_EMIT openElement({ElementKind::Term, item->data(Qt::UserRole).toLongLong()});
@@ -104,7 +117,7 @@ TermForm::TermForm(QWidget *parent)
 TermForm::~TermForm() = default;
 
 QWidget *
-TermForm::termListBox(QListWidget *list, TermPicker *picker, QPushButton *add, QPushButton *remove)
+TermForm::termListBox(QListWidget *list, TermPicker *picker, QToolButton *add, QToolButton *remove)
 {
     auto *box = new QWidget(this);
     auto *layout = new QVBoxLayout(box);
@@ -121,7 +134,7 @@ TermForm::termListBox(QListWidget *list, TermPicker *picker, QPushButton *add, Q
     del->setShortcut(QKeySequence::Delete);
     del->setShortcutContext(Qt::WidgetShortcut);
     list->addAction(del);
-    connect(del, &QAction::triggered, remove, &QPushButton::click);
+    connect(del, &QAction::triggered, remove, &QToolButton::click);
     connect(list, &QListWidget::itemSelectionChanged, remove,
             [list, remove] { remove->setEnabled(!list->selectedItems().isEmpty()); });
     return box;

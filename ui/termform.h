@@ -5,7 +5,7 @@
 class QLineEdit;
 class QListWidget;
 class QListWidgetItem;
-class QPushButton;
+class QToolButton;
 
 namespace sema::ui {
 
@@ -47,7 +47,7 @@ private:
     void removeLinks(QListWidget *list, bool superclasses);
     void fillTerms(QListWidget *list, const QList<Id> &terms) const;
     QWidget *
-    termListBox(QListWidget *list, TermPicker *picker, QPushButton *add, QPushButton *remove);
+    termListBox(QListWidget *list, TermPicker *picker, QToolButton *add, QToolButton *remove);
 
     QLineEdit *m_name;
     QLineEdit *m_desc;
@@ -55,7 +55,7 @@ private:
     QListWidget *m_subs;
     TermPicker *m_superPicker;
     TermPicker *m_subPicker;
-    QPushButton *m_addSuper, *m_removeSuper, *m_addSub, *m_removeSub;
+    QToolButton *m_addSuper, *m_removeSuper, *m_addSub, *m_removeSub;
     QListWidget *m_volume;
 };
 

@@ -17,6 +17,7 @@
 #include "notationpane.h"
 #include "problemsdock.h"
 #include "problemsmodel.h"
+#include "settingsdialog.h"
 #include "store/database.h"
 #include "termform.h"
 #include "termpicker.h"
@@ -25,6 +26,7 @@
 #include <QAbstractItemModelTester>
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QKeyEvent>
 #include <QLineEdit>
 #include <QListWidget>
@@ -34,6 +36,7 @@
 #include <QSettings>
 #include <QSortFilterProxyModel>
 #include <QSpinBox>
+#include <QSqlQuery>
 #include <QStandardPaths>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -104,10 +107,12 @@ private Q_SLOTS:
     void problemsFollowEdits();
     void ruleEditedInTextPane();
     void textPaneUnderlinesErrors();
+    void newRuleWrittenInText();
     void groupValiditiesEdited();
     void deleteAndUndo();
     void renameWithF2FollowsEverywhere();
     void backAndForward();
+    void settingsNameTheEditor();
     void modelsPassTester();
     void screenshots();
 
@@ -441,6 +446,36 @@ void TestEditor::textPaneUnderlinesErrors()
     QCOMPARE(edit->highlighter()->errorLine(), 0);
 }
 
+void TestEditor::newRuleWrittenInText()
+{
+    action("newEventRuleAction")->trigger();
+    NotationPane *pane = m_window->editor()->notationPane();
+    NotationEdit *edit = pane->editor();
+    QVERIFY(pane->isNew());
+    QTRY_VERIFY(edit->hasFocus());
+    QString text = edit->toPlainText();
+    QVERIFY2(text.startsWith(L("Событие: Новое-событие")), qPrintable(text));
+    // The user writes the event: a door that is open may close.
+    text = L("Событие: Дверь-захлопнулась\n(Параметры: Дверь ?d)\n"
+             "(Предусловие: _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь ?d, Открыта))\n"
+             "(Эффект+: _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь ?d, Закрыта))\n"
+             "(Эффект-: _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь ?d, Открыта))\n(Вероятность: 10)\n");
+    edit->setPlainText(text);
+    pane->checkNow();
+    QCOMPARE(edit->highlighter()->errorLine(), 0);
+    QTest::keyClick(edit, Qt::Key_Return, Qt::ControlModifier);
+    const std::optional<Id> created = model().ruleId(L("Дверь-захлопнулась"));
+    QVERIFY(created);
+    QCOMPARE(model().rule(*created)->probability, std::optional<int>(10));
+    QCOMPARE(undo()->text(undo()->count() - 1), L("Create rule Дверь-захлопнулась"));
+    // It is shown as any rule is, and listed in the navigator.
+    QTRY_COMPARE(m_window->editor()->element(), (ElementRef{ElementKind::Rule, *created}));
+    QVERIFY(!pane->isNew());
+    QCOMPARE(m_window->navigator()->currentElement(), (ElementRef{ElementKind::Rule, *created}));
+    action("undoAction")->trigger();
+    QTRY_VERIFY(!model().ruleId(L("Дверь-захлопнулась")));
+}
+
 void TestEditor::groupValiditiesEdited()
 {
     const Id group = *model().groupId(L("Стационарная-модель"));
@@ -551,6 +586,34 @@ void TestEditor::backAndForward()
     QTest::keyClick(m_window.get(), Qt::Key_Right, Qt::AltModifier);
     QCOMPARE(m_window->editor()->element(), (ElementRef{ElementKind::Rule, rule}));
     QCOMPARE(m_window->navigator()->currentElement(), (ElementRef{ElementKind::Rule, rule}));
+}
+
+void TestEditor::settingsNameTheEditor()
+{
+    auto recUser = [&](Id term) {
+        QSqlQuery q(m_window->document()->database().sql());
+        q.prepare(QStringLiteral("SELECT RecUser FROM Terms WHERE ID = ?"));
+        q.addBindValue(term);
+        return q.exec() && q.next() ? q.value(0).toString() : QString();
+    };
+    // The name from the settings (set in initTestCase) is written with every edit.
+    const Id door = termId("Дверь-Х");
+    QVERIFY(m_window->document()->perform(model().describeTerm(door, L("Входная дверь"))));
+    QCOMPARE(recUser(door), L("инженер"));
+    // Changed in the Settings dialog: the next edit carries the new name.
+    SettingsDialog dialog(m_window.get());
+    dialog.userEdit()->setText(L("Петров"));
+    dialog.languageCombo()->setCurrentIndex(dialog.languageCombo()->findData(QStringLiteral("ru")));
+    QTimer::singleShot(0, &dialog, &SettingsDialog::accept);
+    QCOMPARE(dialog.exec(), int(QDialog::Accepted));
+    QCOMPARE(SettingsDialog::userName(), L("Петров"));
+    QCOMPARE(SettingsDialog::language(), QStringLiteral("ru"));
+    m_window->document()->model().setUser(
+        SettingsDialog::userName()); // what the window does on accept
+    QVERIFY(m_window->document()->perform(model().describeTerm(door, L("Дверь в прихожую"))));
+    QCOMPARE(recUser(door), L("Петров"));
+    QSettings().setValue(QStringLiteral("user/name"), L("инженер"));
+    QSettings().remove(QStringLiteral("ui/language"));
 }
 
 void TestEditor::modelsPassTester()
