@@ -126,9 +126,12 @@ void SummaryView::setDocument(const Document *document)
 
     m_title->setText(document->fileName());
     m_path->setText(QDir::toNativeSeparators(QFileInfo(document->path()).absoluteFilePath()));
-    m_schema->setText(tr("Schema: %1. Opened read-only: this version of Sema shows a model; "
-                         "editing comes later.")
-                          .arg(document->flavourText()));
+    m_schema->setText(document->isReadOnly()
+                          ? tr("Schema: %1. Read-only: %2")
+                                .arg(document->flavourText(), document->readOnlyReason())
+                          : tr("Schema: %1. Every edit is saved to the file as you make it; "
+                               "Undo takes it back.")
+                                .arg(document->flavourText()));
 
     addRow(tr("Terms"), num(s.terms),
            tr("%1 type-terms, %2 constant-terms")
@@ -145,7 +148,8 @@ void SummaryView::setDocument(const Document *document)
     if (s.deleted > 0)
         addRow(tr("Deleted terms"), num(s.deleted), tr("kept for the history"));
     m_counts->show();
-    m_hint->setText(tr("Select an element in the navigator to see it in the paper's notation."));
+    m_hint->setText(
+        tr("Select an element in the navigator to edit it, or create one with Edit ▸ New."));
     m_open->hide();
 }
 
