@@ -177,18 +177,22 @@ QString NotationPane::groupHeldNote() const
     // others are facts of their groups, edited there or in the form. A comment says so.
     const Model &m = m_document->model();
     QStringList held;
-    for (Id parent : m_document->superclasses(m_element.id))
+    for (Id parent : m_document->superclasses(m_element.id)) {
+        QStringList groups;
+        bool printed = false; // an edge no group holds is in the entry itself
         for (Id predicate : m.classificationPredicates()) {
             const std::optional<Id> prop = m.findProp(predicate, {m_element.id, parent});
             if (!prop)
                 continue;
-            QStringList groups;
-            for (const Membership &g : m_document->membershipsOfProp(*prop))
+            const QList<Membership> in = m_document->membershipsOfProp(*prop);
+            printed = printed || in.isEmpty();
+            for (const Membership &g : in)
                 groups << m_document->names().group(g.groupId);
-            if (!groups.isEmpty())
-                held << tr("%1 (in %2)")
-                            .arg(m_document->termName(parent), groups.join(QStringLiteral(", ")));
         }
+        if (!printed && !groups.isEmpty())
+            held << tr("%1 (in %2)")
+                        .arg(m_document->termName(parent), groups.join(QStringLiteral(", ")));
+    }
     if (held.isEmpty())
         return {};
     return QStringLiteral("  # ") +
