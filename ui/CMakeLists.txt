@@ -30,6 +30,27 @@ add_library(sema_ui STATIC
     termform.cpp
     groupform.h
     groupform.cpp
+    formutil.h
+    formutil.cpp
+    namechooser.h
+    namechooser.cpp
+    factpicker.h
+    factpicker.cpp
+    factlist.h
+    factlist.cpp
+    predicateform.h
+    predicateform.cpp
+    scriptstepwidget.h
+    scriptstepwidget.cpp
+    scriptform.h
+    scriptform.cpp
+    taskform.h
+    taskform.cpp
+    statementlist.h
+    statementlist.cpp
+    ruleform.h
+    ruleform.cpp
+    ruleform_params.cpp
     elementeditor.h
     elementeditor.cpp
     settingsdialog.h

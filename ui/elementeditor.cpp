@@ -5,12 +5,14 @@
 #include "groupform.h"
 #include "icons.h"
 #include "notationpane.h"
+#include "predicateform.h"
+#include "ruleform.h"
+#include "scriptform.h"
+#include "taskform.h"
 #include "termform.h"
 
-#include <QFontDatabase>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QPlainTextEdit>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QStackedWidget>
@@ -53,9 +55,12 @@ ElementEditor::ElementEditor(QWidget *parent)
     , m_splitter(new QSplitter(Qt::Vertical, this))
     , m_formScroll(new QScrollArea(m_splitter))
     , m_forms(new QStackedWidget(m_formScroll))
-    , m_info(new QPlainTextEdit(m_forms))
     , m_termForm(new TermForm(m_forms))
     , m_groupForm(new GroupForm(m_forms))
+    , m_ruleForm(new RuleForm(m_forms))
+    , m_predicateForm(new PredicateForm(m_forms))
+    , m_scriptForm(new ScriptForm(m_forms))
+    , m_taskForm(new TaskForm(m_forms))
     , m_notation(new NotationPane(m_splitter))
 {
     auto *layout = new QVBoxLayout(this);
@@ -81,17 +86,8 @@ ElementEditor::ElementEditor(QWidget *parent)
     header->addLayout(titles, 1);
     layout->addLayout(header);
 
-    QFont mono = QFontDatabase::systemFont(QFontDatabase::FixedFont);
-    mono.setStyleHint(QFont::Monospace);
-    mono.setFixedPitch(true);
-    m_info->setFont(mono);
-    m_info->setReadOnly(true);
-    m_info->setLineWrapMode(QPlainTextEdit::NoWrap);
-    m_info->setObjectName(QStringLiteral("elementInfo"));
-    m_info->document()->setDocumentMargin(8);
-    m_forms->addWidget(m_info);
-    m_forms->addWidget(m_termForm);
-    m_forms->addWidget(m_groupForm);
+    for (ElementForm *form : forms())
+        m_forms->addWidget(form);
     // The form scrolls when the window is small, instead of making the window's minimum tall.
     m_formScroll->setWidget(m_forms);
     m_formScroll->setWidgetResizable(true);
@@ -102,7 +98,7 @@ ElementEditor::ElementEditor(QWidget *parent)
     m_splitter->setStretchFactor(1, 2);
     layout->addWidget(m_splitter, 1);
 
-    for (ElementForm *form : std::initializer_list<ElementForm *>{m_termForm, m_groupForm})
+    for (ElementForm *form : forms())
         connect(form, &ElementForm::openElement, this, &ElementEditor::openElement);
     connect(m_notation, &NotationPane::elementApplied, this, [this](const ElementRef &e) {
         if (!(e == m_element))
@@ -116,10 +112,15 @@ void ElementEditor::setDocument(Document *document)
 {
     m_document = document;
     m_element = {};
-    m_termForm->setDocument(document);
-    m_groupForm->setDocument(document);
+    for (ElementForm *form : forms())
+        form->setDocument(document);
     m_notation->setDocument(document);
     refresh();
+}
+
+QList<ElementForm *> ElementEditor::forms() const
+{
+    return {m_termForm, m_groupForm, m_ruleForm, m_predicateForm, m_scriptForm, m_taskForm};
 }
 
 ElementForm *ElementEditor::currentForm() const
@@ -129,6 +130,14 @@ ElementForm *ElementEditor::currentForm() const
         return m_termForm;
     case ElementKind::Group:
         return m_groupForm;
+    case ElementKind::Rule:
+        return m_ruleForm;
+    case ElementKind::Predicate:
+        return m_predicateForm;
+    case ElementKind::Script:
+        return m_scriptForm;
+    case ElementKind::Task:
+        return m_taskForm;
     default:
         return nullptr;
     }
@@ -139,11 +148,16 @@ void ElementEditor::showElement(const ElementRef &element)
     m_element = element;
     if (ElementForm *form = currentForm()) {
         form->showElement(element.id);
+        // A stacked widget is as tall as its tallest page, hidden ones too: only the
+        // page shown may ask for room, or a long plan makes every form scroll.
+        for (int i = 0; i < m_forms->count(); ++i)
+            m_forms->widget(i)->setSizePolicy(QSizePolicy::Preferred, m_forms->widget(i) == form
+                                                                          ? QSizePolicy::Preferred
+                                                                          : QSizePolicy::Ignored);
         m_forms->setCurrentWidget(form);
     }
     m_notation->showElement(element);
-    // Rules, scripts and tasks are edited in their text for now: it gets the room.
-    layoutFor(element.kind, currentForm() || element.kind == ElementKind::Predicate);
+    layoutFor(element.kind, currentForm() != nullptr);
     refresh();
 }
 
@@ -166,7 +180,10 @@ void ElementEditor::layoutFor(ElementKind kind, bool hasForm)
     if (!hasForm)
         return;
     const int total = std::max(200, m_splitter->height());
-    const int text = kind == ElementKind::Term ? total / 4 : total / 3;
+    // A term's text is a line or two; a rule's is the rule, as long as its form.
+    const int text = kind == ElementKind::Term   ? total / 4
+                     : kind == ElementKind::Rule ? total * 2 / 5
+                                                 : total / 3;
     m_splitter->setSizes({total - text, text});
 }
 
@@ -176,20 +193,14 @@ void ElementEditor::refresh()
         m_title->clear();
         m_subtitle->clear();
         m_icon->clear();
-        m_info->clear();
         return;
     }
     const ElementText text(*m_document);
     m_icon->setPixmap(iconOf(*m_document, m_element).pixmap(32, 32));
     m_title->setText(text.title(m_element));
     m_subtitle->setText(text.subtitle(m_element));
-    ElementForm *form = currentForm();
-    if (form) {
+    if (ElementForm *form = currentForm())
         form->refresh();
-    } else if (m_element.kind == ElementKind::Predicate) {
-        m_info->setPlainText(text.text(m_element));
-        m_forms->setCurrentWidget(m_info);
-    }
     m_notation->refresh();
 }
 

@@ -6,7 +6,6 @@
 #include <QWidget>
 
 class QLabel;
-class QPlainTextEdit;
 class QScrollArea;
 class QSplitter;
 class QStackedWidget;
@@ -17,6 +16,10 @@ class Document;
 class ElementForm;
 class GroupForm;
 class NotationPane;
+class PredicateForm;
+class RuleForm;
+class ScriptForm;
+class TaskForm;
 class TermForm;
 
 // The editor area: the selected element's title, its form (the fields of the
@@ -46,15 +49,18 @@ public:
 
     TermForm *termForm() const { return m_termForm; }
     GroupForm *groupForm() const { return m_groupForm; }
+    RuleForm *ruleForm() const { return m_ruleForm; }
+    PredicateForm *predicateForm() const { return m_predicateForm; }
+    ScriptForm *scriptForm() const { return m_scriptForm; }
+    TaskForm *taskForm() const { return m_taskForm; }
     NotationPane *notationPane() const { return m_notation; }
-    // The read-only facts about elements that have no form yet.
-    QPlainTextEdit *infoText() const { return m_info; }
 
 Q_SIGNALS:
     void openElement(const sema::ui::ElementRef &element);
 
 private:
     ElementForm *currentForm() const;
+    QList<ElementForm *> forms() const;
     // The room the form and the text get: a term's text is a line, a rule's is all of it.
     void layoutFor(ElementKind kind, bool hasForm);
 
@@ -66,9 +72,12 @@ private:
     QSplitter *m_splitter;
     QScrollArea *m_formScroll;
     QStackedWidget *m_forms;
-    QPlainTextEdit *m_info;
     TermForm *m_termForm;
     GroupForm *m_groupForm;
+    RuleForm *m_ruleForm;
+    PredicateForm *m_predicateForm;
+    ScriptForm *m_scriptForm;
+    TaskForm *m_taskForm;
     NotationPane *m_notation;
 };
 

@@ -25,7 +25,13 @@ ElementForm::ElementForm(QWidget *parent)
     layout->addLayout(m_body, 1);
 }
 
-ElementForm::~ElementForm() = default;
+ElementForm::~ElementForm()
+{
+    // Closing the window while a field has the focus sends editingFinished while the
+    // children are destroyed, after the derived form is gone: nothing may answer it.
+    for (QObject *child : findChildren<QObject *>())
+        child->disconnect(this);
+}
 
 void ElementForm::setDocument(Document *document)
 {

@@ -69,3 +69,29 @@ add_test(NAME tst_tableinspector COMMAND tst_tableinspector)
 set_tests_properties(tst_tableinspector PROPERTIES
     LABELS gui
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8;LANG=C.UTF-8")
+
+# The rule form: parameters, sections of statements with slot-aware pickers, undo.
+add_executable(tst_ruleform tst_ruleform.cpp)
+set_target_properties(tst_ruleform PROPERTIES AUTOMOC ON)
+target_link_libraries(tst_ruleform PRIVATE sema_ui sema_common Qt6::Test)
+target_compile_definitions(tst_ruleform PRIVATE
+    SEMA_PAPER_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/paper"
+    SEMA_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+add_test(NAME tst_ruleform COMMAND tst_ruleform)
+set_tests_properties(tst_ruleform PROPERTIES
+    LABELS gui
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8;LANG=C.UTF-8")
+
+# The predicate, script and task forms and the fact picker, through their widgets, with undo.
+add_executable(tst_forms tst_forms.h tst_forms.cpp tst_forms_script.cpp)
+set_target_properties(tst_forms PROPERTIES AUTOMOC ON)
+target_link_libraries(tst_forms PRIVATE sema_ui sema_common Qt6::Test)
+target_compile_definitions(tst_forms PRIVATE
+    SEMA_PAPER_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/paper"
+    SEMA_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+add_test(NAME tst_forms COMMAND tst_forms)
+set_tests_properties(tst_forms PROPERTIES
+    LABELS gui
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8;LANG=C.UTF-8")

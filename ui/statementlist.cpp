@@ -1,0 +1,642 @@
+#include "statementlist.h"
+
+#include "document.h"
+#include "icons.h"
+#include "notation/lexer.h"
+#include "notation/printer.h"
+#include "termpicker.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QCompleter>
+#include <QEvent>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QRegularExpression>
+#include <QSignalBlocker>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace sema::ui {
+
+namespace {
+
+// A list as tall as its statements, between a few rows and a handful: the
+// selected statement's editor stays in view under it.
+class CompactList final : public QListWidget
+{
+public:
+    using QListWidget::QListWidget;
+    QSize sizeHint() const override
+    {
+        const int rows = std::clamp(count(), 3, 7);
+        const int row = count() > 0 ? sizeHintForRow(0) : fontMetrics().height() + 4;
+        return {QListWidget::sizeHint().width(), rows * row + 2 * frameWidth() + 4};
+    }
+    QSize minimumSizeHint() const override
+    {
+        return {80, 3 * (fontMetrics().height() + 4) + 2 * frameWidth() + 4};
+    }
+};
+
+QToolButton *toolButton(QWidget *parent, const QString &tip)
+{
+    auto *b = new QToolButton(parent);
+    b->setToolTip(tip);
+    b->setAutoRaise(false);
+    b->setFixedSize(26, 24);
+    return b;
+}
+
+bool isVariableName(const QString &name)
+{
+    // A name of the notation (no blanks, parentheses, commas, colons) after the `?`.
+    static const QRegularExpression re(QStringLiteral("^\\?[^\\s(),:\"#]+$"));
+    return re.match(name).hasMatch();
+}
+
+} // namespace
+
+StatementList::StatementList(QWidget *parent)
+    : QWidget(parent)
+    , m_list(new CompactList(this))
+    , m_add(toolButton(this, tr("Add a statement (after the selected one)")))
+    , m_remove(toolButton(this, tr("Remove the selected statement (Del)")))
+    , m_up(toolButton(this, tr("Move the statement up")))
+    , m_down(toolButton(this, tr("Move the statement down")))
+    , m_detail(new QWidget(this))
+    , m_grid(new QGridLayout(m_detail))
+    , m_predicate(new QComboBox(m_detail))
+    , m_empty(new QLabel(this))
+{
+    m_list->setObjectName(QStringLiteral("statementList"));
+    m_list->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+    m_list->setAlternatingRowColors(true);
+    m_list->setUniformItemSizes(true);
+    m_list->setTextElideMode(Qt::ElideMiddle);
+    m_add->setObjectName(QStringLiteral("addStatement"));
+    m_remove->setObjectName(QStringLiteral("removeStatement"));
+    m_up->setObjectName(QStringLiteral("statementUp"));
+    m_down->setObjectName(QStringLiteral("statementDown"));
+    m_add->setText(QStringLiteral("+"));
+    m_remove->setText(QString(QChar(0x2212)));
+    m_up->setArrowType(Qt::UpArrow);
+    m_down->setArrowType(Qt::DownArrow);
+
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(6);
+    auto *top = new QHBoxLayout;
+    top->setSpacing(4);
+    top->addWidget(m_list, 1);
+    auto *buttons = new QVBoxLayout;
+    buttons->setSpacing(2);
+    for (QToolButton *b : {m_add, m_remove, m_up, m_down})
+        buttons->addWidget(b);
+    buttons->addStretch(1);
+    top->addLayout(buttons);
+    layout->addLayout(top, 1);
+
+    m_predicate->setObjectName(QStringLiteral("statementPredicate"));
+    m_predicate->setEditable(true);
+    m_predicate->setInsertPolicy(QComboBox::NoInsert);
+    m_predicate->setMaxVisibleItems(16);
+    m_predicate->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_predicate->setMinimumContentsLength(16);
+    // Completion by any part of the name: predicate names often start with `_`.
+    m_predicate->completer()->setFilterMode(Qt::MatchContains);
+    m_predicate->completer()->setCaseSensitivity(Qt::CaseInsensitive);
+    m_predicate->completer()->setCompletionMode(QCompleter::PopupCompletion);
+    m_predicate->setFocusPolicy(Qt::StrongFocus);
+    m_predicate->installEventFilter(this);
+    m_grid->setContentsMargins(0, 0, 0, 0);
+    m_grid->setHorizontalSpacing(6);
+    m_grid->setVerticalSpacing(4);
+    auto *predicateLabel = new QLabel(tr("&Predicate:"), m_detail);
+    predicateLabel->setBuddy(m_predicate);
+    m_grid->addWidget(predicateLabel, 0, 0);
+    m_grid->addWidget(m_predicate, 0, 1, 1, 2);
+    m_grid->setColumnStretch(2, 1);
+    layout->addWidget(m_detail);
+
+    m_empty->setForegroundRole(QPalette::PlaceholderText);
+    m_empty->setWordWrap(true);
+    layout->addWidget(m_empty);
+
+    auto *del = new QAction(m_list);
+    del->setShortcut(QKeySequence::Delete);
+    del->setShortcutContext(Qt::WidgetShortcut);
+    m_list->addAction(del);
+    connect(del, &QAction::triggered, this, &StatementList::removeCurrent);
+    connect(m_add, &QToolButton::clicked, this, &StatementList::addStatement);
+    connect(m_remove, &QToolButton::clicked, this, &StatementList::removeCurrent);
+    connect(m_up, &QToolButton::clicked, this, [this] { moveCurrent(-1); });
+    connect(m_down, &QToolButton::clicked, this, [this] { moveCurrent(1); });
+    connect(m_list, &QListWidget::currentRowChanged, this, [this](int row) {
+        if (m_updating)
+            return;
+        m_current = row;
+        showCurrent();
+        updateButtons();
+    });
+    connect(m_predicate, &QComboBox::activated, this, &StatementList::predicateActivated);
+    connect(m_predicate->lineEdit(), &QLineEdit::editingFinished, this,
+            &StatementList::predicateTyped);
+    showCurrent();
+    updateButtons();
+}
+
+StatementList::~StatementList()
+{
+    // Closing the window while a field has the focus sends editingFinished:
+    // nothing of this class may answer it once it is being destroyed.
+    for (QObject *child : findChildren<QObject *>())
+        child->disconnect(this);
+}
+
+bool StatementList::eventFilter(QObject *watched, QEvent *event)
+{
+    // The form scrolls: a wheel turned over a combo the user has not clicked
+    // into scrolls it instead of changing the statement.
+    if (event->type() == QEvent::Wheel && watched->isWidgetType() &&
+        !static_cast<QWidget *>(watched)->hasFocus()) {
+        event->ignore();
+        return true;
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+void StatementList::setPredicates(const Document *document, const QList<Predicate> &predicates)
+{
+    m_document = document;
+    QList<Id> ids;
+    for (const Predicate &p : predicates)
+        ids << p.id;
+    m_slots.clear();
+    for (const Predicate &p : predicates)
+        m_slots.insert(p.id, p.slots);
+    if (ids == m_predicateIds && m_predicate->count() == ids.size()) {
+        // Same predicates: only names and slots may have changed.
+        for (qsizetype i = 0; i < predicates.size(); ++i)
+            m_predicate->setItemText(int(i), predicates[i].name);
+    } else {
+        const QSignalBlocker block(m_predicate);
+        m_predicate->clear();
+        for (const Predicate &p : predicates)
+            m_predicate->addItem(Icons::predicate(), p.name, p.id);
+        m_predicateIds = ids;
+    }
+    for (qsizetype i = 0; i < predicates.size(); ++i) {
+        const Predicate &p = predicates[i];
+        QStringList slots;
+        for (Id s : p.slots)
+            slots << (m_document ? m_document->termName(s) : QString::number(s));
+        const QString signature =
+            p.name + QLatin1Char('(') + slots.join(QStringLiteral(", ")) + QLatin1Char(')');
+        m_predicate->setItemData(int(i), p.desc.isEmpty() ? signature : signature + u'\n' + p.desc,
+                                 Qt::ToolTipRole);
+    }
+}
+
+void StatementList::setStatements(const Document *document,
+                                  const QList<Statement> &statements,
+                                  const QList<StatementVariable> &variables)
+{
+    m_document = document;
+    m_statements = statements;
+    m_variables = variables;
+    if (m_statements.isEmpty())
+        m_current = -1;
+    else
+        m_current = std::clamp(m_current, 0, int(m_statements.size()) - 1);
+    fillList();
+    showCurrent();
+    updateButtons();
+}
+
+void StatementList::setReadOnly(bool readOnly)
+{
+    m_readOnly = readOnly;
+    showCurrent();
+    updateButtons();
+}
+
+void StatementList::setCurrentRow(int row)
+{
+    if (row < 0 || row >= m_statements.size())
+        return;
+    m_current = row;
+    {
+        const QSignalBlocker block(m_list);
+        m_list->setCurrentRow(row);
+    }
+    showCurrent();
+    updateButtons();
+}
+
+QComboBox *StatementList::argCombo(int slot) const
+{
+    return slot >= 0 && slot < m_shownSlots ? m_slotRows[slot].var : nullptr;
+}
+
+TermPicker *StatementList::argPicker(int slot) const
+{
+    return slot >= 0 && slot < m_shownSlots ? m_slotRows[slot].picker : nullptr;
+}
+
+QString StatementList::argText(const Document &document, const Arg &arg)
+{
+    QString term = document.termName(arg.termId);
+    if (term.isEmpty())
+        term = document.names().term(arg.termId);
+    term = notation::Lexer::quoteIfNeeded(term);
+    return arg.isVar ? term + QLatin1Char(' ') + arg.varName : term;
+}
+
+QString StatementList::statementText(const Document &document, const Statement &statement)
+{
+    QStringList args;
+    for (const Arg &a : statement.args)
+        args << argText(document, a);
+    return notation::Lexer::quoteIfNeeded(document.names().predicate(statement.predicateId)) +
+           QLatin1Char('(') + args.join(QStringLiteral(", ")) + QLatin1Char(')');
+}
+
+void StatementList::fillList()
+{
+    m_updating = true;
+    m_list->clear();
+    if (m_document)
+        for (const Statement &st : std::as_const(m_statements)) {
+            auto *item = new QListWidgetItem(statementText(*m_document, st), m_list);
+            item->setToolTip(item->text());
+            item->setSizeHint({0, m_list->fontMetrics().height() + 6}); // room to breathe
+        }
+    m_list->setCurrentRow(m_current);
+    m_updating = false;
+    m_list->updateGeometry();
+}
+
+bool StatementList::fits(Id term, Id type) const
+{
+    return type == 0 || term == type || (m_document && m_document->ancestors(term).contains(type));
+}
+
+const StatementVariable *StatementList::variable(const QString &name) const
+{
+    for (const StatementVariable &v : m_variables)
+        if (v.name == name)
+            return &v;
+    return nullptr;
+}
+
+QList<Id> StatementList::slotTypes(const Statement &st) const
+{
+    auto it = m_slots.constFind(st.predicateId);
+    if (it != m_slots.cend())
+        return *it;
+    // A predicate that is gone: its slots take anything, so the arguments still show.
+    return QList<Id>(st.args.size(), Id(0));
+}
+
+bool StatementList::argFits(const Arg &arg, Id slotType) const
+{
+    if (!arg.isVar)
+        return fits(arg.termId, slotType);
+    const StatementVariable *v = variable(arg.varName);
+    return fits(v ? v->type : arg.termId, slotType);
+}
+
+Arg StatementList::defaultArg(Id slotType, const QList<Arg> &taken) const
+{
+    for (const StatementVariable &v : m_variables) {
+        const bool used = std::any_of(taken.begin(), taken.end(),
+                                      [&](const Arg &a) { return a.isVar && a.varName == v.name; });
+        if (v.isParam && !used && fits(v.type, slotType))
+            return {true, v.name, v.type};
+    }
+    return {false, {}, slotType != 0 ? slotType : RootTermId};
+}
+
+StatementList::SlotRow &StatementList::slotRow(int slot)
+{
+    while (m_slotRows.size() <= slot) {
+        const int i = int(m_slotRows.size());
+        SlotRow row{new QLabel(m_detail), new QComboBox(m_detail), new TermPicker(m_detail)};
+        row.var->setObjectName(QStringLiteral("argVar%1").arg(i + 1));
+        row.picker->setObjectName(QStringLiteral("argTerm%1").arg(i + 1));
+        row.var->setEditable(true);
+        row.var->setInsertPolicy(QComboBox::NoInsert);
+        row.var->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        row.var->setMinimumContentsLength(9);
+        row.var->lineEdit()->setPlaceholderText(tr("?x or constant"));
+        row.var->setToolTip(tr("A variable of a type that fits the slot, or “constant” for a "
+                               "fixed term; type a new ?name to add a parameter"));
+        row.label->setMaximumWidth(160);
+        row.var->setFocusPolicy(Qt::StrongFocus);
+        row.var->installEventFilter(this);
+        m_grid->addWidget(row.label, i + 1, 0);
+        m_grid->addWidget(row.var, i + 1, 1);
+        m_grid->addWidget(row.picker, i + 1, 2);
+        connect(row.var, &QComboBox::activated, this, [this, i](int index) {
+            if (!m_updating)
+                varActivated(i, index);
+        });
+        connect(row.var->lineEdit(), &QLineEdit::editingFinished, this, [this, i] {
+            if (!m_updating)
+                varTyped(i);
+        });
+        connect(row.picker, &TermPicker::termChosen, this, [this, i](Id t) {
+            if (!m_updating)
+                pickerChosen(i, t);
+        });
+        connect(row.picker, &QLineEdit::editingFinished, this, [this, i] {
+            if (!m_updating)
+                pickerFinished(i);
+        });
+        m_slotRows << row;
+    }
+    return m_slotRows[slot];
+}
+
+void StatementList::showCurrent()
+{
+    m_updating = true;
+    const bool has = m_document && m_current >= 0 && m_current < m_statements.size();
+    m_detail->setVisible(has);
+    m_empty->setVisible(!has);
+    m_empty->setText(m_statements.isEmpty() ? tr("No statements. Add one with +.")
+                                            : tr("Select a statement to edit it."));
+    if (!has) {
+        for (SlotRow &row : m_slotRows)
+            for (QWidget *w : std::initializer_list<QWidget *>{row.label, row.var, row.picker})
+                w->hide();
+        m_shownSlots = 0;
+        m_updating = false;
+        return;
+    }
+    const Statement &st = m_statements[m_current];
+    const int index = int(m_predicateIds.indexOf(st.predicateId));
+    m_predicate->setCurrentIndex(index);
+    if (index < 0)
+        m_predicate->setEditText(m_document->names().predicate(st.predicateId));
+    m_predicate->setEnabled(!m_readOnly);
+
+    const QList<Id> slots = slotTypes(st);
+    const QString predicateName = m_predicate->currentText();
+    m_shownSlots = int(std::min(slots.size(), st.args.size()));
+    for (int i = 0; i < m_shownSlots; ++i) {
+        SlotRow &row = slotRow(i);
+        const Arg &arg = st.args[i];
+        const Id slotType = slots[i];
+        const QString typeName = slotType ? m_document->termName(slotType) : tr("any term");
+        row.label->setText(tr("%1. %2").arg(i + 1).arg(typeName));
+        row.label->setToolTip(
+            tr("Slot %1 of %2: %3 or a term below it").arg(i + 1).arg(predicateName, typeName));
+
+        row.var->clear();
+        for (const StatementVariable &v : std::as_const(m_variables)) {
+            const bool current = arg.isVar && arg.varName == v.name;
+            if (!current && !fits(v.type, slotType))
+                continue;
+            row.var->addItem(v.name, v.name);
+            const QString type = m_document->termName(v.type);
+            row.var->setItemData(row.var->count() - 1,
+                                 v.isParam ? tr("Parameter %1 %2").arg(type, v.name)
+                                           : tr("%1 %2 is not a parameter").arg(type, v.name),
+                                 Qt::ToolTipRole);
+        }
+        if (arg.isVar && row.var->findData(arg.varName) < 0)
+            row.var->addItem(arg.varName, arg.varName);
+        if (row.var->count() > 0)
+            row.var->insertSeparator(row.var->count());
+        row.var->addItem(Icons::constantTerm(), tr("constant"), QString());
+        row.var->setCurrentIndex(arg.isVar ? row.var->findData(arg.varName) : row.var->count() - 1);
+        row.var->setEnabled(!m_readOnly);
+
+        const StatementVariable *v = arg.isVar ? variable(arg.varName) : nullptr;
+        row.picker->setCandidates(m_document, slotType);
+        row.picker->setTerm(v && v->isParam ? v->type : arg.termId);
+        // A parameter's type is set in the parameters; a constant, or the type of
+        // an undeclared variable, is picked here.
+        const bool pick = !(v && v->isParam);
+        row.picker->setEnabled(!m_readOnly && pick);
+        row.picker->setClearButtonEnabled(pick && !m_readOnly);
+        row.picker->setPlaceholderText(arg.isVar ? tr("type of %1").arg(arg.varName)
+                                                 : tr("a term: %1 or below").arg(typeName));
+        row.picker->setToolTip(
+            v && v->isParam
+                ? tr("%1 is a parameter: change its type in Parameters").arg(arg.varName)
+                : tr("A term that fits the slot: %1 or a term below it").arg(typeName));
+        for (QWidget *w : std::initializer_list<QWidget *>{row.label, row.var, row.picker})
+            w->show();
+    }
+    for (int i = m_shownSlots; i < m_slotRows.size(); ++i)
+        for (QWidget *w : std::initializer_list<QWidget *>{m_slotRows[i].label, m_slotRows[i].var,
+                                                           m_slotRows[i].picker})
+            w->hide();
+    m_updating = false;
+}
+
+void StatementList::updateButtons()
+{
+    const bool editable = m_document && !m_readOnly;
+    const bool has = m_current >= 0 && m_current < m_statements.size();
+    m_add->setEnabled(editable);
+    m_remove->setEnabled(editable && has);
+    m_up->setEnabled(editable && has && m_current > 0);
+    m_down->setEnabled(editable && has && m_current + 1 < m_statements.size());
+}
+
+void StatementList::request(const QList<Statement> &statements, Change change, int current)
+{
+    if (statements == m_statements)
+        return;
+    // Kept until the owner shows the model again: a second signal for the same
+    // change (Enter, then the focus leaving) then asks for nothing.
+    m_statements = statements;
+    m_current = current;
+    Q_EMIT editRequested(statements, change);
+}
+
+void StatementList::addStatement()
+{
+    if (!m_document || m_readOnly)
+        return;
+    if (m_predicateIds.isEmpty()) {
+        Q_EMIT refused(tr("The model has no predicates yet."));
+        return;
+    }
+    const bool has = m_current >= 0 && m_current < m_statements.size();
+    // Like the selected statement: the user usually adds one more of the same kind.
+    Statement st{has ? m_statements[m_current].predicateId : m_predicateIds.first(), {}};
+    if (!m_slots.contains(st.predicateId))
+        st.predicateId = m_predicateIds.first();
+    for (Id slot : m_slots.value(st.predicateId))
+        st.args << defaultArg(slot, st.args);
+    QList<Statement> statements = m_statements;
+    const int at = has ? m_current + 1 : int(statements.size());
+    statements.insert(at, st);
+    request(statements, Change::Add, at);
+    m_predicate->setFocus();
+    m_predicate->lineEdit()->selectAll();
+}
+
+void StatementList::removeCurrent()
+{
+    if (!m_document || m_readOnly || m_current < 0 || m_current >= m_statements.size())
+        return;
+    QList<Statement> statements = m_statements;
+    statements.removeAt(m_current);
+    request(statements, Change::Remove, std::min(m_current, int(statements.size()) - 1));
+}
+
+void StatementList::moveCurrent(int delta)
+{
+    const int to = m_current + delta;
+    if (!m_document || m_readOnly || m_current < 0 || m_current >= m_statements.size() || to < 0 ||
+        to >= m_statements.size())
+        return;
+    QList<Statement> statements = m_statements;
+    statements.move(m_current, to);
+    request(statements, Change::Move, to);
+}
+
+void StatementList::changeArg(int slot, const Arg &arg)
+{
+    if (m_current < 0 || m_current >= m_statements.size() ||
+        slot >= m_statements[m_current].args.size())
+        return;
+    QList<Statement> statements = m_statements;
+    statements[m_current].args[slot] = arg;
+    request(statements, Change::Edit, m_current);
+}
+
+void StatementList::predicateActivated(int index)
+{
+    if (m_updating || index < 0 || index >= m_predicateIds.size() || m_current < 0 ||
+        m_current >= m_statements.size())
+        return;
+    const Id id = m_predicateIds[index];
+    const Statement &old = m_statements[m_current];
+    if (old.predicateId == id)
+        return;
+    // The arguments that still fit their slot stay; the others get a default.
+    Statement st{id, {}};
+    const QList<Id> slots = m_slots.value(id);
+    for (qsizetype i = 0; i < slots.size(); ++i)
+        st.args << (i < old.args.size() && argFits(old.args[i], slots[i])
+                        ? old.args[i]
+                        : defaultArg(slots[i], st.args));
+    QList<Statement> statements = m_statements;
+    statements[m_current] = st;
+    request(statements, Change::Edit, m_current);
+}
+
+void StatementList::predicateTyped()
+{
+    if (m_updating || m_current < 0 || m_current >= m_statements.size())
+        return;
+    const QString text = m_predicate->currentText().trimmed();
+    const Id current = m_statements[m_current].predicateId;
+    const int at = int(m_predicateIds.indexOf(current));
+    if (at >= 0 && m_predicate->itemText(at) == text)
+        return;
+    const int index = m_predicate->findText(text, Qt::MatchExactly | Qt::MatchCaseSensitive);
+    if (index >= 0) {
+        predicateActivated(index);
+        return;
+    }
+    Q_EMIT refused(text.isEmpty() ? tr("Type the name of a predicate.")
+                                  : tr("There is no predicate “%1”.").arg(text));
+    showCurrent();
+}
+
+void StatementList::varActivated(int slot, int index)
+{
+    if (m_current < 0 || m_current >= m_statements.size())
+        return;
+    SlotRow &row = m_slotRows[slot];
+    const QString name = row.var->itemData(index).toString();
+    const Arg old = m_statements[m_current].args.value(slot);
+    if (name.isEmpty()) {
+        if (!old.isVar)
+            return;
+        // The variable's type stands in as the constant until the user picks one.
+        const StatementVariable *v = variable(old.varName);
+        changeArg(slot, {false, {}, v ? v->type : old.termId});
+        row.picker->setEnabled(true);
+        row.picker->setFocus();
+        row.picker->selectAll();
+        return;
+    }
+    const StatementVariable *v = variable(name);
+    changeArg(slot, {true, name, v ? v->type : old.termId});
+}
+
+void StatementList::varTyped(int slot)
+{
+    if (m_current < 0 || m_current >= m_statements.size())
+        return;
+    SlotRow &row = m_slotRows[slot];
+    const QString text = row.var->currentText().trimmed();
+    const Arg old = m_statements[m_current].args.value(slot);
+    if ((old.isVar && text == old.varName) || (!old.isVar && text == tr("constant")))
+        return;
+    if (const int index = row.var->findText(text, Qt::MatchExactly | Qt::MatchCaseSensitive);
+        index >= 0) {
+        varActivated(slot, index);
+        return;
+    }
+    const Id slotType = slotTypes(m_statements[m_current]).value(slot);
+    if (isVariableName(text)) {
+        // A new variable: typed by the slot (the owner declares it a parameter).
+        changeArg(slot, {true, text, slotType ? slotType : RootTermId});
+        return;
+    }
+    // A term's name typed here is meant as the constant.
+    if (std::optional<Id> t = m_document->model().termId(text); t && fits(*t, slotType)) {
+        changeArg(slot, {false, {}, *t});
+        return;
+    }
+    Q_EMIT refused(text.startsWith(QLatin1Char('?'))
+                       ? tr("“%1” is not a variable name: ? and a name without blanks, "
+                            "parentheses, commas or colons.")
+                             .arg(text)
+                       : tr("Choose a variable such as ?x, or “constant” and a term."));
+    showCurrent();
+}
+
+void StatementList::pickerChosen(int slot, Id term)
+{
+    if (m_current < 0 || m_current >= m_statements.size())
+        return;
+    Arg arg = m_statements[m_current].args.value(slot);
+    if (arg.isVar && variable(arg.varName) && variable(arg.varName)->isParam)
+        return;
+    arg.termId = term;
+    changeArg(slot, arg);
+}
+
+void StatementList::pickerFinished(int slot)
+{
+    if (m_current < 0 || m_current >= m_statements.size())
+        return;
+    TermPicker *picker = m_slotRows[slot].picker;
+    const Arg arg = m_statements[m_current].args.value(slot);
+    if (!picker->isEnabled() || picker->text().trimmed() == m_document->termName(arg.termId))
+        return;
+    if (std::optional<Id> t = picker->term()) {
+        pickerChosen(slot, *t);
+        return;
+    }
+    Q_EMIT refused(picker->problem());
+    picker->setTerm(arg.termId);
+}
+
+} // namespace sema::ui
