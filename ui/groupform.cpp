@@ -1,6 +1,7 @@
 #include "groupform.h"
 
 #include "document.h"
+#include "factpicker.h"
 #include "grouppropsmodel.h"
 
 #include <QAction>
@@ -50,6 +51,7 @@ GroupForm::GroupForm(QWidget *parent)
     , m_bulkValidity(new QSpinBox(this))
     , m_bulkSet(new QPushButton(tr("Set for Selected"), this))
     , m_remove(new QPushButton(tr("Remove from Group"), this))
+    , m_factPicker(new FactPicker(this))
 {
     m_name->setObjectName(QStringLiteral("groupName"));
     m_desc->setObjectName(QStringLiteral("groupDesc"));
@@ -105,6 +107,10 @@ GroupForm::GroupForm(QWidget *parent)
     header->setSectionResizeMode(GroupPropsModel::MeaningColumn, QHeaderView::ResizeToContents);
     header->setFont(font());
     body()->addWidget(m_table, 1);
+    m_factPicker->setObjectName(QStringLiteral("groupFactPicker"));
+    m_factPicker->setAddText(tr("Add to Group"));
+    m_factPicker->setToolTip(tr("A fact to add, with the validity chosen above"));
+    body()->addWidget(m_factPicker);
 
     auto *del = new QAction(m_table);
     del->setShortcut(QKeySequence::Delete);
@@ -122,6 +128,11 @@ GroupForm::GroupForm(QWidget *parent)
     connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this,
             &GroupForm::updateButtons);
     connect(m_props, &GroupPropsModel::editRefused, this, &GroupForm::showMessage);
+    connect(m_factPicker, &FactPicker::factChosen, this,
+            [this](Id predicate, const QList<Id> &terms) {
+                if (addFact(predicate, terms))
+                    m_factPicker->clear();
+            });
 }
 
 GroupForm::~GroupForm() = default;
@@ -136,6 +147,8 @@ void GroupForm::refresh()
         return;
     }
     m_name->setReadOnly(doc->isReadOnly());
+    m_factPicker->setDocument(doc);
+    m_factPicker->setEnabled(!doc->isReadOnly());
     m_desc->setReadOnly(doc->isReadOnly());
     m_name->setText(g->name.isEmpty() ? QString::number(g->id) : g->name);
     m_desc->setText(g->desc);
@@ -207,6 +220,31 @@ bool GroupForm::setSelectedValidity(int validity)
                            .arg(model().groupLabel(group))
                            .arg(validity),
                        props, [&](Id p) { return model().setValidity(group, p, validity); });
+}
+
+bool GroupForm::addFact(Id predicateId, const QList<Id> &terms)
+{
+    Document *doc = document();
+    if (!doc || doc->isReadOnly())
+        return false;
+    const Id group = elementId();
+    const int validity = m_bulkValidity->value();
+    Model &m = model();
+    return perform(
+        m.edit(tr("Add %1 to %2 with validity %3")
+                   .arg(m.propText(predicateId, terms), m.groupLabel(group))
+                   .arg(validity),
+               [&](Writer &) -> Result<Id> {
+                   const Result<Id> prop = FactPicker::propFor(m, predicateId, terms);
+                   if (!prop)
+                       return Error{prop.error()};
+                   if (m.validity(group, *prop))
+                       return Error{tr("%1 is already in %2")
+                                        .arg(m.propText(predicateId, terms), m.groupLabel(group))};
+                   if (Result<Edit> e = m.setValidity(group, *prop, validity); !e)
+                       return Error{e.error()};
+                   return *prop;
+               }));
 }
 
 bool GroupForm::removeSelected()

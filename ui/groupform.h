@@ -10,12 +10,14 @@ class QTableView;
 
 namespace sema::ui {
 
+class FactPicker;
 class GroupPropsModel;
 
 // A group of props: its name and description, and its props in a table with
 // their validity, edited in place; a filter by predicate or term; a bulk set
 // of the validity of the selected props (one undoable step); Del removes the
-// selected props from the group.
+// selected props from the group; a fact picker adds a fact (the prop is made
+// when it is new) with the validity chosen.
 class GroupForm final : public ElementForm
 {
     Q_OBJECT
@@ -35,6 +37,10 @@ public:
     QSortFilterProxyModel *propsProxy() const { return m_sorted; }
     QLineEdit *filterEdit() const { return m_filter; }
     QSpinBox *bulkValidity() const { return m_bulkValidity; }
+    FactPicker *factPicker() const { return m_factPicker; }
+
+    // Adds the fact to the group with the validity of the spin box (one step).
+    bool addFact(Id predicateId, const QList<Id> &terms);
 
     // Sets the validity of the selected props (one step); false when refused.
     bool setSelectedValidity(int validity);
@@ -55,6 +61,7 @@ private:
     QSpinBox *m_bulkValidity;
     QPushButton *m_bulkSet;
     QPushButton *m_remove;
+    FactPicker *m_factPicker;
 };
 
 } // namespace sema::ui

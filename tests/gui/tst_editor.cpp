@@ -6,6 +6,7 @@
 #include "check/checker.h"
 #include "document.h"
 #include "elementeditor.h"
+#include "factpicker.h"
 #include "groupform.h"
 #include "grouppropsmodel.h"
 #include "mainwindow.h"
@@ -519,6 +520,26 @@ void TestEditor::groupValiditiesEdited()
     for (int r = 0; r < shown->rowCount(); ++r)
         QVERIFY(shown->index(r, 0).data().toString().contains(L("Кабинет")));
     form->filterEdit()->clear();
+
+    // A new fact, picked slot by slot (only fitting terms), joins the group in one step.
+    form->bulkValidity()->setValue(70);
+    const Id inHall = *model().predicateId(L("_НАХОДИТСЯ-В_"));
+    const QList<Id> where{termId("Стол-письменный"), termId("Кабинет")};
+    QVERIFY(!model().findProp(inHall, where));
+    const int rows = shown->rowCount();
+    form->factPicker()->setFact(inHall, where);
+    QVERIFY2(form->factPicker()->fact(), qPrintable(form->factPicker()->problem()));
+    QTest::mouseClick(form->factPicker()->addButton(), Qt::LeftButton);
+    QTRY_COMPARE(shown->rowCount(), rows + 1);
+    const std::optional<Id> added = model().findProp(inHall, where);
+    QVERIFY(added);
+    QCOMPARE(model().validity(group, *added), std::optional<int>(70));
+    QCOMPARE(
+        undo()->text(undo()->count() - 1),
+        L("Add _НАХОДИТСЯ-В_(Стол-письменный, Кабинет) to Стационарная-модель with validity 70"));
+    action("undoAction")->trigger();
+    QTRY_COMPARE(shown->rowCount(), rows);
+    QVERIFY(!model().findProp(inHall, where)); // the new prop went with the step
 
     // Del removes the selected props from the group (and Undo puts them back).
     const int before = shown->rowCount();
