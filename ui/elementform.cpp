@@ -3,6 +3,7 @@
 #include "document.h"
 
 #include <QLabel>
+#include <QLineEdit>
 #include <QVBoxLayout>
 
 namespace sema::ui {
@@ -60,6 +61,12 @@ bool ElementForm::perform(const Result<Edit> &edit)
     showMessage(s.error());
     refresh();
     return false;
+}
+
+void ElementForm::startRename()
+{
+    nameField()->setFocus(Qt::ShortcutFocusReason);
+    nameField()->selectAll();
 }
 
 Model &ElementForm::model() const

@@ -1,17 +1,17 @@
 #pragma once
 
 #include "check/diagnostic.h"
+#include "document.h"
 #include "elementref.h"
 #include "model/model.h"
 
 #include <QWidget>
 
 class QLabel;
+class QLineEdit;
 class QVBoxLayout;
 
 namespace sema::ui {
-
-class Document;
 
 // The form of one kind of element: the fields of the paper's tables for it,
 // each edit made through the model and recorded by the document (undoable).
@@ -36,7 +36,8 @@ public:
     // form has no such field.
     virtual bool focusField(const check::Field &field) = 0;
     // F2: the name field, selected.
-    virtual void startRename() = 0;
+    void startRename();
+    virtual QLineEdit *nameField() const = 0;
 
 Q_SIGNALS:
     // The user asked to go to another element (a double-click on a superclass, …).
@@ -62,6 +63,20 @@ protected:
         }));
     }
     Model &model() const;
+    // Lets how change a copy of the element and records update(copy) when it did;
+    // how returns false to give up. True when there was nothing to do or the edit was made.
+    template<class T, class How, class Update>
+    bool changeElement(const std::optional<T> &current, How how, Update update)
+    {
+        if (!current || !m_document || m_document->isReadOnly())
+            return false;
+        T changed = *current;
+        if (!how(changed))
+            return false;
+        if (changed == *current)
+            return true;
+        return perform(update(changed));
+    }
     void showMessage(const QString &message);
     void clearMessage();
 

@@ -195,12 +195,6 @@ bool GroupForm::focusField(const check::Field &field)
     }
 }
 
-void GroupForm::startRename()
-{
-    m_name->setFocus();
-    m_name->selectAll();
-}
-
 QList<Id> GroupForm::selectedProps() const
 {
     QList<Id> props;

@@ -29,7 +29,7 @@ public:
 
     void refresh() override;
     bool focusField(const check::Field &field) override;
-    void startRename() override;
+    QLineEdit *nameField() const override { return m_name; }
 
     QLineEdit *nameEdit() const { return m_name; }
     QTableView *propsTable() const { return m_table; }

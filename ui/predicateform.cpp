@@ -255,23 +255,15 @@ bool PredicateForm::focusField(const check::Field &field)
     }
 }
 
-void PredicateForm::startRename()
-{
-    m_name->setFocus();
-    m_name->selectAll();
-}
-
 bool PredicateForm::change(const std::function<void(Predicate &)> &how)
 {
-    Document *doc = document();
-    std::optional<Predicate> p = current();
-    if (!p || doc->isReadOnly())
-        return false;
-    Predicate changed = *p;
-    how(changed);
-    if (changed == *p)
-        return true;
-    return perform(doc->model().updatePredicate(changed));
+    return changeElement(
+        current(),
+        [&](Predicate &p) {
+            how(p);
+            return true;
+        },
+        [&](const Predicate &p) { return model().updatePredicate(p); });
 }
 
 bool PredicateForm::setSlot(int slot, Id type)

@@ -306,12 +306,6 @@ bool RuleForm::focusField(const check::Field &field)
     }
 }
 
-void RuleForm::startRename()
-{
-    m_name->setFocus();
-    m_name->selectAll();
-}
-
 bool RuleForm::apply(const Rule &changed, const QString &what)
 {
     Document *doc = document();

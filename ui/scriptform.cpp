@@ -195,24 +195,9 @@ bool ScriptForm::focusField(const check::Field &field)
     }
 }
 
-void ScriptForm::startRename()
-{
-    m_name->setFocus();
-    m_name->selectAll();
-}
-
 bool ScriptForm::change(const std::function<bool(Script &)> &how)
 {
-    Document *doc = document();
-    std::optional<Script> s = current();
-    if (!s || doc->isReadOnly())
-        return false;
-    Script changed = *s;
-    if (!how(changed))
-        return false;
-    if (changed == *s)
-        return true;
-    return perform(doc->model().updateScript(changed));
+    return changeElement(current(), how, [&](const Script &s) { return model().updateScript(s); });
 }
 
 QList<ScriptFact> *ScriptForm::factsOf(Script &script, int stepNo) const

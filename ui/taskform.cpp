@@ -287,24 +287,9 @@ bool TaskForm::focusField(const check::Field &field)
     }
 }
 
-void TaskForm::startRename()
-{
-    m_name->setFocus();
-    m_name->selectAll();
-}
-
 bool TaskForm::change(const std::function<bool(Task &)> &how)
 {
-    Document *doc = document();
-    std::optional<Task> t = current();
-    if (!t || doc->isReadOnly())
-        return false;
-    Task changed = *t;
-    if (!how(changed))
-        return false;
-    if (changed == *t)
-        return true;
-    return perform(doc->model().updateTask(changed));
+    return changeElement(current(), how, [&](const Task &t) { return model().updateTask(t); });
 }
 
 bool TaskForm::addGroup(Id group)

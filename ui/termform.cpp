@@ -220,12 +220,6 @@ bool TermForm::focusField(const check::Field &field)
     }
 }
 
-void TermForm::startRename()
-{
-    m_name->setFocus();
-    m_name->selectAll();
-}
-
 void TermForm::applyName()
 {
     Document *doc = document();
