@@ -57,7 +57,7 @@ private:
         int count;
     };
 
-    const QList<Id> &neighbours(Id term, Direction direction);
+    QList<Id> neighbours(Id term, Direction direction); // by value: the cache grows as it is read
     const QString &name(Id term);
     QString description(Id term);
     void addNode(Id term);
@@ -79,7 +79,7 @@ private:
     QHash<Id, Term> m_terms;
 };
 
-const QList<Id> &ClassificationWalk::neighbours(Id term, Direction direction)
+QList<Id> ClassificationWalk::neighbours(Id term, Direction direction)
 {
     QHash<Id, QList<Id>> &cache = direction == Direction::Up ? m_superclasses : m_subclasses;
     auto it = cache.find(term);

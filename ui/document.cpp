@@ -204,7 +204,7 @@ QList<Id> Document::sortedByName(QList<Id> ids, const QHash<Id, QString> &names)
     return ids;
 }
 
-const QList<Id> &Document::subclasses(Id term) const
+QList<Id> Document::subclasses(Id term) const
 {
     auto it = m_subclasses.find(term);
     if (it == m_subclasses.end())
@@ -212,7 +212,7 @@ const QList<Id> &Document::subclasses(Id term) const
     return *it;
 }
 
-const QList<Id> &Document::superclasses(Id term) const
+QList<Id> Document::superclasses(Id term) const
 {
     auto it = m_superclasses.find(term);
     if (it == m_superclasses.end())
@@ -220,7 +220,7 @@ const QList<Id> &Document::superclasses(Id term) const
     return *it;
 }
 
-const QList<Id> &Document::ancestors(Id term) const
+QList<Id> Document::ancestors(Id term) const
 {
     auto it = m_ancestors.find(term);
     if (it == m_ancestors.end())

@@ -76,15 +76,17 @@ public:
     const QHash<Id, QString> &termNames() const;
     QString termName(Id id) const;
     // Direct subclasses, sorted by name; one query per term, remembered.
-    const QList<Id> &subclasses(Id term) const;
-    const QList<Id> &superclasses(Id term) const;
+    // By value: the caches are hashes that grow as they are read, and a reference
+    // into one would not survive the next question (QList copies share their data).
+    QList<Id> subclasses(Id term) const;
+    QList<Id> superclasses(Id term) const;
     // The terms shown at the top of the classification: the root Терм and
     // any term with no superclass (a file from elsewhere may have several).
     QList<Id> topLevelTerms() const;
     // Live terms whose name contains text, case-insensitively (Cyrillic too), in no
     // particular order.
     QList<Id> termsMatching(const QString &text) const;
-    const QList<Id> &ancestors(Id term) const;
+    QList<Id> ancestors(Id term) const;
 
     // --- props (indexed on first use) ---
     QList<Id> propsOfTerm(Id term) const;

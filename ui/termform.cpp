@@ -164,8 +164,8 @@ void TermForm::refresh()
     m_name->setText(t->name);
     m_desc->setText(t->desc);
 
-    const QList<Id> &supers = doc->superclasses(t->id);
-    const QList<Id> &subs = doc->subclasses(t->id);
+    const QList<Id> supers = doc->superclasses(t->id);
+    const QList<Id> subs = doc->subclasses(t->id);
     fillTerms(m_supers, supers);
     fillTerms(m_subs, subs);
     // A superclass must not be the term or below it (a cycle); a subclass must not be above it.
