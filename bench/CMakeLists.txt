@@ -14,3 +14,10 @@ target_compile_definitions(sema-bench PRIVATE SEMA_SOURCE_DIR="${PROJECT_SOURCE_
 # The consistency checker: full and incremental check times.
 add_executable(sema-bench-check bench_check.cpp)
 target_link_libraries(sema-bench-check PRIVATE sema_core)
+
+# The editor's window on a large model: open, filter, select, edit (offscreen).
+if(SEMA_BUILD_GUI)
+    add_executable(sema-bench-gui bench_gui.cpp)
+    target_link_libraries(sema-bench-gui PRIVATE sema_ui sema_common)
+    target_compile_definitions(sema-bench-gui PRIVATE SEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
