@@ -118,7 +118,6 @@ void Document::invalidate()
     m_subclasses.clear();
     m_superclasses.clear();
     m_ancestors.clear();
-    m_propsIndexed = false;
     m_propsByTerm.clear();
     m_propsByPredicate.clear();
     m_membershipsByProp.clear();
@@ -260,50 +259,36 @@ QList<Id> Document::termsMatching(const QString &text) const
 
 // ---------------------------------------------------------------- props
 
-void Document::indexProps() const
-{
-    if (m_propsIndexed)
-        return;
-    m_propsIndexed = true;
-    for (const Prop &p : m_model->props()) {
-        m_propsByPredicate[p.predicateId] << p.id;
-        QSet<Id> seen;
-        for (Id t : p.terms)
-            if (!seen.contains(t)) {
-                seen.insert(t);
-                m_propsByTerm[t] << p.id;
-            }
-    }
-    for (const Membership &m : m_model->memberships())
-        m_membershipsByProp[m.propId] << m;
-}
-
 QList<Id> Document::propsOfTerm(Id term) const
 {
-    indexProps();
-    return m_propsByTerm.value(term);
+    // One indexed query per term asked about: a model of a million props costs
+    // nothing until a view shows a term.
+    auto it = m_propsByTerm.find(term);
+    if (it == m_propsByTerm.end())
+        it = m_propsByTerm.insert(term, m_model->propsWithTerm(term));
+    return *it;
 }
 
 QList<Id> Document::propsOfPredicate(Id predicate) const
 {
-    indexProps();
-    return m_propsByPredicate.value(predicate);
+    auto it = m_propsByPredicate.find(predicate);
+    if (it == m_propsByPredicate.end())
+        it = m_propsByPredicate.insert(predicate, m_model->propsOfPredicate(predicate));
+    return *it;
 }
 
 QList<Membership> Document::membershipsOfProp(Id prop) const
 {
-    indexProps();
-    return m_membershipsByProp.value(prop);
+    auto it = m_membershipsByProp.find(prop);
+    if (it == m_membershipsByProp.end())
+        it = m_membershipsByProp.insert(prop, m_model->membershipsOfProp(prop));
+    return *it;
 }
 
 const QHash<Id, int> &Document::groupSizes() const
 {
-    if (!m_groupSizes) {
-        QHash<Id, int> sizes;
-        for (const Membership &m : m_model->memberships())
-            ++sizes[m.groupId];
-        m_groupSizes = std::move(sizes);
-    }
+    if (!m_groupSizes)
+        m_groupSizes = m_model->membershipCounts();
     return *m_groupSizes;
 }
 

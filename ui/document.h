@@ -88,7 +88,7 @@ public:
     QList<Id> termsMatching(const QString &text) const;
     QList<Id> ancestors(Id term) const;
 
-    // --- props (indexed on first use) ---
+    // --- props (read per element, remembered until the next edit) ---
     QList<Id> propsOfTerm(Id term) const;
     QList<Id> propsOfPredicate(Id predicate) const;
     QList<Membership> membershipsOfProp(Id prop) const;
@@ -118,7 +118,6 @@ private:
     // Drops every cache: the next read sees the file as it is now.
     void invalidate();
     void notify(const ChangeSet &changes, bool forward);
-    void indexProps() const;
     static QList<Id> sortedByName(QList<Id> ids, const QHash<Id, QString> &names);
 
     std::unique_ptr<Database> m_db;
@@ -129,7 +128,6 @@ private:
 
     mutable std::optional<QHash<Id, QString>> m_termNames;
     mutable QHash<Id, QList<Id>> m_subclasses, m_superclasses, m_ancestors;
-    mutable bool m_propsIndexed = false;
     mutable QHash<Id, QList<Id>> m_propsByTerm, m_propsByPredicate;
     mutable QHash<Id, QList<Membership>> m_membershipsByProp;
     mutable std::optional<QHash<Id, int>> m_groupSizes;

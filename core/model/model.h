@@ -72,6 +72,11 @@ public:
     QList<Membership> memberships() const;
     QList<Membership> memberships(Id groupId) const;
     std::optional<int> validity(Id groupId, Id propId) const;
+    // Through the indexes, for the editor's view of one element at a time.
+    QList<Id> propsWithTerm(Id term) const; // live props naming the term in any slot
+    QList<Id> propsOfPredicate(Id predicateId) const;
+    QList<Membership> membershipsOfProp(Id propId) const;
+    QHash<Id, int> membershipCounts() const; // group -> live memberships
 
     QList<Rule> rules() const;
     std::optional<Rule> rule(Id id) const;

@@ -319,6 +319,59 @@ QList<Membership> Model::memberships(Id groupId) const
     return out;
 }
 
+QList<Id> Model::propsWithTerm(Id term) const
+{
+    QList<Id> out;
+    QSqlQuery q = runQuery(m_db,
+                           L("SELECT DISTINCT ID FROM Props WHERE TermID = ? AND %1 ORDER BY ID")
+                               .arg(m_db.live(L("Props"))),
+                           {term});
+    while (q.next())
+        out << q.value(0).toLongLong();
+    return out;
+}
+
+QList<Id> Model::propsOfPredicate(Id predicateId) const
+{
+    QList<Id> out;
+    QSqlQuery q = runQuery(m_db,
+                           L("SELECT ID FROM Props WHERE PredicateID = ? AND TermNo = 1 AND %1 "
+                             "ORDER BY ID")
+                               .arg(m_db.live(L("Props"))),
+                           {predicateId});
+    while (q.next())
+        out << q.value(0).toLongLong();
+    return out;
+}
+
+QList<Membership> Model::membershipsOfProp(Id propId) const
+{
+    QList<Membership> out;
+    if (!m_db.hasTable(L("PropGroups")))
+        return out;
+    QSqlQuery q = runQuery(m_db,
+                           L("SELECT GroupID, PropID, PropValidity FROM PropGroups WHERE "
+                             "PropID = ? AND %1 ORDER BY GroupID")
+                               .arg(m_db.live(L("PropGroups"))),
+                           {propId});
+    while (q.next())
+        out.append({q.value(0).toLongLong(), q.value(1).toLongLong(), q.value(2).toInt()});
+    return out;
+}
+
+QHash<Id, int> Model::membershipCounts() const
+{
+    QHash<Id, int> out;
+    if (!m_db.hasTable(L("PropGroups")))
+        return out;
+    QSqlQuery q = runQuery(m_db, L("SELECT GroupID, COUNT(*) FROM PropGroups WHERE %1 GROUP BY "
+                                   "GroupID")
+                                     .arg(m_db.live(L("PropGroups"))));
+    while (q.next())
+        out.insert(q.value(0).toLongLong(), q.value(1).toInt());
+    return out;
+}
+
 std::optional<int> Model::validity(Id groupId, Id propId) const
 {
     if (!m_db.hasTable(L("PropGroups")))

@@ -189,7 +189,7 @@ QStringList termUses(const Database &db, Id id)
 }
 
 // Props (live) that name the term in any slot.
-QList<Id> propsWithTerm(const Database &db, Id term, bool deleted)
+QList<Id> propsNamingTerm(const Database &db, Id term, bool deleted)
 {
     QList<Id> out;
     QSqlQuery q = runQuery(db,
@@ -252,7 +252,7 @@ Result<Edit> Model::deleteTerm(Id id)
         if (const QStringList uses = termUses(m_db, id); !uses.isEmpty())
             return Error{tr("term '%1' is used by %2; remove those uses first")
                              .arg(t->name, usesText(uses))};
-        const QList<Id> ids = propsWithTerm(m_db, id, false);
+        const QList<Id> ids = propsNamingTerm(m_db, id, false);
         QList<Prop> edges;
         for (Id pid : ids) {
             std::optional<Prop> p = prop(pid);
@@ -290,7 +290,7 @@ Result<Edit> Model::restoreTerm(Id id)
                              .arg(*other)};
         if (Status s = w.update(L("Terms"), {id}, {{L("Deleted"), 0}}); !s)
             return Error{s.error()};
-        for (Id pid : propsWithTerm(m_db, id, true)) {
+        for (Id pid : propsNamingTerm(m_db, id, true)) {
             QSqlQuery d =
                 runQuery(m_db, L("SELECT RecDate FROM Props WHERE ID = ? AND TermNo = 1"), {pid});
             if (!d.next() || d.value(0).toString() != deletedAt)
