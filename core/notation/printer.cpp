@@ -1,15 +1,25 @@
 #include "printer.h"
 
 #include "model/model.h"
+#include "model/sqlutil.h"
 #include "notation/lexer.h"
 
 #include <algorithm>
 
 namespace sema::notation {
 
-NameTable::NameTable(const Model &m)
+NameTable::NameTable(const Model &model, bool preload)
+    : m_model(&model)
 {
-    // Deleted elements keep their names, so a reference to one still prints readably.
+    if (preload)
+        this->preload();
+}
+
+void NameTable::preload() const
+{
+    if (m_all)
+        return;
+    const Model &m = *m_model;
     for (const Term &t : m.terms())
         m_terms.insert(t.id, t.name);
     for (const Predicate &p : m.predicates())
@@ -20,55 +30,105 @@ NameTable::NameTable(const Model &m)
         m_scripts.insert(s.id, s.name);
     for (const Group &g : m.groups())
         m_groups.insert(g.id, g.name.isEmpty() ? QString::number(g.id) : g.name);
-    m_types = m.predicateTypes();
-    for (Prop &p : m.props())
-        m_props.insert(p.id, std::move(p));
-    const QList<Id> cls = m.classificationPredicates();
-    m_classification = cls.contains(ClassificationPredicateId) ? ClassificationPredicateId
-                       : cls.isEmpty()                         ? 0
-                                                               : cls.first();
+    if (!m_types)
+        m_types = m.predicateTypes();
+    if (!m_allProps) {
+        QList<Prop> all = m.props();
+        m_props.reserve(all.size());
+        for (Prop &p : all)
+            m_props.insert(p.id, std::move(p));
+        m_allProps = true;
+    }
+    defaultClassification();
+    m_all = true;
 }
 
-namespace {
-
-QString lookup(const QHash<Id, QString> &h, Id id, const Model *m = nullptr)
+QString
+NameTable::cached(QHash<Id, QString> &cache, Id id, const std::function<QString(Id)> &read) const
 {
-    auto it = h.find(id);
-    if (it != h.end())
+    if (auto it = cache.constFind(id); it != cache.constEnd())
         return *it;
-    return m ? m->termName(id) : QString::number(id);
+    if (m_all)
+        return QString::number(id);
+    const QString name = read(id);
+    cache.insert(id, name);
+    return name;
 }
-
-} // namespace
 
 QString NameTable::term(Id id) const
 {
-    return lookup(m_terms, id);
+    return cached(m_terms, id, [this](Id id) {
+        const std::optional<Term> t = m_model->term(id);
+        return t && !t->deleted ? t->name : QString::number(id);
+    });
 }
 QString NameTable::predicate(Id id) const
 {
-    return lookup(m_predicates, id);
+    return cached(m_predicates, id, [this](Id id) {
+        const std::optional<Predicate> p = m_model->predicate(id);
+        return p && !p->deleted ? p->name : QString::number(id);
+    });
 }
 QString NameTable::rule(Id id) const
 {
-    return lookup(m_rules, id);
+    return cached(m_rules, id, [this](Id id) {
+        const std::optional<Rule> r = m_model->rule(id);
+        return r && !r->deleted ? r->name : QString::number(id);
+    });
 }
 QString NameTable::script(Id id) const
 {
-    return lookup(m_scripts, id);
+    return cached(m_scripts, id, [this](Id id) {
+        const std::optional<Script> s = m_model->script(id);
+        return s && !s->deleted ? s->name : QString::number(id);
+    });
 }
 QString NameTable::group(Id id) const
 {
-    return lookup(m_groups, id);
+    // groupLabel() reads live groups only: a dead one prints as its ID, as in preload().
+    return cached(m_groups, id, [this](Id id) { return m_model->groupLabel(id); });
 }
 QString NameTable::predicateType(int typeId) const
 {
-    return m_types.value(typeId, QString::number(typeId));
+    if (!m_types)
+        m_types = m_model->predicateTypes();
+    return m_types->value(typeId, QString::number(typeId));
 }
 const Prop *NameTable::prop(Id id) const
 {
-    auto it = m_props.find(id);
-    return it == m_props.end() ? nullptr : &*it;
+    if (m_allProps) {
+        auto it = m_props.constFind(id);
+        return it == m_props.constEnd() ? nullptr : &*it;
+    }
+    auto it = m_propCache.find(id);
+    if (it == m_propCache.end()) {
+        std::optional<Prop> p = m_model->prop(id);
+        if (p && p->deleted)
+            p.reset();
+        it = m_propCache.emplace(id, std::move(p)).first;
+    }
+    return it->second ? &*it->second : nullptr;
+}
+const QHash<Id, Prop> &NameTable::props() const
+{
+    if (!m_allProps) {
+        QList<Prop> all = m_model->props();
+        m_props.reserve(all.size());
+        for (Prop &p : all)
+            m_props.insert(p.id, std::move(p));
+        m_allProps = true;
+    }
+    return m_props;
+}
+Id NameTable::defaultClassification() const
+{
+    if (!m_classification) {
+        const QList<Id> cls = m_model->classificationPredicates();
+        m_classification = cls.contains(ClassificationPredicateId) ? ClassificationPredicateId
+                           : cls.isEmpty()                         ? 0
+                                                                   : cls.first();
+    }
+    return *m_classification;
 }
 
 QString NameTable::fact(Id predicateId, const QList<Id> &terms) const
@@ -85,6 +145,21 @@ QString NameTable::fact(Id propId) const
     const Prop *p = prop(propId);
     return p ? fact(p->predicateId, p->terms) : QStringLiteral("?%1").arg(propId);
 }
+
+namespace {
+
+// The order of every list of props: by predicate, then terms.
+bool propLess(const Prop &a, const Prop &b)
+{
+    if (a.predicateId != b.predicateId)
+        return a.predicateId < b.predicateId;
+    if (a.terms != b.terms)
+        return std::lexicographical_compare(a.terms.cbegin(), a.terms.cend(), b.terms.cbegin(),
+                                            b.terms.cend());
+    return a.id < b.id;
+}
+
+} // namespace
 
 Printer::Printer(const Model &model, Language lang)
     : m_model(model)
@@ -236,14 +311,8 @@ const Printer::Layout &Printer::layout() const
     ordered.reserve(m_names.props().size());
     for (const Prop &p : m_names.props())
         ordered << &p;
-    std::sort(ordered.begin(), ordered.end(), [](const Prop *a, const Prop *b) {
-        if (a->predicateId != b->predicateId)
-            return a->predicateId < b->predicateId;
-        if (a->terms != b->terms)
-            return std::lexicographical_compare(a->terms.cbegin(), a->terms.cend(),
-                                                b->terms.cbegin(), b->terms.cend());
-        return a->id < b->id;
-    });
+    std::sort(ordered.begin(), ordered.end(),
+              [](const Prop *a, const Prop *b) { return propLess(*a, *b); });
     QHash<Id, qsizetype> rank;
     rank.reserve(ordered.size());
     for (qsizetype i = 0; i < ordered.size(); ++i)
@@ -279,12 +348,82 @@ QString Printer::factText(Id propId) const
     return m_names.fact(propId);
 }
 
-QString Printer::termEntry(const Term &t) const
+bool Printer::inLiveGroup(Id propId) const
+{
+    const Database &db = m_model.database();
+    if (!db.hasTable(QStringLiteral("PropGroups")))
+        return false;
+    if (!m_liveGroups) {
+        QSet<Id> live;
+        for (const Group &g : m_model.groups())
+            live.insert(g.id);
+        m_liveGroups = std::move(live);
+    }
+    QSqlQuery q = runQuery(db,
+                           QStringLiteral("SELECT GroupID FROM PropGroups WHERE PropID = ? AND %1")
+                               .arg(db.live(QStringLiteral("PropGroups"))),
+                           {propId});
+    while (q.next())
+        if (m_liveGroups->contains(q.value(0).toLongLong()))
+            return true;
+    return false;
+}
+
+QList<Id> Printer::parents(Id termId) const
+{
+    if (m_layout)
+        return m_layout->parents.value(termId);
+    const Id cls = m_names.defaultClassification();
+    if (cls == 0)
+        return {};
+    // Edges have the term in slot 1 (the unary + keeps SQLite on Props_Term).
+    const Database &db = m_model.database();
+    QSqlQuery q = runQuery(db,
+                           QStringLiteral("SELECT ID FROM Props WHERE TermNo = 1 AND TermID = ? "
+                                          "AND +PredicateID = ? AND %1 ORDER BY ID")
+                               .arg(db.live(QStringLiteral("Props"))),
+                           {termId, cls});
+    QList<Id> candidates;
+    while (q.next())
+        candidates << q.value(0).toLongLong();
+    QList<const Prop *> edges;
+    for (Id c : std::as_const(candidates)) {
+        const Prop *p = m_names.prop(c);
+        if (p && isEdge(*p) && p->terms[0] == termId && !inLiveGroup(c))
+            edges << p;
+    }
+    std::sort(edges.begin(), edges.end(),
+              [](const Prop *a, const Prop *b) { return propLess(*a, *b); });
+    QList<Id> out;
+    for (const Prop *p : std::as_const(edges))
+        out << p->terms[1];
+    return out;
+}
+
+QList<Membership> Printer::members(Id groupId) const
+{
+    if (m_layout)
+        return m_layout->byGroup.value(groupId);
+    QList<Membership> out;
+    const QList<Membership> all = m_model.memberships(groupId);
+    // A big group names much of the model: one bulk read beats a read per prop.
+    if (all.size() > 2000)
+        m_names.preload();
+    for (const Membership &mb : all)
+        if (m_names.prop(mb.propId))
+            out << mb;
+    std::sort(out.begin(), out.end(), [this](const Membership &a, const Membership &b) {
+        return propLess(*m_names.prop(a.propId), *m_names.prop(b.propId));
+    });
+    return out;
+}
+
+QString Printer::termEntry(const Term &t, const QList<Id> *parentIds) const
 {
     QString line = QStringLiteral("  ") + name(t.name);
-    if (auto it = layout().parents.find(t.id); it != layout().parents.end()) {
+    if (parentIds && !parentIds->isEmpty()) {
         QStringList parents;
-        for (Id p : *it)
+        for (Id p : *parentIds)
             parents << name(m_names.term(p));
         line += QLatin1Char(' ') + kw(Keyword::Is) + QLatin1Char(' ') +
                 parents.join(QStringLiteral(", "));
@@ -310,14 +449,14 @@ QString Printer::predicateEntry(const Predicate &p) const
     return line;
 }
 
-QString Printer::groupText(const Group &g) const
+QString Printer::groupText(const Group &g, const QList<Membership> &members) const
 {
     QString head = kw(Keyword::Group) + QStringLiteral(": ") +
                    name(g.name.isEmpty() ? QString::number(g.id) : g.name);
     if (!g.desc.isEmpty())
         head += QLatin1Char(' ') + Lexer::quoted(g.desc);
     QStringList lines{head};
-    for (const Membership &mb : layout().byGroup.value(g.id))
+    for (const Membership &mb : members)
         lines << QStringLiteral("  ") + factText(mb.propId) +
                      (mb.validity == 100 ? QString() : QStringLiteral(" : %1").arg(mb.validity));
     return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
@@ -328,7 +467,8 @@ QString Printer::term(Id id) const
     const std::optional<Term> t = m_model.term(id);
     if (!t || t->deleted)
         return {};
-    return kw(Keyword::Terms) + QStringLiteral(":\n") + termEntry(*t) + QLatin1Char('\n');
+    const QList<Id> ps = parents(id);
+    return kw(Keyword::Terms) + QStringLiteral(":\n") + termEntry(*t, &ps) + QLatin1Char('\n');
 }
 
 QString Printer::predicate(Id id) const
@@ -342,11 +482,14 @@ QString Printer::predicate(Id id) const
 QString Printer::group(Id id) const
 {
     const std::optional<Group> g = m_model.group(id);
-    return g ? groupText(*g) : QString();
+    return g ? groupText(*g, members(id)) : QString();
 }
 
 QString Printer::model() const
 {
+    // The whole model: every name at once, and one layout for every entry.
+    m_names.preload();
+    const Layout &lay = layout();
     QStringList out;
     out << (m_lang == Language::Russian
                 ? QStringLiteral("# Семантическая модель Sema (нотация: docs/notation.md)\n")
@@ -363,16 +506,21 @@ QString Printer::model() const
     const QList<Term> terms = m_model.terms();
     if (!terms.isEmpty()) {
         QStringList lines{kw(Keyword::Terms) + QLatin1Char(':')};
-        for (const Term &t : terms)
-            lines << termEntry(t);
+        for (const Term &t : terms) {
+            auto it = lay.parents.constFind(t.id);
+            lines << termEntry(t, it == lay.parents.constEnd() ? nullptr : &*it);
+        }
         out << lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
     }
 
     // Props by group; a prop in no group is printed once, outside the groups.
-    for (const Group &g : m_model.groups())
-        out << groupText(g);
+    static const QList<Membership> none;
+    for (const Group &g : m_model.groups()) {
+        auto it = lay.byGroup.constFind(g.id);
+        out << groupText(g, it == lay.byGroup.constEnd() ? none : *it);
+    }
 
-    if (const QList<Id> &ungrouped = layout().ungrouped; !ungrouped.isEmpty()) {
+    if (const QList<Id> &ungrouped = lay.ungrouped; !ungrouped.isEmpty()) {
         QStringList lines{kw(Keyword::Props) + QLatin1Char(':')};
         for (Id id : ungrouped)
             lines << QStringLiteral("  ") + m_names.fact(id);

@@ -4,9 +4,12 @@
 #include "notation/keywords.h"
 
 #include <QHash>
+#include <QSet>
 #include <QString>
 
+#include <functional>
 #include <optional>
+#include <unordered_map>
 
 namespace sema {
 class Model;
@@ -14,11 +17,17 @@ class Model;
 
 namespace sema::notation {
 
-// Names of everything a printed element refers to, read once per print.
+// Names of everything a printed element refers to. Each name (and prop) is
+// read on demand through the model's per-ID reads and cached; preload() reads
+// them all at once instead, for printing the whole model. Only live elements
+// have names: a dead ID prints as its number.
 class NameTable final
 {
 public:
-    explicit NameTable(const Model &model);
+    explicit NameTable(const Model &model, bool preload = false);
+
+    // Reads every name and every live prop at once (a whole dump).
+    void preload() const;
 
     QString term(Id id) const;
     QString predicate(Id id) const;
@@ -28,15 +37,23 @@ public:
     QString predicateType(int typeId) const;
     QString fact(Id propId) const;
     QString fact(Id predicateId, const QList<Id> &terms) const;
+    // A live prop; the pointer stays valid as long as the table.
     const Prop *prop(Id id) const;
-    const QHash<Id, Prop> &props() const { return m_props; }
-    Id defaultClassification() const { return m_classification; }
+    // Every live prop (read all at once on first use).
+    const QHash<Id, Prop> &props() const;
+    Id defaultClassification() const;
 
 private:
-    QHash<Id, QString> m_terms, m_predicates, m_rules, m_scripts, m_groups;
-    QHash<int, QString> m_types;
-    QHash<Id, Prop> m_props;
-    Id m_classification = 0;
+    QString cached(QHash<Id, QString> &cache, Id id, const std::function<QString(Id)> &read) const;
+
+    const Model *m_model;
+    mutable bool m_all = false;      // every name read: a miss is a dead ID
+    mutable bool m_allProps = false; // m_props holds every live prop
+    mutable QHash<Id, QString> m_terms, m_predicates, m_rules, m_scripts, m_groups;
+    mutable std::optional<QHash<int, QString>> m_types;
+    mutable QHash<Id, Prop> m_props;
+    mutable std::unordered_map<Id, std::optional<Prop>> m_propCache; // node-stable
+    mutable std::optional<Id> m_classification;
 };
 
 class Printer final
@@ -67,11 +84,16 @@ private:
         QList<Id> ungrouped;                  // props in no group, edges excepted
     };
     const Layout &layout() const;
+    // One term's parents and one group's members as layout() has them, read
+    // for that element only while there is no layout.
+    QList<Id> parents(Id termId) const;
+    QList<Membership> members(Id groupId) const;
+    bool inLiveGroup(Id propId) const;
     bool isEdge(const Prop &p) const;
     QString factText(Id propId) const; // an edge is written "A это B"
-    QString termEntry(const Term &t) const;
+    QString termEntry(const Term &t, const QList<Id> *parents) const;
     QString predicateEntry(const Predicate &p) const;
-    QString groupText(const Group &g) const;
+    QString groupText(const Group &g, const QList<Membership> &members) const;
     QString kw(Keyword k) const { return spelling(k, m_lang); }
     QString name(const QString &n) const;
     QString statement(const Statement &st) const;
@@ -82,6 +104,7 @@ private:
     Language m_lang;
     NameTable m_names;
     mutable std::optional<Layout> m_layout;
+    mutable std::optional<QSet<Id>> m_liveGroups;
 };
 
 } // namespace sema::notation
