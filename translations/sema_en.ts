@@ -517,16 +517,16 @@
     </message>
     <message numerus="yes">
         <source>%n error(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n error</numerusform>
+            <numerusform>%n errors</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n warning(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n warning</numerusform>
+            <numerusform>%n warnings</numerusform>
         </translation>
     </message>
     <message>
@@ -619,53 +619,7 @@
     </message>
 </context>
 <context>
-    <name>Document</name>
-    <message>
-        <source>Sema model</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the paper&apos;s robot schema (from another tool, or an older Sema)</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
     <name>ElementText</name>
-    <message numerus="yes">
-        <source>and %n more</source>
-        <translation>
-            <numerusform>and %n more</numerusform>
-            <numerusform>and %n more</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>in no group</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>(this element is no longer in the model)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Superclasses</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Subclasses</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>All types it fits (TermTypes)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Props it takes part in</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Props</source>
-        <translation type="unfinished"></translation>
-    </message>
     <message>
         <source>ID %1</source>
         <translation type="unfinished"></translation>
@@ -883,9 +837,9 @@
     </message>
     <message numerus="yes">
         <source>%1 takes %n term(s) (its parameters), found %2</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 takes %n term (its parameters), found %2</numerusform>
+            <numerusform>%1 takes %n terms (its parameters), found %2</numerusform>
         </translation>
     </message>
     <message>
@@ -1421,6 +1375,10 @@
         <source>term</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Change term %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Notation</name>
@@ -1620,6 +1578,108 @@
         <source>the end of the fact</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>a term definition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a predicate definition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>props in no group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a task</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>task</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n terms</source>
+        <translation>
+            <numerusform>%n term</numerusform>
+            <numerusform>%n terms</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n predicates</source>
+        <translation>
+            <numerusform>%n predicate</numerusform>
+            <numerusform>%n predicates</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n groups</source>
+        <translation>
+            <numerusform>%n group</numerusform>
+            <numerusform>%n groups</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n rules</source>
+        <translation>
+            <numerusform>%n rule</numerusform>
+            <numerusform>%n rules</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n scripts</source>
+        <translation>
+            <numerusform>%n script</numerusform>
+            <numerusform>%n scripts</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n tasks</source>
+        <translation>
+            <numerusform>%n task</numerusform>
+            <numerusform>%n tasks</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>expected exactly one %1 here, found none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected exactly one %1 here, found %2</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -1630,6 +1690,253 @@
     <message>
         <source>The model file to open.</source>
         <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::ClassGraphWidget</name>
+    <message numerus="yes">
+        <source>… %n more</source>
+        <translation>
+            <numerusform>… %n more</numerusform>
+            <numerusform>… %n more</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Depth:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How many levels of superclasses and subclasses to show</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export SVG…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the graph as an SVG file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export PNG…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the graph as a PNG image</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select a term to see its place in the classification</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The graph could not be drawn.
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classification</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Graph as PNG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Graph as SVG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SVG images (*.svg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Graph</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::Document</name>
+    <message>
+        <source>This database is in the paper&apos;s schema, written by another tool. Sema shows it as it is; save it as a Sema model to edit it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>You may not write to this file (or to its folder, where SQLite keeps its journal), so it is open read-only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sema model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the paper&apos;s robot schema (from another tool, or an older Sema)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::ElementEditor</name>
+    <message>
+        <source>New predicate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New task</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write it in the paper&apos;s notation; Ctrl+Enter creates it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::FactList</name>
+    <message>
+        <source>No facts.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add Fact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>control</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A control fact (* in the notation): also watched during the next step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove this fact</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::FactPicker</name>
+    <message>
+        <source>Add</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicate: type its name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The fact&apos;s predicate; its slots appear next to it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slot %1: %2 or a term below it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the fact&apos;s predicate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no predicate “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has no slots: no fact can state it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slot %1 (%2): %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::Graphviz</name>
+    <message>
+        <source>Graphviz could not start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Graphviz could not read the graph</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Graphviz could not lay out the graph</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Graphviz could not render the graph as SVG</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::GroupForm</name>
+    <message>
+        <source>Set for Selected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove from Group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Filter by predicate or term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>100: a fact; 0: false; in between: an assumption</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Validity:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add to Group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A fact to add, with the validity chosen above</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Set validity of %n prop(s) in %1 to %2</source>
+        <translation>
+            <numerusform>Set validity of %n prop in %1 to %2</numerusform>
+            <numerusform>Set validity of %n props in %1 to %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Add %1 to %2 with validity %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is already in %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %n prop(s) from %1</source>
+        <translation>
+            <numerusform>Remove %n prop from %1</numerusform>
+            <numerusform>Remove %n props from %1</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1667,10 +1974,6 @@
     </message>
     <message>
         <source>Read-only</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>This version of Sema shows a model without changing it; editing comes in a later version.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1742,10 +2045,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&amp;Navigator</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>&amp;Help</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1791,6 +2090,387 @@
     </message>
     <message>
         <source>&lt;p&gt;The model, its database and its notation follow Davydov and Platonov, Keldysh Institute of Applied Mathematics, preprint 2017-7.&lt;/p&gt;&lt;p&gt;Built with Qt %1.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save as Sema Model…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;opened&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n error(s)</source>
+        <translation>
+            <numerusform>%n error</numerusform>
+            <numerusform>%n errors</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n warning(s)</source>
+        <translation>
+            <numerusform>%n warning</numerusform>
+            <numerusform>%n warnings</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Check Whole Model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run every consistency check again, in the background</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re&amp;name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename the element shown; every place that uses it follows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Delete Element</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete the selected element (Undo brings it back)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Find in Navigator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Forward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New &amp;Term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New &amp;Group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New &amp;Predicate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New &amp;Logic Rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New &amp;Action Rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New &amp;Event Rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New &amp;Script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New Tas&amp;k</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the new element in the paper&apos;s notation; Ctrl+Enter creates it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Problems</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tables</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Graph</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo History</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Go</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot Undo or Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The model file refused the change.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot Delete</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The element was not deleted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1. Undo (%2) brings it back.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move %1 from %2 to %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot Classify</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 was not made a subclass of %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New-term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New-group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create term %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot Create</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The element was not created.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;New Model…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create an empty model file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Import Notation…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add the terms, facts, rules and plans of a text file to the model (undoable)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Robot Database…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the database the robot reads</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Text Notation…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the whole model in the paper&apos;s notation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save as Sema &amp;Model…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy a database in the paper&apos;s schema to a new Sema model you can edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opened %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 already exists; a new model needs a new file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No model is open for editing.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Imported %1: %2 terms, %3 facts, %4 rules.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n warning(s): %1</source>
+        <translation>
+            <numerusform>%n warning: %1</numerusform>
+            <numerusform>%n warnings: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No model is open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrote the robot database %1: %2 terms, %3 rules, %4 scripts.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 already exists; choose a new file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New Model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>model.db</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot Create Model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” exists and could not be moved to the trash.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The new model was not created.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import Notation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notation text (*.txt *.sema.txt);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot Import</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing from “%1” was added to the model.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Text Notation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notation text (*.txt)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The notation was not written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrote %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Robot Database</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot database (*.db)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot database must be another file than the model.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot database was not written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save as Sema Model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No Sema model was written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Undo: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Redo: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1900,6 +2580,748 @@
     </message>
 </context>
 <context>
+    <name>sema::ui::NotationPane</name>
+    <message>
+        <source>&amp;Apply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re&amp;vert</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Apply the text to the model as one undoable edit (Ctrl+Enter)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the element as it is in the model again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Apply Text</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (in %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>also a subclass of %1: edit those in the group or the form</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A new element: edit the text, then Ctrl+Enter creates it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The element was changed elsewhere; your text is kept. Revert to see the model&apos;s version.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+Enter applies the text.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Applied: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::PredicateForm</name>
+    <message>
+        <source>No slots yet: add the first one below.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add Slot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the predicate says (up to 255 characters)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a slot: type a type-term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Type:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Used by:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slots (each holds a type-term)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A prop&apos;s term in slot N must be the slot&apos;s type-term or a term below it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move this slot up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move this slot down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove this slot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown type %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Its props are classification edges: slot 1 is a subclass of slot 2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slot %1: a type-term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no props yet: any change is allowed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n prop(s): a change must keep them fitting</source>
+        <translation>
+            <numerusform>%n prop: a change must keep it fitting</numerusform>
+            <numerusform>%n props: a change must keep them fitting</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::ProblemsModel</name>
+    <message>
+        <source>%1, %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fix: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Element: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Check: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Problem</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Element</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fix</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::ProblemsWidget</name>
+    <message>
+        <source>The check was cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The model could not be checked: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Errors (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warnings (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show errors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show warnings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All elements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Terms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicates</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Props</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Groups</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rules</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scripts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Filter problems</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Checking… %p%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::RuleForm</name>
+    <message>
+        <source>Add a parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the selected parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the parameter up (plan steps give terms in this order)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the parameter down (plan steps give terms in this order)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the rule does (up to 255 characters)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Logic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Event</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Derives facts from facts (Логика)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the robot can do: a plan step (Действие)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What happens in the world, with a probability (Событие)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>default (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The least validity a precondition&apos;s facts need (0..100)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How likely the event is to happen (0..100)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Type:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Probability:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>T&amp;hreshold:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Precondition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Effect+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Effect−</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>only Event rules use one</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>for Event rules</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>needed to simulate the event</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename rule %1 to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Describe rule %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make rule %1 of type %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set the threshold of rule %1 to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset the threshold of rule %1 to the default (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set the probability of rule %1 to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the probability of rule %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add parameter %1 to rule %2 and use it in %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a statement to %1 of rule %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove a statement from %1 of rule %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move a statement in %1 of rule %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change a statement in %1 of rule %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Variable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Type or constant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Uses</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>VarNo: the order plan steps give terms in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fixed constant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The variable, such as ?x; empty for a fixed constant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a constant term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The fixed constant this parameter always is</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a type</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The type of %1: it binds to this term or any below it; statements use %1 with this type</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unused</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Used by %n statement(s)</source>
+        <translation>
+            <numerusform>Used by %n statement</numerusform>
+            <numerusform>Used by %n statements</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Add parameter %1 to rule %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 is used by %n statement(s): change them before removing the parameter.</source>
+        <translation>
+            <numerusform>%1 is used by %n statement: change it before removing the parameter.</numerusform>
+            <numerusform>%1 is used by %n statements: change them before removing the parameter.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Remove parameter %1 of rule %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move parameter %1 of rule %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 is used by %n statement(s): change them before making the parameter a fixed constant.</source>
+        <translation>
+            <numerusform>%1 is used by %n statement: change it before making the parameter a fixed constant.</numerusform>
+            <numerusform>%1 is used by %n statements: change them before making the parameter a fixed constant.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Make parameter %1 of rule %2 the fixed constant %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” is not a variable name: ? and a name without blanks, parentheses, commas or colons.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make parameter %1 of rule %2 the variable %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rename variable %1 of rule %2 to %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make the fixed constant of rule %1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make %1 of rule %2 a %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::ScriptForm</name>
+    <message>
+        <source>Add Step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the plan achieves (up to 255 characters)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No precondition: the plan may start anywhere.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a step: an Action rule or a plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Precondition (step 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A new step binds each parameter to its type: choose the terms it acts on.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the new step&apos;s Action rule or plan.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no Action rule or plan “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::ScriptStepWidget</name>
+    <message>
+        <source>Open this rule or plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move this step up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move this step down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove this step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A sub-plan: it runs its own steps here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Checked after the step:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An Action rule or a plan: type its name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the step does: an Action rule applied to terms, or a sub-plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing is checked after this step.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Action %1(%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan %1, %n step(s)</source>
+        <translation>
+            <numerusform>Plan %1, %n step</numerusform>
+            <numerusform>Plan %1, %n steps</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>There is no Action rule or plan “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(a rule or plan that no longer exists)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fixed constant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A fixed constant parameter of the rule: always %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 or a term below it</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::SettingsDialog</name>
+    <message>
+        <source>Settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Written to RecUser of every row you change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The system&apos;s language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Your name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A new language is used from the next start of Sema.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::StatementList</name>
+    <message>
+        <source>Add a statement (after the selected one)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the selected statement (Del)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the statement up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the statement down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Predicate:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>?x or constant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A variable of a type that fits the slot, or “constant” for a fixed term; type a new ?name to add a parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No statements. Add one with +.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select a statement to edit it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>any term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1. %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slot %1 of %2: %3 or a term below it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter %1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2 is not a parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>constant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>type of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a term: %1 or below</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is a parameter: change its type in Parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A term that fits the slot: %1 or a term below it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The model has no predicates yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Type the name of a predicate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no predicate “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” is not a variable name: ? and a name without blanks, parentheses, commas or colons.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a variable such as ?x, or “constant” and a term.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>sema::ui::SummaryView</name>
     <message>
         <source>Open Model…</source>
@@ -1915,10 +3337,6 @@
     </message>
     <message>
         <source>Open a model file (File ▸ Open…, Ctrl+O), pick one from File ▸ Recent Files, or drop a .db file onto this window.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Schema: %1. Opened read-only: this version of Sema shows a model; editing comes later.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1982,7 +3400,345 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Select an element in the navigator to see it in the paper&apos;s notation.</source>
+        <source>Schema: %1. Read-only: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Schema: %1. Every edit is saved to the file as you make it; Undo takes it back.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select an element in the navigator to edit it, or create one with Edit ▸ New.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::SvgGraphView</name>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom In</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom Out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The graph&apos;s SVG could not be read</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no graph to export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not enough memory for a %1×%2 image</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::TableInspector</name>
+    <message>
+        <source>NULL</source>
+        <comment>an SQL NULL in a table cell</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>BLOB, %n byte(s)</source>
+        <translation>
+            <numerusform>BLOB, %n byte</numerusform>
+            <numerusform>BLOB, %n bytes</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>NULL: no value (unlike an empty text)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Table:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>C&amp;olumn:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The tables of the file with their row counts: the robot&apos;s tables first, then any others</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Filter: contains, any case; =value for an exact match</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shows the rows whose chosen column (or any column) contains the text, ignoring case. Start with = to match a whole value, e.g. =12 for an ID. NULL has no text and never matches. (Ctrl+F)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Read the tables again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All columns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No model is open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The file has no tables.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln row(s)</source>
+        <translation>
+            <numerusform>%Ln row</numerusform>
+            <numerusform>%Ln rows</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln row(s) of %1</source>
+        <translation>
+            <numerusform>%Ln row of %1</numerusform>
+            <numerusform>%Ln rows of %1</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::TaskForm</name>
+    <message>
+        <source>Add</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The plan may have at most this many steps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The plan&apos;s validity (the least validity it relies on) must be at least this</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At least this percentage of simulated runs must reach the goal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How many runs the simulation makes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the task checks (up to 255 characters)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a group: type its name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No goal yet: add the facts the plan must make true.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add Goal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a plan is found</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no plan exists</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Context (later groups override earlier ones)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goal (facts the plan must make true)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Expected outcome</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Expect:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max &amp;steps:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Min &amp;validity:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Min su&amp;ccess:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Runs:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“none”: the task sets no limit there.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the group to add to the context.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no group “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is already in the context.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is already a goal.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::TermForm</name>
+    <message>
+        <source>What the term means (up to 255 characters)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a superclass…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a subclass…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add the term typed on the left (Enter)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the selected terms (Del)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Superclasses (это)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Subclasses</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Where it is used (its volume)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>In no group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>In %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… and %n more</numerusform>
+            <numerusform>… and %n more</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No prop names this term.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %n superclass(es) of %1</source>
+        <translation>
+            <numerusform>Remove %n superclass of %1</numerusform>
+            <numerusform>Remove %n superclasses of %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %n subclass(es) of %1</source>
+        <translation>
+            <numerusform>Remove %n subclass of %1</numerusform>
+            <numerusform>Remove %n subclasses of %1</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::TermPicker</name>
+    <message>
+        <source>Type the name of a term.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no term “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” does not fit here: it is not %2 or below it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” cannot be chosen here.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

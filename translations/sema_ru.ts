@@ -621,54 +621,7 @@
     </message>
 </context>
 <context>
-    <name>Document</name>
-    <message>
-        <source>Sema model</source>
-        <translation>модель Sema</translation>
-    </message>
-    <message>
-        <source>the paper&apos;s robot schema (from another tool, or an older Sema)</source>
-        <translation>схема робота из статьи (файл другой программы или старой версии Sema)</translation>
-    </message>
-</context>
-<context>
     <name>ElementText</name>
-    <message numerus="yes">
-        <source>and %n more</source>
-        <translation>
-            <numerusform>и ещё %n</numerusform>
-            <numerusform>и ещё %n</numerusform>
-            <numerusform>и ещё %n</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>in no group</source>
-        <translation>вне групп</translation>
-    </message>
-    <message>
-        <source>(this element is no longer in the model)</source>
-        <translation>(этого элемента больше нет в модели)</translation>
-    </message>
-    <message>
-        <source>Superclasses</source>
-        <translation>Надклассы</translation>
-    </message>
-    <message>
-        <source>Subclasses</source>
-        <translation>Подклассы</translation>
-    </message>
-    <message>
-        <source>All types it fits (TermTypes)</source>
-        <translation>Все его типы (TermTypes)</translation>
-    </message>
-    <message>
-        <source>Props it takes part in</source>
-        <translation>Высказывания с его участием</translation>
-    </message>
-    <message>
-        <source>Props</source>
-        <translation>Высказывания</translation>
-    </message>
     <message>
         <source>ID %1</source>
         <translation>ID %1</translation>
@@ -1431,6 +1384,10 @@
         <source>term</source>
         <translation>терм</translation>
     </message>
+    <message>
+        <source>Change term %1</source>
+        <translation>Изменить терм %1</translation>
+    </message>
 </context>
 <context>
     <name>Notation</name>
@@ -1630,6 +1587,114 @@
         <source>the end of the fact</source>
         <translation>конец факта</translation>
     </message>
+    <message>
+        <source>a term definition</source>
+        <translation>определение терма</translation>
+    </message>
+    <message>
+        <source>a predicate definition</source>
+        <translation>определение предиката</translation>
+    </message>
+    <message>
+        <source>a group</source>
+        <translation>группа</translation>
+    </message>
+    <message>
+        <source>props in no group</source>
+        <translation>высказывания вне групп</translation>
+    </message>
+    <message>
+        <source>a rule</source>
+        <translation>правило</translation>
+    </message>
+    <message>
+        <source>a script</source>
+        <translation>сценарий</translation>
+    </message>
+    <message>
+        <source>a task</source>
+        <translation>задача</translation>
+    </message>
+    <message>
+        <source>term</source>
+        <translation>терм</translation>
+    </message>
+    <message>
+        <source>predicate</source>
+        <translation>предикат</translation>
+    </message>
+    <message>
+        <source>group</source>
+        <translation>группа</translation>
+    </message>
+    <message>
+        <source>rule</source>
+        <translation>правило</translation>
+    </message>
+    <message>
+        <source>script</source>
+        <translation>сценарий</translation>
+    </message>
+    <message>
+        <source>task</source>
+        <translation>задача</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n terms</source>
+        <translation>
+            <numerusform>%n терм</numerusform>
+            <numerusform>%n терма</numerusform>
+            <numerusform>%n термов</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n predicates</source>
+        <translation>
+            <numerusform>%n предикат</numerusform>
+            <numerusform>%n предиката</numerusform>
+            <numerusform>%n предикатов</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n groups</source>
+        <translation>
+            <numerusform>%n группа</numerusform>
+            <numerusform>%n группы</numerusform>
+            <numerusform>%n групп</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n rules</source>
+        <translation>
+            <numerusform>%n правило</numerusform>
+            <numerusform>%n правила</numerusform>
+            <numerusform>%n правил</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n scripts</source>
+        <translation>
+            <numerusform>%n сценарий</numerusform>
+            <numerusform>%n сценария</numerusform>
+            <numerusform>%n сценариев</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n tasks</source>
+        <translation>
+            <numerusform>%n задача</numerusform>
+            <numerusform>%n задачи</numerusform>
+            <numerusform>%n задач</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>expected exactly one %1 here, found none</source>
+        <translation>здесь должен быть ровно один элемент (%1), а не найдено ни одного</translation>
+    </message>
+    <message>
+        <source>expected exactly one %1 here, found %2</source>
+        <translation>здесь должен быть ровно один элемент (%1), а найдено: %2</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -1640,6 +1705,257 @@
     <message>
         <source>The model file to open.</source>
         <translation>Файл модели, который нужно открыть.</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::ClassGraphWidget</name>
+    <message numerus="yes">
+        <source>… %n more</source>
+        <translation>
+            <numerusform>… ещё %n</numerusform>
+            <numerusform>… ещё %n</numerusform>
+            <numerusform>… ещё %n</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Depth:</source>
+        <translation>Глубина:</translation>
+    </message>
+    <message>
+        <source>How many levels of superclasses and subclasses to show</source>
+        <translation>Сколько уровней надклассов и подклассов показывать</translation>
+    </message>
+    <message>
+        <source>Export SVG…</source>
+        <translation>Экспорт SVG…</translation>
+    </message>
+    <message>
+        <source>Save the graph as an SVG file</source>
+        <translation>Сохранить граф в файл SVG</translation>
+    </message>
+    <message>
+        <source>Export PNG…</source>
+        <translation>Экспорт PNG…</translation>
+    </message>
+    <message>
+        <source>Save the graph as a PNG image</source>
+        <translation>Сохранить граф как изображение PNG</translation>
+    </message>
+    <message>
+        <source>Select a term to see its place in the classification</source>
+        <translation>Выберите терм, чтобы увидеть его место в классификации</translation>
+    </message>
+    <message>
+        <source>The graph could not be drawn.
+%1</source>
+        <translation>Не удалось построить граф.
+%1</translation>
+    </message>
+    <message>
+        <source>classification</source>
+        <translation>классификация</translation>
+    </message>
+    <message>
+        <source>Export Graph as PNG</source>
+        <translation>Экспорт графа в PNG</translation>
+    </message>
+    <message>
+        <source>Export Graph as SVG</source>
+        <translation>Экспорт графа в SVG</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Изображения PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>SVG images (*.svg)</source>
+        <translation>Изображения SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>Export Graph</source>
+        <translation>Экспорт графа</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::Document</name>
+    <message>
+        <source>This database is in the paper&apos;s schema, written by another tool. Sema shows it as it is; save it as a Sema model to edit it.</source>
+        <translation>Эта база данных в схеме статьи записана другой программой. Sema показывает её как есть; чтобы её редактировать, сохраните её как модель Sema.</translation>
+    </message>
+    <message>
+        <source>You may not write to this file (or to its folder, where SQLite keeps its journal), so it is open read-only.</source>
+        <translation>У вас нет прав на запись в этот файл (или в его папку, где SQLite хранит журнал), поэтому он открыт только для чтения.</translation>
+    </message>
+    <message>
+        <source>Sema model</source>
+        <translation>модель Sema</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s robot schema (from another tool, or an older Sema)</source>
+        <translation>схема робота из статьи (файл другой программы или старой версии Sema)</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::ElementEditor</name>
+    <message>
+        <source>New predicate</source>
+        <translation>Новый предикат</translation>
+    </message>
+    <message>
+        <source>New rule</source>
+        <translation>Новое правило</translation>
+    </message>
+    <message>
+        <source>New script</source>
+        <translation>Новый сценарий</translation>
+    </message>
+    <message>
+        <source>New task</source>
+        <translation>Новая задача</translation>
+    </message>
+    <message>
+        <source>Write it in the paper&apos;s notation; Ctrl+Enter creates it.</source>
+        <translation>Запишите элемент в нотации статьи; Ctrl+Enter создаёт его.</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::FactList</name>
+    <message>
+        <source>No facts.</source>
+        <translation>Фактов нет.</translation>
+    </message>
+    <message>
+        <source>Add Fact</source>
+        <translation>Добавить факт</translation>
+    </message>
+    <message>
+        <source>control</source>
+        <translation>контроль</translation>
+    </message>
+    <message>
+        <source>A control fact (* in the notation): also watched during the next step</source>
+        <translation>Контрольный факт (* в нотации): проверяется и во время следующего шага</translation>
+    </message>
+    <message>
+        <source>Remove this fact</source>
+        <translation>Удалить этот факт</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::FactPicker</name>
+    <message>
+        <source>Add</source>
+        <translation>Добавить</translation>
+    </message>
+    <message>
+        <source>Predicate: type its name</source>
+        <translation>Предикат: введите имя</translation>
+    </message>
+    <message>
+        <source>The fact&apos;s predicate; its slots appear next to it</source>
+        <translation>Предикат факта; его слоты появятся рядом</translation>
+    </message>
+    <message>
+        <source>Slot %1: %2 or a term below it</source>
+        <translation>Слот %1: %2 или терм ниже него</translation>
+    </message>
+    <message>
+        <source>Choose the fact&apos;s predicate.</source>
+        <translation>Выберите предикат факта.</translation>
+    </message>
+    <message>
+        <source>There is no predicate “%1”.</source>
+        <translation>Нет предиката «%1».</translation>
+    </message>
+    <message>
+        <source>%1 has no slots: no fact can state it.</source>
+        <translation>У предиката %1 нет слотов: факт на его основе невозможен.</translation>
+    </message>
+    <message>
+        <source>Slot %1 (%2): %3</source>
+        <translation>Слот %1 (%2): %3</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::Graphviz</name>
+    <message>
+        <source>Graphviz could not start</source>
+        <translation>Не удалось запустить Graphviz</translation>
+    </message>
+    <message>
+        <source>Graphviz could not read the graph</source>
+        <translation>Graphviz не смог прочитать граф</translation>
+    </message>
+    <message>
+        <source>Graphviz could not lay out the graph</source>
+        <translation>Graphviz не смог разместить граф</translation>
+    </message>
+    <message>
+        <source>Graphviz could not render the graph as SVG</source>
+        <translation>Graphviz не смог отрисовать граф в SVG</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::GroupForm</name>
+    <message>
+        <source>Set for Selected</source>
+        <translation>Задать выбранным</translation>
+    </message>
+    <message>
+        <source>Remove from Group</source>
+        <translation>Убрать из группы</translation>
+    </message>
+    <message>
+        <source>Filter by predicate or term</source>
+        <translation>Предикат или терм</translation>
+    </message>
+    <message>
+        <source>100: a fact; 0: false; in between: an assumption</source>
+        <translation>100 — факт, 0 — ложно, между ними — предположение</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Имя:</translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation>&amp;Описание:</translation>
+    </message>
+    <message>
+        <source>&amp;Validity:</source>
+        <translation>&amp;Достоверность:</translation>
+    </message>
+    <message>
+        <source>Add to Group</source>
+        <translation>Добавить в группу</translation>
+    </message>
+    <message>
+        <source>A fact to add, with the validity chosen above</source>
+        <translation>Факт, который будет добавлен с достоверностью, выбранной выше</translation>
+    </message>
+    <message numerus="yes">
+        <source>Set validity of %n prop(s) in %1 to %2</source>
+        <translation>
+            <numerusform>Задать достоверность %n высказывания в группе %1: %2</numerusform>
+            <numerusform>Задать достоверность %n высказываний в группе %1: %2</numerusform>
+            <numerusform>Задать достоверность %n высказываний в группе %1: %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Add %1 to %2 with validity %3</source>
+        <translation>Добавить %1 в группу %2 с достоверностью %3</translation>
+    </message>
+    <message>
+        <source>%1 is already in %2</source>
+        <translation>%1 уже входит в группу %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %n prop(s) from %1</source>
+        <translation>
+            <numerusform>Убрать %n высказывание из группы %1</numerusform>
+            <numerusform>Убрать %n высказывания из группы %1</numerusform>
+            <numerusform>Убрать %n высказываний из группы %1</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1678,10 +1994,6 @@
     <message>
         <source>Read-only</source>
         <translation>Только чтение</translation>
-    </message>
-    <message>
-        <source>This version of Sema shows a model without changing it; editing comes in a later version.</source>
-        <translation>Эта версия Sema показывает модель, не изменяя её; редактирование появится в следующей версии.</translation>
     </message>
     <message>
         <source>Open a model with File ▸ Open… or drop a .db file here.</source>
@@ -1752,10 +2064,6 @@
         <translation>&amp;Вид</translation>
     </message>
     <message>
-        <source>&amp;Navigator</source>
-        <translation>&amp;Навигатор</translation>
-    </message>
-    <message>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
@@ -1802,6 +2110,390 @@
     <message>
         <source>&lt;p&gt;The model, its database and its notation follow Davydov and Platonov, Keldysh Institute of Applied Mathematics, preprint 2017-7.&lt;/p&gt;&lt;p&gt;Built with Qt %1.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Модель, её база данных и нотация следуют препринту О.И. Давыдова и А.К. Платонова, ИПМ им. М.В. Келдыша, препринт № 7, 2017.&lt;/p&gt;&lt;p&gt;Собрано с Qt %1.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Save as Sema Model…</source>
+        <translation>Сохранить как модель Sema…</translation>
+    </message>
+    <message>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;исходное состояние&gt;</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n error(s)</source>
+        <translation>
+            <numerusform>%n ошибка</numerusform>
+            <numerusform>%n ошибки</numerusform>
+            <numerusform>%n ошибок</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n warning(s)</source>
+        <translation>
+            <numerusform>%n предупреждение</numerusform>
+            <numerusform>%n предупреждения</numerusform>
+            <numerusform>%n предупреждений</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Check Whole Model</source>
+        <translation>&amp;Проверить всю модель</translation>
+    </message>
+    <message>
+        <source>Run every consistency check again, in the background</source>
+        <translation>Заново выполнить все проверки согласованности в фоновом режиме</translation>
+    </message>
+    <message>
+        <source>&amp;Settings…</source>
+        <translation>Н&amp;астройки…</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Отменить</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Повторить</translation>
+    </message>
+    <message>
+        <source>Re&amp;name</source>
+        <translation>Переи&amp;меновать</translation>
+    </message>
+    <message>
+        <source>Rename the element shown; every place that uses it follows</source>
+        <translation>Переименовать показанный элемент; все места, где он используется, обновятся</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Element</source>
+        <translation>&amp;Удалить элемент</translation>
+    </message>
+    <message>
+        <source>Delete the selected element (Undo brings it back)</source>
+        <translation>Удалить выбранный элемент (отмена вернёт его)</translation>
+    </message>
+    <message>
+        <source>&amp;Find in Navigator</source>
+        <translation>&amp;Найти в навигаторе</translation>
+    </message>
+    <message>
+        <source>&amp;Back</source>
+        <translation>&amp;Назад</translation>
+    </message>
+    <message>
+        <source>&amp;Forward</source>
+        <translation>&amp;Вперёд</translation>
+    </message>
+    <message>
+        <source>New &amp;Term</source>
+        <translation>Новый &amp;терм</translation>
+    </message>
+    <message>
+        <source>New &amp;Group</source>
+        <translation>Новая &amp;группа</translation>
+    </message>
+    <message>
+        <source>New &amp;Predicate</source>
+        <translation>Новый &amp;предикат</translation>
+    </message>
+    <message>
+        <source>New &amp;Logic Rule</source>
+        <translation>Новое правило типа &amp;Логика</translation>
+    </message>
+    <message>
+        <source>New &amp;Action Rule</source>
+        <translation>Новое правило типа &amp;Действие</translation>
+    </message>
+    <message>
+        <source>New &amp;Event Rule</source>
+        <translation>Новое правило типа &amp;Событие</translation>
+    </message>
+    <message>
+        <source>New &amp;Script</source>
+        <translation>Новый сце&amp;нарий</translation>
+    </message>
+    <message>
+        <source>New Tas&amp;k</source>
+        <translation>Новая &amp;задача</translation>
+    </message>
+    <message>
+        <source>Write the new element in the paper&apos;s notation; Ctrl+Enter creates it</source>
+        <translation>Записать новый элемент в нотации статьи; Ctrl+Enter создаёт его</translation>
+    </message>
+    <message>
+        <source>Problems</source>
+        <translation>Проблемы</translation>
+    </message>
+    <message>
+        <source>Tables</source>
+        <translation>Таблицы</translation>
+    </message>
+    <message>
+        <source>Graph</source>
+        <translation>Граф</translation>
+    </message>
+    <message>
+        <source>Undo History</source>
+        <translation>История изменений</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Экспорт</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Правка</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>&amp;Создать</translation>
+    </message>
+    <message>
+        <source>&amp;Go</source>
+        <translation>П&amp;ереход</translation>
+    </message>
+    <message>
+        <source>&amp;Model</source>
+        <translation>&amp;Модель</translation>
+    </message>
+    <message>
+        <source>Cannot Undo or Redo</source>
+        <translation>Не удалось отменить или повторить</translation>
+    </message>
+    <message>
+        <source>The model file refused the change.</source>
+        <translation>Файл модели не принял изменение.</translation>
+    </message>
+    <message>
+        <source>Cannot Delete</source>
+        <translation>Не удалось удалить</translation>
+    </message>
+    <message>
+        <source>The element was not deleted.</source>
+        <translation>Элемент не удалён.</translation>
+    </message>
+    <message>
+        <source>%1. Undo (%2) brings it back.</source>
+        <translation>%1 — выполнено. Отменить: %2.</translation>
+    </message>
+    <message>
+        <source>Move %1 from %2 to %3</source>
+        <translation>Сменить надкласс %1: %2 → %3</translation>
+    </message>
+    <message>
+        <source>Cannot Classify</source>
+        <translation>Не удалось изменить классификацию</translation>
+    </message>
+    <message>
+        <source>%1 was not made a subclass of %2.</source>
+        <translation>%1 не удалось сделать подклассом %2.</translation>
+    </message>
+    <message>
+        <source>New-term</source>
+        <translation>Новый-терм</translation>
+    </message>
+    <message>
+        <source>New-group</source>
+        <translation>Новая-группа</translation>
+    </message>
+    <message>
+        <source>Create term %1</source>
+        <translation>Создать терм %1</translation>
+    </message>
+    <message>
+        <source>Cannot Create</source>
+        <translation>Не удалось создать</translation>
+    </message>
+    <message>
+        <source>The element was not created.</source>
+        <translation>Элемент не создан.</translation>
+    </message>
+    <message>
+        <source>&amp;New Model…</source>
+        <translation>&amp;Создать модель…</translation>
+    </message>
+    <message>
+        <source>Create an empty model file</source>
+        <translation>Создать пустой файл модели</translation>
+    </message>
+    <message>
+        <source>&amp;Import Notation…</source>
+        <translation>&amp;Импорт нотации…</translation>
+    </message>
+    <message>
+        <source>Add the terms, facts, rules and plans of a text file to the model (undoable)</source>
+        <translation>Добавить в модель термы, факты, правила и планы из текстового файла (можно отменить)</translation>
+    </message>
+    <message>
+        <source>&amp;Robot Database…</source>
+        <translation>&amp;База данных робота…</translation>
+    </message>
+    <message>
+        <source>Write the database the robot reads</source>
+        <translation>Записать базу данных, которую читает робот</translation>
+    </message>
+    <message>
+        <source>&amp;Text Notation…</source>
+        <translation>&amp;Текст в нотации…</translation>
+    </message>
+    <message>
+        <source>Write the whole model in the paper&apos;s notation</source>
+        <translation>Записать всю модель в нотации статьи</translation>
+    </message>
+    <message>
+        <source>Save as Sema &amp;Model…</source>
+        <translation>Сохранить как &amp;модель Sema…</translation>
+    </message>
+    <message>
+        <source>Copy a database in the paper&apos;s schema to a new Sema model you can edit</source>
+        <translation>Скопировать базу данных в схеме статьи в новую модель Sema, которую можно редактировать</translation>
+    </message>
+    <message>
+        <source>Opened %1.</source>
+        <translation>Файл %1 открыт.</translation>
+    </message>
+    <message>
+        <source>%1 already exists; a new model needs a new file.</source>
+        <translation>Файл %1 уже существует; для новой модели нужен новый файл.</translation>
+    </message>
+    <message>
+        <source>No model is open for editing.</source>
+        <translation>Нет модели, открытой для редактирования.</translation>
+    </message>
+    <message>
+        <source>Import %1</source>
+        <translation>Импортировать %1</translation>
+    </message>
+    <message>
+        <source>Imported %1: %2 terms, %3 facts, %4 rules.</source>
+        <translation>Импортирован файл %1 (термов: %2, фактов: %3, правил: %4).</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n warning(s): %1</source>
+        <translation>
+            <numerusform>%n предупреждение: %1</numerusform>
+            <numerusform>%n предупреждения: %1</numerusform>
+            <numerusform>%n предупреждений: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No model is open.</source>
+        <translation>Модель не открыта.</translation>
+    </message>
+    <message>
+        <source>Wrote the robot database %1: %2 terms, %3 rules, %4 scripts.</source>
+        <translation>Записана база данных робота %1 (термов: %2, правил: %3, сценариев: %4).</translation>
+    </message>
+    <message>
+        <source>%1 already exists; choose a new file.</source>
+        <translation>Файл %1 уже существует; выберите новый файл.</translation>
+    </message>
+    <message>
+        <source>New Model</source>
+        <translation>Новая модель</translation>
+    </message>
+    <message>
+        <source>model.db</source>
+        <translation>model.db</translation>
+    </message>
+    <message>
+        <source>Cannot Create Model</source>
+        <translation>Не удалось создать модель</translation>
+    </message>
+    <message>
+        <source>“%1” exists and could not be moved to the trash.</source>
+        <translation>Файл «%1» уже существует, и его не удалось переместить в корзину.</translation>
+    </message>
+    <message>
+        <source>The new model was not created.</source>
+        <translation>Новая модель не создана.</translation>
+    </message>
+    <message>
+        <source>Import Notation</source>
+        <translation>Импорт нотации</translation>
+    </message>
+    <message>
+        <source>Notation text (*.txt *.sema.txt);;All files (*)</source>
+        <translation>Текст в нотации (*.txt *.sema.txt);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>Cannot Import</source>
+        <translation>Не удалось импортировать</translation>
+    </message>
+    <message>
+        <source>Nothing from “%1” was added to the model.</source>
+        <translation>Из файла «%1» в модель ничего не добавлено.</translation>
+    </message>
+    <message>
+        <source>Export Text Notation</source>
+        <translation>Экспорт текста в нотации</translation>
+    </message>
+    <message>
+        <source>Notation text (*.txt)</source>
+        <translation>Текст в нотации (*.txt)</translation>
+    </message>
+    <message>
+        <source>Cannot Export</source>
+        <translation>Не удалось экспортировать</translation>
+    </message>
+    <message>
+        <source>The notation was not written.</source>
+        <translation>Текст в нотации не записан.</translation>
+    </message>
+    <message>
+        <source>Wrote %1.</source>
+        <translation>Записан файл %1.</translation>
+    </message>
+    <message>
+        <source>Export Robot Database</source>
+        <translation>Экспорт базы данных робота</translation>
+    </message>
+    <message>
+        <source>Robot database (*.db)</source>
+        <translation>База данных робота (*.db)</translation>
+    </message>
+    <message>
+        <source>The robot database must be another file than the model.</source>
+        <translation>База данных робота должна быть другим файлом, не файлом модели.</translation>
+    </message>
+    <message>
+        <source>The robot database was not written.</source>
+        <translation>База данных робота не записана.</translation>
+    </message>
+    <message>
+        <source>Save as Sema Model</source>
+        <translation>Сохранить как модель Sema</translation>
+    </message>
+    <message>
+        <source>Cannot Save</source>
+        <translation>Не удалось сохранить</translation>
+    </message>
+    <message>
+        <source>No Sema model was written.</source>
+        <translation>Модель Sema не записана.</translation>
+    </message>
+    <message>
+        <source>&amp;Undo: %1</source>
+        <translation>&amp;Отменить: %1</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Отменить</translation>
+    </message>
+    <message>
+        <source>Undo: %1</source>
+        <translation>Отменить: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo: %1</source>
+        <translation>&amp;Повторить: %1</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Повторить</translation>
+    </message>
+    <message>
+        <source>Redo: %1</source>
+        <translation>Повторить: %1</translation>
     </message>
 </context>
 <context>
@@ -1912,6 +2604,753 @@
     </message>
 </context>
 <context>
+    <name>sema::ui::NotationPane</name>
+    <message>
+        <source>&amp;Apply</source>
+        <translation>Приме&amp;нить</translation>
+    </message>
+    <message>
+        <source>Re&amp;vert</source>
+        <translation>Сб&amp;росить</translation>
+    </message>
+    <message>
+        <source>Apply the text to the model as one undoable edit (Ctrl+Enter)</source>
+        <translation>Применить текст к модели одним изменением, которое можно отменить (Ctrl+Enter)</translation>
+    </message>
+    <message>
+        <source>Show the element as it is in the model again</source>
+        <translation>Снова показать элемент таким, как он записан в модели</translation>
+    </message>
+    <message>
+        <source>Apply Text</source>
+        <translation>Применить текст</translation>
+    </message>
+    <message>
+        <source>%1 (in %2)</source>
+        <translation>%1 (в группе %2)</translation>
+    </message>
+    <message>
+        <source>also a subclass of %1: edit those in the group or the form</source>
+        <translation>также подкласс %1: эти связи правьте в группе или в форме</translation>
+    </message>
+    <message>
+        <source>A new element: edit the text, then Ctrl+Enter creates it.</source>
+        <translation>Новый элемент: отредактируйте текст, затем Ctrl+Enter создаст его.</translation>
+    </message>
+    <message>
+        <source>The element was changed elsewhere; your text is kept. Revert to see the model&apos;s version.</source>
+        <translation>Элемент изменён в другом месте; ваш текст сохранён. Нажмите «Сбросить», чтобы увидеть версию из модели.</translation>
+    </message>
+    <message>
+        <source>Ctrl+Enter applies the text.</source>
+        <translation>Ctrl+Enter применяет текст.</translation>
+    </message>
+    <message>
+        <source>Applied: %1</source>
+        <translation>Применено: %1</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::PredicateForm</name>
+    <message>
+        <source>No slots yet: add the first one below.</source>
+        <translation>Слотов пока нет: добавьте первый ниже.</translation>
+    </message>
+    <message>
+        <source>Add Slot</source>
+        <translation>Добавить слот</translation>
+    </message>
+    <message>
+        <source>What the predicate says (up to 255 characters)</source>
+        <translation>Что утверждает предикат (до 255 символов)</translation>
+    </message>
+    <message>
+        <source>Add a slot: type a type-term</source>
+        <translation>Новый слот: введите терм-тип</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Имя:</translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation>&amp;Описание:</translation>
+    </message>
+    <message>
+        <source>&amp;Type:</source>
+        <translation>&amp;Тип:</translation>
+    </message>
+    <message>
+        <source>Used by:</source>
+        <translation>Используется:</translation>
+    </message>
+    <message>
+        <source>Slots (each holds a type-term)</source>
+        <translation>Слоты (в каждом — терм-тип)</translation>
+    </message>
+    <message>
+        <source>A prop&apos;s term in slot N must be the slot&apos;s type-term or a term below it.</source>
+        <translation>Терм высказывания в слоте N должен быть термом-типом этого слота или термом ниже него.</translation>
+    </message>
+    <message>
+        <source>Move this slot up</source>
+        <translation>Переместить слот выше</translation>
+    </message>
+    <message>
+        <source>Move this slot down</source>
+        <translation>Переместить слот ниже</translation>
+    </message>
+    <message>
+        <source>Remove this slot</source>
+        <translation>Удалить этот слот</translation>
+    </message>
+    <message>
+        <source>Unknown type %1</source>
+        <translation>Неизвестный тип %1</translation>
+    </message>
+    <message>
+        <source>Its props are classification edges: slot 1 is a subclass of slot 2.</source>
+        <translation>Его высказывания — связи классификации: слот 1 — подкласс слота 2.</translation>
+    </message>
+    <message>
+        <source>Slot %1: a type-term</source>
+        <translation>Слот %1: терм-тип</translation>
+    </message>
+    <message>
+        <source>no props yet: any change is allowed</source>
+        <translation>высказываний пока нет: допустимо любое изменение</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n prop(s): a change must keep them fitting</source>
+        <translation>
+            <numerusform>в %n высказывании; изменение не должно его нарушить</numerusform>
+            <numerusform>в %n высказываниях; изменение не должно их нарушить</numerusform>
+            <numerusform>в %n высказываниях; изменение не должно их нарушить</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::ProblemsModel</name>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
+    </message>
+    <message>
+        <source>Fix: %1</source>
+        <translation>Исправление: %1</translation>
+    </message>
+    <message>
+        <source>Element: %1</source>
+        <translation>Элемент: %1</translation>
+    </message>
+    <message>
+        <source>Check: %1</source>
+        <translation>Проверка: %1</translation>
+    </message>
+    <message>
+        <source>Problem</source>
+        <translation>Проблема</translation>
+    </message>
+    <message>
+        <source>Element</source>
+        <translation>Элемент</translation>
+    </message>
+    <message>
+        <source>Fix</source>
+        <translation>Исправление</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::ProblemsWidget</name>
+    <message>
+        <source>The check was cancelled.</source>
+        <translation>Проверка отменена.</translation>
+    </message>
+    <message>
+        <source>The model could not be checked: %1</source>
+        <translation>Не удалось проверить модель: %1</translation>
+    </message>
+    <message>
+        <source>Errors (%1)</source>
+        <translation>Ошибки (%1)</translation>
+    </message>
+    <message>
+        <source>Warnings (%1)</source>
+        <translation>Предупреждения (%1)</translation>
+    </message>
+    <message>
+        <source>Show errors</source>
+        <translation>Показывать ошибки</translation>
+    </message>
+    <message>
+        <source>Show warnings</source>
+        <translation>Показывать предупреждения</translation>
+    </message>
+    <message>
+        <source>All elements</source>
+        <translation>Все элементы</translation>
+    </message>
+    <message>
+        <source>Terms</source>
+        <translation>Термы</translation>
+    </message>
+    <message>
+        <source>Predicates</source>
+        <translation>Предикаты</translation>
+    </message>
+    <message>
+        <source>Props</source>
+        <translation>Высказывания</translation>
+    </message>
+    <message>
+        <source>Groups</source>
+        <translation>Группы</translation>
+    </message>
+    <message>
+        <source>Rules</source>
+        <translation>Правила</translation>
+    </message>
+    <message>
+        <source>Scripts</source>
+        <translation>Сценарии</translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation>Задачи</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Модель</translation>
+    </message>
+    <message>
+        <source>Filter problems</source>
+        <translation>Фильтр проблем</translation>
+    </message>
+    <message>
+        <source>Checking… %p%</source>
+        <translation>Проверка… %p%</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Отмена</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::RuleForm</name>
+    <message>
+        <source>Add a parameter</source>
+        <translation>Добавить параметр</translation>
+    </message>
+    <message>
+        <source>Remove the selected parameter</source>
+        <translation>Удалить выбранный параметр</translation>
+    </message>
+    <message>
+        <source>Move the parameter up (plan steps give terms in this order)</source>
+        <translation>Переместить параметр выше (шаги плана задают термы в этом порядке)</translation>
+    </message>
+    <message>
+        <source>Move the parameter down (plan steps give terms in this order)</source>
+        <translation>Переместить параметр ниже (шаги плана задают термы в этом порядке)</translation>
+    </message>
+    <message>
+        <source>What the rule does (up to 255 characters)</source>
+        <translation>Что делает правило (до 255 символов)</translation>
+    </message>
+    <message>
+        <source>Logic</source>
+        <translation>Логика</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Действие</translation>
+    </message>
+    <message>
+        <source>Event</source>
+        <translation>Событие</translation>
+    </message>
+    <message>
+        <source>Derives facts from facts (Логика)</source>
+        <translation>Выводит факты из фактов (Логика)</translation>
+    </message>
+    <message>
+        <source>What the robot can do: a plan step (Действие)</source>
+        <translation>Что может сделать робот: шаг плана (Действие)</translation>
+    </message>
+    <message>
+        <source>What happens in the world, with a probability (Событие)</source>
+        <translation>Что происходит в среде с некоторой вероятностью (Событие)</translation>
+    </message>
+    <message>
+        <source>default (%1)</source>
+        <translation>по умолчанию (%1)</translation>
+    </message>
+    <message>
+        <source>The least validity a precondition&apos;s facts need (0..100)</source>
+        <translation>Наименьшая достоверность, которая нужна фактам предусловия (0..100)</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>нет</translation>
+    </message>
+    <message>
+        <source>How likely the event is to happen (0..100)</source>
+        <translation>Насколько вероятно, что событие произойдёт (0..100)</translation>
+    </message>
+    <message>
+        <source>&amp;Type:</source>
+        <translation>&amp;Тип:</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Имя:</translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation>&amp;Описание:</translation>
+    </message>
+    <message>
+        <source>&amp;Probability:</source>
+        <translation>Веро&amp;ятность:</translation>
+    </message>
+    <message>
+        <source>T&amp;hreshold:</source>
+        <translation>Поро&amp;г:</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Параметры</translation>
+    </message>
+    <message>
+        <source>Precondition</source>
+        <translation>Предусловие</translation>
+    </message>
+    <message>
+        <source>Effect+</source>
+        <translation>Эффект+</translation>
+    </message>
+    <message>
+        <source>Effect−</source>
+        <translation>Эффект−</translation>
+    </message>
+    <message>
+        <source>only Event rules use one</source>
+        <translation>нужна только событиям</translation>
+    </message>
+    <message>
+        <source>for Event rules</source>
+        <translation>для правил типа Событие</translation>
+    </message>
+    <message>
+        <source>needed to simulate the event</source>
+        <translation>нужна для симуляции события</translation>
+    </message>
+    <message>
+        <source>Parameters (%1)</source>
+        <translation>Параметры (%1)</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>Rename rule %1 to %2</source>
+        <translation>Переименовать правило %1 в %2</translation>
+    </message>
+    <message>
+        <source>Describe rule %1</source>
+        <translation>Изменить описание правила %1</translation>
+    </message>
+    <message>
+        <source>Make rule %1 of type %2</source>
+        <translation>Изменить тип правила %1 на %2</translation>
+    </message>
+    <message>
+        <source>Set the threshold of rule %1 to %2</source>
+        <translation>Задать порог правила %1: %2</translation>
+    </message>
+    <message>
+        <source>Reset the threshold of rule %1 to the default (%2)</source>
+        <translation>Вернуть порог правила %1 к значению по умолчанию (%2)</translation>
+    </message>
+    <message>
+        <source>Set the probability of rule %1 to %2</source>
+        <translation>Задать вероятность правила %1: %2</translation>
+    </message>
+    <message>
+        <source>Remove the probability of rule %1</source>
+        <translation>Убрать вероятность правила %1</translation>
+    </message>
+    <message>
+        <source>Add parameter %1 to rule %2 and use it in %3</source>
+        <translation>Добавить параметр %1 в правило %2 и использовать его в разделе %3</translation>
+    </message>
+    <message>
+        <source>Add a statement to %1 of rule %2</source>
+        <translation>Добавить утверждение в раздел %1 правила %2</translation>
+    </message>
+    <message>
+        <source>Remove a statement from %1 of rule %2</source>
+        <translation>Удалить утверждение из раздела %1 правила %2</translation>
+    </message>
+    <message>
+        <source>Move a statement in %1 of rule %2</source>
+        <translation>Переместить утверждение в разделе %1 правила %2</translation>
+    </message>
+    <message>
+        <source>Change a statement in %1 of rule %2</source>
+        <translation>Изменить утверждение в разделе %1 правила %2</translation>
+    </message>
+    <message>
+        <source>Variable</source>
+        <translation>Переменная</translation>
+    </message>
+    <message>
+        <source>Type or constant</source>
+        <translation>Тип или константа</translation>
+    </message>
+    <message>
+        <source>Uses</source>
+        <translation>Использований</translation>
+    </message>
+    <message>
+        <source>VarNo: the order plan steps give terms in</source>
+        <translation>VarNo: порядок, в котором шаги плана задают термы</translation>
+    </message>
+    <message>
+        <source>fixed constant</source>
+        <translation>константа без замены</translation>
+    </message>
+    <message>
+        <source>The variable, such as ?x; empty for a fixed constant</source>
+        <translation>Переменная, например ?x; пусто — константа без замены</translation>
+    </message>
+    <message>
+        <source>a constant term</source>
+        <translation>терм-константа</translation>
+    </message>
+    <message>
+        <source>The fixed constant this parameter always is</source>
+        <translation>Константа, которой всегда равен этот параметр</translation>
+    </message>
+    <message>
+        <source>a type</source>
+        <translation>тип</translation>
+    </message>
+    <message>
+        <source>The type of %1: it binds to this term or any below it; statements use %1 with this type</source>
+        <translation>Тип %1: при означивании %1 заменяется этим термом или любым термом ниже него; утверждения используют %1 с этим типом</translation>
+    </message>
+    <message>
+        <source>unused</source>
+        <translation>не используется</translation>
+    </message>
+    <message numerus="yes">
+        <source>Used by %n statement(s)</source>
+        <translation>
+            <numerusform>Используется в %n утверждении</numerusform>
+            <numerusform>Используется в %n утверждениях</numerusform>
+            <numerusform>Используется в %n утверждениях</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Add parameter %1 to rule %2</source>
+        <translation>Добавить параметр %1 в правило %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 is used by %n statement(s): change them before removing the parameter.</source>
+        <translation>
+            <numerusform>%1 используется в %n утверждении: измените его, прежде чем удалять параметр.</numerusform>
+            <numerusform>%1 используется в %n утверждениях: измените их, прежде чем удалять параметр.</numerusform>
+            <numerusform>%1 используется в %n утверждениях: измените их, прежде чем удалять параметр.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Remove parameter %1 of rule %2</source>
+        <translation>Удалить параметр %1 правила %2</translation>
+    </message>
+    <message>
+        <source>Move parameter %1 of rule %2</source>
+        <translation>Переместить параметр %1 правила %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 is used by %n statement(s): change them before making the parameter a fixed constant.</source>
+        <translation>
+            <numerusform>%1 используется в %n утверждении: измените его, прежде чем делать параметр константой без замены.</numerusform>
+            <numerusform>%1 используется в %n утверждениях: измените их, прежде чем делать параметр константой без замены.</numerusform>
+            <numerusform>%1 используется в %n утверждениях: измените их, прежде чем делать параметр константой без замены.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Make parameter %1 of rule %2 the fixed constant %3</source>
+        <translation>Сделать параметр %1 правила %2 константой %3 без замены</translation>
+    </message>
+    <message>
+        <source>“%1” is not a variable name: ? and a name without blanks, parentheses, commas or colons.</source>
+        <translation>«%1» — не имя переменной: нужны знак ? и имя без пробелов, скобок, запятых и двоеточий.</translation>
+    </message>
+    <message>
+        <source>Make parameter %1 of rule %2 the variable %3</source>
+        <translation>Сделать параметр %1 правила %2 переменной %3</translation>
+    </message>
+    <message>
+        <source>Rename variable %1 of rule %2 to %3</source>
+        <translation>Переименовать переменную %1 правила %2 в %3</translation>
+    </message>
+    <message>
+        <source>Make the fixed constant of rule %1 %2</source>
+        <translation>Заменить константу правила %1 на %2</translation>
+    </message>
+    <message>
+        <source>Make %1 of rule %2 a %3</source>
+        <translation>Задать для %1 правила %2 тип %3</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::ScriptForm</name>
+    <message>
+        <source>Add Step</source>
+        <translation>Добавить шаг</translation>
+    </message>
+    <message>
+        <source>What the plan achieves (up to 255 characters)</source>
+        <translation>Чего достигает план (до 255 символов)</translation>
+    </message>
+    <message>
+        <source>No precondition: the plan may start anywhere.</source>
+        <translation>Предусловия нет: план можно начать в любой ситуации.</translation>
+    </message>
+    <message>
+        <source>Add a step: an Action rule or a plan</source>
+        <translation>Новый шаг: правило типа Действие или план</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Имя:</translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation>&amp;Описание:</translation>
+    </message>
+    <message>
+        <source>Precondition (step 0)</source>
+        <translation>Предусловие (шаг 0)</translation>
+    </message>
+    <message>
+        <source>A new step binds each parameter to its type: choose the terms it acts on.</source>
+        <translation>Новый шаг означивает каждый параметр его типом: выберите термы, над которыми он действует.</translation>
+    </message>
+    <message>
+        <source>Choose the new step&apos;s Action rule or plan.</source>
+        <translation>Выберите для нового шага правило типа Действие или план.</translation>
+    </message>
+    <message>
+        <source>There is no Action rule or plan “%1”.</source>
+        <translation>Нет правила типа Действие или плана «%1».</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::ScriptStepWidget</name>
+    <message>
+        <source>Open this rule or plan</source>
+        <translation>Открыть это правило или план</translation>
+    </message>
+    <message>
+        <source>Move this step up</source>
+        <translation>Переместить шаг выше</translation>
+    </message>
+    <message>
+        <source>Move this step down</source>
+        <translation>Переместить шаг ниже</translation>
+    </message>
+    <message>
+        <source>Remove this step</source>
+        <translation>Удалить этот шаг</translation>
+    </message>
+    <message>
+        <source>A sub-plan: it runs its own steps here.</source>
+        <translation>Подплан: здесь выполняются его собственные шаги.</translation>
+    </message>
+    <message>
+        <source>Checked after the step:</source>
+        <translation>Проверяется после шага:</translation>
+    </message>
+    <message>
+        <source>An Action rule or a plan: type its name</source>
+        <translation>Правило типа Действие или план: введите имя</translation>
+    </message>
+    <message>
+        <source>What the step does: an Action rule applied to terms, or a sub-plan</source>
+        <translation>Что делает шаг: правило типа Действие, применённое к термам, или подплан</translation>
+    </message>
+    <message>
+        <source>Nothing is checked after this step.</source>
+        <translation>После этого шага ничего не проверяется.</translation>
+    </message>
+    <message>
+        <source>Action %1(%2)</source>
+        <translation>Действие %1(%2)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan %1, %n step(s)</source>
+        <translation>
+            <numerusform>План %1, %n шаг</numerusform>
+            <numerusform>План %1, %n шага</numerusform>
+            <numerusform>План %1, %n шагов</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>There is no Action rule or plan “%1”.</source>
+        <translation>Нет правила типа Действие или плана «%1».</translation>
+    </message>
+    <message>
+        <source>Step %1</source>
+        <translation>Шаг %1</translation>
+    </message>
+    <message>
+        <source>(a rule or plan that no longer exists)</source>
+        <translation>(правило или план, которого больше нет)</translation>
+    </message>
+    <message>
+        <source>fixed constant</source>
+        <translation>константа без замены</translation>
+    </message>
+    <message>
+        <source>A fixed constant parameter of the rule: always %1</source>
+        <translation>Параметр правила — константа без замены: всегда %1</translation>
+    </message>
+    <message>
+        <source>%1: %2 or a term below it</source>
+        <translation>%1: %2 или терм ниже него</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::SettingsDialog</name>
+    <message>
+        <source>Settings</source>
+        <translation>Настройки</translation>
+    </message>
+    <message>
+        <source>Written to RecUser of every row you change</source>
+        <translation>Записывается в RecUser каждой изменённой вами строки</translation>
+    </message>
+    <message>
+        <source>The system&apos;s language</source>
+        <translation>Язык системы</translation>
+    </message>
+    <message>
+        <source>&amp;Your name:</source>
+        <translation>&amp;Ваше имя:</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>&amp;Язык:</translation>
+    </message>
+    <message>
+        <source>A new language is used from the next start of Sema.</source>
+        <translation>Новый язык начнёт действовать при следующем запуске Sema.</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::StatementList</name>
+    <message>
+        <source>Add a statement (after the selected one)</source>
+        <translation>Добавить утверждение (после выбранного)</translation>
+    </message>
+    <message>
+        <source>Remove the selected statement (Del)</source>
+        <translation>Удалить выбранное утверждение (Del)</translation>
+    </message>
+    <message>
+        <source>Move the statement up</source>
+        <translation>Переместить утверждение выше</translation>
+    </message>
+    <message>
+        <source>Move the statement down</source>
+        <translation>Переместить утверждение ниже</translation>
+    </message>
+    <message>
+        <source>&amp;Predicate:</source>
+        <translation>Пре&amp;дикат:</translation>
+    </message>
+    <message>
+        <source>?x or constant</source>
+        <translation>?x или константа</translation>
+    </message>
+    <message>
+        <source>A variable of a type that fits the slot, or “constant” for a fixed term; type a new ?name to add a parameter</source>
+        <translation>Переменная подходящего к слоту типа или «константа» для конкретного терма; введите новое ?имя, чтобы добавить параметр</translation>
+    </message>
+    <message>
+        <source>No statements. Add one with +.</source>
+        <translation>Утверждений нет. Добавьте первое кнопкой +.</translation>
+    </message>
+    <message>
+        <source>Select a statement to edit it.</source>
+        <translation>Выберите утверждение, чтобы изменить его.</translation>
+    </message>
+    <message>
+        <source>any term</source>
+        <translation>любой терм</translation>
+    </message>
+    <message>
+        <source>%1. %2</source>
+        <translation>%1. %2</translation>
+    </message>
+    <message>
+        <source>Slot %1 of %2: %3 or a term below it</source>
+        <translation>Слот %1 предиката %2: %3 или терм ниже него</translation>
+    </message>
+    <message>
+        <source>Parameter %1 %2</source>
+        <translation>Параметр %1 %2</translation>
+    </message>
+    <message>
+        <source>%1 %2 is not a parameter</source>
+        <translation>%1 %2 — не параметр</translation>
+    </message>
+    <message>
+        <source>constant</source>
+        <translation>константа</translation>
+    </message>
+    <message>
+        <source>type of %1</source>
+        <translation>тип %1</translation>
+    </message>
+    <message>
+        <source>a term: %1 or below</source>
+        <translation>терм: %1 или ниже</translation>
+    </message>
+    <message>
+        <source>%1 is a parameter: change its type in Parameters</source>
+        <translation>%1 — параметр: его тип меняется на вкладке «Параметры»</translation>
+    </message>
+    <message>
+        <source>A term that fits the slot: %1 or a term below it</source>
+        <translation>Терм, подходящий к слоту: %1 или терм ниже него</translation>
+    </message>
+    <message>
+        <source>The model has no predicates yet.</source>
+        <translation>В модели пока нет предикатов.</translation>
+    </message>
+    <message>
+        <source>Type the name of a predicate.</source>
+        <translation>Введите имя предиката.</translation>
+    </message>
+    <message>
+        <source>There is no predicate “%1”.</source>
+        <translation>Нет предиката «%1».</translation>
+    </message>
+    <message>
+        <source>“%1” is not a variable name: ? and a name without blanks, parentheses, commas or colons.</source>
+        <translation>«%1» — не имя переменной: нужны знак ? и имя без пробелов, скобок, запятых и двоеточий.</translation>
+    </message>
+    <message>
+        <source>Choose a variable such as ?x, or “constant” and a term.</source>
+        <translation>Выберите переменную, например ?x, или «константа» и терм.</translation>
+    </message>
+</context>
+<context>
     <name>sema::ui::SummaryView</name>
     <message>
         <source>Open Model…</source>
@@ -1928,10 +3367,6 @@
     <message>
         <source>Open a model file (File ▸ Open…, Ctrl+O), pick one from File ▸ Recent Files, or drop a .db file onto this window.</source>
         <translation>Откройте файл модели (Файл ▸ Открыть…, Ctrl+O), выберите его в меню Файл ▸ Недавние файлы или перетащите файл .db в это окно.</translation>
-    </message>
-    <message>
-        <source>Schema: %1. Opened read-only: this version of Sema shows a model; editing comes later.</source>
-        <translation>Схема: %1. Открыта только для чтения: эта версия Sema показывает модель, редактирование появится позже.</translation>
     </message>
     <message>
         <source>Terms</source>
@@ -1994,8 +3429,352 @@
         <translation>хранятся для истории</translation>
     </message>
     <message>
-        <source>Select an element in the navigator to see it in the paper&apos;s notation.</source>
-        <translation>Выберите элемент в навигаторе, чтобы увидеть его в нотации статьи.</translation>
+        <source>Schema: %1. Read-only: %2</source>
+        <translation>Схема: %1. Только чтение: %2</translation>
+    </message>
+    <message>
+        <source>Schema: %1. Every edit is saved to the file as you make it; Undo takes it back.</source>
+        <translation>Схема: %1. Каждое изменение сразу записывается в файл; его можно отменить.</translation>
+    </message>
+    <message>
+        <source>Select an element in the navigator to edit it, or create one with Edit ▸ New.</source>
+        <translation>Выберите элемент в навигаторе, чтобы изменить его, или создайте новый: Правка ▸ Создать.</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::SvgGraphView</name>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>Не удалось записать %1: %2</translation>
+    </message>
+    <message>
+        <source>Zoom In</source>
+        <translation>Увеличить</translation>
+    </message>
+    <message>
+        <source>Zoom Out</source>
+        <translation>Уменьшить</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>Вписать</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>The graph&apos;s SVG could not be read</source>
+        <translation>Не удалось прочитать SVG графа</translation>
+    </message>
+    <message>
+        <source>There is no graph to export</source>
+        <translation>Нет графа для экспорта</translation>
+    </message>
+    <message>
+        <source>Not enough memory for a %1×%2 image</source>
+        <translation>Недостаточно памяти для изображения %1×%2</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::TableInspector</name>
+    <message>
+        <source>NULL</source>
+        <comment>an SQL NULL in a table cell</comment>
+        <translation>NULL</translation>
+    </message>
+    <message numerus="yes">
+        <source>BLOB, %n byte(s)</source>
+        <translation>
+            <numerusform>BLOB, %n байт</numerusform>
+            <numerusform>BLOB, %n байта</numerusform>
+            <numerusform>BLOB, %n байт</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>NULL: no value (unlike an empty text)</source>
+        <translation>NULL: значения нет (в отличие от пустого текста)</translation>
+    </message>
+    <message>
+        <source>&amp;Table:</source>
+        <translation>Табли&amp;ца:</translation>
+    </message>
+    <message>
+        <source>C&amp;olumn:</source>
+        <translation>Стол&amp;бец:</translation>
+    </message>
+    <message>
+        <source>The tables of the file with their row counts: the robot&apos;s tables first, then any others</source>
+        <translation>Таблицы файла с числом строк: сначала таблицы робота, затем остальные</translation>
+    </message>
+    <message>
+        <source>Filter: contains, any case; =value for an exact match</source>
+        <translation>Фильтр: подстрока без учёта регистра; =значение — точное совпадение</translation>
+    </message>
+    <message>
+        <source>Shows the rows whose chosen column (or any column) contains the text, ignoring case. Start with = to match a whole value, e.g. =12 for an ID. NULL has no text and never matches. (Ctrl+F)</source>
+        <translation>Показывает строки, в которых выбранный столбец (или любой столбец) содержит текст, без учёта регистра. Начните с =, чтобы искать значение целиком, например =12 для ID. У NULL нет текста, он никогда не совпадает. (Ctrl+F)</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Обновить</translation>
+    </message>
+    <message>
+        <source>Read the tables again</source>
+        <translation>Заново прочитать таблицы</translation>
+    </message>
+    <message>
+        <source>All columns</source>
+        <translation>Все столбцы</translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>Не удалось прочитать %1: %2</translation>
+    </message>
+    <message>
+        <source>No model is open.</source>
+        <translation>Модель не открыта.</translation>
+    </message>
+    <message>
+        <source>The file has no tables.</source>
+        <translation>В файле нет таблиц.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln row(s)</source>
+        <translation>
+            <numerusform>%Ln строка</numerusform>
+            <numerusform>%Ln строки</numerusform>
+            <numerusform>%Ln строк</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln row(s) of %1</source>
+        <translation>
+            <numerusform>%Ln строка из %1</numerusform>
+            <numerusform>%Ln строки из %1</numerusform>
+            <numerusform>%Ln строк из %1</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::TaskForm</name>
+    <message>
+        <source>Add</source>
+        <translation>Добавить</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>Выше</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>Ниже</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Удалить</translation>
+    </message>
+    <message>
+        <source>The plan may have at most this many steps</source>
+        <translation>Наибольшее допустимое число шагов плана</translation>
+    </message>
+    <message>
+        <source>The plan&apos;s validity (the least validity it relies on) must be at least this</source>
+        <translation>Достоверность плана (наименьшая из достоверностей, на которые он опирается) должна быть не ниже этой</translation>
+    </message>
+    <message>
+        <source>At least this percentage of simulated runs must reach the goal</source>
+        <translation>Наименьшая доля прогонов симуляции (в процентах), которые должны достичь цели</translation>
+    </message>
+    <message>
+        <source>How many runs the simulation makes</source>
+        <translation>Сколько прогонов делает симуляция</translation>
+    </message>
+    <message>
+        <source>What the task checks (up to 255 characters)</source>
+        <translation>Что проверяет задача (до 255 символов)</translation>
+    </message>
+    <message>
+        <source>Add a group: type its name</source>
+        <translation>Добавить группу: введите имя</translation>
+    </message>
+    <message>
+        <source>No goal yet: add the facts the plan must make true.</source>
+        <translation>Цели пока нет: добавьте факты, которые план должен сделать истинными.</translation>
+    </message>
+    <message>
+        <source>Add Goal</source>
+        <translation>Добавить цель</translation>
+    </message>
+    <message>
+        <source>a plan is found</source>
+        <translation>план найден</translation>
+    </message>
+    <message>
+        <source>no plan exists</source>
+        <translation>плана не существует</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Имя:</translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation>&amp;Описание:</translation>
+    </message>
+    <message>
+        <source>Context (later groups override earlier ones)</source>
+        <translation>Контекст (следующие группы переопределяют предыдущие)</translation>
+    </message>
+    <message>
+        <source>Goal (facts the plan must make true)</source>
+        <translation>Цель (факты, которые план должен сделать истинными)</translation>
+    </message>
+    <message>
+        <source>Expected outcome</source>
+        <translation>Ожидаемый результат</translation>
+    </message>
+    <message>
+        <source>&amp;Expect:</source>
+        <translation>О&amp;жидается:</translation>
+    </message>
+    <message>
+        <source>Max &amp;steps:</source>
+        <translation>Макс. &amp;шагов:</translation>
+    </message>
+    <message>
+        <source>Min &amp;validity:</source>
+        <translation>Мин. &amp;достоверность:</translation>
+    </message>
+    <message>
+        <source>Min su&amp;ccess:</source>
+        <translation>Мин. доля &amp;успехов:</translation>
+    </message>
+    <message>
+        <source>&amp;Runs:</source>
+        <translation>Про&amp;гонов:</translation>
+    </message>
+    <message>
+        <source>“none”: the task sets no limit there.</source>
+        <translation>«нет»: задача не задаёт здесь ограничения.</translation>
+    </message>
+    <message>
+        <source>Choose the group to add to the context.</source>
+        <translation>Выберите группу, которую нужно добавить в контекст.</translation>
+    </message>
+    <message>
+        <source>There is no group “%1”.</source>
+        <translation>Нет группы «%1».</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>нет</translation>
+    </message>
+    <message>
+        <source>%1 is already in the context.</source>
+        <translation>Группа %1 уже есть в контексте.</translation>
+    </message>
+    <message>
+        <source>%1 is already a goal.</source>
+        <translation>%1 уже входит в цель.</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::TermForm</name>
+    <message>
+        <source>What the term means (up to 255 characters)</source>
+        <translation>Что означает терм (до 255 символов)</translation>
+    </message>
+    <message>
+        <source>Add a superclass…</source>
+        <translation>Добавить надкласс…</translation>
+    </message>
+    <message>
+        <source>Add a subclass…</source>
+        <translation>Добавить подкласс…</translation>
+    </message>
+    <message>
+        <source>Add the term typed on the left (Enter)</source>
+        <translation>Добавить терм, введённый слева (Enter)</translation>
+    </message>
+    <message>
+        <source>Remove the selected terms (Del)</source>
+        <translation>Убрать выбранные термы (Del)</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Имя:</translation>
+    </message>
+    <message>
+        <source>&amp;Description:</source>
+        <translation>&amp;Описание:</translation>
+    </message>
+    <message>
+        <source>Superclasses (это)</source>
+        <translation>Надклассы (это)</translation>
+    </message>
+    <message>
+        <source>Subclasses</source>
+        <translation>Подклассы</translation>
+    </message>
+    <message>
+        <source>Where it is used (its volume)</source>
+        <translation>Где используется (объём терма)</translation>
+    </message>
+    <message>
+        <source>In no group</source>
+        <translation>Вне групп</translation>
+    </message>
+    <message>
+        <source>In %1</source>
+        <translation>В группах: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… и ещё %n</numerusform>
+            <numerusform>… и ещё %n</numerusform>
+            <numerusform>… и ещё %n</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No prop names this term.</source>
+        <translation>Ни одно высказывание не упоминает этот терм.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %n superclass(es) of %1</source>
+        <translation>
+            <numerusform>Убрать %n надкласс терма %1</numerusform>
+            <numerusform>Убрать %n надкласса терма %1</numerusform>
+            <numerusform>Убрать %n надклассов терма %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %n subclass(es) of %1</source>
+        <translation>
+            <numerusform>Убрать %n подкласс терма %1</numerusform>
+            <numerusform>Убрать %n подкласса терма %1</numerusform>
+            <numerusform>Убрать %n подклассов терма %1</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::TermPicker</name>
+    <message>
+        <source>Type the name of a term.</source>
+        <translation>Введите имя терма.</translation>
+    </message>
+    <message>
+        <source>There is no term “%1”.</source>
+        <translation>Нет терма «%1».</translation>
+    </message>
+    <message>
+        <source>“%1” does not fit here: it is not %2 or below it.</source>
+        <translation>«%1» здесь не подходит: это не %2 и не терм ниже него.</translation>
+    </message>
+    <message>
+        <source>“%1” cannot be chosen here.</source>
+        <translation>«%1» здесь выбрать нельзя.</translation>
     </message>
 </context>
 <context>

@@ -172,11 +172,29 @@ void MainWindow::createActions()
 
 void MainWindow::createEditActions()
 {
-    m_undoAction = m_undoGroup->createUndoAction(this, tr("&Undo"));
+    // Our own actions, not QUndoGroup's: those join "Undo" and the step with a space,
+    // which reads wrong in Russian ("Отменить Создать терм").
+    m_undoAction = new QAction(tr("&Undo"), this);
     m_undoAction->setShortcut(QKeySequence::Undo);
     m_undoAction->setIcon(style()->standardIcon(QStyle::SP_ArrowBack));
-    m_redoAction = m_undoGroup->createRedoAction(this, tr("&Redo"));
+    m_redoAction = new QAction(tr("&Redo"), this);
     m_redoAction->setShortcut(QKeySequence::Redo);
+    m_undoAction->setEnabled(false);
+    m_redoAction->setEnabled(false);
+    connect(m_undoAction, &QAction::triggered, m_undoGroup, &QUndoGroup::undo);
+    connect(m_redoAction, &QAction::triggered, m_undoGroup, &QUndoGroup::redo);
+    connect(m_undoGroup, &QUndoGroup::canUndoChanged, m_undoAction, &QAction::setEnabled);
+    connect(m_undoGroup, &QUndoGroup::canRedoChanged, m_redoAction, &QAction::setEnabled);
+    connect(m_undoGroup, &QUndoGroup::undoTextChanged, this, [this](const QString &step) {
+        m_undoAction->setText(step.isEmpty() ? tr("&Undo") : tr("&Undo: %1").arg(step));
+        m_undoAction->setIconText(tr("Undo"));
+        m_undoAction->setToolTip(step.isEmpty() ? tr("Undo") : tr("Undo: %1").arg(step));
+    });
+    connect(m_undoGroup, &QUndoGroup::redoTextChanged, this, [this](const QString &step) {
+        m_redoAction->setText(step.isEmpty() ? tr("&Redo") : tr("&Redo: %1").arg(step));
+        m_redoAction->setIconText(tr("Redo"));
+        m_redoAction->setToolTip(step.isEmpty() ? tr("Redo") : tr("Redo: %1").arg(step));
+    });
     m_redoAction->setIcon(style()->standardIcon(QStyle::SP_ArrowForward));
     m_undoAction->setObjectName(QStringLiteral("undoAction"));
     m_redoAction->setObjectName(QStringLiteral("redoAction"));

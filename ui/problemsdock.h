@@ -21,9 +21,12 @@ class QThread;
 class QToolButton;
 class QTreeView;
 
+// The header, not a forward declaration of the template: lupdate (Qt 6.4) loses the
+// namespace of the classes below after one, and their strings would never be translated.
+#include "util/result.h"
+
 namespace sema {
 struct ChangeSet;
-template<class T> class Result;
 namespace check {
 class Checker;
 }

@@ -27,8 +27,10 @@ int main(int argc, char *argv[])
     if (qtTranslator.load(uiLocale, QStringLiteral("qtbase"), QStringLiteral("_"),
                           QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
         QApplication::installTranslator(&qtTranslator);
+    // Another language than Russian gets the English plurals ("1 subclass", not "subclass(es)").
     if (semaTranslator.load(uiLocale, QStringLiteral("sema"), QStringLiteral("_"),
-                            QStringLiteral(":/i18n")))
+                            QStringLiteral(":/i18n")) ||
+        semaTranslator.load(QStringLiteral(":/i18n/sema_en.qm")))
         QApplication::installTranslator(&semaTranslator);
 
     QCommandLineParser parser;
