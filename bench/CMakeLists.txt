@@ -6,7 +6,7 @@ add_executable(sema-gen gen_model.cpp)
 target_link_libraries(sema-gen PRIVATE sema_common Qt6::Core)
 
 # The benchmark driver: the core API directly, timed with QElapsedTimer.
-add_executable(sema-bench bench_core.cpp bench_stages.cpp bench_stages.h bench_util.h)
+add_executable(sema-bench bench_core.cpp bench_stages.cpp bench_stages.h bench_util.h machine.h)
 target_link_libraries(sema-bench PRIVATE sema_core)
 # To name the commit the numbers are for.
 target_compile_definitions(sema-bench PRIVATE SEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -17,7 +17,7 @@ target_link_libraries(sema-bench-check PRIVATE sema_core)
 
 # The editor's window on a large model: open, filter, select, edit (offscreen).
 if(SEMA_BUILD_GUI)
-    add_executable(sema-bench-gui bench_gui.cpp)
+    add_executable(sema-bench-gui bench_gui.cpp machine.h)
     target_link_libraries(sema-bench-gui PRIVATE sema_ui sema_common)
     target_compile_definitions(sema-bench-gui PRIVATE SEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -11,6 +11,7 @@
 // measurements of a proposed core fix, never part of the default run.
 #include "bench_stages.h"
 #include "bench_util.h"
+#include "machine.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -34,7 +35,6 @@
 #include <optional>
 #include <sys/resource.h>
 #include <sys/time.h>
-#include <sys/utsname.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -415,54 +415,10 @@ void Driver::benchCli(qint64 terms, const QString &file)
         QStringLiteral("-cli-export.out"));
 }
 
-QString machine()
-{
-    struct utsname u = {};
-    uname(&u);
-    QString cpu;
-    QFile f(QStringLiteral("/proc/cpuinfo"));
-    if (f.open(QIODevice::ReadOnly))
-        for (const QByteArray &line : f.readAll().split('\n'))
-            if (line.startsWith("model name")) {
-                cpu = QString::fromUtf8(line.mid(line.indexOf(':') + 1).trimmed());
-                break;
-            }
-    double load[3] = {0, 0, 0};
-    getloadavg(load, 3);
-    return QStringLiteral("%1 cores (%2), %3 %4, load average before the run %5")
-        .arg(sysconf(_SC_NPROCESSORS_ONLN))
-        .arg(cpu, QString::fromUtf8(u.sysname), QString::fromUtf8(u.release))
-        .arg(load[0], 0, 'f', 2);
-}
-
-// The state of the core the numbers are for: the commit, and whether core/ had local changes.
-QString sourceState()
-{
-    const QString dir = QStringLiteral(SEMA_SOURCE_DIR);
-    auto git = [&](const QStringList &args) {
-        QProcess p;
-        p.start(QStringLiteral("git"), QStringList{QStringLiteral("-C"), dir} + args);
-        if (!p.waitForFinished(10000) || p.exitCode() != 0)
-            return QString();
-        return QString::fromUtf8(p.readAllStandardOutput()).trimmed();
-    };
-    const QString commit =
-        git({QStringLiteral("rev-parse"), QStringLiteral("--short"), QStringLiteral("HEAD")});
-    if (commit.isEmpty())
-        return QStringLiteral("%1 (not a git checkout)").arg(dir);
-    const QString changed = git({QStringLiteral("status"), QStringLiteral("--porcelain"),
-                                 QStringLiteral("--"), QStringLiteral("core")});
-    const qsizetype n = changed.isEmpty() ? 0 : changed.split(QLatin1Char('\n')).size();
-    return n == 0 ? QStringLiteral("%1 at commit %2, core/ unmodified").arg(dir, commit)
-                  : QStringLiteral("%1 at commit %2 with %3 locally modified file(s) in core/")
-                        .arg(dir, commit)
-                        .arg(n);
-}
-
 int Driver::run()
 {
     const QString where = machine();
-    const QString source = sourceState();
+    const QString source = sourceState({QStringLiteral("core")});
     for (qint64 s : std::as_const(sizes))
         benchSize(s);
     double load[3] = {0, 0, 0};

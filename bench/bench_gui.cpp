@@ -23,6 +23,7 @@
 #include "classgraph.h"
 #include "document.h"
 #include "elementeditor.h"
+#include "machine.h"
 #include "mainwindow.h"
 #include "navigator.h"
 #include "navigatorpage.h"
@@ -48,7 +49,6 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLineEdit>
-#include <QProcess>
 #include <QSet>
 #include <QSettings>
 #include <QSqlQuery>
@@ -64,7 +64,6 @@
 #include <functional>
 #include <memory>
 #include <sys/resource.h>
-#include <sys/utsname.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -138,53 +137,6 @@ struct Series
 QString fmt(double v)
 {
     return QString::number(v, 'f', v < 10 ? 2 : v < 1000 ? 1 : 0);
-}
-
-// The machine, as the other benchmarks name it.
-QString machine()
-{
-    struct utsname u = {};
-    uname(&u);
-    QString cpu;
-    QFile f(QStringLiteral("/proc/cpuinfo"));
-    if (f.open(QIODevice::ReadOnly))
-        for (const QByteArray &line : f.readAll().split('\n'))
-            if (line.startsWith("model name")) {
-                cpu = QString::fromUtf8(line.mid(line.indexOf(':') + 1).trimmed());
-                break;
-            }
-    double load[3] = {0, 0, 0};
-    getloadavg(load, 3);
-    return QStringLiteral("%1 cores (%2), %3 %4, load average before the run %5")
-        .arg(sysconf(_SC_NPROCESSORS_ONLN))
-        .arg(cpu, QString::fromUtf8(u.sysname), QString::fromUtf8(u.release))
-        .arg(load[0], 0, 'f', 2);
-}
-
-// The commit, and whether core/ or ui/ had local changes.
-QString sourceState()
-{
-    const QString dir = QStringLiteral(SEMA_SOURCE_DIR);
-    auto git = [&](const QStringList &args) {
-        QProcess p;
-        p.start(QStringLiteral("git"), QStringList{QStringLiteral("-C"), dir} + args);
-        if (!p.waitForFinished(10000) || p.exitCode() != 0)
-            return QString();
-        return QString::fromUtf8(p.readAllStandardOutput()).trimmed();
-    };
-    const QString commit =
-        git({QStringLiteral("rev-parse"), QStringLiteral("--short"), QStringLiteral("HEAD")});
-    if (commit.isEmpty())
-        return QStringLiteral("%1 (not a git checkout)").arg(dir);
-    const QString changed =
-        git({QStringLiteral("status"), QStringLiteral("--porcelain"), QStringLiteral("--"),
-             QStringLiteral("core"), QStringLiteral("ui")});
-    const qsizetype n = changed.isEmpty() ? 0 : changed.split(QLatin1Char('\n')).size();
-    return n == 0 ? QStringLiteral("%1 at commit %2, core/ and ui/ unmodified").arg(dir, commit)
-                  : QStringLiteral("%1 at commit %2 with %3 locally modified file(s) in core/ "
-                                   "and ui/")
-                        .arg(dir, commit)
-                        .arg(n);
 }
 
 // Runs the event loop until done() holds; false after timeoutMs. The loop blocks
@@ -360,8 +312,8 @@ private:
 
 int Bench::run()
 {
-    m_machine = machine();
-    m_source = sourceState();
+    m_machine = bench::machine();
+    m_source = bench::sourceState({QStringLiteral("core"), QStringLiteral("ui")});
     auto wanted = [&](const char *step) {
         return m_only.isEmpty() || m_only.contains(QLatin1String(step));
     };
