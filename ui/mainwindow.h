@@ -59,7 +59,12 @@ public:
     // Loads a notation file into the open model as one undoable edit.
     Status importNotation(const QString &path);
     Status exportNotation(const QString &path);
-    Status exportRobot(const QString &path);
+    // Refuses while the model has errors the export does not repair (as
+    // sema-cli does), unless force; exportRobotDialog asks the user first.
+    Status exportRobot(const QString &path, bool force = false);
+    // Those errors as "location: message" lines, from the Problems dock's live
+    // check, or from a check made now while the first one still runs.
+    Result<QStringList> exportBlockers() const;
     // Copies a paper-schema file to a new Sema model at path and opens that.
     Status saveAsSemaModel(const QString &path);
 
@@ -110,6 +115,8 @@ private:
     void showImportDialog();
     void showExportNotationDialog();
     void showExportRobotDialog();
+    // Asks before exporting a model with errors; true to export.
+    bool confirmExportDespiteErrors();
     void showSaveAsSemaDialog();
     void showSettings();
     void showAbout();

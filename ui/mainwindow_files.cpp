@@ -5,12 +5,15 @@
 #include "mainwindow.h"
 #include "notation/loader.h"
 #include "notation/printer.h"
+#include "problemsdock.h"
+#include "problemsmodel.h"
 #include "settingsdialog.h"
 #include "store/database.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QDir>
+#include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
@@ -18,10 +21,15 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
+#include <QToolButton>
+#include <QTreeView>
 #include <QUrl>
+
+#include <optional>
 
 namespace sema::ui {
 
@@ -30,6 +38,14 @@ namespace {
 const QString RecentFilesKey = QStringLiteral("recentFiles");
 const QString LastFileKey = QStringLiteral("lastFile");
 constexpr int StatusMessageMs = 6000;
+
+// A file next to the open model with its name and a suffix: where save dialogs
+// open (the current directory is the folder Sema was started in).
+QString besideModelOf(const QString &model, const QString &suffix)
+{
+    const QFileInfo info(model);
+    return info.absoluteDir().filePath(info.completeBaseName() + suffix);
+}
 
 QString canonical(const QString &path)
 {
@@ -252,10 +268,39 @@ Status MainWindow::exportNotation(const QString &path)
         path, notation::Printer(m_document->model(), m_document->notationLanguage()).model());
 }
 
-Status MainWindow::exportRobot(const QString &path)
+Result<QStringList> MainWindow::exportBlockers() const
 {
     if (!m_document)
         return Error{tr("No model is open.")};
+    const BusyCursor busy;
+    std::optional<check::Checker> ownCheck;
+    const check::Checker *checker = m_problems->model()->checker();
+    if (!checker) {
+        Result<check::Checker> run = check::Checker::run(m_document->database());
+        if (!run)
+            return Error{run.error()};
+        checker = &ownCheck.emplace(std::move(*run));
+    }
+    QStringList lines;
+    for (const check::Diagnostic &d : checker->exportBlockers())
+        lines.append(checker->location(d) + QStringLiteral(": ") + checker->message(d));
+    return lines;
+}
+
+Status MainWindow::exportRobot(const QString &path, bool force)
+{
+    if (!m_document)
+        return Error{tr("No model is open.")};
+    if (!force) {
+        Result<QStringList> blockers = exportBlockers();
+        if (!blockers)
+            return Error{blockers.error()};
+        if (!blockers->isEmpty())
+            return Error{tr("The model has %n error(s) the robot would act on; not exported. "
+                            "The first: %1",
+                            nullptr, int(blockers->size()))
+                             .arg(blockers->first())};
+    }
     const BusyCursor busy;
     Result<RobotExportReport> r =
         exportRobotDatabase(m_document->model(), path, SettingsDialog::userName());
@@ -342,8 +387,7 @@ void MainWindow::showExportNotationDialog()
 {
     if (!m_document)
         return;
-    const QString suggested =
-        QFileInfo(m_document->path()).completeBaseName() + QStringLiteral(".txt");
+    const QString suggested = besideModelOf(m_document->path(), QStringLiteral(".txt"));
     const QString path = QFileDialog::getSaveFileName(this, tr("Export Text Notation"), suggested,
                                                       tr("Notation text (*.txt)"));
     if (path.isEmpty())
@@ -358,8 +402,7 @@ void MainWindow::showExportRobotDialog()
 {
     if (!m_document)
         return;
-    const QString suggested =
-        QFileInfo(m_document->path()).completeBaseName() + QStringLiteral("-robot.db");
+    const QString suggested = besideModelOf(m_document->path(), QStringLiteral("-robot.db"));
     const QString path = QFileDialog::getSaveFileName(this, tr("Export Robot Database"), suggested,
                                                       tr("Robot database (*.db)"));
     if (path.isEmpty())
@@ -369,16 +412,51 @@ void MainWindow::showExportRobotDialog()
                   tr("The robot database must be another file than the model."), {});
         return;
     }
-    if (Status s = exportRobot(path); !s)
+    if (!confirmExportDespiteErrors())
+        return;
+    if (Status s = exportRobot(path, true); !s)
         showError(tr("Cannot Export"), tr("The robot database was not written."), s.error());
+}
+
+bool MainWindow::confirmExportDespiteErrors()
+{
+    Result<QStringList> blockers = exportBlockers();
+    if (!blockers) {
+        showError(tr("Cannot Export"), tr("The model could not be checked."), blockers.error());
+        return false;
+    }
+    if (blockers->isEmpty())
+        return true;
+    constexpr int Shown = 5;
+    QStringList first = blockers->mid(0, Shown);
+    if (blockers->size() > Shown)
+        first.append(tr("… and %n more.", nullptr, int(blockers->size() - Shown)));
+    QMessageBox box(
+        QMessageBox::Warning, tr("Export Robot Database"),
+        tr("The model has %n error(s) the robot would act on.", nullptr, int(blockers->size())),
+        QMessageBox::Cancel, this);
+    box.setInformativeText(tr("Fix them first, or export anyway."));
+    box.setDetailedText(first.join(QLatin1Char('\n')));
+    QPushButton *show = box.addButton(tr("Show Problems"), QMessageBox::ActionRole);
+    QPushButton *force = box.addButton(tr("Export Anyway"), QMessageBox::DestructiveRole);
+    box.setDefaultButton(QMessageBox::Cancel);
+    box.exec();
+    if (box.clickedButton() == show) {
+        m_problems->errorsButton()->setChecked(true);
+        if (auto *dock = qobject_cast<QDockWidget *>(m_problems->parentWidget())) {
+            dock->show();
+            dock->raise();
+        }
+        m_problems->view()->setFocus();
+    }
+    return box.clickedButton() == force;
 }
 
 void MainWindow::showSaveAsSemaDialog()
 {
     if (!m_document)
         return;
-    const QString suggested =
-        QFileInfo(m_document->path()).completeBaseName() + QStringLiteral("-sema.db");
+    const QString suggested = besideModelOf(m_document->path(), QStringLiteral("-sema.db"));
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Save as Sema Model"), suggested, ModelFilter(),
                                      nullptr, QFileDialog::DontConfirmOverwrite);

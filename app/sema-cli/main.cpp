@@ -245,15 +245,11 @@ int refuseExportWithErrors(const Database &db, const QString &path, bool force)
     auto checker = check::Checker::run(db);
     if (!checker)
         return fail(Usage, checker.error());
-    int blocking = 0;
-    for (const check::Diagnostic &d : checker->diagnostics()) {
-        const check::CheckInfo &info = check::info(d.check);
-        if (info.severity != check::Severity::Error || info.repairedByExport)
-            continue;
-        ++blocking;
-        if (!force)
+    const QList<check::Diagnostic> blockers = checker->exportBlockers();
+    const qsizetype blocking = blockers.size();
+    if (!force)
+        for (const check::Diagnostic &d : blockers)
             err() << diagnosticLine(*checker, d) << '\n';
-    }
     if (blocking == 0)
         return Ok;
     if (force) {

@@ -369,4 +369,15 @@ int Checker::count(Severity severity) const
     return n;
 }
 
+QList<Diagnostic> Checker::exportBlockers() const
+{
+    QList<Diagnostic> blockers;
+    for (const Diagnostic &d : diagnostics()) {
+        const CheckInfo &i = info(d.check);
+        if (i.severity == Severity::Error && !i.repairedByExport)
+            blockers.append(d);
+    }
+    return blockers;
+}
+
 } // namespace sema::check

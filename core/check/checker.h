@@ -42,6 +42,9 @@ public:
         return m_byOwner.value(element);
     }
     int count(Severity severity) const;
+    // The errors that refuse a robot export: those the export does not repair
+    // itself (the robot would act on them), in diagnostics() order.
+    QList<Diagnostic> exportBlockers() const;
     const Mirror &mirror() const { return m_mirror; }
 
     // Texts, made now: current names, current language.

@@ -16,9 +16,11 @@
 #include "termform.h"
 #include "termtreemodel.h"
 
+#include <QAbstractButton>
 #include <QAbstractItemModelTester>
 #include <QAction>
 #include <QApplication>
+#include <QFileDialog>
 #include <QFrame>
 #include <QLineEdit>
 #include <QListWidget>
@@ -110,6 +112,7 @@ private Q_SLOTS:
     void notAModelIsAnError();
     void opensPaperSchemaFile();
     void dropOpensModel();
+    void robotExportAsksAboutErrors();
     void settingsPersist();
     void englishNotation();
     void screenshots();
@@ -467,6 +470,84 @@ void TestMainWindow::dropOpensModel()
     refused.ignore();
     QApplication::sendEvent(m_window.get(), &refused);
     QVERIFY(!refused.isAccepted());
+}
+
+void TestMainWindow::robotExportAsksAboutErrors()
+{
+    const QString path = m_dir.filePath(QStringLiteral("export-errors.db"));
+    QFile::remove(path);
+    QVERIFY(QFile::copy(m_modelPath, path));
+    QVERIFY(m_window->loadFile(path).ok());
+    const QString out = m_dir.filePath(L("робот.db"));
+    QFile::remove(out);
+    // A clean model exports without asking.
+    QVERIFY(m_window->exportBlockers().value().isEmpty());
+    QVERIFY(m_window->exportRobot(out).ok());
+    QVERIFY(QFile::remove(out));
+
+    // A prop naming a term that is not there, written by another tool: an error the export
+    // does not repair (the editor itself never writes one).
+    m_window->closeFile();
+    {
+        QSqlDatabase db =
+            QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("other-tool"));
+        db.setDatabaseName(path);
+        QVERIFY(db.open());
+        QSqlQuery q(db);
+        QVERIFY2(q.exec(QStringLiteral(
+                     "UPDATE Props SET TermID = 999999 WHERE (ID, TermNo) = (SELECT ID, TermNo "
+                     "FROM Props "
+                     "WHERE TermID = (SELECT ID FROM Terms WHERE Name = 'Шкаф') LIMIT 1)")),
+                 qPrintable(q.lastError().text()));
+        QVERIFY2(q.numRowsAffected() == 1, qPrintable(q.lastError().text()));
+        q.finish();
+        db.close();
+    }
+    QSqlDatabase::removeDatabase(QStringLiteral("other-tool"));
+    QVERIFY(m_window->loadFile(path).ok());
+    const QStringList blockers = m_window->exportBlockers().value();
+    QCOMPARE(blockers.size(), 1);
+    QVERIFY2(blockers.first().contains(QStringLiteral("999999")), qPrintable(blockers.first()));
+    const Status refused = m_window->exportRobot(out);
+    QVERIFY(!refused.ok());
+    QVERIFY2(refused.error().contains(QStringLiteral("1 error")), qPrintable(refused.error()));
+    QVERIFY(!QFileInfo::exists(out));
+
+    // Through the menu: the file dialog, then a question with the errors; Cancel writes
+    // nothing, Export Anyway writes the file.
+    QAction *action = nullptr;
+    for (QAction *a : m_window->findChildren<QAction *>())
+        if (a->shortcut() == QKeySequence(Qt::CTRL | Qt::Key_E))
+            action = a;
+    QVERIFY(action);
+    for (const QString &answer : {tr("Cancel"), tr("Export Anyway")}) {
+        QString question;
+        QTimer driver;
+        driver.setInterval(20);
+        connect(&driver, &QTimer::timeout, this, [&] {
+            QWidget *modal = QApplication::activeModalWidget();
+            if (auto *files = qobject_cast<QFileDialog *>(modal)) {
+                // As a user does: the dialog opens in the model's folder; type a name.
+                QCOMPARE(files->directory().absolutePath(), m_dir.path());
+                auto *name = files->findChild<QLineEdit *>(QStringLiteral("fileNameEdit"));
+                QVERIFY(name);
+                name->setText(QFileInfo(out).fileName());
+                static_cast<QDialog *>(files)->accept(); // QFileDialog::accept is protected
+            } else if (auto *box = qobject_cast<QMessageBox *>(modal)) {
+                question = box->text() + QLatin1Char('\n') + box->detailedText();
+                for (QAbstractButton *b : box->buttons())
+                    if (b->text() == answer)
+                        b->click();
+                driver.stop();
+            }
+        });
+        driver.start();
+        action->trigger();
+        QVERIFY2(question.contains(QStringLiteral("1 error")) &&
+                     question.contains(QStringLiteral("999999")),
+                 qPrintable(question));
+        QCOMPARE(QFileInfo::exists(out), answer == tr("Export Anyway"));
+    }
 }
 
 void TestMainWindow::settingsPersist()
