@@ -6,13 +6,24 @@
 #include <QLineEdit>
 #include <QVBoxLayout>
 
+#include <utility>
+
 namespace sema::ui {
 
-ElementForm::ElementForm(QWidget *parent)
+ElementForm::ElementForm(const QString &kind, const QString &descPlaceholder, QWidget *parent)
     : QWidget(parent)
     , m_message(new QLabel(this))
     , m_body(new QVBoxLayout)
+    , m_name(new QLineEdit(this))
+    , m_desc(new QLineEdit(this))
 {
+    m_name->setObjectName(kind + QStringLiteral("Name"));
+    m_desc->setObjectName(kind + QStringLiteral("Desc"));
+    m_desc->setMaxLength(255); // the robot's column
+    m_desc->setPlaceholderText(descPlaceholder);
+    connect(m_name, &QLineEdit::editingFinished, this, [this] { applyName(); });
+    connect(m_desc, &QLineEdit::editingFinished, this, [this] { applyDesc(); });
+
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     m_message->setObjectName(QStringLiteral("formMessage"));
@@ -65,8 +76,18 @@ bool ElementForm::perform(const Result<Edit> &edit)
 
 void ElementForm::startRename()
 {
-    nameField()->setFocus(Qt::ShortcutFocusReason);
-    nameField()->selectAll();
+    m_name->setFocus(Qt::ShortcutFocusReason);
+    m_name->selectAll();
+}
+
+void ElementForm::showNameAndDesc(const QString &name, const QString &desc)
+{
+    const bool readOnly = !m_document || m_document->isReadOnly();
+    for (auto [field, text] : {std::pair{m_name, name}, std::pair{m_desc, desc}}) {
+        field->setReadOnly(readOnly);
+        if (field->text() != text)
+            field->setText(text);
+    }
 }
 
 Model &ElementForm::model() const

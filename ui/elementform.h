@@ -22,7 +22,9 @@ class ElementForm : public QWidget
     Q_DISABLE_COPY_MOVE(ElementForm)
 
 public:
-    explicit ElementForm(QWidget *parent = nullptr);
+    // Every element has a name and a description: the base makes both fields
+    // (named kind + "Name" and kind + "Desc"); the form lays them out.
+    ElementForm(const QString &kind, const QString &descPlaceholder, QWidget *parent = nullptr);
     ~ElementForm() override;
 
     void setDocument(Document *document);
@@ -37,13 +39,21 @@ public:
     virtual bool focusField(const check::Field &field) = 0;
     // F2: the name field, selected.
     void startRename();
-    virtual QLineEdit *nameField() const = 0;
+    QLineEdit *nameEdit() const { return m_name; }
+    QLineEdit *descEdit() const { return m_desc; }
 
 Q_SIGNALS:
     // The user asked to go to another element (a double-click on a superclass, …).
     void openElement(const sema::ui::ElementRef &element);
 
 protected:
+    // Editing a field finished (Enter, or the focus left it): record the change.
+    virtual void applyName() = 0;
+    virtual void applyDesc() = 0;
+    // Shows the element's name and description, read-only when the document is.
+    // A field already showing its text is left alone: a refresh after an edit keeps
+    // its cursor and selection (the name selected for a rename stays selected).
+    void showNameAndDesc(const QString &name, const QString &desc);
     // The form's fields go in here, under the message line.
     QVBoxLayout *body() const { return m_body; }
     // Records the edit; on failure shows the message and refreshes the form.
@@ -85,6 +95,8 @@ private:
     Id m_id = 0;
     QLabel *m_message;
     QVBoxLayout *m_body;
+    QLineEdit *m_name;
+    QLineEdit *m_desc;
 };
 
 } // namespace sema::ui

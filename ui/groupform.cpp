@@ -41,9 +41,8 @@ public:
 } // namespace
 
 GroupForm::GroupForm(QWidget *parent)
-    : ElementForm(parent)
-    , m_name(new QLineEdit(this))
-    , m_desc(new QLineEdit(this))
+    : ElementForm(
+          QStringLiteral("group"), tr("What the situation is (up to 255 characters)"), parent)
     , m_filter(new QLineEdit(this))
     , m_table(new QTableView(this))
     , m_props(new GroupPropsModel(this))
@@ -53,9 +52,6 @@ GroupForm::GroupForm(QWidget *parent)
     , m_remove(new QPushButton(tr("Remove from Group"), this))
     , m_factPicker(new FactPicker(this))
 {
-    m_name->setObjectName(QStringLiteral("groupName"));
-    m_desc->setObjectName(QStringLiteral("groupDesc"));
-    m_desc->setMaxLength(255);
     m_filter->setObjectName(QStringLiteral("groupFilter"));
     m_filter->setPlaceholderText(tr("Filter by predicate or term"));
     m_filter->setClearButtonEnabled(true);
@@ -66,8 +62,8 @@ GroupForm::GroupForm(QWidget *parent)
     m_bulkValidity->setToolTip(tr("100: a fact; 0: false; in between: an assumption"));
 
     auto *fields = new QFormLayout;
-    fields->addRow(tr("&Name:"), m_name);
-    fields->addRow(tr("&Description:"), m_desc);
+    fields->addRow(tr("&Name:"), nameEdit());
+    fields->addRow(tr("&Description:"), descEdit());
     body()->addLayout(fields);
 
     auto *tools = new QHBoxLayout;
@@ -120,8 +116,6 @@ GroupForm::GroupForm(QWidget *parent)
 
     connect(m_filter, &QLineEdit::textChanged, m_sorted,
             &QSortFilterProxyModel::setFilterFixedString);
-    connect(m_name, &QLineEdit::editingFinished, this, &GroupForm::applyName);
-    connect(m_desc, &QLineEdit::editingFinished, this, &GroupForm::applyDesc);
     connect(m_bulkSet, &QPushButton::clicked, this,
             [this] { setSelectedValidity(m_bulkValidity->value()); });
     connect(m_remove, &QPushButton::clicked, this, &GroupForm::removeSelected);
@@ -146,12 +140,9 @@ void GroupForm::refresh()
         m_props->setGroup(nullptr, 0);
         return;
     }
-    m_name->setReadOnly(doc->isReadOnly());
     m_factPicker->setDocument(doc);
     m_factPicker->setEnabled(!doc->isReadOnly());
-    m_desc->setReadOnly(doc->isReadOnly());
-    m_name->setText(g->name.isEmpty() ? QString::number(g->id) : g->name);
-    m_desc->setText(g->desc);
+    showNameAndDesc(g->name.isEmpty() ? QString::number(g->id) : g->name, g->desc);
     if (m_props->groupId() == g->id && m_props->rowCount() > 0)
         m_props->reload();
     else
@@ -175,8 +166,8 @@ bool GroupForm::focusField(const check::Field &field)
         startRename();
         return true;
     case check::Part::Desc:
-        m_desc->setFocus();
-        m_desc->selectAll();
+        descEdit()->setFocus();
+        descEdit()->selectAll();
         return true;
     case check::Part::Member:
         for (int r = 0; r < m_props->rowCount(); ++r)
@@ -257,18 +248,18 @@ void GroupForm::applyName()
 {
     Document *doc = document();
     const std::optional<Group> g = doc ? doc->model().group(elementId()) : std::nullopt;
-    if (!g || doc->isReadOnly() || m_name->text().trimmed() == g->name)
+    if (!g || doc->isReadOnly() || nameEdit()->text().trimmed() == g->name)
         return;
-    perform(doc->model().updateGroup(g->id, m_name->text().trimmed(), g->desc));
+    perform(doc->model().updateGroup(g->id, nameEdit()->text().trimmed(), g->desc));
 }
 
 void GroupForm::applyDesc()
 {
     Document *doc = document();
     const std::optional<Group> g = doc ? doc->model().group(elementId()) : std::nullopt;
-    if (!g || doc->isReadOnly() || m_desc->text() == g->desc)
+    if (!g || doc->isReadOnly() || descEdit()->text() == g->desc)
         return;
-    perform(doc->model().updateGroup(g->id, g->name, m_desc->text()));
+    perform(doc->model().updateGroup(g->id, g->name, descEdit()->text()));
 }
 
 } // namespace sema::ui

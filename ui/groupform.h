@@ -29,9 +29,7 @@ public:
 
     void refresh() override;
     bool focusField(const check::Field &field) override;
-    QLineEdit *nameField() const override { return m_name; }
 
-    QLineEdit *nameEdit() const { return m_name; }
     QTableView *propsTable() const { return m_table; }
     GroupPropsModel *propsModel() const { return m_props; }
     QSortFilterProxyModel *propsProxy() const { return m_sorted; }
@@ -48,12 +46,10 @@ public:
 
 private:
     QList<Id> selectedProps() const;
-    void applyName();
-    void applyDesc();
+    void applyName() override;
+    void applyDesc() override;
     void updateButtons();
 
-    QLineEdit *m_name;
-    QLineEdit *m_desc;
     QLineEdit *m_filter;
     QTableView *m_table;
     GroupPropsModel *m_props;

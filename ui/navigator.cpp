@@ -248,11 +248,43 @@ void Navigator::refresh()
             page->applyFilter();
         }
         // An element the edit moved (a term under another superclass) is followed to its
-        // new row; one that went away leaves its nearest parent current.
-        if (!page->restoreState(state, false) &&
-            (p != currentPage() || current.isNull() || !selectElement(current)))
+        // new row; one that went away leaves its nearest parent current. One the filter
+        // now hides (renamed to a name it does not match) stays in the editor with no row
+        // current: falling back to a parent would hand the user's next keys to another
+        // element.
+        if (page->restoreState(state, false) ||
+            (p == currentPage() && !current.isNull() && selectElement(current)))
+            continue;
+        if (!filter.isEmpty() && !current.isNull() && isLive(current))
+            page->clearSelection(true);
+        else
             page->restoreState(state, true);
     }
+}
+
+bool Navigator::isLive(const ElementRef &element) const
+{
+    const Model &m = m_document->model();
+    const auto live = [](const auto &found) {
+        return found && !found->deleted;
+    };
+    switch (element.kind) {
+    case ElementKind::Term:
+        return live(m.term(element.id));
+    case ElementKind::Predicate:
+        return live(m.predicate(element.id));
+    case ElementKind::Group:
+        return live(m.group(element.id));
+    case ElementKind::Rule:
+        return live(m.rule(element.id));
+    case ElementKind::Script:
+        return live(m.script(element.id));
+    case ElementKind::Task:
+        return live(m.task(element.id));
+    case ElementKind::None:
+        break;
+    }
+    return false;
 }
 
 Navigator::Page Navigator::pageOf(ElementKind kind)

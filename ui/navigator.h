@@ -61,6 +61,8 @@ private:
     QAbstractItemModel *create(Page page);
     void updateTitles();
     QString prepareTermFilter(const QString &text);
+    // In the model and not deleted, whether or not a filter shows it.
+    bool isLive(const ElementRef &element) const;
     QAbstractItemModel *buildPredicates();
     QAbstractItemModel *buildGroups();
     QAbstractItemModel *buildRules();

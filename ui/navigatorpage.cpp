@@ -256,10 +256,12 @@ bool NavigatorPage::restoreState(const ViewState &state, bool fallBack)
     return exact;
 }
 
-void NavigatorPage::clearSelection()
+void NavigatorPage::clearSelection(bool quietly)
 {
+    m_restoring = quietly;
     m_view->selectionModel()->clearCurrentIndex();
     m_view->clearSelection();
+    m_restoring = false;
 }
 
 } // namespace sema::ui

@@ -44,7 +44,8 @@ public:
     void applyFilter();
 
     ElementRef currentElement() const;
-    void clearSelection();
+    // No row current; quietly: the editor is not told (it keeps its element).
+    void clearSelection(bool quietly = false);
     // Makes the first row showing the element current; false when no row shows it
     // (a lazy model must have read the row first).
     bool selectElement(const ElementRef &element);

@@ -44,9 +44,8 @@ std::function<bool(Id)> typeTermsOnly(const Document *doc)
 } // namespace
 
 PredicateForm::PredicateForm(QWidget *parent)
-    : ElementForm(parent)
-    , m_name(new QLineEdit(this))
-    , m_desc(new QLineEdit(this))
+    : ElementForm(
+          QStringLiteral("predicate"), tr("What the predicate says (up to 255 characters)"), parent)
     , m_type(new QComboBox(this))
     , m_typeNote(form::caption(this))
     , m_slotRows(new QVBoxLayout)
@@ -55,10 +54,6 @@ PredicateForm::PredicateForm(QWidget *parent)
     , m_addSlot(new QPushButton(tr("Add Slot"), this))
     , m_usage(new QLabel(this))
 {
-    m_name->setObjectName(QStringLiteral("predicateName"));
-    m_desc->setObjectName(QStringLiteral("predicateDesc"));
-    m_desc->setMaxLength(255);
-    m_desc->setPlaceholderText(tr("What the predicate says (up to 255 characters)"));
     m_type->setObjectName(QStringLiteral("predicateType"));
     m_newSlot->setObjectName(QStringLiteral("newSlotPicker"));
     m_newSlot->setPlaceholderText(tr("Add a slot: type a type-term"));
@@ -67,8 +62,8 @@ PredicateForm::PredicateForm(QWidget *parent)
     m_usage->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
     auto *fields = new QFormLayout;
-    fields->addRow(tr("&Name:"), m_name);
-    fields->addRow(tr("&Description:"), m_desc);
+    fields->addRow(tr("&Name:"), nameEdit());
+    fields->addRow(tr("&Description:"), descEdit());
     fields->addRow(tr("&Type:"), m_type);
     fields->addRow(QString(), m_typeNote);
     fields->addRow(tr("Used by:"), m_usage);
@@ -88,8 +83,6 @@ PredicateForm::PredicateForm(QWidget *parent)
     body()->addWidget(slotsBox);
     body()->addStretch(1);
 
-    connect(m_name, &QLineEdit::editingFinished, this, &PredicateForm::applyName);
-    connect(m_desc, &QLineEdit::editingFinished, this, &PredicateForm::applyDesc);
     connect(m_type, &QComboBox::activated, this, &PredicateForm::applyType);
     auto addTyped = [this] {
         if (std::optional<Id> t = m_newSlot->term())
@@ -167,12 +160,7 @@ void PredicateForm::refresh()
     if (!p)
         return;
     const bool editable = !doc->isReadOnly();
-    m_name->setReadOnly(!editable);
-    m_desc->setReadOnly(!editable);
-    if (m_name->text() != p->name)
-        m_name->setText(p->name);
-    if (m_desc->text() != p->desc)
-        m_desc->setText(p->desc);
+    showNameAndDesc(p->name, p->desc);
 
     {
         const QSignalBlocker blocker(m_type);
@@ -233,8 +221,8 @@ bool PredicateForm::focusField(const check::Field &field)
         startRename();
         return true;
     case check::Part::Desc:
-        m_desc->setFocus();
-        m_desc->selectAll();
+        descEdit()->setFocus();
+        descEdit()->selectAll();
         return true;
     case check::Part::Type:
         m_type->setFocus();
@@ -301,13 +289,13 @@ bool PredicateForm::moveSlot(int slot, int delta)
 
 void PredicateForm::applyName()
 {
-    const QString name = m_name->text().trimmed();
+    const QString name = nameEdit()->text().trimmed();
     change([&](Predicate &p) { p.name = name; });
 }
 
 void PredicateForm::applyDesc()
 {
-    const QString desc = m_desc->text();
+    const QString desc = descEdit()->text();
     change([&](Predicate &p) { p.desc = desc; });
 }
 

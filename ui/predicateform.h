@@ -28,10 +28,7 @@ public:
 
     void refresh() override;
     bool focusField(const check::Field &field) override;
-    QLineEdit *nameField() const override { return m_name; }
 
-    QLineEdit *nameEdit() const { return m_name; }
-    QLineEdit *descEdit() const { return m_desc; }
     QComboBox *typeCombo() const { return m_type; }
     int slotCount() const { return int(m_rows.size()); }
     TermPicker *slotPicker(int slot) const { return m_rows.value(slot).picker; }
@@ -60,12 +57,10 @@ private:
     int rowOf(const QObject *widget) const;
     bool change(const std::function<void(Predicate &)> &how);
     std::optional<Predicate> current() const;
-    void applyName();
-    void applyDesc();
+    void applyName() override;
+    void applyDesc() override;
     void applyType();
 
-    QLineEdit *m_name;
-    QLineEdit *m_desc;
     QComboBox *m_type;
     QLabel *m_typeNote;
     QVBoxLayout *m_slotRows;

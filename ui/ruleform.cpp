@@ -46,10 +46,8 @@ QWidget *page(QWidget *content, QWidget *parent)
 } // namespace
 
 RuleForm::RuleForm(QWidget *parent)
-    : ElementForm(parent)
-    , m_name(new QLineEdit(this))
+    : ElementForm(QStringLiteral("rule"), tr("What the rule does (up to 255 characters)"), parent)
     , m_type(new QComboBox(this))
-    , m_desc(new QLineEdit(this))
     , m_threshold(new QSpinBox(this))
     , m_probability(new QSpinBox(this))
     , m_probabilityHint(new QLabel(this))
@@ -62,11 +60,7 @@ RuleForm::RuleForm(QWidget *parent)
           toolButton(this, tr("Move the parameter down (plan steps give terms in this order)")))
     , m_sections{new StatementList(this), new StatementList(this), new StatementList(this)}
 {
-    m_name->setObjectName(QStringLiteral("ruleName"));
     m_type->setObjectName(QStringLiteral("ruleType"));
-    m_desc->setObjectName(QStringLiteral("ruleDesc"));
-    m_desc->setMaxLength(255);
-    m_desc->setPlaceholderText(tr("What the rule does (up to 255 characters)"));
     m_type->addItem(Icons::rule(int(RuleType::Logic)), tr("Logic"), int(RuleType::Logic));
     m_type->addItem(Icons::rule(int(RuleType::Action)), tr("Action"), int(RuleType::Action));
     m_type->addItem(Icons::rule(int(RuleType::Event)), tr("Event"), int(RuleType::Event));
@@ -89,7 +83,7 @@ RuleForm::RuleForm(QWidget *parent)
     auto *fields = new QFormLayout;
     fields->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     auto *nameRow = new QHBoxLayout;
-    nameRow->addWidget(m_name, 1);
+    nameRow->addWidget(nameEdit(), 1);
     auto *typeLabel = new QLabel(tr("&Type:"), this);
     typeLabel->setBuddy(m_type);
     nameRow->addSpacing(6);
@@ -98,9 +92,9 @@ RuleForm::RuleForm(QWidget *parent)
     // Labels of their own: a row whose field is a layout gets a label with no buddy,
     // which would show the & of its shortcut.
     auto *nameLabel = new QLabel(tr("&Name:"), this);
-    nameLabel->setBuddy(m_name);
+    nameLabel->setBuddy(nameEdit());
     fields->addRow(nameLabel, nameRow);
-    fields->addRow(tr("&Description:"), m_desc);
+    fields->addRow(tr("&Description:"), descEdit());
     auto *numbers = new QHBoxLayout;
     numbers->addWidget(m_threshold);
     numbers->addSpacing(12);
@@ -136,8 +130,6 @@ RuleForm::RuleForm(QWidget *parent)
         w->setFocusPolicy(Qt::StrongFocus);
         w->installEventFilter(this);
     }
-    connect(m_name, &QLineEdit::editingFinished, this, &RuleForm::applyName);
-    connect(m_desc, &QLineEdit::editingFinished, this, &RuleForm::applyDesc);
     connect(m_type, &QComboBox::activated, this, &RuleForm::applyType);
     connect(m_threshold, &QSpinBox::editingFinished, this, &RuleForm::applyThreshold);
     connect(m_probability, &QSpinBox::editingFinished, this, &RuleForm::applyProbability);
@@ -183,10 +175,7 @@ void RuleForm::refresh()
         return;
     m_updating = true;
     const bool editable = !doc->isReadOnly();
-    m_name->setText(r->name);
-    m_name->setReadOnly(!editable);
-    m_desc->setText(r->desc);
-    m_desc->setReadOnly(!editable);
+    showNameAndDesc(r->name, r->desc);
     m_type->setCurrentIndex(m_type->findData(r->typeId));
     m_type->setEnabled(editable);
     m_threshold->setValue(r->threshold.value_or(NoValue));
@@ -254,8 +243,8 @@ bool RuleForm::focusField(const check::Field &field)
         startRename();
         return true;
     case check::Part::Desc:
-        m_desc->setFocus();
-        m_desc->selectAll();
+        descEdit()->setFocus();
+        descEdit()->selectAll();
         return true;
     case check::Part::Type:
         m_type->setFocus();
@@ -325,7 +314,7 @@ bool RuleForm::apply(const Rule &changed, const QString &what)
 void RuleForm::applyName()
 {
     std::optional<Rule> r = currentRule();
-    const QString name = m_name->text().trimmed();
+    const QString name = nameEdit()->text().trimmed();
     if (!r || m_updating || name == r->name)
         return;
     const QString old = r->name;
@@ -336,9 +325,9 @@ void RuleForm::applyName()
 void RuleForm::applyDesc()
 {
     std::optional<Rule> r = currentRule();
-    if (!r || m_updating || m_desc->text() == r->desc)
+    if (!r || m_updating || descEdit()->text() == r->desc)
         return;
-    r->desc = m_desc->text();
+    r->desc = descEdit()->text();
     apply(*r, tr("Describe rule %1").arg(r->name));
 }
 

@@ -36,11 +36,8 @@ public:
 
     void refresh() override;
     bool focusField(const check::Field &field) override;
-    QLineEdit *nameField() const override { return m_name; }
 
-    QLineEdit *nameEdit() const { return m_name; }
     QComboBox *typeCombo() const { return m_type; }
-    QLineEdit *descEdit() const { return m_desc; }
     // Its minimum, shown as "default (50)", is no threshold of its own.
     QSpinBox *thresholdSpin() const { return m_threshold; }
     // Its minimum, shown as "none", is no probability.
@@ -79,8 +76,8 @@ private:
     std::optional<Rule> currentRule() const;
     // Makes the rule what `changed` is, as one edit described for the history.
     bool apply(const Rule &changed, const QString &what);
-    void applyName();
-    void applyDesc();
+    void applyName() override;
+    void applyDesc() override;
     void applyType(int index);
     void applyThreshold();
     void applyProbability();
@@ -96,9 +93,7 @@ private:
     QString sectionName(Section section) const;
     QString freshVariable(const Rule &rule) const;
 
-    QLineEdit *m_name;
     QComboBox *m_type;
-    QLineEdit *m_desc;
     QSpinBox *m_threshold;
     QSpinBox *m_probability;
     QLabel *m_probabilityHint;

@@ -63,7 +63,7 @@ QWidget *RuleForm::createParamsPage()
     m_params->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_params->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
     m_params->setWordWrap(false);
-    m_params->verticalHeader()->setDefaultSectionSize(m_name->sizeHint().height() + 2);
+    m_params->verticalHeader()->setDefaultSectionSize(nameEdit()->sizeHint().height() + 2);
     m_params->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
     m_params->verticalHeader()->setToolTip(tr("VarNo: the order plan steps give terms in"));
     QHeaderView *header = m_params->horizontalHeader();

@@ -19,18 +19,13 @@
 namespace sema::ui {
 
 ScriptForm::ScriptForm(QWidget *parent)
-    : ElementForm(parent)
-    , m_name(new QLineEdit(this))
-    , m_desc(new QLineEdit(this))
+    : ElementForm(
+          QStringLiteral("script"), tr("What the plan achieves (up to 255 characters)"), parent)
     , m_precondition(new FactList(this))
     , m_stepsLayout(new QVBoxLayout)
     , m_newStep(new NameChooser(this))
     , m_addStep(new QPushButton(tr("Add Step"), this))
 {
-    m_name->setObjectName(QStringLiteral("scriptName"));
-    m_desc->setObjectName(QStringLiteral("scriptDesc"));
-    m_desc->setMaxLength(255);
-    m_desc->setPlaceholderText(tr("What the plan achieves (up to 255 characters)"));
     m_precondition->setObjectName(QStringLiteral("scriptPrecondition"));
     m_precondition->setEmptyText(tr("No precondition: the plan may start anywhere."));
     m_newStep->setObjectName(QStringLiteral("newStep"));
@@ -38,8 +33,8 @@ ScriptForm::ScriptForm(QWidget *parent)
     m_addStep->setObjectName(QStringLiteral("addStep"));
 
     auto *fields = new QFormLayout;
-    fields->addRow(tr("&Name:"), m_name);
-    fields->addRow(tr("&Description:"), m_desc);
+    fields->addRow(tr("&Name:"), nameEdit());
+    fields->addRow(tr("&Description:"), descEdit());
     body()->addLayout(fields);
 
     auto *pre = new QGroupBox(tr("Precondition (step 0)"), this);
@@ -58,8 +53,6 @@ ScriptForm::ScriptForm(QWidget *parent)
     body()->addStretch(1);
 
     connectFacts(m_precondition, [] { return 0; });
-    connect(m_name, &QLineEdit::editingFinished, this, &ScriptForm::applyName);
-    connect(m_desc, &QLineEdit::editingFinished, this, &ScriptForm::applyDesc);
     auto addChosen = [this] {
         const QVariant key = m_newStep->key();
         if (!key.isValid()) {
@@ -136,12 +129,7 @@ void ScriptForm::refresh()
     if (!s)
         return;
     const bool editable = !doc->isReadOnly();
-    m_name->setReadOnly(!editable);
-    m_desc->setReadOnly(!editable);
-    if (m_name->text() != s->name)
-        m_name->setText(s->name);
-    if (m_desc->text() != s->desc)
-        m_desc->setText(s->desc);
+    showNameAndDesc(s->name, s->desc);
     m_precondition->setDocument(doc);
     m_precondition->setFacts(s->precondition);
     m_precondition->setEditable(editable);
@@ -169,8 +157,8 @@ bool ScriptForm::focusField(const check::Field &field)
         startRename();
         return true;
     case check::Part::Desc:
-        m_desc->setFocus();
-        m_desc->selectAll();
+        descEdit()->setFocus();
+        descEdit()->selectAll();
         return true;
     case check::Part::Count:
         m_newStep->setFocus();
@@ -327,7 +315,7 @@ bool ScriptForm::addFact(int stepNo, Id predicate, const QList<Id> &terms)
 
 void ScriptForm::applyName()
 {
-    const QString name = m_name->text().trimmed();
+    const QString name = nameEdit()->text().trimmed();
     change([&](Script &s) {
         s.name = name;
         return true;
@@ -336,7 +324,7 @@ void ScriptForm::applyName()
 
 void ScriptForm::applyDesc()
 {
-    const QString desc = m_desc->text();
+    const QString desc = descEdit()->text();
     change([&](Script &s) {
         s.desc = desc;
         return true;

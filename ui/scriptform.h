@@ -28,10 +28,7 @@ public:
 
     void refresh() override;
     bool focusField(const check::Field &field) override;
-    QLineEdit *nameField() const override { return m_name; }
 
-    QLineEdit *nameEdit() const { return m_name; }
-    QLineEdit *descEdit() const { return m_desc; }
     FactList *preconditionList() const { return m_precondition; }
     int stepCount() const { return int(m_steps.size()); }
     // Step widgets from 0 (the widget of step N is stepWidget(N - 1)).
@@ -58,11 +55,9 @@ private:
     ScriptStepWidget *makeStep();
     int stepOf(const QObject *widget) const;
     void connectFacts(FactList *list, const std::function<int()> &stepNo);
-    void applyName();
-    void applyDesc();
+    void applyName() override;
+    void applyDesc() override;
 
-    QLineEdit *m_name;
-    QLineEdit *m_desc;
     FactList *m_precondition;
     QVBoxLayout *m_stepsLayout;
     QList<ScriptStepWidget *> m_steps;

@@ -24,9 +24,7 @@
 namespace sema::ui {
 
 TaskForm::TaskForm(QWidget *parent)
-    : ElementForm(parent)
-    , m_name(new QLineEdit(this))
-    , m_desc(new QLineEdit(this))
+    : ElementForm(QStringLiteral("task"), tr("What the task checks (up to 255 characters)"), parent)
     , m_context(new QListWidget(this))
     , m_group(new NameChooser(this))
     , m_addGroup(new QPushButton(tr("Add"), this))
@@ -48,10 +46,6 @@ TaskForm::TaskForm(QWidget *parent)
                              tr("At least this percentage of simulated runs must reach the goal")))
     , m_runs(limitSpin("taskRuns", 0, 1000000, tr("How many runs the simulation makes")))
 {
-    m_name->setObjectName(QStringLiteral("taskName"));
-    m_desc->setObjectName(QStringLiteral("taskDesc"));
-    m_desc->setMaxLength(255);
-    m_desc->setPlaceholderText(tr("What the task checks (up to 255 characters)"));
     m_context->setObjectName(QStringLiteral("taskContext"));
     m_group->setObjectName(QStringLiteral("taskGroupChooser"));
     m_group->setPlaceholderText(tr("Add a group: type its name"));
@@ -65,8 +59,8 @@ TaskForm::TaskForm(QWidget *parent)
     m_minSuccess->setSuffix(QStringLiteral(" %"));
 
     auto *fields = new QFormLayout;
-    fields->addRow(tr("&Name:"), m_name);
-    fields->addRow(tr("&Description:"), m_desc);
+    fields->addRow(tr("&Name:"), nameEdit());
+    fields->addRow(tr("&Description:"), descEdit());
     body()->addLayout(fields);
 
     auto *contextBox = new QGroupBox(tr("Context (later groups override earlier ones)"), this);
@@ -114,8 +108,6 @@ TaskForm::TaskForm(QWidget *parent)
     body()->addWidget(expectBox);
     body()->addStretch(1);
 
-    connect(m_name, &QLineEdit::editingFinished, this, &TaskForm::applyName);
-    connect(m_desc, &QLineEdit::editingFinished, this, &TaskForm::applyDesc);
     auto addChosen = [this] {
         const QVariant key = m_group->key();
         if (!key.isValid()) {
@@ -199,12 +191,7 @@ void TaskForm::refresh()
     if (!t)
         return;
     const bool editable = !doc->isReadOnly();
-    m_name->setReadOnly(!editable);
-    m_desc->setReadOnly(!editable);
-    if (m_name->text() != t->name)
-        m_name->setText(t->name);
-    if (m_desc->text() != t->desc)
-        m_desc->setText(t->desc);
+    showNameAndDesc(t->name, t->desc);
 
     const int row = m_context->currentRow();
     {
@@ -270,8 +257,8 @@ bool TaskForm::focusField(const check::Field &field)
         startRename();
         return true;
     case check::Part::Desc:
-        m_desc->setFocus();
-        m_desc->selectAll();
+        descEdit()->setFocus();
+        descEdit()->selectAll();
         return true;
     case check::Part::Context:
         if (field.index < 1 || field.index > m_context->count())
@@ -368,7 +355,7 @@ bool TaskForm::removeGoal(int row)
 
 void TaskForm::applyName()
 {
-    const QString name = m_name->text().trimmed();
+    const QString name = nameEdit()->text().trimmed();
     change([&](Task &t) {
         t.name = name;
         return true;
@@ -377,7 +364,7 @@ void TaskForm::applyName()
 
 void TaskForm::applyDesc()
 {
-    const QString desc = m_desc->text();
+    const QString desc = descEdit()->text();
     change([&](Task &t) {
         t.desc = desc;
         return true;

@@ -29,10 +29,7 @@ public:
 
     void refresh() override;
     bool focusField(const check::Field &field) override;
-    QLineEdit *nameField() const override { return m_name; }
 
-    QLineEdit *nameEdit() const { return m_name; }
-    QLineEdit *descEdit() const { return m_desc; }
     QListWidget *contextList() const { return m_context; }
     NameChooser *groupChooser() const { return m_group; }
     QPushButton *addGroupButton() const { return m_addGroup; }
@@ -60,11 +57,9 @@ private:
     QSpinBox *limitSpin(const char *name, int none, int max, const QString &toolTip);
     void connectLimit(QSpinBox *spin, std::optional<int> Task::*field);
     void updateButtons();
-    void applyName();
-    void applyDesc();
+    void applyName() override;
+    void applyDesc() override;
 
-    QLineEdit *m_name;
-    QLineEdit *m_desc;
     QListWidget *m_context;
     NameChooser *m_group;
     QPushButton *m_addGroup, *m_up, *m_down, *m_removeGroup;

@@ -30,9 +30,7 @@ QSet<Id> asSet(const QList<Id> &ids)
 } // namespace
 
 TermForm::TermForm(QWidget *parent)
-    : ElementForm(parent)
-    , m_name(new QLineEdit(this))
-    , m_desc(new QLineEdit(this))
+    : ElementForm(QStringLiteral("term"), tr("What the term means (up to 255 characters)"), parent)
     , m_supers(new QListWidget(this))
     , m_subs(new QListWidget(this))
     , m_superPicker(new TermPicker(this))
@@ -43,10 +41,6 @@ TermForm::TermForm(QWidget *parent)
     , m_removeSub(new QToolButton(this))
     , m_volume(new QListWidget(this))
 {
-    m_name->setObjectName(QStringLiteral("termName"));
-    m_desc->setObjectName(QStringLiteral("termDesc"));
-    m_desc->setMaxLength(255);
-    m_desc->setPlaceholderText(tr("What the term means (up to 255 characters)"));
     m_supers->setObjectName(QStringLiteral("superclasses"));
     m_subs->setObjectName(QStringLiteral("subclasses"));
     m_superPicker->setObjectName(QStringLiteral("superclassPicker"));
@@ -69,8 +63,8 @@ TermForm::TermForm(QWidget *parent)
     m_removeSub->setObjectName(QStringLiteral("removeSubclass"));
 
     auto *fields = new QFormLayout;
-    fields->addRow(tr("&Name:"), m_name);
-    fields->addRow(tr("&Description:"), m_desc);
+    fields->addRow(tr("&Name:"), nameEdit());
+    fields->addRow(tr("&Description:"), descEdit());
     body()->addLayout(fields);
 
     auto *classes = new QHBoxLayout;
@@ -90,8 +84,6 @@ TermForm::TermForm(QWidget *parent)
     m_volume->setAlternatingRowColors(true);
     body()->addWidget(volumeBox, 3);
 
-    connect(m_name, &QLineEdit::editingFinished, this, &TermForm::applyName);
-    connect(m_desc, &QLineEdit::editingFinished, this, &TermForm::applyDesc);
     connect(m_superPicker, &TermPicker::termChosen, this, &TermForm::addSuperclass);
     connect(m_subPicker, &TermPicker::termChosen, this, &TermForm::addSubclass);
     connect(m_addSuper, &QToolButton::clicked, this, [this] {
@@ -159,10 +151,7 @@ void TermForm::refresh()
     if (!t)
         return;
     const bool editable = !doc->isReadOnly();
-    for (QLineEdit *e : {static_cast<QLineEdit *>(m_name), m_desc})
-        e->setReadOnly(!editable);
-    m_name->setText(t->name);
-    m_desc->setText(t->desc);
+    showNameAndDesc(t->name, t->desc);
 
     const QList<Id> supers = doc->superclasses(t->id);
     const QList<Id> subs = doc->subclasses(t->id);
@@ -205,12 +194,12 @@ bool TermForm::focusField(const check::Field &field)
 {
     switch (field.part) {
     case check::Part::Name:
-        m_name->setFocus();
-        m_name->selectAll();
+        nameEdit()->setFocus();
+        nameEdit()->selectAll();
         return true;
     case check::Part::Desc:
-        m_desc->setFocus();
-        m_desc->selectAll();
+        descEdit()->setFocus();
+        descEdit()->selectAll();
         return true;
     case check::Part::TermTypes:
         m_supers->setFocus();
@@ -225,7 +214,7 @@ void TermForm::applyName()
     Document *doc = document();
     if (!doc || doc->isReadOnly())
         return;
-    const QString name = m_name->text().trimmed();
+    const QString name = nameEdit()->text().trimmed();
     if (name == doc->termName(elementId()))
         return;
     perform(doc->model().renameTerm(elementId(), name));
@@ -237,9 +226,9 @@ void TermForm::applyDesc()
     if (!doc || doc->isReadOnly())
         return;
     const std::optional<Term> t = doc->model().term(elementId());
-    if (!t || t->desc == m_desc->text())
+    if (!t || t->desc == descEdit()->text())
         return;
-    perform(doc->model().describeTerm(elementId(), m_desc->text()));
+    perform(doc->model().describeTerm(elementId(), descEdit()->text()));
 }
 
 void TermForm::addSuperclass(Id parent)

@@ -25,10 +25,7 @@ public:
 
     void refresh() override;
     bool focusField(const check::Field &field) override;
-    QLineEdit *nameField() const override { return m_name; }
 
-    QLineEdit *nameEdit() const { return m_name; }
-    QLineEdit *descEdit() const { return m_desc; }
     QListWidget *superclassList() const { return m_supers; }
     QListWidget *subclassList() const { return m_subs; }
     TermPicker *superclassPicker() const { return m_superPicker; }
@@ -42,15 +39,13 @@ public:
     void removeSelectedSubclasses();
 
 private:
-    void applyName();
-    void applyDesc();
+    void applyName() override;
+    void applyDesc() override;
     void removeLinks(QListWidget *list, bool superclasses);
     void fillTerms(QListWidget *list, const QList<Id> &terms) const;
     QWidget *
     termListBox(QListWidget *list, TermPicker *picker, QToolButton *add, QToolButton *remove);
 
-    QLineEdit *m_name;
-    QLineEdit *m_desc;
     QListWidget *m_supers;
     QListWidget *m_subs;
     TermPicker *m_superPicker;

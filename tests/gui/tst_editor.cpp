@@ -213,6 +213,9 @@ void TestEditor::newTermClassifiedByFormWithUndo()
     QVERIFY(form->isVisible());
     // The new term opens with its name selected: typing replaces it.
     QTRY_VERIFY(form->nameEdit()->hasFocus());
+    QTest::qWait(50); // the views are refreshed after the edit: the selection must outlive it
+    QCOMPARE(form->nameEdit()->selectedText(), form->nameEdit()->text());
+    QVERIFY(!form->nameEdit()->text().isEmpty());
     typeText(form->nameEdit(), L("Кресло-мягкое"));
     QTest::keyClick(form->nameEdit(), Qt::Key_Return);
     const Id chair = termId("Кресло-мягкое");
@@ -590,6 +593,24 @@ void TestEditor::renameWithF2FollowsEverywhere()
         m_window->editor()->notationPane()->editor()->toPlainText().contains(L("Дверь-Прихожая")));
     QVERIFY(!termRows(door).isEmpty());
     QCOMPARE(termRows(door).first().data(ElementNameRole).toString(), L("Дверь-Прихожая"));
+
+    // Under a filter the new name does not match while its superclass still does: the term
+    // stays in the editor with its name focused, and its superclass does not become current
+    // (the next keys must not rename Дверь).
+    NavigatorPage *terms = m_window->navigator()->page(Navigator::Terms);
+    m_window->navigator()->setCurrentPage(Navigator::Terms);
+    terms->filterEdit()->setText(L("двер"));
+    terms->applyFilter();
+    QVERIFY(m_window->navigator()->selectElement({ElementKind::Term, door}));
+    QTest::keyClick(m_window.get(), Qt::Key_F2);
+    QTRY_VERIFY(form->nameEdit()->hasFocus());
+    typeText(form->nameEdit(), L("Вход-в-прихожую"));
+    QTest::keyClick(form->nameEdit(), Qt::Key_Return);
+    QTRY_COMPARE(model().termName(door), L("Вход-в-прихожую"));
+    QTest::qWait(50);
+    QCOMPARE(m_window->editor()->element(), (ElementRef{ElementKind::Term, door}));
+    QVERIFY(terms->currentElement().isNull());
+    QCOMPARE(form->nameEdit()->text(), L("Вход-в-прихожую"));
 }
 
 void TestEditor::backAndForward()
