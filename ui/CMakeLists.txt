@@ -24,6 +24,8 @@ add_library(sema_ui STATIC
     notationhighlighter.cpp
     notationpane.h
     notationpane.cpp
+    fieldundo.h
+    fieldundo.cpp
     elementform.h
     elementform.cpp
     termform.h

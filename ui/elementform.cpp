@@ -21,8 +21,16 @@ ElementForm::ElementForm(const QString &kind, const QString &descPlaceholder, QW
     m_desc->setObjectName(kind + QStringLiteral("Desc"));
     m_desc->setMaxLength(255); // the robot's column
     m_desc->setPlaceholderText(descPlaceholder);
-    connect(m_name, &QLineEdit::editingFinished, this, [this] { applyName(); });
-    connect(m_desc, &QLineEdit::editingFinished, this, [this] { applyDesc(); });
+    // Only what the user typed: a field that lost the focus before a refresh caught up
+    // with an undo would otherwise record its stale text again.
+    connect(m_name, &QLineEdit::editingFinished, this, [this] {
+        if (m_name->isModified())
+            applyName();
+    });
+    connect(m_desc, &QLineEdit::editingFinished, this, [this] {
+        if (m_desc->isModified())
+            applyDesc();
+    });
 
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);

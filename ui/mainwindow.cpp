@@ -3,6 +3,7 @@
 #include "classgraph.h"
 #include "document.h"
 #include "elementeditor.h"
+#include "fieldundo.h"
 #include "icons.h"
 #include "navigator.h"
 #include "navigatorpage.h"
@@ -64,6 +65,7 @@ MainWindow::MainWindow(QWidget *parent)
     , m_tables(new TableInspector(this))
     , m_undoGroup(new QUndoGroup(this))
     , m_undoView(new QUndoView(m_undoGroup, this))
+    , m_fieldUndo(new FieldUndo(this))
     , m_readOnlyLabel(new QLabel(this))
     , m_problemCounts(new QLabel(this))
 {
@@ -482,6 +484,7 @@ void MainWindow::onDocumentChanged(const ChangeSet &changes, bool forward)
 {
     // Every edit, in order: the checker's incremental update must see each one.
     m_problems->applyEdit(changes, forward);
+    m_fieldUndo->typingRecorded();
     // The views read the model again once the edit (and any others queued) is done:
     // never from inside the widget that made the edit.
     if (m_refreshPending)

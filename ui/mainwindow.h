@@ -28,6 +28,7 @@ namespace sema::ui {
 class ClassGraphWidget;
 class Document;
 class ElementEditor;
+class FieldUndo;
 class Navigator;
 class ProblemsWidget;
 class SummaryView;
@@ -151,6 +152,7 @@ private:
     TableInspector *m_tables;
     QUndoGroup *m_undoGroup;
     QUndoView *m_undoView;
+    FieldUndo *m_fieldUndo;
     QList<QDockWidget *> m_docks;
     QLabel *m_readOnlyLabel;
     QLabel *m_problemCounts;

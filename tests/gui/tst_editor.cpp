@@ -113,6 +113,7 @@ private Q_SLOTS:
     void deleteAndUndo();
     void renameWithF2FollowsEverywhere();
     void backAndForward();
+    void undoKeysInFields();
     void settingsNameTheEditor();
     void modelsPassTester();
     void screenshots();
@@ -611,6 +612,41 @@ void TestEditor::renameWithF2FollowsEverywhere()
     QCOMPARE(m_window->editor()->element(), (ElementRef{ElementKind::Term, door}));
     QVERIFY(terms->currentElement().isNull());
     QCOMPARE(form->nameEdit()->text(), L("Вход-в-прихожую"));
+}
+
+void TestEditor::undoKeysInFields()
+{
+    const Id door = termId("Дверь-Х");
+    m_window->openElement({ElementKind::Term, door});
+    TermForm *form = m_window->editor()->termForm();
+    QLineEdit *name = form->nameEdit();
+    name->setFocus();
+    QTRY_VERIFY(name->hasFocus());
+    // Typing not yet recorded: Ctrl+Z takes the letters back, the model is untouched.
+    name->end(false);
+    typeText(name, L("-2"));
+    QCOMPARE(name->text(), L("Дверь-Х-2"));
+    const int steps = undo()->count();
+    QTest::keySequence(name, QKeySequence::Undo);
+    QCOMPARE(name->text(), L("Дверь-Х"));
+    QCOMPARE(undo()->count(), steps);
+    QCOMPARE(undo()->index(), steps);
+    // Recorded (Enter): the next Ctrl+Z, still in the field, undoes the rename itself.
+    name->selectAll();
+    typeText(name, L("Дверь-Кухни"));
+    QTest::keyClick(name, Qt::Key_Return);
+    QTRY_COMPARE(model().termName(door), L("Дверь-Кухни"));
+    QVERIFY(name->hasFocus());
+    QTest::keySequence(name, QKeySequence::Undo);
+    QTRY_COMPARE(model().termName(door), L("Дверь-Х"));
+    QTRY_COMPARE(name->text(), L("Дверь-Х"));
+    QTest::keySequence(name, QKeySequence::Redo);
+    QTRY_COMPARE(model().termName(door), L("Дверь-Кухни"));
+    // Leaving the field does not record the name again.
+    form->descEdit()->setFocus();
+    QTest::qWait(20);
+    QCOMPARE(undo()->index(), undo()->count());
+    QCOMPARE(undo()->text(undo()->count() - 1), L("Rename term Дверь-Х to Дверь-Кухни"));
 }
 
 void TestEditor::backAndForward()
