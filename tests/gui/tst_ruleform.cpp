@@ -89,6 +89,7 @@ private Q_SLOTS:
     void addedParamUsedInEffect();
     void statementRemovedAndMoved();
     void paramRenamedAndRetyped();
+    void paramTypeChosenInPopup();
     void eventProbability();
     void typeSwitchedAndUndone();
     void refusedRenameChangesNothing();
@@ -409,6 +410,43 @@ void TestRuleForm::paramRenamedAndRetyped()
     QTRY_COMPARE(type->text(), L("Помещение"));
     QVERIFY(message()->isVisible());
     QCOMPARE(undo()->count(), before + 2);
+}
+
+void TestRuleForm::paramTypeChosenInPopup()
+{
+    // As a user types: a prefix, the completion list open, Enter on its first row; then
+    // the same with a name that fits nothing. Either way one clear result, nothing else.
+    show("Движение-РБ-из_в_через_");
+    const int before = undo()->count();
+    TermPicker *type = m_form->paramTerm(0);
+    type->setFocus();
+    QTRY_VERIFY(type->hasFocus());
+    type->selectAll();
+    typeText(type, L("Комн"));
+    QCompleter *c = type->completer();
+    QTRY_VERIFY(c->popup()->isVisible());
+    QTest::keyClick(c->popup(), Qt::Key_Down);
+    QTest::keyClick(c->popup(), Qt::Key_Return);
+    QTRY_COMPARE(rule("Движение-РБ-из_в_через_").params[0].typeTermId, termId("Комната"));
+    QCOMPARE(undo()->count(), before + 1);
+    QTRY_COMPARE(m_form->paramTerm(0)->text(), L("Комната"));
+
+    type = m_form->paramTerm(0);
+    type->setFocus();
+    type->selectAll();
+    typeText(type, L("Нет-такого"));
+    QTest::keyClick(type, Qt::Key_Return);
+    QTRY_VERIFY(message()->isVisible());
+    QCOMPARE(undo()->count(), before + 1);
+    QTRY_COMPARE(m_form->paramTerm(0)->text(), L("Комната"));
+    // And Tab away from a half-typed prefix with the list open.
+    type = m_form->paramTerm(0);
+    type->setFocus();
+    type->selectAll();
+    typeText(type, L("Поме"));
+    QTest::keyClick(type, Qt::Key_Tab);
+    QTRY_COMPARE(m_form->paramTerm(0)->text(), L("Комната"));
+    QCOMPARE(undo()->count(), before + 1);
 }
 
 void TestRuleForm::eventProbability()
