@@ -9,9 +9,11 @@
 #include <QFontDatabase>
 #include <QHBoxLayout>
 #include <QHelpEvent>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollBar>
+#include <QTextBlock>
 #include <QTimer>
 #include <QToolTip>
 #include <QVBoxLayout>
@@ -84,6 +86,54 @@ bool NotationEdit::event(QEvent *event)
         return true;
     }
     return QPlainTextEdit::event(event);
+}
+
+void NotationEdit::keyPressEvent(QKeyEvent *event)
+{
+    const bool tab = event->key() == Qt::Key_Tab, backtab = event->key() == Qt::Key_Backtab;
+    if ((!tab && !backtab) || isReadOnly()) {
+        QPlainTextEdit::keyPressEvent(event);
+        return;
+    }
+    if (event->modifiers() & Qt::ControlModifier) {
+        // QPlainTextEdit refuses to move the focus while it takes tabs itself.
+        QWidget::focusNextPrevChild(tab && !(event->modifiers() & Qt::ShiftModifier));
+        return;
+    }
+    QTextCursor c = textCursor();
+    if (tab && !c.hasSelection()) {
+        const int column = c.positionInBlock();
+        c.insertText(QString(IndentWidth - column % IndentWidth, QLatin1Char(' ')));
+        return;
+    }
+    indentLines(tab);
+}
+
+void NotationEdit::indentLines(bool in)
+{
+    QTextCursor c = textCursor();
+    QTextBlock first = document()->findBlock(c.selectionStart());
+    QTextBlock last = document()->findBlock(c.selectionEnd());
+    // A selection that ends at the start of a line does not take that line.
+    if (c.hasSelection() && last != first && c.selectionEnd() == last.position())
+        last = last.previous();
+    c.beginEditBlock(); // one Ctrl+Z undoes it
+    for (QTextBlock b = first; b.isValid(); b = b.next()) {
+        QTextCursor at(b);
+        if (in) {
+            at.insertText(QString(IndentWidth, QLatin1Char(' ')));
+        } else {
+            int spaces = 0;
+            while (spaces < IndentWidth && spaces < b.length() - 1 &&
+                   b.text().at(spaces) == QLatin1Char(' '))
+                ++spaces;
+            at.movePosition(QTextCursor::Right, QTextCursor::KeepAnchor, spaces);
+            at.removeSelectedText();
+        }
+        if (b == last)
+            break;
+    }
+    c.endEditBlock();
 }
 
 // ---------------------------------------------------------------- NotationPane

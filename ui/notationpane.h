@@ -26,10 +26,19 @@ public:
     NotationHighlighter *highlighter() const { return m_highlighter; }
     const QString &errorMessage() const { return m_errorMessage; }
 
+    // The notation indents by two spaces.
+    static constexpr int IndentWidth = 2;
+
 protected:
     bool event(QEvent *event) override;
+    // Tab and Shift+Tab indent and unindent the line or the selected lines with
+    // spaces (a tab character is not notation); Ctrl+Tab and Ctrl+Shift+Tab move
+    // the focus on, as Tab does elsewhere.
+    void keyPressEvent(QKeyEvent *event) override;
 
 private:
+    void indentLines(bool in);
+
     NotationHighlighter *m_highlighter;
     int m_errorLine = 0;
     QString m_errorMessage;

@@ -108,6 +108,7 @@ private Q_SLOTS:
     void problemsFollowEdits();
     void ruleEditedInTextPane();
     void textPaneUnderlinesErrors();
+    void textPaneTabIndents();
     void newRuleWrittenInText();
     void groupValiditiesEdited();
     void deleteAndUndo();
@@ -449,6 +450,34 @@ void TestEditor::textPaneUnderlinesErrors()
     pane->revert();
     QVERIFY(!pane->isModified());
     QCOMPARE(edit->highlighter()->errorLine(), 0);
+}
+
+void TestEditor::textPaneTabIndents()
+{
+    m_window->openElement({ElementKind::Rule, *model().ruleId(L("Дверь_закрылась"))});
+    NotationEdit *edit = m_window->editor()->notationPane()->editor();
+    edit->setFocus();
+    QTRY_VERIFY(edit->hasFocus());
+    edit->setPlainText(L("Правило:\nа\nб\nв\n"));
+    // Tab: spaces to the next indent stop, never a tab character.
+    QTextCursor c(edit->document()->findBlockByNumber(1));
+    edit->setTextCursor(c);
+    QTest::keyClick(edit, Qt::Key_Tab);
+    QCOMPARE(edit->toPlainText(), L("Правило:\n  а\nб\nв\n"));
+    // Lines selected: each indented, one undo step; Shift+Tab takes it back.
+    c = QTextCursor(edit->document()->findBlockByNumber(1));
+    c.setPosition(edit->document()->findBlockByNumber(3).position(), QTextCursor::KeepAnchor);
+    edit->setTextCursor(c); // lines 2 and 3; line 4 starts where the selection ends
+    QTest::keyClick(edit, Qt::Key_Tab);
+    QCOMPARE(edit->toPlainText(), L("Правило:\n    а\n  б\nв\n"));
+    QTest::keyClick(edit, Qt::Key_Backtab, Qt::ShiftModifier);
+    QCOMPARE(edit->toPlainText(), L("Правило:\n  а\nб\nв\n"));
+    edit->undo();
+    QCOMPARE(edit->toPlainText(), L("Правило:\n    а\n  б\nв\n"));
+    // Ctrl+Tab leaves the text.
+    QTest::keyClick(edit, Qt::Key_Tab, Qt::ControlModifier);
+    QTRY_VERIFY(!edit->hasFocus());
+    QCOMPARE(edit->toPlainText(), L("Правило:\n    а\n  б\nв\n"));
 }
 
 void TestEditor::newRuleWrittenInText()
