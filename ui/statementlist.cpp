@@ -343,6 +343,13 @@ StatementList::SlotRow &StatementList::slotRow(int slot)
         m_grid->addWidget(row.label, i + 1, 0);
         m_grid->addWidget(row.var, i + 1, 1);
         m_grid->addWidget(row.picker, i + 1, 2);
+        // Rows are made when a statement first needs them, after the rest of the form:
+        // Tab goes predicate, slot 1, its term, slot 2, … as the rows are laid out.
+        // The combos are editable: their line edits are what takes the focus.
+        QWidget::setTabOrder(i == 0 ? static_cast<QWidget *>(m_predicate->lineEdit())
+                                    : m_slotRows[i - 1].picker,
+                             row.var->lineEdit());
+        QWidget::setTabOrder(row.var->lineEdit(), row.picker);
         connect(row.var, &QComboBox::activated, this, [this, i](int index) {
             if (!m_updating)
                 varActivated(i, index);

@@ -27,6 +27,7 @@
 #include <QUndoStack>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <memory>
 
 using namespace sema;
@@ -88,6 +89,7 @@ private Q_SLOTS:
     void constantChangedThroughSlotPicker();
     void addedParamUsedInEffect();
     void statementRemovedAndMoved();
+    void tabWalksTheSlots();
     void paramRenamedAndRetyped();
     void paramTypeChosenInPopup();
     void eventProbability();
@@ -372,6 +374,46 @@ void TestRuleForm::statementRemovedAndMoved()
     undo()->undo();
     QCOMPARE(rule("Движение-РБ-из_в_через_").section(Section::Precondition), old);
     QTRY_COMPARE(pre->list()->count(), 5);
+}
+
+void TestRuleForm::tabWalksTheSlots()
+{
+    show("Движение-РБ-из_в_через_");
+    m_form->tabs()->setCurrentIndex(RuleForm::PreconditionTab);
+    StatementList *pre = m_form->statementList(Section::Precondition);
+    // The statement with the most slots.
+    const QList<Statement> statements =
+        rule("Движение-РБ-из_в_через_").section(Section::Precondition);
+    const auto widest =
+        std::max_element(statements.begin(), statements.end(),
+                         [](auto &a, auto &b) { return a.args.size() < b.args.size(); });
+    QVERIFY(widest->args.size() >= 2);
+    pre->setCurrentRow(int(widest - statements.begin()));
+    // Every field of the statement one can type in, in the order it is laid out.
+    QList<QWidget *> expected{pre->predicateCombo()};
+    for (int slot = 1;; ++slot) {
+        auto *var = pre->findChild<QWidget *>(QStringLiteral("argVar%1").arg(slot));
+        auto *term = pre->findChild<QWidget *>(QStringLiteral("argTerm%1").arg(slot));
+        if (!var || !var->isVisible())
+            break;
+        expected << var;
+        if (term->isVisible() && term->isEnabled())
+            expected << term;
+    }
+    QVERIFY(expected.size() >= 3);
+    pre->predicateCombo()->setFocus();
+    QTRY_VERIFY(pre->predicateCombo()->hasFocus());
+    for (int i = 1; i < expected.size(); ++i) {
+        QTest::keyClick(QApplication::focusWidget(), Qt::Key_Tab);
+        QWidget *at = QApplication::focusWidget();
+        while (at && !expected.contains(at) && at->parentWidget() &&
+               expected.contains(at->parentWidget()))
+            at = at->parentWidget(); // a combo's line edit
+        QVERIFY2(
+            at == expected[i],
+            qPrintable(
+                QStringLiteral("Tab %1 reached %2").arg(i).arg(at ? at->objectName() : QString())));
+    }
 }
 
 void TestRuleForm::paramRenamedAndRetyped()
