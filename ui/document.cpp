@@ -10,6 +10,8 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 namespace sema::ui {
 
@@ -115,6 +117,7 @@ void Document::notify(const ChangeSet &changes, bool forward)
 void Document::invalidate()
 {
     m_termNames.reset();
+    m_classification.reset();
     m_subclasses.clear();
     m_superclasses.clear();
     m_ancestors.clear();
@@ -195,19 +198,41 @@ QList<Id> Document::sortedByName(QList<Id> ids, const QHash<Id, QString> &names)
 {
     if (ids.size() < 2)
         return ids;
+    // A key per name, then byte comparisons: thousands of children sort several
+    // times faster than with a collator comparison per pair.
     const QCollator collator = nameCollator();
-    std::sort(ids.begin(), ids.end(), [&](Id a, Id b) {
-        const int c = collator.compare(names.value(a), names.value(b));
-        return c != 0 ? c < 0 : a < b;
+    std::vector<std::pair<QCollatorSortKey, Id>> keyed;
+    keyed.reserve(ids.size());
+    for (Id id : ids)
+        keyed.emplace_back(collator.sortKey(names.value(id)), id);
+    std::sort(keyed.begin(), keyed.end(), [](const auto &a, const auto &b) {
+        const int c = a.first.compare(b.first);
+        return c != 0 ? c < 0 : a.second < b.second;
     });
+    for (qsizetype i = 0; i < ids.size(); ++i)
+        ids[i] = keyed[i].second;
     return ids;
+}
+
+const Document::Classification &Document::classification() const
+{
+    if (!m_classification) {
+        Classification c;
+        for (const auto &[sub, super] : m_model->classificationEdges()) {
+            c.subclasses[super].append(sub);
+            c.superclasses[sub].append(super);
+        }
+        m_classification = std::move(c);
+    }
+    return *m_classification;
 }
 
 QList<Id> Document::subclasses(Id term) const
 {
     auto it = m_subclasses.find(term);
     if (it == m_subclasses.end())
-        it = m_subclasses.insert(term, sortedByName(m_model->subclasses(term), termNames()));
+        it = m_subclasses.insert(
+            term, sortedByName(classification().subclasses.value(term), termNames()));
     return *it;
 }
 
@@ -215,8 +240,30 @@ QList<Id> Document::superclasses(Id term) const
 {
     auto it = m_superclasses.find(term);
     if (it == m_superclasses.end())
-        it = m_superclasses.insert(term, sortedByName(m_model->superclasses(term), termNames()));
+        it = m_superclasses.insert(
+            term, sortedByName(classification().superclasses.value(term), termNames()));
     return *it;
+}
+
+bool Document::hasSubclasses(Id term) const
+{
+    return classification().subclasses.contains(term);
+}
+
+QSet<Id> Document::termsAbove(const QList<Id> &terms) const
+{
+    const QHash<Id, QList<Id>> &up = classification().superclasses;
+    QSet<Id> above;
+    QList<Id> todo = terms;
+    while (!todo.isEmpty()) {
+        const Id t = todo.takeLast();
+        for (Id s : up.value(t))
+            if (!above.contains(s)) {
+                above.insert(s);
+                todo.append(s);
+            }
+    }
+    return above;
 }
 
 QList<Id> Document::ancestors(Id term) const

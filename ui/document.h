@@ -75,11 +75,16 @@ public:
     // Every live term's name, read in one query on first use.
     const QHash<Id, QString> &termNames() const;
     QString termName(Id id) const;
-    // Direct subclasses, sorted by name; one query per term, remembered.
-    // By value: the caches are hashes that grow as they are read, and a reference
-    // into one would not survive the next question (QList copies share their data).
+    // Direct subclasses, sorted by name, from the classification read whole on
+    // first use (one query) and kept until the next edit. By value: the caches are
+    // hashes that grow as they are read, and a reference into one would not
+    // survive the next question (QList copies share their data).
     QList<Id> subclasses(Id term) const;
     QList<Id> superclasses(Id term) const;
+    bool hasSubclasses(Id term) const;
+    // The terms above these in the classification (not these themselves, unless
+    // on a cycle), following the same edges as the tree.
+    QSet<Id> termsAbove(const QList<Id> &terms) const;
     // The terms shown at the top of the classification: the root Терм and
     // any term with no superclass (a file from elsewhere may have several).
     QList<Id> topLevelTerms() const;
@@ -119,6 +124,11 @@ private:
     void invalidate();
     void notify(const ChangeSet &changes, bool forward);
     static QList<Id> sortedByName(QList<Id> ids, const QHash<Id, QString> &names);
+    struct Classification
+    {
+        QHash<Id, QList<Id>> subclasses, superclasses; // unsorted
+    };
+    const Classification &classification() const;
 
     std::unique_ptr<Database> m_db;
     std::unique_ptr<Model> m_model;
@@ -127,7 +137,8 @@ private:
     QUndoStack *m_undo;
 
     mutable std::optional<QHash<Id, QString>> m_termNames;
-    mutable QHash<Id, QList<Id>> m_subclasses, m_superclasses, m_ancestors;
+    mutable std::optional<Classification> m_classification;
+    mutable QHash<Id, QList<Id>> m_subclasses, m_superclasses, m_ancestors; // sorted
     mutable QHash<Id, QList<Id>> m_propsByTerm, m_propsByPredicate;
     mutable QHash<Id, QList<Membership>> m_membershipsByProp;
     mutable std::optional<QHash<Id, int>> m_groupSizes;

@@ -26,7 +26,7 @@ QIcon iconOf(const Document &doc, const ElementRef &e)
 {
     switch (e.kind) {
     case ElementKind::Term:
-        return doc.subclasses(e.id).isEmpty() ? Icons::constantTerm() : Icons::typeTerm();
+        return !doc.hasSubclasses(e.id) ? Icons::constantTerm() : Icons::typeTerm();
     case ElementKind::Predicate:
         return Icons::predicate();
     case ElementKind::Group:

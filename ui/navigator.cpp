@@ -315,9 +315,8 @@ bool Navigator::selectElement(const ElementRef &element)
     setCurrentPage(page);
     build(page);
     if (page == Terms && m_termModel) {
-        QSet<Id> path{element.id};
-        for (Id a : m_document->ancestors(element.id))
-            path.insert(a);
+        QSet<Id> path = m_document->termsAbove({element.id});
+        path.insert(element.id);
         m_termModel->fetchWhere(path);
     }
     return m_pages[page]->selectElement(element);
@@ -330,26 +329,25 @@ void Navigator::focusFilter()
     filter->selectAll();
 }
 
-QString Navigator::prepareTermFilter(const QString &text)
+NavigatorPage::FilterPlan Navigator::prepareTermFilter(const QString &text)
 {
     if (!m_document || !m_termModel || text.isEmpty())
         return {};
-    const QList<Id> matches = m_document->termsMatching(text);
+    QList<Id> matches = m_document->termsMatching(text);
     if (matches.isEmpty())
-        return tr("No term matches “%1”.").arg(text);
-    QSet<Id> paths;
-    const qsizetype n = std::min<qsizetype>(matches.size(), MaxFilterPaths);
-    for (qsizetype i = 0; i < n; ++i) {
-        paths.insert(matches[i]);
-        for (Id a : m_document->ancestors(matches[i]))
-            paths.insert(a);
-    }
-    m_termModel->fetchWhere(paths);
-    if (matches.size() > MaxFilterPaths)
-        return tr("%n terms match; the tree shows %1 of them. Type more to narrow it.", nullptr,
+        return {tr("No term matches “%1”.").arg(text), QSet<Id>{}};
+    QString note = tr("%n term(s) match.", nullptr, int(matches.size()));
+    if (matches.size() > MaxFilterPaths) {
+        note = tr("%n terms match; the tree shows %1 of them. Type more to narrow it.", nullptr,
                   int(matches.size()))
-            .arg(MaxFilterPaths);
-    return tr("%n term(s) match.", nullptr, int(matches.size()));
+                   .arg(MaxFilterPaths);
+        matches.resize(MaxFilterPaths);
+    }
+    QSet<Id> shown = m_document->termsAbove(matches);
+    for (Id m : std::as_const(matches))
+        shown.insert(m);
+    m_termModel->fetchWhere(shown);
+    return {note, std::move(shown)};
 }
 
 QAbstractItemModel *Navigator::buildPredicates()

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "elementref.h"
+#include "navigatorpage.h"
 
 #include <QWidget>
 
@@ -12,7 +13,6 @@ class QToolBox;
 namespace sema::ui {
 
 class Document;
-class NavigatorPage;
 class TermTreeModel;
 
 // The model's elements by kind, one filterable list each: the terms as the
@@ -60,7 +60,7 @@ private:
     void build(Page page);
     QAbstractItemModel *create(Page page);
     void updateTitles();
-    QString prepareTermFilter(const QString &text);
+    NavigatorPage::FilterPlan prepareTermFilter(const QString &text);
     // In the model and not deleted, whether or not a filter shows it.
     bool isLive(const ElementRef &element) const;
     QAbstractItemModel *buildPredicates();

@@ -24,12 +24,47 @@ constexpr int FilterDelayMs = 150;
 
 } // namespace
 
+// The names filter: a row shows when its name contains the text or one below it
+// does (recursive filtering); with a set of visible IDs, when its ID is in it.
+class NavigatorPage::Proxy final : public QSortFilterProxyModel
+{
+public:
+    using QSortFilterProxyModel::QSortFilterProxyModel;
+
+    void setFilter(const QString &text, std::optional<QSet<Id>> visible)
+    {
+        m_visible = std::move(visible);
+        // Recursion only where the IDs are not known: the set already holds every
+        // row above a match.
+        setRecursiveFilteringEnabled(!m_visible);
+        if (text == m_text) {
+            invalidateFilter();
+        } else {
+            m_text = text;
+            setFilterFixedString(text);
+        }
+    }
+
+protected:
+    bool filterAcceptsRow(int row, const QModelIndex &parent) const override
+    {
+        if (!m_visible || m_text.isEmpty())
+            return QSortFilterProxyModel::filterAcceptsRow(row, parent);
+        return m_visible->contains(
+            sourceModel()->index(row, 0, parent).data(ElementIdRole).toLongLong());
+    }
+
+private:
+    QString m_text;
+    std::optional<QSet<Id>> m_visible;
+};
+
 NavigatorPage::NavigatorPage(const QString &placeholder, QWidget *parent)
     : QWidget(parent)
     , m_filter(new QLineEdit(this))
     , m_note(new QLabel(this))
     , m_view(new QTreeView(this))
-    , m_proxy(new QSortFilterProxyModel(this))
+    , m_proxy(new Proxy(this))
     , m_filterTimer(new QTimer(this))
 {
     auto *layout = new QVBoxLayout(this);
@@ -45,7 +80,6 @@ NavigatorPage::NavigatorPage(const QString &placeholder, QWidget *parent)
     m_note->hide();
     layout->addWidget(m_note);
 
-    m_proxy->setRecursiveFilteringEnabled(true);
     m_proxy->setFilterCaseSensitivity(Qt::CaseInsensitive);
     m_proxy->setFilterRole(ElementNameRole);
     m_proxy->setFilterKeyColumn(0);
@@ -76,6 +110,11 @@ NavigatorPage::NavigatorPage(const QString &placeholder, QWidget *parent)
 
 NavigatorPage::~NavigatorPage() = default;
 
+QSortFilterProxyModel *NavigatorPage::proxy() const
+{
+    return m_proxy;
+}
+
 bool NavigatorPage::eventFilter(QObject *watched, QEvent *event)
 {
     if (watched == m_view->viewport() && event->type() == QEvent::Resize)
@@ -97,7 +136,7 @@ void NavigatorPage::setModel(QAbstractItemModel *model)
             m_view->expand(m_proxy->index(r, 0));
 }
 
-void NavigatorPage::setPrepareFilter(std::function<QString(const QString &)> prepare)
+void NavigatorPage::setPrepareFilter(std::function<FilterPlan(const QString &)> prepare)
 {
     m_prepare = std::move(prepare);
 }
@@ -106,10 +145,10 @@ void NavigatorPage::applyFilter()
 {
     m_filterTimer->stop();
     const QString text = m_filter->text().trimmed();
-    const QString note = m_prepare ? m_prepare(text) : QString();
-    m_note->setText(note);
-    m_note->setVisible(!note.isEmpty());
-    m_proxy->setFilterFixedString(text);
+    FilterPlan plan = m_prepare && !text.isEmpty() ? m_prepare(text) : FilterPlan{};
+    m_note->setText(plan.note);
+    m_note->setVisible(!plan.note.isEmpty());
+    m_proxy->setFilter(text, std::move(plan.visible));
     if (text.isEmpty()) {
         m_view->collapseAll();
         if (m_proxy->rowCount() <= 12)

@@ -1,10 +1,13 @@
 #pragma once
 
 #include "elementref.h"
+#include "model/types.h"
 
+#include <QSet>
 #include <QWidget>
 
 #include <functional>
+#include <optional>
 
 class QAbstractItemModel;
 class QLabel;
@@ -32,14 +35,22 @@ public:
     // The page does not own the model.
     void setModel(QAbstractItemModel *model);
     QAbstractItemModel *sourceModel() const { return m_source; }
-    QSortFilterProxyModel *proxy() const { return m_proxy; }
+    QSortFilterProxyModel *proxy() const;
     QTreeView *view() const { return m_view; }
     QLineEdit *filterEdit() const { return m_filter; }
 
+    // What a page's own filter prepared for a text: a note for the user (or
+    // empty), and the IDs of the rows to show when it knows them (the matches and
+    // everything above them), which the proxy then looks up instead of matching
+    // every row's name.
+    struct FilterPlan
+    {
+        QString note;
+        std::optional<QSet<Id>> visible;
+    };
     // Called with the filter text before it is applied: a lazy model reads
     // what the filter must see (the term tree loads the paths to the matches).
-    // It returns a note for the user, or an empty string.
-    void setPrepareFilter(std::function<QString(const QString &)> prepare);
+    void setPrepareFilter(std::function<FilterPlan(const QString &)> prepare);
     // Applies the filter now, without waiting for the typing pause.
     void applyFilter();
 
@@ -79,10 +90,11 @@ private:
     QLineEdit *m_filter;
     QLabel *m_note;
     QTreeView *m_view;
-    QSortFilterProxyModel *m_proxy;
+    class Proxy;
+    Proxy *m_proxy;
     QTimer *m_filterTimer;
     QAbstractItemModel *m_source = nullptr;
-    std::function<QString(const QString &)> m_prepare;
+    std::function<FilterPlan(const QString &)> m_prepare;
     bool m_restoring = false;
 };
 

@@ -151,13 +151,13 @@ void RuleForm::fillParams(const Rule &r)
         if (param.isConstant()) {
             // A fixed constant parameter binds one term: a constant, not a type.
             p.term->setCandidates(doc, 0, [doc, current](Id c) {
-                return c == current || (c != RootTermId && doc->subclasses(c).isEmpty());
+                return c == current || (c != RootTermId && !doc->hasSubclasses(c));
             });
             p.term->setPlaceholderText(tr("a constant term"));
             p.term->setToolTip(tr("The fixed constant this parameter always is"));
         } else {
             p.term->setCandidates(doc, 0, [doc, current](Id c) {
-                return c == current || c == RootTermId || !doc->subclasses(c).isEmpty();
+                return c == current || c == RootTermId || doc->hasSubclasses(c);
             });
             p.term->setPlaceholderText(tr("a type"));
             p.term->setToolTip(tr("The type of %1: it binds to this term or any below it; "

@@ -136,8 +136,8 @@ void TermForm::fillTerms(QListWidget *list, const QList<Id> &terms) const
 {
     list->clear();
     for (Id t : terms) {
-        auto *item = new QListWidgetItem(document()->subclasses(t).isEmpty() ? Icons::constantTerm()
-                                                                             : Icons::typeTerm(),
+        auto *item = new QListWidgetItem(!document()->hasSubclasses(t) ? Icons::constantTerm()
+                                                                       : Icons::typeTerm(),
                                          document()->termName(t), list);
         item->setData(Qt::UserRole, t);
     }

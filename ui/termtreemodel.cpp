@@ -82,7 +82,7 @@ bool TermTreeModel::hasChildren(const QModelIndex &parent) const
     const Node *n = nodeOf(parent);
     if (n->fetched)
         return !n->children.empty();
-    return !m_document.subclasses(n->term).isEmpty();
+    return m_document.hasSubclasses(n->term);
 }
 
 bool TermTreeModel::canFetchMore(const QModelIndex &parent) const
@@ -90,7 +90,7 @@ bool TermTreeModel::canFetchMore(const QModelIndex &parent) const
     if (parent.isValid() && parent.column() != 0)
         return false;
     const Node *n = nodeOf(parent);
-    return !n->fetched && !m_document.subclasses(n->term).isEmpty();
+    return !n->fetched && m_document.hasSubclasses(n->term);
 }
 
 void TermTreeModel::fetchMore(const QModelIndex &parent)
@@ -186,10 +186,10 @@ QVariant TermTreeModel::data(const QModelIndex &index, int role) const
     case Qt::EditRole:
         return m_document.termName(n->term);
     case Qt::DecorationRole:
-        return m_document.subclasses(n->term).isEmpty() ? Icons::constantTerm() : Icons::typeTerm();
+        return !m_document.hasSubclasses(n->term) ? Icons::constantTerm() : Icons::typeTerm();
     case Qt::ToolTipRole: {
         const std::optional<Term> t = m_document.model().term(n->term);
-        const bool isType = !m_document.subclasses(n->term).isEmpty();
+        const bool isType = m_document.hasSubclasses(n->term);
         QString tip = QStringLiteral("<b>%1</b> — %2")
                           .arg(m_document.termName(n->term).toHtmlEscaped(),
                                isType ? tr("type-term") : tr("constant-term"));
@@ -202,7 +202,7 @@ QVariant TermTreeModel::data(const QModelIndex &index, int role) const
     case ElementIdRole:
         return n->term;
     case IsTypeRole:
-        return !m_document.subclasses(n->term).isEmpty();
+        return m_document.hasSubclasses(n->term);
     case ChildCountRole:
         return int(m_document.subclasses(n->term).size());
     default:

@@ -429,6 +429,22 @@ QList<Id> ids(QSqlQuery q)
 
 } // namespace
 
+QList<std::pair<Id, Id>> Model::classificationEdges() const
+{
+    // Driven by the few classification predicates through Props_Predicate; the
+    // CROSS JOINs keep SQLite to that order (the other way round scans Props).
+    QSqlQuery q = runQuery(
+        m_db, L("SELECT DISTINCT p1.TermID, p2.TermID FROM Predicates pr CROSS JOIN Props p1 "
+                "ON p1.PredicateID = pr.ID AND p1.TermNo = 1 AND %1 CROSS JOIN Props p2 ON "
+                "p2.ID = p1.ID AND p2.TermNo = 2 AND %2 WHERE pr.TypeID = 2 AND %3")
+                  .arg(m_db.live(L("Props"), L("p1")), m_db.live(L("Props"), L("p2")),
+                       m_db.live(L("Predicates"), L("pr"))));
+    QList<std::pair<Id, Id>> out;
+    while (q.next())
+        out.emplace_back(q.value(0).toLongLong(), q.value(1).toLongLong());
+    return out;
+}
+
 QList<Id> Model::superclasses(Id t) const
 {
     return ids(runQuery(m_db, edgeSql(m_db, "p2.TermID", "p1.TermID"), {t}));
