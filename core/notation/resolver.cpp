@@ -55,6 +55,12 @@ void Resolver::readScripts()
         m_scripts.insert(s.name, s.id);
 }
 
+QString Resolver::definedWhere() const
+{
+    // One element's text (the editor's text pane) has no file and defines nothing else.
+    return m_file.isEmpty() ? tr("in the model") : tr("in the model or in this file");
+}
+
 Id Resolver::classification(const Pos &p) const
 {
     if (!m_classification)
@@ -66,8 +72,8 @@ Id Resolver::termId(const Name &n) const
 {
     const Id id = find(m_terms, n.text, [&](const QString &t) { return m_model.termId(t); });
     if (!id)
-        fail(n.pos, tr("unknown term '%1' (expected a term defined in the model or in this file)")
-                        .arg(n.text));
+        fail(n.pos,
+             tr("unknown term '%1' (expected a term defined %2)").arg(n.text, definedWhere()));
     return id;
 }
 
@@ -75,9 +81,8 @@ Id Resolver::predicateId(const Name &n) const
 {
     const Id id = predicateNamed(n.text);
     if (!id)
-        fail(n.pos, tr("unknown predicate '%1' (expected a predicate defined in the model or "
-                       "in this file)")
-                        .arg(n.text));
+        fail(n.pos, tr("unknown predicate '%1' (expected a predicate defined %2)")
+                        .arg(n.text, definedWhere()));
     return id;
 }
 
@@ -87,8 +92,8 @@ Id Resolver::groupId(const Name &n) const
         return id;
     std::optional<Id> existing = m_model.groupId(n.text);
     if (!existing)
-        fail(n.pos, tr("unknown group '%1' (expected a group defined in the model or in this file)")
-                        .arg(n.text));
+        fail(n.pos,
+             tr("unknown group '%1' (expected a group defined %2)").arg(n.text, definedWhere()));
     return *existing;
 }
 
@@ -225,16 +230,14 @@ Script Resolver::script(const ScriptAst &ast, const PropOf &prop) const
             out.ruleOrScriptId = find(m_scripts, st.action.text,
                                       [&](const QString &s) { return m_model.scriptId(s); });
             if (!out.ruleOrScriptId)
-                fail(st.action.pos,
-                     tr("unknown plan '%1' (expected a plan defined in the model or in this file)")
-                         .arg(st.action.text));
+                fail(st.action.pos, tr("unknown plan '%1' (expected a plan defined %2)")
+                                        .arg(st.action.text, definedWhere()));
         } else {
             out.ruleOrScriptId =
                 find(m_rules, st.action.text, [&](const QString &r) { return m_model.ruleId(r); });
             if (!out.ruleOrScriptId)
-                fail(st.action.pos, tr("unknown action '%1' (expected an Action rule defined "
-                                       "in the model or in this file)")
-                                        .arg(st.action.text));
+                fail(st.action.pos, tr("unknown action '%1' (expected an Action rule defined %2)")
+                                        .arg(st.action.text, definedWhere()));
             for (const Name &n : st.terms)
                 out.terms << termId(n);
             const std::optional<Rule> rule = m_model.rule(out.ruleOrScriptId);

@@ -40,6 +40,8 @@ public:
             fail(p, s.error());
     }
     static QString here(const Pos &p) { return tr("line %1").arg(p.line); }
+    // "in the model or in this file", or "in the model" for one element's text.
+    QString definedWhere() const;
 
     // The names of the model's live rules and scripts into the tables below.
     void readRules();

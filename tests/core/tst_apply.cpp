@@ -570,8 +570,7 @@ void TestApply::errors()
     QString misspelt = rule;
     misspelt.replace(u("?д, Открыта"), u("?д, Открытта"));
     failsAt(Type::Rule, open, misspelt, 4, 45,
-            u("unknown term 'Открытта' (expected a term defined in the model or "
-              "in this file)"));
+            u("unknown term 'Открытта' (expected a term defined in the model)"));
     failsAt(Type::Term, term("Шкаф"), u("Термы:\n  Шкаф это Мебелль\n"), 2, 12,
             u("unknown term 'Мебелль'"));
     // A parse error.
