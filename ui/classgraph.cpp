@@ -47,7 +47,7 @@ public:
         , m_maxNodes(std::max(1, maxNodes))
     {}
 
-    DotGraph run(Id center, int depth);
+    DotGraph run(const QList<Id> &centers, int depth);
 
 private:
     struct Cut
@@ -65,7 +65,7 @@ private:
     QList<Id> expand(const QList<Id> &frontier, Direction direction);
     void linkWithinGraph(const QList<Id> &frontier, Direction direction);
     bool isType(Id term);
-    QByteArray toDot(Id center, QStringList &nodeIds);
+    QByteArray toDot(const QSet<Id> &centers, QStringList &nodeIds);
 
     const Model &m_model;
     const int m_maxNodes;
@@ -172,10 +172,15 @@ bool ClassificationWalk::isType(Id term)
     return m_hasChildInGraph.contains(term) || !neighbours(term, Direction::Down).isEmpty();
 }
 
-DotGraph ClassificationWalk::run(Id center, int depth)
+DotGraph ClassificationWalk::run(const QList<Id> &centers, int depth)
 {
-    addNode(center);
-    QList<Id> up{center}, down{center};
+    QList<Id> up, down;
+    for (Id c : centers)
+        if (!m_inGraph.contains(c)) {
+            addNode(c);
+            up << c;
+        }
+    down = up;
     for (int level = 0; level < depth; ++level) {
         up = expand(up, Direction::Up);
         down = expand(down, Direction::Down);
@@ -184,11 +189,11 @@ DotGraph ClassificationWalk::run(Id center, int depth)
     linkWithinGraph(down, Direction::Down);
 
     DotGraph graph;
-    graph.dot = toDot(center, graph.nodeIds);
+    graph.dot = toDot(QSet<Id>(centers.cbegin(), centers.cend()), graph.nodeIds);
     return graph;
 }
 
-QByteArray ClassificationWalk::toDot(Id center, QStringList &nodeIds)
+QByteArray ClassificationWalk::toDot(const QSet<Id> &centers, QStringList &nodeIds)
 {
     QByteArray dot = "digraph classification {\n";
     dot += GraphDefaults;
@@ -198,11 +203,12 @@ QByteArray ClassificationWalk::toDot(Id center, QStringList &nodeIds)
         const QByteArray quotedId = dotString(id);
         // The centre's name in bold: an HTML-like label, since a bold fontname
         // reaches the SVG only as a family name that renderers do not resolve.
+        const bool center = centers.contains(term);
         const QByteArray label =
-            term == center ? "<<B>" + dotHtml(name(term)) + "</B>>" : dotLabel(name(term));
+            center ? "<<B>" + dotHtml(name(term)) + "</B>>" : dotLabel(name(term));
         dot += "  " + quotedId + " [id=" + quotedId + ", label=" + label + ", ";
         dot += isType(term) ? TypeStyle : ConstantStyle;
-        if (term == center)
+        if (center)
             dot += QByteArray(", ") + CenterStyle;
         // Shown as a tooltip where the SVG is opened in a browser.
         if (const QString desc = description(term); !desc.isEmpty())
@@ -247,9 +253,9 @@ std::optional<Id> termOfNodeId(const QString &nodeId)
     return ok ? std::optional<Id>(id) : std::nullopt;
 }
 
-DotGraph classificationGraph(const Model &model, Id center, int depth, int maxNodes)
+DotGraph classificationGraph(const Model &model, const QList<Id> &centers, int depth, int maxNodes)
 {
-    return ClassificationWalk(model, maxNodes).run(center, std::max(0, depth));
+    return ClassificationWalk(model, maxNodes).run(centers, std::max(0, depth));
 }
 
 QByteArray classificationDot(const Model &model, Id center, int depth, int maxNodes)
@@ -314,7 +320,8 @@ ClassGraphWidget::~ClassGraphWidget() = default;
 void ClassGraphWidget::setModel(const Model *model)
 {
     m_model = model;
-    m_term = 0;
+    m_terms.clear();
+    m_title.clear();
     refresh();
 }
 
@@ -330,7 +337,13 @@ void ClassGraphWidget::setDepth(int depth)
 
 void ClassGraphWidget::showTerm(Id id)
 {
-    m_term = id;
+    showTerms(id ? QList<Id>{id} : QList<Id>{}, {});
+}
+
+void ClassGraphWidget::showTerms(const QList<Id> &terms, const QString &title)
+{
+    m_terms = terms;
+    m_title = title;
     refresh();
 }
 
@@ -353,14 +366,18 @@ void ClassGraphWidget::showEvent(QShowEvent *event)
 void ClassGraphWidget::render()
 {
     m_stale = false;
-    const std::optional<Term> term =
-        m_model && m_term != 0 ? m_model->term(m_term) : std::optional<Term>();
     // A deleted term keeps its place: undoing the delete shows it again.
-    if (!term || term->deleted) {
-        showHint(tr("Select a term to see its place in the classification"));
+    QList<Id> live;
+    for (Id t : std::as_const(m_terms))
+        if (const std::optional<Term> term = m_model ? m_model->term(t) : std::nullopt;
+            term && !term->deleted)
+            live << t;
+    if (live.isEmpty()) {
+        showHint(tr("Select a term, a predicate or a rule to see its place in the "
+                    "classification"));
         return;
     }
-    const DotGraph graph = classificationGraph(*m_model, m_term, depth());
+    const DotGraph graph = classificationGraph(*m_model, live, depth());
     const Result<QByteArray> svg = renderSvg(graph.dot);
     const Status shown = svg ? m_view->setSvg(*svg, graph.nodeIds) : Status(Error{svg.error()});
     if (!shown) {
@@ -385,7 +402,9 @@ void ClassGraphWidget::exportAs(bool png)
 {
     const QString suffix = png ? QStringLiteral("png") : QStringLiteral("svg");
     // The term's name as the file name, without what file systems refuse.
-    QString base = m_model ? m_model->termName(m_term) : QString();
+    QString base = !m_title.isEmpty()              ? m_title
+                   : m_model && !m_terms.isEmpty() ? m_model->termName(m_terms.first())
+                                                   : QString();
     for (QChar &c : base)
         if (c.unicode() < 0x20 || QStringLiteral("/\\:*?\"<>|").contains(c))
             c = QLatin1Char('_');

@@ -25,7 +25,13 @@ class SvgGraphView;
 // superclass with the root on top. The walk goes level by level, nearest
 // first, and stops adding terms at maxNodes; each term whose neighbours were
 // cut then gets one "… N more" node. Nodes are "term<ID>" (termNodeId).
-DotGraph classificationGraph(const Model &model, Id center, int depth, int maxNodes = 200);
+// With several centres (the types a rule's parameters take), one graph around all of them.
+DotGraph
+classificationGraph(const Model &model, const QList<Id> &centers, int depth, int maxNodes = 200);
+inline DotGraph classificationGraph(const Model &model, Id center, int depth, int maxNodes = 200)
+{
+    return classificationGraph(model, QList<Id>{center}, depth, maxNodes);
+}
 QByteArray classificationDot(const Model &model, Id center, int depth, int maxNodes = 200);
 
 QString termNodeId(Id term);
@@ -47,14 +53,18 @@ public:
 
     // The model to draw from (not owned; nullptr when no file is open). Clears the term.
     void setModel(const Model *model);
-    Id term() const { return m_term; } // 0 when none
+    Id term() const { return m_terms.value(0); } // the first shown; 0 when none
+    QList<Id> terms() const { return m_terms; }
     int depth() const;
     void setDepth(int depth);
     SvgGraphView *view() const { return m_view; }
 
 public Q_SLOTS:
     void showTerm(sema::Id id); // 0 shows the "select a term" hint
-    void refresh();             // after the model changed
+    // The terms an element uses (a rule's parameter types, a predicate's slots) in one
+    // graph; title names its exports.
+    void showTerms(const QList<sema::Id> &terms, const QString &title);
+    void refresh(); // after the model changed
 
 Q_SIGNALS:
     // A term node was clicked: the window selects that term (and calls showTerm).
@@ -69,7 +79,8 @@ private:
     void exportAs(bool png);
 
     const Model *m_model = nullptr;
-    Id m_term = 0;
+    QList<Id> m_terms;
+    QString m_title;
     bool m_stale = false; // a refresh was asked for while hidden
     QSpinBox *m_depth;
     QStackedWidget *m_pages;

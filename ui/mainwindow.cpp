@@ -480,6 +480,31 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
     updateActions();
 }
 
+void MainWindow::showInGraph(const ElementRef &element)
+{
+    // The terms the element is about: a term itself, a predicate's slot types, a
+    // rule's parameter types (and fixed constants); other elements show the hint.
+    QList<Id> terms;
+    QString title;
+    const Model &m = m_document->model();
+    if (element.kind == ElementKind::Term) {
+        terms << element.id;
+    } else if (element.kind == ElementKind::Predicate) {
+        if (const std::optional<Predicate> p = m.predicate(element.id)) {
+            terms = p->slots;
+            title = p->name;
+        }
+    } else if (element.kind == ElementKind::Rule) {
+        if (const std::optional<Rule> r = m.rule(element.id)) {
+            for (const RuleParam &param : r->params)
+                terms << param.typeTermId;
+            title = r->name;
+        }
+    }
+    terms.removeAll(0);
+    m_graph->showTerms(terms, title);
+}
+
 void MainWindow::onDocumentChanged(const ChangeSet &changes, bool forward)
 {
     // Every edit, in order: the checker's incremental update must see each one.
@@ -503,7 +528,10 @@ void MainWindow::refreshViews()
     if (!shown.isNull())
         m_editor->refresh();
     m_summary->setDocument(m_document.get());
-    m_graph->refresh();
+    if (!shown.isNull())
+        showInGraph(shown); // a rule's parameter types may have changed
+    else
+        m_graph->refresh();
     m_tables->refresh();
     updateTitle();
 }
@@ -548,8 +576,7 @@ void MainWindow::showElement(const ElementRef &element)
         } else {
             m_editor->showElement(shown);
             m_central->setCurrentWidget(m_editor);
-            if (shown.kind == ElementKind::Term)
-                m_graph->showTerm(shown.id);
+            showInGraph(shown);
         }
     } while (!(shown == m_pendingElement));
     m_showingElement = false;

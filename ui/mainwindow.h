@@ -118,6 +118,7 @@ private:
     void showExportRobotDialog();
     // Asks before exporting a model with errors; true to export.
     bool confirmExportDespiteErrors();
+    void showInGraph(const ElementRef &element);
     void showSaveAsSemaDialog();
     void showSettings();
     void showAbout();

@@ -4,6 +4,7 @@
 // text pane, validities edited in a group, delete with undo, navigation
 // history, and screenshots of each main view in both languages.
 #include "check/checker.h"
+#include "classgraph.h"
 #include "document.h"
 #include "elementeditor.h"
 #include "factpicker.h"
@@ -107,6 +108,7 @@ private Q_SLOTS:
     void dragAddsAndMovesSuperclass();
     void problemsFollowEdits();
     void ruleEditedInTextPane();
+    void graphFollowsElement();
     void textPaneUnderlinesErrors();
     void textPaneTabIndents();
     void newRuleWrittenInText();
@@ -418,6 +420,24 @@ void TestEditor::ruleEditedInTextPane()
     QTest::keySequence(m_window.get(), QKeySequence::Undo);
     QTRY_VERIFY(!problems().contains(check::CheckId::RuleConstantSlotType));
     QTRY_VERIFY(edit->toPlainText().contains(L("(Дверь-Х, Открыта)")));
+}
+
+void TestEditor::graphFollowsElement()
+{
+    // A rule's parameter types, a predicate's slots; a group has no terms to draw.
+    const Rule rule = *model().rule(*model().ruleId(L("Движение-РБ-из_в_через_")));
+    m_window->openElement({ElementKind::Rule, rule.id});
+    QList<Id> types;
+    for (const RuleParam &p : rule.params)
+        types << p.typeTermId;
+    QCOMPARE(m_window->graph()->terms(), types);
+    const Predicate at = *model().predicate(*model().predicateId(L("_НАХОДИТСЯ-В_")));
+    m_window->openElement({ElementKind::Predicate, at.id});
+    QCOMPARE(m_window->graph()->terms(), at.slots);
+    m_window->openElement({ElementKind::Group, *model().groupId(L("Стационарная-модель"))});
+    QVERIFY(m_window->graph()->terms().isEmpty());
+    m_window->openElement({ElementKind::Term, termId("Шкаф")});
+    QCOMPARE(m_window->graph()->terms(), QList<Id>{termId("Шкаф")});
 }
 
 void TestEditor::textPaneUnderlinesErrors()

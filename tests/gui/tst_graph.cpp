@@ -75,6 +75,7 @@ private Q_SLOTS:
     void escapesDot();
     void dotHoldsAncestorsOnly();
     void depthLimitsBothWays();
+    void severalCentres();
     void edgesGoToSuperclass();
     void typesAndConstantsDiffer();
     void capAddsMoreNode();
@@ -153,6 +154,28 @@ void TestGraph::dotHoldsAncestorsOnly()
     QVERIFY(nodeLine(dot, id("Объект")).contains(labelAttr(L("Объект"))));
     QVERIFY(nodeLine(dot, id("Дверь-Х"))
                 .contains(QByteArray("label=<<B>" + L("Дверь-Х").toUtf8() + "</B>>")));
+}
+
+void TestGraph::severalCentres()
+{
+    // A rule's parameter types in one graph: each centre bold, their shared
+    // ancestors once, and a term that is both a centre and an ancestor kept once.
+    const QList<Id> centres{id("Дверь"), id("Помещение"), id("Дверь")};
+    const QByteArray dot = classificationGraph(*m_model, centres, 1).dot;
+    for (const char *centre : {"Дверь", "Помещение"})
+        QVERIFY2(nodeLine(dot, id(centre)).contains(QByteArray("<<B>")), centre);
+    QVERIFY(!nodeLine(dot, id("Дверь-Х")).isEmpty()); // below Дверь
+    QVERIFY(!nodeLine(dot, id("Комната")).isEmpty()); // below Помещение
+    QVERIFY(!nodeLine(dot, id("Объект")).contains(QByteArray("<<B>")));
+    const QByteArray doorNode = '"' + termNodeId(id("Дверь")).toUtf8() + "\" [id=";
+    QCOMPARE(dot.count(doorNode), 1);
+    // And the widget shows them, rendered.
+    ClassGraphWidget w;
+    w.setModel(m_model.get());
+    showWidget(w);
+    w.showTerms(centres, L("Движение"));
+    QCOMPARE(w.terms(), centres);
+    QVERIFY(w.view()->hasGraph());
 }
 
 void TestGraph::depthLimitsBothWays()
