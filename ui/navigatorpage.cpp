@@ -3,6 +3,7 @@
 #include <QEvent>
 #include <QHeaderView>
 #include <QItemSelectionModel>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QScrollBar>
@@ -101,7 +102,9 @@ NavigatorPage::NavigatorPage(const QString &placeholder, QWidget *parent)
     m_filterTimer->setInterval(FilterDelayMs);
     connect(m_filterTimer, &QTimer::timeout, this, &NavigatorPage::applyFilter);
     connect(m_filter, &QLineEdit::textChanged, m_filterTimer, qOverload<>(&QTimer::start));
-    connect(m_filter, &QLineEdit::returnPressed, this, &NavigatorPage::applyFilter);
+    // Enter (and Down) in the filter: go to the first match, in the list.
+    connect(m_filter, &QLineEdit::returnPressed, this, &NavigatorPage::goToFirstMatch);
+    m_filter->installEventFilter(this);
     connect(m_view->selectionModel(), &QItemSelectionModel::currentChanged, this,
             [this](const QModelIndex &current) { onCurrentChanged(current); });
 
@@ -117,6 +120,11 @@ QSortFilterProxyModel *NavigatorPage::proxy() const
 
 bool NavigatorPage::eventFilter(QObject *watched, QEvent *event)
 {
+    if (watched == m_filter && event->type() == QEvent::KeyPress &&
+        static_cast<QKeyEvent *>(event)->key() == Qt::Key_Down) {
+        goToFirstMatch();
+        return true;
+    }
     if (watched == m_view->viewport() && event->type() == QEvent::Resize)
         m_view->header()->setMinimumSectionSize(
             std::max(m_view->viewport()->width(), m_view->header()->defaultSectionSize() / 4));
@@ -145,6 +153,7 @@ void NavigatorPage::applyFilter()
 {
     m_filterTimer->stop();
     const QString text = m_filter->text().trimmed();
+    m_applied = text;
     FilterPlan plan = m_prepare && !text.isEmpty() ? m_prepare(text) : FilterPlan{};
     m_note->setText(plan.note);
     m_note->setVisible(!plan.note.isEmpty());
@@ -161,6 +170,34 @@ void NavigatorPage::applyFilter()
     const QModelIndex current = m_view->currentIndex();
     if (current.isValid())
         m_view->scrollTo(current);
+}
+
+void NavigatorPage::goToFirstMatch()
+{
+    if (m_filterTimer->isActive() || m_filter->text().trimmed() != m_applied)
+        applyFilter();
+    const QString text = m_filter->text().trimmed();
+    // The current row stays when it is still shown and matches; otherwise the first
+    // row in the list whose name matches (headings and parents above it do not).
+    const auto matches = [&](const QModelIndex &i) {
+        return i.isValid() && i.data(ElementKindRole).toInt() != int(ElementKind::None) &&
+               i.data(ElementNameRole).toString().contains(text, Qt::CaseInsensitive);
+    };
+    QModelIndex target = m_view->currentIndex();
+    if (!matches(target)) {
+        target = {};
+        for (QModelIndex i = m_proxy->index(0, 0); i.isValid() && !target.isValid();
+             i = m_view->indexBelow(i))
+            if (matches(i))
+                target = i;
+    }
+    if (!target.isValid())
+        target = m_proxy->index(0, 0);
+    m_view->setFocus(Qt::ShortcutFocusReason);
+    if (target.isValid()) {
+        m_view->setCurrentIndex(target);
+        m_view->scrollTo(target);
+    }
 }
 
 void NavigatorPage::expandMatches(const QModelIndex &parent, int &budget)

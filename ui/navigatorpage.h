@@ -53,6 +53,9 @@ public:
     void setPrepareFilter(std::function<FilterPlan(const QString &)> prepare);
     // Applies the filter now, without waiting for the typing pause.
     void applyFilter();
+    // Enter or Down in the filter: applies it, makes the first match current (or
+    // keeps the current row if it matches) and moves the focus to the list.
+    void goToFirstMatch();
 
     ElementRef currentElement() const;
     // No row current; quietly: the editor is not told (it keeps its element).
@@ -96,6 +99,7 @@ private:
     QAbstractItemModel *m_source = nullptr;
     std::function<FilterPlan(const QString &)> m_prepare;
     bool m_restoring = false;
+    QString m_applied; // the filter text last applied
 };
 
 } // namespace sema::ui

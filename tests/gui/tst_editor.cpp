@@ -24,6 +24,7 @@
 #include "termform.h"
 #include "termpicker.h"
 #include "termtreemodel.h"
+#include "typing.h"
 
 #include <QAbstractItemModelTester>
 #include <QAction>
@@ -64,16 +65,7 @@ QString L(const char *s)
     return QString::fromUtf8(s);
 }
 
-// Types text as key presses; QTest::keyClicks knows only ASCII, and names are Cyrillic.
-void typeText(QWidget *widget, const QString &text)
-{
-    for (const QChar c : text) {
-        QKeyEvent press(QEvent::KeyPress, Qt::Key_unknown, Qt::NoModifier, QString(c));
-        QApplication::sendEvent(widget, &press);
-        QKeyEvent release(QEvent::KeyRelease, Qt::Key_unknown, Qt::NoModifier, QString(c));
-        QApplication::sendEvent(widget, &release);
-    }
-}
+using sematest::typeText;
 
 // Runs what and accepts the message box it opens; returns the box's details.
 QString acceptMessageBox(const std::function<void()> &what)

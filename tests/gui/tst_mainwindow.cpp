@@ -15,6 +15,7 @@
 #include "summaryview.h"
 #include "termform.h"
 #include "termtreemodel.h"
+#include "typing.h"
 
 #include <QAbstractButton>
 #include <QAbstractItemModelTester>
@@ -53,6 +54,8 @@ QString L(const char *s)
 {
     return QString::fromUtf8(s);
 }
+
+using sematest::typeText;
 
 // Every row of a model, depth first, reading lazy children as it goes.
 void visit(QAbstractItemModel *m,
@@ -259,6 +262,20 @@ void TestMainWindow::filterIgnoresCase()
     page->filterEdit()->setText(L("ОБЪЕКТ-z"));
     page->applyFilter();
     QVERIFY(names(page->proxy()).contains(L("Объект-Z")));
+
+    // From the keyboard: type, Down goes to the first match in the list, Enter
+    // (typed before the pause) applies the filter and goes there too.
+    for (const int key : {int(Qt::Key_Down), int(Qt::Key_Return)}) {
+        page->filterEdit()->setFocus();
+        page->filterEdit()->clear();
+        typeText(page->filterEdit(), L("платян"));
+        QTest::keyClick(page->filterEdit(), Qt::Key(key));
+        QVERIFY(page->view()->hasFocus());
+        QCOMPARE(page->currentElement(),
+                 (ElementRef{ElementKind::Term,
+                             *m_window->document()->model().termId(L("Шкаф-Платяной"))}));
+        QCOMPARE(m_window->currentElement(), page->currentElement());
+    }
 
     page->filterEdit()->clear();
     page->applyFilter();
