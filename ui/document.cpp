@@ -117,6 +117,7 @@ void Document::notify(const ChangeSet &changes, bool forward)
 void Document::invalidate()
 {
     m_termNames.reset();
+    m_termsByName.reset();
     m_classification.reset();
     m_subclasses.clear();
     m_superclasses.clear();
@@ -292,6 +293,13 @@ QList<Id> Document::topLevelTerms() const
         if (it.key() != RootTermId && !under.contains(it.key()) && superclasses(it.key()).isEmpty())
             others << it.key();
     return top + sortedByName(others, names);
+}
+
+QList<Id> Document::termsByName() const
+{
+    if (!m_termsByName)
+        m_termsByName = sortedByName(termNames().keys());
+    return *m_termsByName;
 }
 
 QList<Id> Document::termsMatching(const QString &text) const

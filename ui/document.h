@@ -92,6 +92,12 @@ public:
     // particular order.
     QList<Id> termsMatching(const QString &text) const;
     QList<Id> ancestors(Id term) const;
+    // Every live term, sorted by name (once, until the next edit).
+    QList<Id> termsByName() const;
+    QList<Id> sortedByName(QList<Id> ids) const
+    {
+        return sortedByName(std::move(ids), termNames());
+    }
 
     // --- props (read per element, remembered until the next edit) ---
     QList<Id> propsOfTerm(Id term) const;
@@ -137,6 +143,7 @@ private:
     QUndoStack *m_undo;
 
     mutable std::optional<QHash<Id, QString>> m_termNames;
+    mutable std::optional<QList<Id>> m_termsByName;
     mutable std::optional<Classification> m_classification;
     mutable QHash<Id, QList<Id>> m_subclasses, m_superclasses, m_ancestors; // sorted
     mutable QHash<Id, QList<Id>> m_propsByTerm, m_propsByPredicate;

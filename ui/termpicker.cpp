@@ -50,12 +50,14 @@ void TermPicker::populate() const
     if (m_populated || !m_document)
         return;
     m_populated = true;
+    // In the order the list shows them: all terms sorted once per edit by the document.
     QList<Id> ids;
     if (m_type == 0) {
-        ids = m_document->termNames().keys();
+        ids = m_document->termsByName();
     } else {
         ids = m_document->model().descendants(m_type);
         ids.prepend(m_type);
+        ids = m_document->sortedByName(std::move(ids));
     }
     QStringList names;
     for (Id id : std::as_const(ids)) {
@@ -67,9 +69,6 @@ void TermPicker::populate() const
         m_candidates.insert(name, id);
         names << name;
     }
-    const QCollator collator = Document::nameCollator();
-    std::sort(names.begin(), names.end(),
-              [&](const QString &a, const QString &b) { return collator.compare(a, b) < 0; });
     m_names->setStringList(names);
 }
 

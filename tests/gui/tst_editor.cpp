@@ -139,6 +139,10 @@ void TestEditor::initTestCase()
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName(QStringLiteral("SemaTest"));
     QCoreApplication::setApplicationName(QStringLiteral("tst_editor"));
+    // Settings of this run only: another run at the same time (ctest -j, a second
+    // build) must not see this one's recent files.
+    QVERIFY(m_dir.isValid());
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, m_dir.path());
     QSettings().clear();
     QSettings().setValue(QStringLiteral("user/name"), L("инженер"));
 
