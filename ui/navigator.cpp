@@ -151,7 +151,7 @@ void Navigator::setDocument(Document *document)
     m_termModel = nullptr;
     m_document = document;
     if (m_document) {
-        const Stats s = m_document->model().stats();
+        const Stats s = m_document->model().elementCounts();
         m_counts = {s.terms,   s.predicates, s.groups, s.rules[0] + s.rules[1] + s.rules[2],
                     s.scripts, s.tasks};
         build(Terms);
@@ -227,7 +227,7 @@ void Navigator::refresh()
 {
     if (!m_document)
         return;
-    const Stats s = m_document->model().stats();
+    const Stats s = m_document->model().elementCounts();
     m_counts = {s.terms,   s.predicates, s.groups, s.rules[0] + s.rules[1] + s.rules[2],
                 s.scripts, s.tasks};
     updateTitles();

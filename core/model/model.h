@@ -103,7 +103,11 @@ public:
     // t fits T: t = T or (T, t) in TermTypes.
     bool fits(Id term, Id type) const;
 
+    // Everything, Props and TermTypes counted too (~0.2–0.5 s at 1M Props rows).
     Stats stats() const;
+    // Only the elements' counts (terms, predicates, groups, rules, scripts, tasks):
+    // what a list's title shows, a few milliseconds at any size.
+    Stats elementCounts() const;
 
     // --- edits ---
     Result<Edit> createTerm(const QString &name, const QString &desc = {});

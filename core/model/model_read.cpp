@@ -485,37 +485,53 @@ bool Model::fits(Id t, Id type) const
 
 // ---------------------------------------------------------------- stats
 
+namespace {
+
+qint64 countOf(const Database &db, const QString &sql)
+{
+    QSqlQuery q = runQuery(db, sql);
+    return q.next() ? q.value(0).toLongLong() : 0;
+}
+
+// "SELECT COUNT(*) FROM table WHERE <live>"
+qint64 liveRows(const Database &db, const char *table)
+{
+    return countOf(db, L("SELECT COUNT(*) FROM %1 WHERE %2").arg(L(table), db.live(L(table))));
+}
+
+} // namespace
+
 Stats Model::stats() const
 {
-    Stats s;
-    auto count = [&](const QString &sql) -> qint64 {
-        QSqlQuery q = runQuery(m_db, sql);
-        return q.next() ? q.value(0).toLongLong() : 0;
-    };
-    auto live = [&](const char *t) {
-        return m_db.live(L(t));
-    };
-    s.terms = count(L("SELECT COUNT(*) FROM Terms WHERE %1").arg(live("Terms")));
-    s.termTypes = count(L("SELECT COUNT(*) FROM TermTypes WHERE %1").arg(live("TermTypes")));
-    s.typeTerms = count(
-        L("SELECT COUNT(DISTINCT TermTypeID) FROM TermTypes WHERE %1").arg(live("TermTypes")));
-    s.predicates = count(L("SELECT COUNT(*) FROM Predicates WHERE %1").arg(live("Predicates")));
-    s.props = count(L("SELECT COUNT(DISTINCT ID) FROM Props WHERE %1").arg(live("Props")));
-    s.propRows = count(L("SELECT COUNT(*) FROM Props WHERE %1").arg(live("Props")));
-    s.groups = groups().size();
+    Stats s = elementCounts();
+    s.termTypes = liveRows(m_db, "TermTypes");
+    s.typeTerms = countOf(m_db, L("SELECT COUNT(DISTINCT TermTypeID) FROM TermTypes WHERE %1")
+                                    .arg(m_db.live(L("TermTypes"))));
+    s.props = countOf(
+        m_db, L("SELECT COUNT(DISTINCT ID) FROM Props WHERE %1").arg(m_db.live(L("Props"))));
+    s.propRows = liveRows(m_db, "Props");
     if (m_db.hasTable(L("PropGroups")))
-        s.memberships =
-            count(L("SELECT COUNT(*) FROM PropGroups WHERE %1").arg(live("PropGroups")));
+        s.memberships = liveRows(m_db, "PropGroups");
+    if (m_db.hasColumn(L("Terms"), L("Deleted")))
+        s.deleted = countOf(m_db, L("SELECT COUNT(*) FROM Terms WHERE Deleted <> 0"));
+    return s;
+}
+
+Stats Model::elementCounts() const
+{
+    Stats s;
+    s.terms = liveRows(m_db, "Terms");
+    s.predicates = liveRows(m_db, "Predicates");
+    s.groups = groups().size();
     if (m_db.hasTable(L("Rules")))
         for (int t = 1; t <= RuleTypeCount; ++t)
-            s.rules[t - 1] = count(
-                L("SELECT COUNT(*) FROM Rules WHERE TypeID = %1 AND %2").arg(t).arg(live("Rules")));
+            s.rules[t - 1] = countOf(m_db, L("SELECT COUNT(*) FROM Rules WHERE TypeID = %1 AND %2")
+                                               .arg(t)
+                                               .arg(m_db.live(L("Rules"))));
     if (m_db.hasTable(L("Scripts")))
-        s.scripts = count(L("SELECT COUNT(*) FROM Scripts WHERE %1").arg(live("Scripts")));
+        s.scripts = liveRows(m_db, "Scripts");
     if (m_db.hasTable(L("Tasks")))
-        s.tasks = count(L("SELECT COUNT(*) FROM Tasks WHERE Deleted = 0"));
-    if (m_db.hasColumn(L("Terms"), L("Deleted")))
-        s.deleted = count(L("SELECT COUNT(*) FROM Terms WHERE Deleted <> 0"));
+        s.tasks = countOf(m_db, L("SELECT COUNT(*) FROM Tasks WHERE Deleted = 0"));
     return s;
 }
 
