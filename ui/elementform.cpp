@@ -1,9 +1,11 @@
 #include "elementform.h"
 
 #include "document.h"
+#include "formutil.h"
 
 #include <QLabel>
 #include <QLineEdit>
+#include <QPointer>
 #include <QVBoxLayout>
 
 #include <utility>
@@ -107,6 +109,19 @@ void ElementForm::showMessage(const QString &message)
 {
     m_message->setText(message);
     m_message->show();
+}
+
+void ElementForm::revealMessage(QWidget *near)
+{
+    // After the editor has laid the form out again with the line shown.
+    QMetaObject::invokeMethod(
+        this,
+        [this, near = QPointer<QWidget>(near)] {
+            if (near)
+                form::ensureVisible(near);
+            form::ensureVisible(m_message);
+        },
+        Qt::QueuedConnection);
 }
 
 void ElementForm::clearMessage()

@@ -89,6 +89,10 @@ protected:
     }
     void showMessage(const QString &message);
     void clearMessage();
+    // Scrolls the editor so that the message line is in view, and the field the
+    // user acted in (near) too as far as both fit: a refusal read at the top of a
+    // long form while the user looks at its bottom would go unseen.
+    void revealMessage(QWidget *near);
 
 private:
     Document *m_document = nullptr;

@@ -259,6 +259,10 @@ void FactPicker::showProblem(const QString &problem)
 {
     m_problem->setText(problem);
     m_problem->setVisible(!problem.isEmpty());
+    // Under the fields, it may be below what the editor shows: once laid out, bring it in.
+    if (!problem.isEmpty())
+        QMetaObject::invokeMethod(
+            m_problem, [this] { form::ensureVisible(m_problem); }, Qt::QueuedConnection);
 }
 
 void FactPicker::submit()

@@ -124,8 +124,11 @@ GroupForm::GroupForm(QWidget *parent)
     connect(m_props, &GroupPropsModel::editRefused, this, &GroupForm::showMessage);
     connect(m_factPicker, &FactPicker::factChosen, this,
             [this](Id predicate, const QList<Id> &terms) {
+                // Refused: the fact stays as typed, to be corrected, and the reason in view.
                 if (addFact(predicate, terms))
                     m_factPicker->clear();
+                else
+                    revealMessage(m_factPicker);
             });
 }
 

@@ -34,5 +34,5 @@ sema_gui_test(tst_graph SOURCES tst_graph.cpp LIBS Qt6::Svg)
 sema_gui_test(tst_tableinspector SOURCES tst_tableinspector.cpp)
 # The rule form: parameters, sections of statements with slot-aware pickers, undo.
 sema_gui_test(tst_ruleform SOURCES tst_ruleform.cpp)
-# The predicate, script and task forms and the fact picker, through their widgets, with undo.
-sema_gui_test(tst_forms SOURCES tst_forms.h tst_forms.cpp tst_forms_script.cpp)
+# The predicate, script, task and group forms and the fact picker, through their widgets, with undo.
+sema_gui_test(tst_forms SOURCES tst_forms.h tst_forms.cpp tst_forms_script.cpp tst_forms_group.cpp)

@@ -1,5 +1,6 @@
-// The forms test, in two files: the fact picker, predicate and task forms in
-// tst_forms.cpp, the script form in tst_forms_script.cpp.
+// The forms test, in three files: the fact picker, predicate and task forms in
+// tst_forms.cpp, the script form in tst_forms_script.cpp, the group form in
+// tst_forms_group.cpp.
 #pragma once
 
 #include "document.h"
@@ -13,6 +14,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QStringListModel>
 #include <QTemporaryDir>
 #include <QTest>
@@ -80,6 +82,7 @@ private Q_SLOTS:
     void scriptFormEditsTermsAndFacts();
     void scriptFormEditsSteps();
     void taskFormEdits();
+    void groupFormKeepsARefusedFact();
     void screenshots();
 
 private:
