@@ -64,8 +64,10 @@ void ElementForm::setDocument(Document *document)
 
 void ElementForm::showElement(Id id)
 {
-    if (id != m_id)
+    if (id != m_id) {
         clearMessage();
+        clearInput();
+    }
     m_id = id;
     refresh();
 }

@@ -54,6 +54,10 @@ protected:
     // A field already showing its text is left alone: a refresh after an edit keeps
     // its cursor and selection (the name selected for a rename stays selected).
     void showNameAndDesc(const QString &name, const QString &desc);
+    // Another element is shown: forget what was typed or set for the last one and
+    // not recorded (a filter, a picker's text, a value for the next edit), which
+    // would otherwise act on this one unseen.
+    virtual void clearInput() {}
     // The form's fields go in here, under the message line.
     QVBoxLayout *body() const { return m_body; }
     // Records the edit; on failure shows the message and refreshes the form.

@@ -153,6 +153,15 @@ void GroupForm::refresh()
     updateButtons();
 }
 
+void GroupForm::clearInput()
+{
+    // A filter left from the last group would hide rows of this one; a validity or a
+    // fact chosen for it would be added here.
+    m_filter->clear();
+    m_bulkValidity->setValue(100);
+    m_factPicker->clear();
+}
+
 void GroupForm::updateButtons()
 {
     const bool editable = document() && !document()->isReadOnly();

@@ -46,6 +46,7 @@ public:
 
 private:
     QList<Id> selectedProps() const;
+    void clearInput() override;
     void applyName() override;
     void applyDesc() override;
     void updateButtons();

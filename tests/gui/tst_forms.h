@@ -83,6 +83,7 @@ private Q_SLOTS:
     void scriptFormEditsSteps();
     void taskFormEdits();
     void groupFormKeepsARefusedFact();
+    void groupFormForgetsTheLastGroupsInput();
     void screenshots();
 
 private:

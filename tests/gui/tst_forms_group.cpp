@@ -1,10 +1,14 @@
-// The group form: a refused fact stays as typed with the reason in view.
+// The group form: a refused fact stays as typed with the reason in view; what was
+// typed for one group is gone when the next is shown; a validity typed out of
+// 0..100 is refused, never taken as another number.
 #include "factpicker.h"
 #include "groupform.h"
+#include "grouppropsmodel.h"
 #include "namechooser.h"
 #include "tst_forms.h"
 
 #include <QPushButton>
+#include <QSortFilterProxyModel>
 #include <QSpinBox>
 
 using namespace sema;
@@ -67,4 +71,48 @@ void TestForms::groupFormKeepsARefusedFact()
     QCOMPARE(undo()->index(), steps + 1);
     QTRY_VERIFY(!formMessage(form)->isVisible());
     QVERIFY(picker->predicateChooser()->text().isEmpty());
+}
+
+void TestForms::groupFormForgetsTheLastGroupsInput()
+{
+    const Id fixed = *model().groupId(L("Стационарная-модель"));
+    const Id guesses = *model().groupId(L("Предположения"));
+    auto *form = host<GroupForm>(fixed);
+    const int all = form->propsProxy()->rowCount();
+    QVERIFY(all > 3);
+
+    // In the first group: a filter, a validity and half a fact, as a user types them.
+    form->filterEdit()->setFocus();
+    typeText(form->filterEdit(), L("кабинет"));
+    QTRY_VERIFY(form->propsProxy()->rowCount() < all);
+    QSpinBox *validity = form->bulkValidity();
+    validity->setFocus();
+    validity->selectAll();
+    QTest::keyClicks(validity, QStringLiteral("40"));
+    QTest::keyClick(validity, Qt::Key_Return);
+    QCOMPARE(validity->value(), 40);
+    FactPicker *picker = form->factPicker();
+    enter(picker->predicateChooser()->lineEdit(), L("НАХОДИТСЯ-В_"));
+    QTRY_COMPARE(picker->slotPickers().size(), 2);
+    picker->slotPickers()[0]->setFocus();
+    typeText(picker->slotPickers()[0], L("Стол"));
+
+    // An edit of the same group keeps them: the user is still at work on it.
+    enter(form->descEdit(), L("Факты"));
+    QTRY_COMPARE(model().group(fixed)->desc, L("Факты"));
+    QApplication::processEvents();
+    QCOMPARE(form->filterEdit()->text(), L("кабинет"));
+    QCOMPARE(validity->value(), 40);
+    QCOMPARE(picker->slotPickers()[0]->text(), L("Стол"));
+
+    // Another group: every row of it shown, the validity back to 100 (a fact), no fact.
+    form->showElement(guesses);
+    QVERIFY(form->filterEdit()->text().isEmpty());
+    QCOMPARE(form->propsProxy()->rowCount(), form->propsModel()->rowCount());
+    QCOMPARE(form->propsModel()->rowCount(), int(model().memberships(guesses).size()));
+    QCOMPARE(validity->value(), 100);
+    QVERIFY(picker->predicateChooser()->text().isEmpty());
+    QVERIFY(!picker->fact());
+    for (TermPicker *slot : picker->slotPickers())
+        QVERIFY(slot->text().isEmpty());
 }
