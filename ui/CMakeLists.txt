@@ -34,6 +34,8 @@ add_library(sema_ui STATIC
     groupform.cpp
     formutil.h
     formutil.cpp
+    rangespinbox.h
+    rangespinbox.cpp
     namechooser.h
     namechooser.cpp
     factpicker.h

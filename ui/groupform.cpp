@@ -3,6 +3,7 @@
 #include "document.h"
 #include "factpicker.h"
 #include "grouppropsmodel.h"
+#include "rangespinbox.h"
 
 #include <QAction>
 #include <QFontDatabase>
@@ -22,20 +23,28 @@ namespace sema::ui {
 
 namespace {
 
-// The validity is 0..100 (DESIGN §3); the default spin box would allow any int.
+// The validity is 0..100 (DESIGN §3); the default spin box would allow any int. A
+// number typed out of the range is refused, and the form says so.
 class ValidityDelegate final : public QStyledItemDelegate
 {
 public:
-    using QStyledItemDelegate::QStyledItemDelegate;
+    ValidityDelegate(GroupForm *form, QObject *parent)
+        : QStyledItemDelegate(parent)
+        , m_form(form)
+    {}
     QWidget *
     createEditor(QWidget *parent, const QStyleOptionViewItem &, const QModelIndex &) const override
     {
-        auto *spin = new QSpinBox(parent);
+        auto *spin = new RangeSpinBox(parent);
         spin->setRange(0, 100);
         spin->setAccelerated(true);
         spin->setFrame(false);
+        QObject::connect(spin, &RangeSpinBox::refused, m_form, &GroupForm::refuse);
         return spin;
     }
+
+private:
+    GroupForm *m_form;
 };
 
 } // namespace
@@ -47,7 +56,7 @@ GroupForm::GroupForm(QWidget *parent)
     , m_table(new QTableView(this))
     , m_props(new GroupPropsModel(this))
     , m_sorted(new QSortFilterProxyModel(this))
-    , m_bulkValidity(new QSpinBox(this))
+    , m_bulkValidity(new RangeSpinBox(this))
     , m_bulkSet(new QPushButton(tr("Set for Selected"), this))
     , m_remove(new QPushButton(tr("Remove from Group"), this))
     , m_factPicker(new FactPicker(this))
@@ -88,7 +97,7 @@ GroupForm::GroupForm(QWidget *parent)
     m_table->setModel(m_sorted);
     m_table->setFont(mono);
     m_table->setItemDelegateForColumn(GroupPropsModel::ValidityColumn,
-                                      new ValidityDelegate(m_table));
+                                      new ValidityDelegate(this, m_table));
     m_table->setSortingEnabled(true);
     m_table->sortByColumn(-1, Qt::AscendingOrder);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -122,6 +131,7 @@ GroupForm::GroupForm(QWidget *parent)
     connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this,
             &GroupForm::updateButtons);
     connect(m_props, &GroupPropsModel::editRefused, this, &GroupForm::showMessage);
+    connect(m_bulkValidity, &RangeSpinBox::refused, this, &GroupForm::refuse);
     connect(m_factPicker, &FactPicker::factChosen, this,
             [this](Id predicate, const QList<Id> &terms) {
                 // Refused: the fact stays as typed, to be corrected, and the reason in view.
@@ -151,6 +161,12 @@ void GroupForm::refresh()
     else
         m_props->setGroup(doc, g->id);
     updateButtons();
+}
+
+void GroupForm::refuse(const QString &message)
+{
+    showMessage(message);
+    revealMessage(nullptr);
 }
 
 void GroupForm::clearInput()

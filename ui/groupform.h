@@ -1,6 +1,7 @@
 #pragma once
 
 #include "elementform.h"
+#include "rangespinbox.h"
 
 class QLineEdit;
 class QPushButton;
@@ -43,6 +44,8 @@ public:
     // Sets the validity of the selected props (one step); false when refused.
     bool setSelectedValidity(int validity);
     bool removeSelected();
+    // Says why what the user typed was not taken (a validity out of 0..100).
+    void refuse(const QString &message);
 
 private:
     QList<Id> selectedProps() const;
@@ -55,7 +58,7 @@ private:
     QTableView *m_table;
     GroupPropsModel *m_props;
     QSortFilterProxyModel *m_sorted;
-    QSpinBox *m_bulkValidity;
+    RangeSpinBox *m_bulkValidity;
     QPushButton *m_bulkSet;
     QPushButton *m_remove;
     FactPicker *m_factPicker;

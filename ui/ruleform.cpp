@@ -2,6 +2,7 @@
 
 #include "document.h"
 #include "icons.h"
+#include "rangespinbox.h"
 #include "termpicker.h"
 
 #include <QComboBox>
@@ -48,8 +49,8 @@ QWidget *page(QWidget *content, QWidget *parent)
 RuleForm::RuleForm(QWidget *parent)
     : ElementForm(QStringLiteral("rule"), tr("What the rule does (up to 255 characters)"), parent)
     , m_type(new QComboBox(this))
-    , m_threshold(new QSpinBox(this))
-    , m_probability(new QSpinBox(this))
+    , m_threshold(new RangeSpinBox(this))
+    , m_probability(new RangeSpinBox(this))
     , m_probabilityHint(new QLabel(this))
     , m_tabs(new QTabWidget(this))
     , m_params(new QTableWidget(0, ParamColumnCount, this))
@@ -132,6 +133,8 @@ RuleForm::RuleForm(QWidget *parent)
     }
     connect(m_type, &QComboBox::activated, this, &RuleForm::applyType);
     connect(m_threshold, &QSpinBox::editingFinished, this, &RuleForm::applyThreshold);
+    for (RangeSpinBox *spin : {m_threshold, m_probability})
+        connect(spin, &RangeSpinBox::refused, this, &RuleForm::showMessage);
     connect(m_probability, &QSpinBox::editingFinished, this, &RuleForm::applyProbability);
     connect(m_addParam, &QToolButton::clicked, this, &RuleForm::addParam);
     connect(m_removeParam, &QToolButton::clicked, this, &RuleForm::removeCurrentParam);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "elementform.h"
+#include "rangespinbox.h"
 #include "statementlist.h"
 
 class QComboBox;
@@ -94,8 +95,8 @@ private:
     QString freshVariable(const Rule &rule) const;
 
     QComboBox *m_type;
-    QSpinBox *m_threshold;
-    QSpinBox *m_probability;
+    RangeSpinBox *m_threshold;
+    RangeSpinBox *m_probability;
     QLabel *m_probabilityHint;
     QTabWidget *m_tabs;
     QTableWidget *m_params;

@@ -7,6 +7,7 @@
 #include "icons.h"
 #include "namechooser.h"
 #include "notation/printer.h"
+#include "rangespinbox.h"
 
 #include <QComboBox>
 #include <QFormLayout>
@@ -151,13 +152,14 @@ TaskForm::~TaskForm() = default;
 
 QSpinBox *TaskForm::limitSpin(const char *name, int none, int max, const QString &toolTip)
 {
-    auto *spin = new QSpinBox(this);
+    auto *spin = new RangeSpinBox(this);
     spin->setObjectName(QLatin1String(name));
     spin->setRange(none, max);
     spin->setSpecialValueText(tr("none"));
     spin->setToolTip(toolTip);
-    // One edit when a value is committed (Enter, focus out, an arrow), not per key typed.
-    spin->setKeyboardTracking(false);
+    // One edit when a value is committed (Enter, focus out, an arrow), not per key typed;
+    // a number out of the range is refused, not made into another.
+    connect(spin, &RangeSpinBox::refused, this, &TaskForm::showMessage);
     spin->setAccelerated(true);
     return spin;
 }

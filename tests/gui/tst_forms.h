@@ -84,6 +84,7 @@ private Q_SLOTS:
     void taskFormEdits();
     void groupFormKeepsARefusedFact();
     void groupFormForgetsTheLastGroupsInput();
+    void validityTypedOutOfRangeIsRefused();
     void screenshots();
 
 private:

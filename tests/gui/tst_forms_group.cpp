@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QSortFilterProxyModel>
 #include <QSpinBox>
+#include <QTableView>
 
 using namespace sema;
 using namespace sema::ui;
@@ -115,4 +116,67 @@ void TestForms::groupFormForgetsTheLastGroupsInput()
     QVERIFY(!picker->fact());
     for (TermPicker *slot : picker->slotPickers())
         QVERIFY(slot->text().isEmpty());
+}
+
+void TestForms::validityTypedOutOfRangeIsRefused()
+{
+    const Id group = *model().groupId(L("Стационарная-модель"));
+    auto *form = host<GroupForm>(group);
+    QSpinBox *validity = form->bulkValidity();
+    auto type = [](QSpinBox *box, const char *keys) {
+        box->setFocus();
+        box->selectAll();
+        QTest::keyClicks(box, QLatin1String(keys));
+    };
+    type(validity, "70");
+    QTest::keyClick(validity, Qt::Key_Return);
+    QCOMPARE(validity->value(), 70);
+    QVERIFY(!formMessage(form)->isVisible());
+
+    // 150: every key is taken (QSpinBox would drop the 0 and show 15), then refused.
+    type(validity, "150");
+    QCOMPARE(validity->text(), QStringLiteral("150"));
+    QTest::keyClick(validity, Qt::Key_Return);
+    QCOMPARE(validity->value(), 70);
+    QCOMPARE(validity->text(), QStringLiteral("70"));
+    QVERIFY(formMessage(form)->isVisible());
+    QVERIFY2(formMessage(form)->text().contains(QStringLiteral("150")) &&
+                 formMessage(form)->text().contains(QStringLiteral("0 to 100")),
+             qPrintable(formMessage(form)->text()));
+    // -5 is not 5; leaving the field refuses it as Enter does.
+    type(validity, "-5");
+    QCOMPARE(validity->text(), QStringLiteral("-5"));
+    form->filterEdit()->setFocus();
+    QTRY_COMPARE(validity->text(), QStringLiteral("70"));
+    QVERIFY2(formMessage(form)->text().contains(QStringLiteral("-5")),
+             qPrintable(formMessage(form)->text()));
+    QCOMPARE(validity->value(), 70);
+
+    // In the table, a prop's validity: 150 changes nothing; 80 is set.
+    QTableView *table = form->propsTable();
+    const QModelIndex v = table->model()->index(0, GroupPropsModel::ValidityColumn);
+    const Id prop = v.data(GroupPropsModel::PropIdRole).toLongLong();
+    const std::optional<int> before = model().validity(group, prop);
+    QVERIFY(before);
+    const int steps = undo()->index();
+    auto edit = [&](const char *keys) {
+        table->setFocus();
+        table->setCurrentIndex(v);
+        table->edit(v);
+        auto *editor = table->viewport()->findChild<QSpinBox *>();
+        QVERIFY(editor);
+        QTRY_VERIFY(editor->hasFocus());
+        type(editor, keys);
+        QTest::keyClick(editor, Qt::Key_Return);
+        QTRY_VERIFY(!table->viewport()->findChild<QSpinBox *>() ||
+                    !table->viewport()->findChild<QSpinBox *>()->isVisible());
+    };
+    edit("150");
+    QCOMPARE(model().validity(group, prop), before);
+    QCOMPARE(undo()->index(), steps);
+    QVERIFY2(formMessage(form)->text().contains(QStringLiteral("150")),
+             qPrintable(formMessage(form)->text()));
+    edit("80");
+    QCOMPARE(model().validity(group, prop), std::optional<int>(80));
+    QCOMPARE(undo()->index(), steps + 1);
 }

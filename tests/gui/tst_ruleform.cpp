@@ -222,6 +222,16 @@ void TestRuleForm::thresholdEditedAndUndone()
     QCOMPARE(undo()->undoText(), L("Set the threshold of rule Движение-РБ-из_в_через_ to 60"));
     QVERIFY(!message()->isVisible());
 
+    // 150 is refused, not taken as 15: the threshold stays 60, and the form says why.
+    spin->selectAll();
+    QTest::keyClicks(spin, QStringLiteral("150"));
+    QTest::keyClick(spin, Qt::Key_Return);
+    QCOMPARE(rule("Движение-РБ-из_в_через_").threshold, std::optional<int>(60));
+    QCOMPARE(undo()->count(), before + 1);
+    QCOMPARE(spin->value(), 60);
+    QVERIFY(message()->isVisible());
+    QVERIFY2(message()->text().contains(QStringLiteral("150")), qPrintable(message()->text()));
+
     undo()->undo();
     QCOMPARE(rule("Движение-РБ-из_в_через_").threshold, std::nullopt);
     QTRY_COMPARE(spin->value(), -1);
