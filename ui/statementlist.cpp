@@ -21,6 +21,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <optional>
 
 namespace sema::ui {
 
@@ -323,6 +324,35 @@ Arg StatementList::defaultArg(Id slotType, const QList<Arg> &taken) const
     return {false, {}, slotType != 0 ? slotType : RootTermId};
 }
 
+QList<Arg> StatementList::keptArgs(const QList<Arg> &old, const QList<Id> &slots) const
+{
+    // An argument that fits its own slot stays there; one that does not, moves to
+    // the first free slot it fits (the user chose it; another predicate often
+    // orders the same things differently); a slot nothing fits gets a default.
+    QList<std::optional<Arg>> kept(slots.size());
+    QList<bool> used(old.size(), false);
+    for (qsizetype i = 0; i < slots.size() && i < old.size(); ++i)
+        if (argFits(old[i], slots[i])) {
+            kept[i] = old[i];
+            used[i] = true;
+        }
+    for (qsizetype a = 0; a < old.size(); ++a)
+        for (qsizetype i = 0; i < slots.size() && !used[a]; ++i)
+            if (!kept[i] && argFits(old[a], slots[i])) {
+                kept[i] = old[a];
+                used[a] = true;
+            }
+    QList<Arg> args;
+    for (qsizetype i = 0; i < slots.size(); ++i) {
+        QList<Arg> taken = args;
+        for (qsizetype j = i + 1; j < slots.size(); ++j)
+            if (kept[j])
+                taken << *kept[j];
+        args << (kept[i] ? *kept[i] : defaultArg(slots[i], taken));
+    }
+    return args;
+}
+
 StatementList::SlotRow &StatementList::slotRow(int slot)
 {
     while (m_slotRows.size() <= slot) {
@@ -533,15 +563,8 @@ void StatementList::predicateActivated(int index)
     const Statement &old = m_statements[m_current];
     if (old.predicateId == id)
         return;
-    // The arguments that still fit their slot stay; the others get a default.
-    Statement st{id, {}};
-    const QList<Id> slots = m_slots.value(id);
-    for (qsizetype i = 0; i < slots.size(); ++i)
-        st.args << (i < old.args.size() && argFits(old.args[i], slots[i])
-                        ? old.args[i]
-                        : defaultArg(slots[i], st.args));
     QList<Statement> statements = m_statements;
-    statements[m_current] = st;
+    statements[m_current] = {id, keptArgs(old.args, m_slots.value(id))};
     request(statements, Change::Edit, m_current);
 }
 

@@ -111,6 +111,8 @@ private:
     // the statement, else the slot's type itself as a constant (to be replaced).
     Arg defaultArg(Id slotType, const QList<Arg> &taken) const;
     bool argFits(const Arg &arg, Id slotType) const;
+    // The arguments for these slots, keeping those of old that fit one (another predicate).
+    QList<Arg> keptArgs(const QList<Arg> &old, const QList<Id> &slots) const;
     void request(const QList<Statement> &statements, Change change, int current);
     void changeArg(int slot, const Arg &arg);
 

@@ -89,6 +89,7 @@ private Q_SLOTS:
     void constantChangedThroughSlotPicker();
     void addedParamUsedInEffect();
     void statementRemovedAndMoved();
+    void predicateChangeKeepsFittingArgs();
     void tabWalksTheSlots();
     void paramRenamedAndRetyped();
     void paramTypeChosenInPopup();
@@ -384,6 +385,34 @@ void TestRuleForm::statementRemovedAndMoved()
     undo()->undo();
     QCOMPARE(rule("Движение-РБ-из_в_через_").section(Section::Precondition), old);
     QTRY_COMPARE(pre->list()->count(), 5);
+}
+
+void TestRuleForm::predicateChangeKeepsFittingArgs()
+{
+    show("Движение-РБ-из_в_через_");
+    m_form->tabs()->setCurrentIndex(RuleForm::PreconditionTab);
+    StatementList *pre = m_form->statementList(Section::Precondition);
+    // _НАХОДИТСЯ-В_(Дверь ?z, Помещение ?y) → РБ-НАХОДИТСЯ-В_(Помещение): ?y fits the
+    // one slot, though not in its old place; it stays (not ?x, the first Помещение).
+    pre->setCurrentRow(3);
+    QCOMPARE(pre->list()->item(3)->text(), L("_НАХОДИТСЯ-В_(Дверь ?z, Помещение ?y)"));
+    enter(pre->predicateCombo()->lineEdit(), L("РБ-НАХОДИТСЯ-В_"));
+    Statement st = rule("Движение-РБ-из_в_через_").section(Section::Precondition)[3];
+    QCOMPARE(st.args, (QList<Arg>{Arg{true, L("?y"), termId("Помещение")}}));
+    QTRY_COMPARE(pre->list()->item(3)->text(), L("РБ-НАХОДИТСЯ-В_(Помещение ?y)"));
+
+    // And back: ?y keeps its slot; the Элемент-среды slot gets the parameter that fits, ?z.
+    enter(pre->predicateCombo()->lineEdit(), L("_НАХОДИТСЯ-В_"));
+    st = rule("Движение-РБ-из_в_через_").section(Section::Precondition)[3];
+    QCOMPARE(st.args, (QList<Arg>{Arg{true, L("?z"), termId("Дверь")},
+                                  Arg{true, L("?y"), termId("Помещение")}}));
+
+    // A constant that fits the new slot stays too: Открыта, in another predicate of doors.
+    pre->setCurrentRow(4);
+    enter(pre->predicateCombo()->lineEdit(), L("НАХОДИТСЯ-В-СОСТОЯНИИ_"));
+    st = rule("Движение-РБ-из_в_через_").section(Section::Precondition)[4];
+    QCOMPARE(st.args,
+             (QList<Arg>{Arg{true, L("?z"), termId("Дверь")}, Arg{false, {}, termId("Открыта")}}));
 }
 
 void TestRuleForm::tabWalksTheSlots()
