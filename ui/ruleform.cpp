@@ -169,6 +169,13 @@ QString RuleForm::sectionName(Section section) const
     return {};
 }
 
+void RuleForm::clearInput()
+{
+    // A statement being added belongs to the rule it was started in.
+    for (StatementList *list : m_sections)
+        list->cancelNewStatement();
+}
+
 void RuleForm::refresh()
 {
     Document *doc = document();

@@ -77,6 +77,7 @@ private:
     std::optional<Rule> currentRule() const;
     // Makes the rule what `changed` is, as one edit described for the history.
     bool apply(const Rule &changed, const QString &what);
+    void clearInput() override;
     void applyName() override;
     void applyDesc() override;
     void applyType(int index);

@@ -2,16 +2,19 @@
 
 #include "document.h"
 #include "icons.h"
+#include "namechooser.h"
 #include "notation/lexer.h"
 #include "notation/printer.h"
 #include "termpicker.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
 #include <QCompleter>
 #include <QEvent>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -66,10 +69,12 @@ bool isVariableName(const QString &name)
 StatementList::StatementList(QWidget *parent)
     : QWidget(parent)
     , m_list(new CompactList(this))
-    , m_add(toolButton(this, tr("Add a statement (after the selected one)")))
+    , m_add(toolButton(this, tr("Add a statement after the selected one: choose its predicate")))
     , m_remove(toolButton(this, tr("Remove the selected statement (Del)")))
     , m_up(toolButton(this, tr("Move the statement up")))
     , m_down(toolButton(this, tr("Move the statement down")))
+    , m_newRow(new QWidget(this))
+    , m_newPredicate(new NameChooser(m_newRow))
     , m_detail(new QWidget(this))
     , m_grid(new QGridLayout(m_detail))
     , m_predicate(new QComboBox(m_detail))
@@ -102,6 +107,21 @@ StatementList::StatementList(QWidget *parent)
     buttons->addStretch(1);
     top->addLayout(buttons);
     layout->addLayout(top, 1);
+
+    m_newPredicate->setObjectName(QStringLiteral("newStatementPredicate"));
+    m_newPredicate->setPlaceholderText(tr("Predicate: type its name"));
+    m_newPredicate->setToolTip(
+        tr("The new statement's predicate: Enter adds the statement, Esc gives up"));
+    m_newPredicate->installEventFilter(this);
+    m_newPredicate->lineEdit()->installEventFilter(this);
+    auto *newRow = new QHBoxLayout(m_newRow);
+    newRow->setContentsMargins(0, 0, 0, 0);
+    auto *newLabel = new QLabel(tr("&New statement:"), m_newRow);
+    newLabel->setBuddy(m_newPredicate);
+    newRow->addWidget(newLabel);
+    newRow->addWidget(m_newPredicate, 1);
+    m_newRow->hide();
+    layout->addWidget(m_newRow);
 
     m_predicate->setObjectName(QStringLiteral("statementPredicate"));
     m_predicate->setEditable(true);
@@ -145,6 +165,12 @@ StatementList::StatementList(QWidget *parent)
         showCurrent();
         updateButtons();
     });
+    connect(m_newPredicate, &NameChooser::keyChosen, this, &StatementList::newPredicateChosen);
+    connect(m_newPredicate->lineEdit(), &QLineEdit::editingFinished, this, [this] {
+        // Leaving it empty gives up; a name typed but not entered stays, to be entered.
+        if (!m_newPredicate->hasFocus() && m_newPredicate->text().trimmed().isEmpty())
+            cancelNewStatement();
+    });
     connect(m_predicate, &QComboBox::activated, this, &StatementList::predicateActivated);
     connect(m_predicate->lineEdit(), &QLineEdit::editingFinished, this,
             &StatementList::predicateTyped);
@@ -162,6 +188,12 @@ StatementList::~StatementList()
 
 bool StatementList::eventFilter(QObject *watched, QEvent *event)
 {
+    if (event->type() == QEvent::KeyPress &&
+        (watched == m_newPredicate || watched == m_newPredicate->lineEdit()) &&
+        static_cast<QKeyEvent *>(event)->key() == Qt::Key_Escape) {
+        cancelNewStatement();
+        return true;
+    }
     // The form scrolls: a wheel turned over a combo the user has not clicked
     // into scrolls it instead of changing the statement.
     if (event->type() == QEvent::Wheel && watched->isWidgetType() &&
@@ -181,6 +213,10 @@ void StatementList::setPredicates(const Document *document, const QList<Predicat
     m_slots.clear();
     for (const Predicate &p : predicates)
         m_slots.insert(p.id, p.slots);
+    QList<NameChooser::Item> items;
+    for (const Predicate &p : predicates)
+        items.append({p.name, p.id, Icons::predicate(), {}});
+    m_newPredicate->setItems(items);
     if (ids == m_predicateIds && m_predicate->count() == ids.size()) {
         // Same predicates: only names and slots may have changed.
         for (qsizetype i = 0; i < predicates.size(); ++i)
@@ -223,6 +259,8 @@ void StatementList::setStatements(const Document *document,
 void StatementList::setReadOnly(bool readOnly)
 {
     m_readOnly = readOnly;
+    if (readOnly)
+        cancelNewStatement();
     showCurrent();
     updateButtons();
 }
@@ -509,19 +547,46 @@ void StatementList::addStatement()
         Q_EMIT refused(tr("The model has no predicates yet."));
         return;
     }
+    // No statement the user did not choose: the predicate first.
+    m_newPredicate->setText({});
+    m_newRow->show();
+    m_newPredicate->setFocus();
+}
+
+void StatementList::cancelNewStatement()
+{
+    if (m_newRow->isHidden())
+        return;
+    const bool hadFocus = m_newRow->isAncestorOf(QApplication::focusWidget());
+    m_newPredicate->setText({});
+    m_newRow->hide();
+    if (hadFocus)
+        m_add->setFocus();
+}
+
+void StatementList::newPredicateChosen(const QVariant &key)
+{
+    if (m_newRow->isHidden() || !m_document || m_readOnly)
+        return;
+    const QString text = m_newPredicate->text().trimmed();
+    if (!key.isValid()) {
+        if (text.isEmpty())
+            cancelNewStatement();
+        else
+            Q_EMIT refused(tr("There is no predicate “%1”.").arg(text));
+        return;
+    }
+    const Id id = key.toLongLong();
+    // Each slot gets a parameter that fits it, else its type as a constant, to be replaced.
+    const Statement st{id, keptArgs({}, m_slots.value(id))};
     const bool has = m_current >= 0 && m_current < m_statements.size();
-    // Like the selected statement: the user usually adds one more of the same kind.
-    Statement st{has ? m_statements[m_current].predicateId : m_predicateIds.first(), {}};
-    if (!m_slots.contains(st.predicateId))
-        st.predicateId = m_predicateIds.first();
-    for (Id slot : m_slots.value(st.predicateId))
-        st.args << defaultArg(slot, st.args);
     QList<Statement> statements = m_statements;
     const int at = has ? m_current + 1 : int(statements.size());
     statements.insert(at, st);
+    m_list->setFocus();
+    m_newPredicate->setText({});
+    m_newRow->hide();
     request(statements, Change::Add, at);
-    m_predicate->setFocus();
-    m_predicate->lineEdit()->selectAll();
 }
 
 void StatementList::removeCurrent()

@@ -15,6 +15,7 @@ class QToolButton;
 namespace sema::ui {
 
 class Document;
+class NameChooser;
 class TermPicker;
 
 // A variable a statement's argument may name: a parameter of the rule, or a
@@ -34,7 +35,8 @@ struct StatementVariable
 // slot or a constant picked among the slot's terms. It edits nothing itself:
 // every change is asked for with editRequested (the statements as they should
 // be), so the owner makes it one edit of the model. With no variables it edits
-// facts of constants only (a script step's facts).
+// facts of constants only (a script step's facts). + asks for the new
+// statement's predicate first: nothing is added until the user names one.
 class StatementList final : public QWidget
 {
     Q_OBJECT
@@ -69,12 +71,16 @@ public:
     // The slot's constant, or the type of a variable not declared as a parameter.
     TermPicker *argPicker(int slot) const;
     QToolButton *addButton() const { return m_add; }
+    // The predicate of the statement + is adding; shown from + until one is chosen.
+    NameChooser *newPredicateChooser() const { return m_newPredicate; }
     QToolButton *removeButton() const { return m_remove; }
     QToolButton *upButton() const { return m_up; }
     QToolButton *downButton() const { return m_down; }
 
-    // The edits the buttons ask for.
+    // The edits the buttons ask for. addStatement() asks for the predicate; the
+    // statement is added when one is chosen (Esc, or leaving it empty, gives up).
     void addStatement();
+    void cancelNewStatement();
     void removeCurrent();
     void moveCurrent(int delta);
 
@@ -116,6 +122,7 @@ private:
     void request(const QList<Statement> &statements, Change change, int current);
     void changeArg(int slot, const Arg &arg);
 
+    void newPredicateChosen(const QVariant &key);
     void predicateActivated(int index);
     void predicateTyped();
     void varActivated(int slot, int index);
@@ -135,6 +142,8 @@ private:
 
     QListWidget *m_list;
     QToolButton *m_add, *m_remove, *m_up, *m_down;
+    QWidget *m_newRow;
+    NameChooser *m_newPredicate;
     QWidget *m_detail;
     QGridLayout *m_grid;
     QComboBox *m_predicate;

@@ -3,6 +3,7 @@
 // that offer only what fits a slot, refused edits, undo, and a screenshot.
 #include "document.h"
 #include "model/model.h"
+#include "namechooser.h"
 #include "notation/loader.h"
 #include "ruleform.h"
 #include "statementlist.h"
@@ -89,6 +90,7 @@ private Q_SLOTS:
     void constantChangedThroughSlotPicker();
     void addedParamUsedInEffect();
     void statementRemovedAndMoved();
+    void newStatementWaitsForItsPredicate();
     void predicateChangeKeepsFittingArgs();
     void tabWalksTheSlots();
     void paramRenamedAndRetyped();
@@ -306,24 +308,23 @@ void TestRuleForm::addedParamUsedInEffect()
     QCOMPARE(undo()->undoText(), L("Make ?w of rule Движение-РБ-из_в_через_ a Позиция"));
     QTRY_COMPARE(m_form->paramTable()->item(3, RuleForm::UsesColumn)->text(), L("unused"));
 
-    // Effect+: a new statement like the selected one, then another predicate, then ?w in slot 1.
+    // Effect+: + asks for the predicate, then ?w in slot 1.
     m_form->tabs()->setCurrentIndex(RuleForm::EffectAddTab);
     StatementList *add = m_form->statementList(Section::EffectAdd);
     QCOMPARE(add->currentRow(), 0);
     QTest::mouseClick(add->addButton(), Qt::LeftButton);
-    QCOMPARE(rule("Движение-РБ-из_в_через_").section(Section::EffectAdd).size(), 2);
-    QCOMPARE(undo()->count(), before + 3);
-    QCOMPARE(undo()->undoText(), L("Add a statement to Effect+ of rule Движение-РБ-из_в_через_"));
-    QTRY_COMPARE(add->list()->count(), 2);
-    QCOMPARE(add->currentRow(), 1);
-
-    enter(add->predicateCombo()->lineEdit(), L("_НАХОДИТСЯ-В_"));
+    QTRY_VERIFY(add->newPredicateChooser()->lineEdit()->hasFocus());
+    enter(add->newPredicateChooser()->lineEdit(), L("_НАХОДИТСЯ-В_"));
     // Slot 1 (Элемент-среды) takes a parameter that fits, ?z; slot 2 (Помещение) ?x.
+    QTRY_COMPARE(rule("Движение-РБ-из_в_через_").section(Section::EffectAdd).size(), 2);
     Statement st = rule("Движение-РБ-из_в_через_").section(Section::EffectAdd)[1];
     QCOMPARE(st.predicateId, model().predicateId(L("_НАХОДИТСЯ-В_")).value_or(0));
     QCOMPARE(st.args[0], (Arg{true, L("?z"), termId("Дверь")}));
     QCOMPARE(st.args[1], (Arg{true, L("?x"), termId("Помещение")}));
-    QCOMPARE(undo()->count(), before + 4);
+    QCOMPARE(undo()->count(), before + 3);
+    QCOMPARE(undo()->undoText(), L("Add a statement to Effect+ of rule Движение-РБ-из_в_через_"));
+    QTRY_COMPARE(add->list()->count(), 2);
+    QCOMPARE(add->currentRow(), 1);
     QTRY_COMPARE(add->list()->item(1)->text(), L("_НАХОДИТСЯ-В_(Дверь ?z, Помещение ?x)"));
 
     // ?w (Позиция) fits Элемент-среды and is offered; the rooms ?x, ?y are not.
@@ -333,7 +334,7 @@ void TestRuleForm::addedParamUsedInEffect()
     enter(var->lineEdit(), L("?w"));
     st = rule("Движение-РБ-из_в_через_").section(Section::EffectAdd)[1];
     QCOMPARE(st.args[0], (Arg{true, L("?w"), termId("Позиция")}));
-    QCOMPARE(undo()->count(), before + 5);
+    QCOMPARE(undo()->count(), before + 4);
     QTRY_COMPARE(add->list()->item(1)->text(), L("_НАХОДИТСЯ-В_(Позиция ?w, Помещение ?x)"));
     QTRY_COMPARE(m_form->paramTable()->item(3, RuleForm::UsesColumn)->text(), L("1"));
 
@@ -344,7 +345,7 @@ void TestRuleForm::addedParamUsedInEffect()
     QCOMPARE(r.params[4], (RuleParam{termId("Помещение"), L("?room")}));
     QCOMPARE(r.section(Section::EffectAdd)[1].args[1],
              (Arg{true, L("?room"), termId("Помещение")}));
-    QCOMPARE(undo()->count(), before + 6);
+    QCOMPARE(undo()->count(), before + 5);
     QCOMPARE(undo()->undoText(),
              L("Add parameter ?room to rule Движение-РБ-из_в_через_ and use it in Effect+"));
     QTRY_COMPARE(m_form->paramTable()->rowCount(), 5);
@@ -385,6 +386,60 @@ void TestRuleForm::statementRemovedAndMoved()
     undo()->undo();
     QCOMPARE(rule("Движение-РБ-из_в_через_").section(Section::Precondition), old);
     QTRY_COMPARE(pre->list()->count(), 5);
+}
+
+void TestRuleForm::newStatementWaitsForItsPredicate()
+{
+    show("Движение-РБ-из_в_через_");
+    m_form->tabs()->setCurrentIndex(RuleForm::PreconditionTab);
+    StatementList *pre = m_form->statementList(Section::Precondition);
+    const Rule before = rule("Движение-РБ-из_в_через_");
+    const int steps = undo()->count();
+    pre->setCurrentRow(1);
+
+    // + saves nothing: it asks for the predicate, empty, with the focus.
+    QTest::mouseClick(pre->addButton(), Qt::LeftButton);
+    NameChooser *chooser = pre->newPredicateChooser();
+    QVERIFY(chooser->isVisible());
+    QVERIFY(chooser->text().isEmpty());
+    QTRY_VERIFY(chooser->lineEdit()->hasFocus());
+    QApplication::processEvents();
+    QCOMPARE(rule("Движение-РБ-из_в_через_"), before);
+    QCOMPARE(undo()->count(), steps);
+    QCOMPARE(pre->list()->count(), 5);
+
+    // Esc gives up, and nothing was added.
+    typeText(chooser->lineEdit(), L("РБ-НАХ"));
+    if (QCompleter *c = chooser->completer(); c->popup()->isVisible())
+        c->popup()->hide();
+    QTest::keyClick(chooser->lineEdit(), Qt::Key_Escape);
+    QVERIFY(!chooser->isVisible());
+    QCOMPARE(rule("Движение-РБ-из_в_через_"), before);
+    QCOMPARE(undo()->count(), steps);
+
+    // A name of no predicate is refused and stays, to be corrected.
+    QTest::mouseClick(pre->addButton(), Qt::LeftButton);
+    QVERIFY(chooser->text().isEmpty());
+    enter(chooser->lineEdit(), L("НЕТ-ТАКОГО"));
+    QTRY_VERIFY(message()->isVisible());
+    QVERIFY2(message()->text().contains(L("НЕТ-ТАКОГО")), qPrintable(message()->text()));
+    QVERIFY(chooser->isVisible());
+    QCOMPARE(chooser->text(), L("НЕТ-ТАКОГО"));
+    QCOMPARE(undo()->count(), steps);
+
+    // The predicate chosen: one step, the statement after the selected one, its slots
+    // filled with parameters that fit (?z is the only Дверь).
+    enter(chooser->lineEdit(), L("РБ-НАХОДИТСЯ-У_"));
+    QTRY_COMPARE(undo()->count(), steps + 1);
+    const QList<Statement> statements =
+        rule("Движение-РБ-из_в_через_").section(Section::Precondition);
+    QCOMPARE(statements.size(), 6);
+    QCOMPARE(statements[2], (Statement{*model().predicateId(L("РБ-НАХОДИТСЯ-У_")),
+                                       {Arg{true, L("?z"), termId("Дверь")}}}));
+    QVERIFY(!chooser->isVisible());
+    QTRY_COMPARE(pre->list()->count(), 6);
+    QCOMPARE(pre->currentRow(), 2);
+    QCOMPARE(pre->predicateCombo()->currentText(), L("РБ-НАХОДИТСЯ-У_"));
 }
 
 void TestRuleForm::predicateChangeKeepsFittingArgs()
