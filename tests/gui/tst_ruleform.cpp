@@ -92,6 +92,7 @@ private Q_SLOTS:
     void statementRemovedAndMoved();
     void newStatementWaitsForItsPredicate();
     void predicateChangeKeepsFittingArgs();
+    void typingStaysWithItsStatement();
     void tabWalksTheSlots();
     void paramRenamedAndRetyped();
     void paramTypeChosenInPopup();
@@ -468,6 +469,41 @@ void TestRuleForm::predicateChangeKeepsFittingArgs()
     st = rule("Движение-РБ-из_в_через_").section(Section::Precondition)[4];
     QCOMPARE(st.args,
              (QList<Arg>{Arg{true, L("?z"), termId("Дверь")}, Arg{false, {}, termId("Открыта")}}));
+}
+
+void TestRuleForm::typingStaysWithItsStatement()
+{
+    show("Движение-РБ-из_в_через_");
+    m_form->tabs()->setCurrentIndex(RuleForm::PreconditionTab);
+    StatementList *pre = m_form->statementList(Section::Precondition);
+    const Rule before = rule("Движение-РБ-из_в_через_");
+    // Rows 3 and 4 have the same predicate: half a name typed in row 3's is not row 4's.
+    pre->setCurrentRow(2);
+    QLineEdit *predicate = pre->predicateCombo()->lineEdit();
+    predicate->setFocus();
+    predicate->selectAll();
+    typeText(predicate, L("_НАХ"));
+    if (QCompleter *c = pre->predicateCombo()->completer(); c->popup()->isVisible())
+        c->popup()->hide();
+    QTest::mouseClick(pre->list()->viewport(), Qt::LeftButton, {},
+                      pre->list()->visualItemRect(pre->list()->item(3)).center());
+    QTRY_COMPARE(pre->currentRow(), 3);
+    QTRY_COMPARE(pre->predicateCombo()->currentText(), L("_НАХОДИТСЯ-В_"));
+    QCOMPARE(rule("Движение-РБ-из_в_через_"), before);
+
+    // A constant half typed, then another statement shown: the picker shows that one's.
+    pre->setCurrentRow(4);
+    TermPicker *picker = pre->argPicker(1);
+    picker->setFocus();
+    picker->selectAll();
+    typeText(picker, L("Закр"));
+    if (QCompleter *c = picker->completer(); c->popup()->isVisible())
+        c->popup()->hide();
+    pre->setCurrentRow(2);
+    QCOMPARE(pre->argPicker(1)->text(), L("Помещение"));
+    pre->setCurrentRow(4);
+    QCOMPARE(pre->argPicker(1)->text(), L("Открыта"));
+    QCOMPARE(rule("Движение-РБ-из_в_через_"), before);
 }
 
 void TestRuleForm::tabWalksTheSlots()
