@@ -824,14 +824,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>unknown plan &apos;%1&apos; (expected a plan defined in the model or in this file)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unknown action &apos;%1&apos; (expected an Action rule defined in the model or in this file)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>&apos;%1&apos; is not an Action rule (a plan step is an action or a sub-plan)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -855,10 +847,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>unknown group &apos;%1&apos; (expected a group defined in the model or in this file)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>task &apos;%1&apos; is defined differently at %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -879,15 +867,35 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>unknown term &apos;%1&apos; (expected a term defined in the model or in this file)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unknown predicate &apos;%1&apos; (expected a predicate defined in the model or in this file)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1 &apos;%2&apos; is described differently at %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>in the model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>in the model or in this file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown term &apos;%1&apos; (expected a term defined %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown predicate &apos;%1&apos; (expected a predicate defined %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown group &apos;%1&apos; (expected a group defined %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown plan &apos;%1&apos; (expected a plan defined %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown action &apos;%1&apos; (expected an Action rule defined %2)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1726,10 +1734,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Select a term to see its place in the classification</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The graph could not be drawn.
 %1</source>
         <translation type="unfinished"></translation>
@@ -1756,6 +1760,10 @@
     </message>
     <message>
         <source>Export Graph</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select a term, a predicate or a rule to see its place in the classification</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1937,6 +1945,10 @@
             <numerusform>Remove %n prop from %1</numerusform>
             <numerusform>Remove %n props from %1</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>What the situation is (up to 255 characters)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2473,6 +2485,43 @@
         <source>Redo: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message numerus="yes">
+        <source>The model has %n error(s) the robot would act on; not exported. The first: %1</source>
+        <translation>
+            <numerusform>The model has %n error the robot would act on; not exported: %1</numerusform>
+            <numerusform>The model has %n errors the robot would act on; not exported. The first: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The model could not be checked.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more.</source>
+        <translation>
+            <numerusform>… and %n more.</numerusform>
+            <numerusform>… and %n more.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The model has %n error(s) the robot would act on.</source>
+        <translation>
+            <numerusform>The model has %n error the robot would act on.</numerusform>
+            <numerusform>The model has %n errors the robot would act on.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Fix them first, or export anyway.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show Problems</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Anyway</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::Navigator</name>
@@ -2807,6 +2856,13 @@
     </message>
     <message>
         <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::RangeSpinBox</name>
+    <message>
+        <source>%1 is out of range: type a number from %2 to %3. It stays %4.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3225,10 +3281,6 @@
 <context>
     <name>sema::ui::StatementList</name>
     <message>
-        <source>Add a statement (after the selected one)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Remove the selected statement (Del)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3318,6 +3370,22 @@
     </message>
     <message>
         <source>Choose a variable such as ?x, or “constant” and a term.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a statement after the selected one: choose its predicate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicate: type its name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The new statement&apos;s predicate: Enter adds the statement, Esc gives up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;New statement:</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

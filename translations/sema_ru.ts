@@ -830,14 +830,6 @@
         <translation>найден шаг %1, а ожидался шаг %2 (шаги нумеруются 1, 2, …)</translation>
     </message>
     <message>
-        <source>unknown plan &apos;%1&apos; (expected a plan defined in the model or in this file)</source>
-        <translation>неизвестный план «%1» (ожидается план, определённый в модели или в этом файле)</translation>
-    </message>
-    <message>
-        <source>unknown action &apos;%1&apos; (expected an Action rule defined in the model or in this file)</source>
-        <translation>неизвестное действие «%1» (ожидается правило типа Действие, определённое в модели или в этом файле)</translation>
-    </message>
-    <message>
         <source>&apos;%1&apos; is not an Action rule (a plan step is an action or a sub-plan)</source>
         <translation>«%1» — не правило типа Действие (шаг плана — это действие или подплан)</translation>
     </message>
@@ -862,10 +854,6 @@
         <translation>сценарий</translation>
     </message>
     <message>
-        <source>unknown group &apos;%1&apos; (expected a group defined in the model or in this file)</source>
-        <translation>неизвестная группа «%1» (ожидается группа, определённая в модели или в этом файле)</translation>
-    </message>
-    <message>
         <source>task &apos;%1&apos; is defined differently at %2</source>
         <translation>задача «%1» определена иначе в другом месте (%2)</translation>
     </message>
@@ -886,16 +874,36 @@
         <translation>%1 в %2 (ID %3)</translation>
     </message>
     <message>
-        <source>unknown term &apos;%1&apos; (expected a term defined in the model or in this file)</source>
-        <translation>неизвестный терм «%1» (ожидается терм, определённый в модели или в этом файле)</translation>
-    </message>
-    <message>
-        <source>unknown predicate &apos;%1&apos; (expected a predicate defined in the model or in this file)</source>
-        <translation>неизвестный предикат «%1» (ожидается предикат, определённый в модели или в этом файле)</translation>
-    </message>
-    <message>
         <source>%1 &apos;%2&apos; is described differently at %3</source>
         <translation>%1 «%2»: описание расходится с данным в другом месте (%3)</translation>
+    </message>
+    <message>
+        <source>in the model</source>
+        <translation>в модели</translation>
+    </message>
+    <message>
+        <source>in the model or in this file</source>
+        <translation>в модели или в этом файле</translation>
+    </message>
+    <message>
+        <source>unknown term &apos;%1&apos; (expected a term defined %2)</source>
+        <translation>неизвестный терм «%1» (ожидается терм, определённый %2)</translation>
+    </message>
+    <message>
+        <source>unknown predicate &apos;%1&apos; (expected a predicate defined %2)</source>
+        <translation>неизвестный предикат «%1» (ожидается предикат, определённый %2)</translation>
+    </message>
+    <message>
+        <source>unknown group &apos;%1&apos; (expected a group defined %2)</source>
+        <translation>неизвестная группа «%1» (ожидается группа, определённая %2)</translation>
+    </message>
+    <message>
+        <source>unknown plan &apos;%1&apos; (expected a plan defined %2)</source>
+        <translation>неизвестный план «%1» (ожидается план, определённый %2)</translation>
+    </message>
+    <message>
+        <source>unknown action &apos;%1&apos; (expected an Action rule defined %2)</source>
+        <translation>неизвестное действие «%1» (ожидается правило типа Действие, определённое %2)</translation>
     </message>
 </context>
 <context>
@@ -1742,10 +1750,6 @@
         <translation>Сохранить граф как изображение PNG</translation>
     </message>
     <message>
-        <source>Select a term to see its place in the classification</source>
-        <translation>Выберите терм, чтобы увидеть его место в классификации</translation>
-    </message>
-    <message>
         <source>The graph could not be drawn.
 %1</source>
         <translation>Не удалось построить граф.
@@ -1774,6 +1778,10 @@
     <message>
         <source>Export Graph</source>
         <translation>Экспорт графа</translation>
+    </message>
+    <message>
+        <source>Select a term, a predicate or a rule to see its place in the classification</source>
+        <translation>Выберите терм, предикат или правило, чтобы увидеть его место в классификации</translation>
     </message>
 </context>
 <context>
@@ -1956,6 +1964,10 @@
             <numerusform>Убрать %n высказывания из группы %1</numerusform>
             <numerusform>Убрать %n высказываний из группы %1</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>What the situation is (up to 255 characters)</source>
+        <translation>Какую ситуацию описывает группа (до 255 символов)</translation>
     </message>
 </context>
 <context>
@@ -2495,6 +2507,46 @@
         <source>Redo: %1</source>
         <translation>Повторить: %1</translation>
     </message>
+    <message numerus="yes">
+        <source>The model has %n error(s) the robot would act on; not exported. The first: %1</source>
+        <translation>
+            <numerusform>В модели %n ошибка, на которую будет опираться робот; экспорт не выполнен. Первая: %1</numerusform>
+            <numerusform>В модели %n ошибки, на которые будет опираться робот; экспорт не выполнен. Первая: %1</numerusform>
+            <numerusform>В модели %n ошибок, на которые будет опираться робот; экспорт не выполнен. Первая: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The model could not be checked.</source>
+        <translation>Модель не удалось проверить.</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more.</source>
+        <translation>
+            <numerusform>… и ещё %n.</numerusform>
+            <numerusform>… и ещё %n.</numerusform>
+            <numerusform>… и ещё %n.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The model has %n error(s) the robot would act on.</source>
+        <translation>
+            <numerusform>В модели %n ошибка, на которую будет опираться робот.</numerusform>
+            <numerusform>В модели %n ошибки, на которые будет опираться робот.</numerusform>
+            <numerusform>В модели %n ошибок, на которые будет опираться робот.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Fix them first, or export anyway.</source>
+        <translation>Сначала исправьте их или всё равно выполните экспорт.</translation>
+    </message>
+    <message>
+        <source>Show Problems</source>
+        <translation>Показать проблемы</translation>
+    </message>
+    <message>
+        <source>Export Anyway</source>
+        <translation>Всё равно экспортировать</translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::Navigator</name>
@@ -2833,6 +2885,13 @@
     <message>
         <source>Cancel</source>
         <translation>Отмена</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::RangeSpinBox</name>
+    <message>
+        <source>%1 is out of range: type a number from %2 to %3. It stays %4.</source>
+        <translation>%1 — вне допустимого диапазона: введите число от %2 до %3. Остаётся %4.</translation>
     </message>
 </context>
 <context>
@@ -3254,10 +3313,6 @@
 <context>
     <name>sema::ui::StatementList</name>
     <message>
-        <source>Add a statement (after the selected one)</source>
-        <translation>Добавить утверждение (после выбранного)</translation>
-    </message>
-    <message>
         <source>Remove the selected statement (Del)</source>
         <translation>Удалить выбранное утверждение (Del)</translation>
     </message>
@@ -3348,6 +3403,22 @@
     <message>
         <source>Choose a variable such as ?x, or “constant” and a term.</source>
         <translation>Выберите переменную, например ?x, или «константа» и терм.</translation>
+    </message>
+    <message>
+        <source>Add a statement after the selected one: choose its predicate</source>
+        <translation>Добавить утверждение после выбранного: выберите его предикат</translation>
+    </message>
+    <message>
+        <source>Predicate: type its name</source>
+        <translation>Предикат: введите его имя</translation>
+    </message>
+    <message>
+        <source>The new statement&apos;s predicate: Enter adds the statement, Esc gives up</source>
+        <translation>Предикат нового утверждения: Enter добавляет утверждение, Esc отменяет</translation>
+    </message>
+    <message>
+        <source>&amp;New statement:</source>
+        <translation>&amp;Новое утверждение:</translation>
     </message>
 </context>
 <context>
