@@ -20,8 +20,8 @@ bool fieldKeeps(QWidget *field, bool undo)
         return !line->isReadOnly() && line->isModified() &&
                (undo ? line->isUndoAvailable() : line->isRedoAvailable());
     if (auto *text = qobject_cast<QPlainTextEdit *>(field))
-        return !text->isReadOnly() && (undo ? text->document()->isUndoAvailable()
-                                            : text->document()->isRedoAvailable());
+        return !text->isReadOnly() &&
+               (undo ? text->document()->isUndoAvailable() : text->document()->isRedoAvailable());
     return true; // a widget we do not know keeps what it asks for
 }
 
