@@ -92,6 +92,20 @@ void ElementForm::startRename()
     m_name->selectAll();
 }
 
+bool ElementForm::focusField(const check::Field &field)
+{
+    if (field.part == check::Part::Name) {
+        startRename();
+        return true;
+    }
+    if (field.part == check::Part::Desc) {
+        m_desc->setFocus(Qt::OtherFocusReason);
+        m_desc->selectAll();
+        return true;
+    }
+    return focusPart(field);
+}
+
 void ElementForm::showNameAndDesc(const QString &name, const QString &desc)
 {
     const bool readOnly = !m_document || m_document->isReadOnly();

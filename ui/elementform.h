@@ -35,8 +35,8 @@ public:
     // Reads the element again (after an edit, an undo, a change of language).
     virtual void refresh() = 0;
     // Moves the keyboard focus to the field a diagnostic names; false when the
-    // form has no such field.
-    virtual bool focusField(const check::Field &field) = 0;
+    // form has no such field. The name and the description are handled here.
+    bool focusField(const check::Field &field);
     // F2: the name field, selected.
     void startRename();
     QLineEdit *nameEdit() const { return m_name; }
@@ -50,6 +50,8 @@ protected:
     // Editing a field finished (Enter, or the focus left it): record the change.
     virtual void applyName() = 0;
     virtual void applyDesc() = 0;
+    // focusField for the form's own parts (not the name or the description).
+    virtual bool focusPart(const check::Field &field) = 0;
     // Shows the element's name and description, read-only when the document is.
     // A field already showing its text is left alone: a refresh after an edit keeps
     // its cursor and selection (the name selected for a rename stays selected).

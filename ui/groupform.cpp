@@ -187,16 +187,9 @@ void GroupForm::updateButtons()
     m_remove->setEnabled(editable && any);
 }
 
-bool GroupForm::focusField(const check::Field &field)
+bool GroupForm::focusPart(const check::Field &field)
 {
     switch (field.part) {
-    case check::Part::Name:
-        startRename();
-        return true;
-    case check::Part::Desc:
-        descEdit()->setFocus();
-        descEdit()->selectAll();
-        return true;
     case check::Part::Member:
         for (int r = 0; r < m_props->rowCount(); ++r)
             if (m_props->propId(r) == field.index) {

@@ -29,7 +29,7 @@ public:
     ~GroupForm() override;
 
     void refresh() override;
-    bool focusField(const check::Field &field) override;
+    bool focusPart(const check::Field &field) override;
 
     QTableView *propsTable() const { return m_table; }
     GroupPropsModel *propsModel() const { return m_props; }

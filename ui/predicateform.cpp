@@ -214,16 +214,9 @@ void PredicateForm::refresh()
                          : tr("%n prop(s): a change must keep them fitting", nullptr, props));
 }
 
-bool PredicateForm::focusField(const check::Field &field)
+bool PredicateForm::focusPart(const check::Field &field)
 {
     switch (field.part) {
-    case check::Part::Name:
-        startRename();
-        return true;
-    case check::Part::Desc:
-        descEdit()->setFocus();
-        descEdit()->selectAll();
-        return true;
     case check::Part::Type:
         m_type->setFocus();
         return true;

@@ -27,7 +27,7 @@ public:
     ~PredicateForm() override;
 
     void refresh() override;
-    bool focusField(const check::Field &field) override;
+    bool focusPart(const check::Field &field) override;
 
     QComboBox *typeCombo() const { return m_type; }
     int slotCount() const { return int(m_rows.size()); }

@@ -246,16 +246,9 @@ void RuleForm::updateTabTitles(const Rule &r)
             s + 1, tr("%1 (%2)").arg(sectionName(Section(s + 1))).arg(r.sections[s].size()));
 }
 
-bool RuleForm::focusField(const check::Field &field)
+bool RuleForm::focusPart(const check::Field &field)
 {
     switch (field.part) {
-    case check::Part::Name:
-        startRename();
-        return true;
-    case check::Part::Desc:
-        descEdit()->setFocus();
-        descEdit()->selectAll();
-        return true;
     case check::Part::Type:
         m_type->setFocus();
         return true;

@@ -36,7 +36,7 @@ public:
     ~RuleForm() override;
 
     void refresh() override;
-    bool focusField(const check::Field &field) override;
+    bool focusPart(const check::Field &field) override;
 
     QComboBox *typeCombo() const { return m_type; }
     // Its minimum, shown as "default (50)", is no threshold of its own.

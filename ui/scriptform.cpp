@@ -150,16 +150,9 @@ void ScriptForm::refresh()
     m_addStep->setEnabled(editable);
 }
 
-bool ScriptForm::focusField(const check::Field &field)
+bool ScriptForm::focusPart(const check::Field &field)
 {
     switch (field.part) {
-    case check::Part::Name:
-        startRename();
-        return true;
-    case check::Part::Desc:
-        descEdit()->setFocus();
-        descEdit()->selectAll();
-        return true;
     case check::Part::Count:
         m_newStep->setFocus();
         form::ensureVisible(m_newStep);

@@ -27,7 +27,7 @@ public:
     ~ScriptForm() override;
 
     void refresh() override;
-    bool focusField(const check::Field &field) override;
+    bool focusPart(const check::Field &field) override;
 
     FactList *preconditionList() const { return m_precondition; }
     int stepCount() const { return int(m_steps.size()); }

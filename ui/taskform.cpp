@@ -252,16 +252,9 @@ void TaskForm::updateButtons()
     m_removeGroup->setEnabled(editable && row >= 0);
 }
 
-bool TaskForm::focusField(const check::Field &field)
+bool TaskForm::focusPart(const check::Field &field)
 {
     switch (field.part) {
-    case check::Part::Name:
-        startRename();
-        return true;
-    case check::Part::Desc:
-        descEdit()->setFocus();
-        descEdit()->selectAll();
-        return true;
     case check::Part::Context:
         if (field.index < 1 || field.index > m_context->count())
             return false;

@@ -28,7 +28,7 @@ public:
     ~TaskForm() override;
 
     void refresh() override;
-    bool focusField(const check::Field &field) override;
+    bool focusPart(const check::Field &field) override;
 
     QListWidget *contextList() const { return m_context; }
     NameChooser *groupChooser() const { return m_group; }

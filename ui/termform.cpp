@@ -190,17 +190,9 @@ void TermForm::refresh()
         new QListWidgetItem(tr("No prop names this term."), m_volume);
 }
 
-bool TermForm::focusField(const check::Field &field)
+bool TermForm::focusPart(const check::Field &field)
 {
     switch (field.part) {
-    case check::Part::Name:
-        nameEdit()->setFocus();
-        nameEdit()->selectAll();
-        return true;
-    case check::Part::Desc:
-        descEdit()->setFocus();
-        descEdit()->selectAll();
-        return true;
     case check::Part::TermTypes:
         m_supers->setFocus();
         return true;

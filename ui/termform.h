@@ -24,7 +24,7 @@ public:
     ~TermForm() override;
 
     void refresh() override;
-    bool focusField(const check::Field &field) override;
+    bool focusPart(const check::Field &field) override;
 
     QListWidget *superclassList() const { return m_supers; }
     QListWidget *subclassList() const { return m_subs; }
