@@ -7,6 +7,7 @@
 #include "elementform.h"
 #include "model/model.h"
 #include "termpicker.h"
+#include "typing.h"
 
 #include <QApplication>
 #include <QCompleter>
@@ -32,16 +33,7 @@ inline QString L(const char *s)
     return QString::fromUtf8(s);
 }
 
-// Types text as key presses; QTest::keyClicks knows only ASCII, and names are Cyrillic.
-inline void typeText(QWidget *widget, const QString &text)
-{
-    for (const QChar c : text) {
-        QKeyEvent press(QEvent::KeyPress, Qt::Key_unknown, Qt::NoModifier, QString(c));
-        QApplication::sendEvent(widget, &press);
-        QKeyEvent release(QEvent::KeyRelease, Qt::Key_unknown, Qt::NoModifier, QString(c));
-        QApplication::sendEvent(widget, &release);
-    }
-}
+using sematest::typeText;
 
 // Replaces what the line edit holds with text, as a user would, and presses Enter.
 inline void enter(QLineEdit *edit, const QString &text)

@@ -9,6 +9,7 @@
 #include "statementlist.h"
 #include "store/database.h"
 #include "termpicker.h"
+#include "typing.h"
 
 #include <QAbstractItemView>
 #include <QApplication>
@@ -41,16 +42,7 @@ QString L(const char *s)
     return QString::fromUtf8(s);
 }
 
-// Types text as key presses; QTest::keyClicks knows only ASCII, and names are Cyrillic.
-void typeText(QWidget *widget, const QString &text)
-{
-    for (const QChar c : text) {
-        QKeyEvent press(QEvent::KeyPress, Qt::Key_unknown, Qt::NoModifier, QString(c));
-        QApplication::sendEvent(widget, &press);
-        QKeyEvent release(QEvent::KeyRelease, Qt::Key_unknown, Qt::NoModifier, QString(c));
-        QApplication::sendEvent(widget, &release);
-    }
-}
+using sematest::typeText;
 
 // Replaces a line edit's text by typing, then presses Enter (with the completion
 // popup closed, as after the user picked the name from it).
