@@ -69,6 +69,15 @@ QHash<QString, Id> Model::termIdsByName() const
 
 namespace {
 
+// The first column of every row.
+QList<Id> ids(QSqlQuery q)
+{
+    QList<Id> out;
+    while (q.next())
+        out << q.value(0).toLongLong();
+    return out;
+}
+
 QList<Predicate> readPredicates(const Database &db, const QString &where, const QVariantList &binds)
 {
     QList<Predicate> out;
@@ -321,27 +330,19 @@ QList<Membership> Model::memberships(Id groupId) const
 
 QList<Id> Model::propsWithTerm(Id term) const
 {
-    QList<Id> out;
-    QSqlQuery q = runQuery(m_db,
-                           L("SELECT DISTINCT ID FROM Props WHERE TermID = ? AND %1 ORDER BY ID")
-                               .arg(m_db.live(L("Props"))),
-                           {term});
-    while (q.next())
-        out << q.value(0).toLongLong();
-    return out;
+    return ids(runQuery(m_db,
+                        L("SELECT DISTINCT ID FROM Props WHERE TermID = ? AND %1 ORDER BY ID")
+                            .arg(m_db.live(L("Props"))),
+                        {term}));
 }
 
 QList<Id> Model::propsOfPredicate(Id predicateId) const
 {
-    QList<Id> out;
-    QSqlQuery q = runQuery(m_db,
-                           L("SELECT ID FROM Props WHERE PredicateID = ? AND TermNo = 1 AND %1 "
-                             "ORDER BY ID")
-                               .arg(m_db.live(L("Props"))),
-                           {predicateId});
-    while (q.next())
-        out << q.value(0).toLongLong();
-    return out;
+    return ids(runQuery(m_db,
+                        L("SELECT ID FROM Props WHERE PredicateID = ? AND TermNo = 1 AND %1 "
+                          "ORDER BY ID")
+                            .arg(m_db.live(L("Props"))),
+                        {predicateId}));
 }
 
 QList<Membership> Model::membershipsOfProp(Id propId) const
@@ -417,14 +418,6 @@ QString edgeSql(const Database &db, const char *select, const char *given)
              "WHERE p1.TermNo = 1 AND %4 AND %5 = ?")
         .arg(L(select), db.live(L("Props"), L("p2")), db.live(L("Predicates"), L("pr")),
              db.live(L("Props"), L("p1")), L(given));
-}
-
-QList<Id> ids(QSqlQuery q)
-{
-    QList<Id> out;
-    while (q.next())
-        out << q.value(0).toLongLong();
-    return out;
 }
 
 } // namespace
