@@ -306,6 +306,15 @@ bool ScriptForm::addFact(int stepNo, Id predicate, const QList<Id> &terms)
         }));
 }
 
+void ScriptForm::clearInput()
+{
+    // A fact or a step half typed for the last script would be added to this one.
+    m_precondition->picker()->clear();
+    for (ScriptStepWidget *step : std::as_const(m_steps))
+        step->facts()->picker()->clear();
+    m_newStep->setText({});
+}
+
 void ScriptForm::applyName()
 {
     const QString name = nameEdit()->text().trimmed();

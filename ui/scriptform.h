@@ -55,6 +55,7 @@ private:
     ScriptStepWidget *makeStep();
     int stepOf(const QObject *widget) const;
     void connectFacts(FactList *list, const std::function<int()> &stepNo);
+    void clearInput() override;
     void applyName() override;
     void applyDesc() override;
 

@@ -348,6 +348,13 @@ bool TaskForm::removeGoal(int row)
     });
 }
 
+void TaskForm::clearInput()
+{
+    // A goal or a group half typed for the last task would be added to this one.
+    m_goal->picker()->clear();
+    m_group->setText({});
+}
+
 void TaskForm::applyName()
 {
     const QString name = nameEdit()->text().trimmed();

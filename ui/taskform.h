@@ -57,6 +57,7 @@ private:
     QSpinBox *limitSpin(const char *name, int none, int max, const QString &toolTip);
     void connectLimit(QSpinBox *spin, std::optional<int> Task::*field);
     void updateButtons();
+    void clearInput() override;
     void applyName() override;
     void applyDesc() override;
 

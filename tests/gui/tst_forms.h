@@ -73,6 +73,7 @@ private Q_SLOTS:
     void scriptFormShowsThePlan();
     void scriptFormEditsTermsAndFacts();
     void scriptFormEditsSteps();
+    void scriptAndTaskFormsForgetTheLastOnesInput();
     void taskFormEdits();
     void groupFormKeepsARefusedFact();
     void groupFormForgetsTheLastGroupsInput();

@@ -5,6 +5,7 @@
 #include "namechooser.h"
 #include "scriptform.h"
 #include "scriptstepwidget.h"
+#include "taskform.h"
 #include "tst_forms.h"
 
 #include <QCheckBox>
@@ -231,4 +232,55 @@ void TestForms::scriptFormEditsSteps()
         undo()->undo();
     QCOMPARE(*model().script(plan), before);
     QTRY_COMPARE(form->stepWidget(2)->termCount(), 0);
+}
+
+void TestForms::scriptAndTaskFormsForgetTheLastOnesInput()
+{
+    const Id plan = *model().scriptId(L("Движение-из-Комната-А-в-Комната-В"));
+    Script copy = *model().script(plan);
+    copy.id = 0;
+    copy.name = L("Копия-плана");
+    Result<Edit> created = model().createScript(copy);
+    QVERIFY2(created.ok(), qPrintable(created.error()));
+    const Id other = *model().scriptId(copy.name);
+
+    // Half a fact in the precondition and in step 1, half a step: then another script.
+    auto *form = host<ScriptForm>(plan);
+    const QList<FactPicker *> pickers = {form->preconditionList()->picker(),
+                                         form->stepWidget(0)->facts()->picker()};
+    for (FactPicker *picker : pickers) {
+        enter(picker->predicateChooser()->lineEdit(), L("НАХОДИТСЯ-В_"));
+        QTRY_COMPARE(picker->slotPickers().size(), 2);
+        picker->slotPickers()[0]->setFocus();
+        typeText(picker->slotPickers()[0], L("Дверь"));
+    }
+    form->newStepChooser()->lineEdit()->setFocus();
+    typeText(form->newStepChooser()->lineEdit(), L("Движение"));
+    form->showElement(other);
+    QCOMPARE(form->nameEdit()->text(), copy.name);
+    for (FactPicker *picker : pickers) {
+        QVERIFY(picker->predicateChooser()->text().isEmpty());
+        QVERIFY(!picker->fact());
+    }
+    QVERIFY(form->newStepChooser()->text().isEmpty());
+
+    // The same for a task: half a goal and half a group.
+    Task task = *model().task(*model().taskId(L("В-комнату-В")));
+    task.id = 0;
+    task.name = L("Другая-задача");
+    created = model().createTask(task);
+    QVERIFY2(created.ok(), qPrintable(created.error()));
+    auto *taskForm = host<TaskForm>(*model().taskId(L("В-комнату-В")));
+    FactPicker *goal = taskForm->goalList()->picker();
+    enter(goal->predicateChooser()->lineEdit(), L("РБ-НАХОДИТСЯ-В_"));
+    QTRY_COMPARE(goal->slotPickers().size(), 1);
+    goal->slotPickers()[0]->setFocus();
+    typeText(goal->slotPickers()[0], L("Комната"));
+    taskForm->groupChooser()->lineEdit()->setFocus();
+    typeText(taskForm->groupChooser()->lineEdit(), L("Стац"));
+    taskForm->showElement(*model().taskId(task.name));
+    QCOMPARE(taskForm->nameEdit()->text(), task.name);
+    QVERIFY(goal->predicateChooser()->text().isEmpty());
+    QVERIFY(!goal->fact());
+    QVERIFY(taskForm->groupChooser()->text().isEmpty());
 }
