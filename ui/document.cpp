@@ -1,7 +1,9 @@
 #include "document.h"
 
 #include "notation/printer.h"
+#include "store/changeset.h"
 #include "store/database.h"
+#include "store/schema.h"
 
 #include <QFileInfo>
 #include <QLocale>
@@ -110,22 +112,83 @@ Status Document::perform(const Result<Edit> &edit)
 
 void Document::notify(const ChangeSet &changes, bool forward)
 {
-    invalidate();
+    invalidate(partsOf(changes));
     Q_EMIT changed(changes, forward);
 }
 
-void Document::invalidate()
+Document::Parts Document::partsOf(const ChangeSet &changes) const
 {
-    m_termNames.reset();
-    m_termsByName.reset();
-    m_classification.reset();
-    m_subclasses.clear();
-    m_superclasses.clear();
-    m_ancestors.clear();
-    m_propsByTerm.clear();
-    m_propsByPredicate.clear();
-    m_membershipsByProp.clear();
-    m_groupSizes.reset();
+    static const QHash<QString, Parts> byTable = {
+        // Sorted by name, a renamed or deleted term moves in the tree.
+        {QStringLiteral("Terms"), Part::TermNames | Part::Classification},
+        {QStringLiteral("TermTypes"), Part::Classification},
+        // A predicate's type decides whether its props classify.
+        {QStringLiteral("PredicateTypes"), Part::Predicates | Part::Classification},
+        {QStringLiteral("Predicates"), Part::Predicates | Part::Classification},
+        {QStringLiteral("PredicateTerms"), Part::Predicates},
+        {QStringLiteral("Props"), Part::Props}, // and below: Classification
+        // A prop's memberships are cached per prop, and a new prop has none yet.
+        {QStringLiteral("PropGroups"), Part::Memberships},
+        {QStringLiteral("Groups"), Part::Groups},
+        {QStringLiteral("RuleTypes"), Part::Rules},
+        {QStringLiteral("Rules"), Part::Rules},
+        {QStringLiteral("RuleVariables"), Part::Rules},
+        {QStringLiteral("RuleStatementTypes"), Part::Rules},
+        {QStringLiteral("RuleStatements"), Part::Rules},
+        {QStringLiteral("Scripts"), Part::Scripts},
+        {QStringLiteral("ScriptActions"), Part::Scripts},
+        {QStringLiteral("ScriptActionTerms"), Part::Scripts},
+        {QStringLiteral("ScriptConditions"), Part::Scripts},
+        {QStringLiteral("Tasks"), Part::Tasks},
+        {QStringLiteral("TaskGroups"), Part::Tasks},
+        {QStringLiteral("TaskGoals"), Part::Tasks},
+    };
+    Parts parts;
+    for (const RowChange &row : changes.rows) {
+        const auto it = row.table ? byTable.constFind(row.table->name) : byTable.constEnd();
+        if (it == byTable.constEnd())
+            return Part::Everything;
+        parts |= *it;
+        if (row.table->name == QLatin1String("Props") && !parts.testFlag(Part::Classification)) {
+            // A classification edge is a prop of a classification predicate.
+            if (!m_classificationPredicates) {
+                const QList<Id> ids = m_model->classificationPredicates();
+                m_classificationPredicates = QSet<Id>(ids.begin(), ids.end());
+            }
+            const int column = int(row.table->columns.indexOf(QLatin1String("PredicateID")));
+            for (const QVariantList *values : {&row.before, &row.after}) {
+                if (values->size() > column &&
+                    m_classificationPredicates->contains(values->at(column).toLongLong()))
+                    parts |= Part::Classification;
+            }
+        }
+    }
+    return parts;
+}
+
+void Document::invalidate(Parts parts)
+{
+    if (parts & Part::TermNames) {
+        m_termNames.reset();
+        m_termsByName.reset();
+    }
+    if (parts & Part::Classification) {
+        m_classification.reset();
+        m_subclasses.clear();
+        m_superclasses.clear();
+        m_ancestors.clear();
+    }
+    if (parts & Part::Predicates)
+        m_classificationPredicates.reset();
+    if (parts & Part::Props) {
+        m_propsByTerm.clear();
+        m_propsByPredicate.clear();
+    }
+    if (parts & (Part::Props | Part::Memberships))
+        m_membershipsByProp.clear();
+    if (parts & (Part::Groups | Part::Memberships))
+        m_groupSizes.reset();
+    // The printer and its names read any element: cheap to make again.
     m_printer.reset();
     m_names.reset();
 }

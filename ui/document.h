@@ -9,6 +9,7 @@
 #include <QHash>
 #include <QList>
 #include <QObject>
+#include <QSet>
 #include <QString>
 
 #include <memory>
@@ -65,6 +66,24 @@ public:
     QString flavourText() const;
 
     // --- edits ---
+    // What an edit changed, as the caches and views see it: each part is read
+    // again only after an edit that touched it.
+    enum class Part {
+        TermNames = 0x1,
+        Classification = 0x2,
+        Predicates = 0x4,
+        Props = 0x8,
+        Memberships = 0x10,
+        Groups = 0x20,
+        Rules = 0x40,
+        Scripts = 0x80,
+        Tasks = 0x100,
+        Everything = 0x1ff,
+    };
+    Q_DECLARE_FLAGS(Parts, Part)
+    // From the tables the edit's rows are in (a row of an unknown table: everything).
+    Parts partsOf(const ChangeSet &changes) const;
+
     QUndoStack *undoStack() const { return m_undo; }
     // Records an edit the model has made and committed: on the undo stack, the
     // caches dropped, changed() sent. A failed edit changes nothing and returns
@@ -126,8 +145,8 @@ Q_SIGNALS:
 private:
     friend class EditCommand;
     Document(std::unique_ptr<Database> db, QString readOnlyReason);
-    // Drops every cache: the next read sees the file as it is now.
-    void invalidate();
+    // Drops the caches of these parts: the next read sees the file as it is now.
+    void invalidate(Parts parts);
     void notify(const ChangeSet &changes, bool forward);
     static QList<Id> sortedByName(QList<Id> ids, const QHash<Id, QString> &names);
     struct Classification
@@ -149,8 +168,11 @@ private:
     mutable QHash<Id, QList<Id>> m_propsByTerm, m_propsByPredicate;
     mutable QHash<Id, QList<Membership>> m_membershipsByProp;
     mutable std::optional<QHash<Id, int>> m_groupSizes;
+    mutable std::optional<QSet<Id>> m_classificationPredicates;
     mutable std::unique_ptr<notation::Printer> m_printer;
     mutable std::unique_ptr<notation::NameTable> m_names;
 };
+
+Q_DECLARE_OPERATORS_FOR_FLAGS(Document::Parts)
 
 } // namespace sema::ui

@@ -510,6 +510,7 @@ void MainWindow::onDocumentChanged(const ChangeSet &changes, bool forward)
     // Every edit, in order: the checker's incremental update must see each one.
     m_problems->applyEdit(changes, forward);
     m_fieldUndo->typingRecorded();
+    m_changedParts |= m_document->partsOf(changes);
     // The views read the model again once the edit (and any others queued) is done:
     // never from inside the widget that made the edit.
     if (m_refreshPending)
@@ -521,13 +522,14 @@ void MainWindow::onDocumentChanged(const ChangeSet &changes, bool forward)
 void MainWindow::refreshViews()
 {
     m_refreshPending = false;
+    const Document::Parts changed = std::exchange(m_changedParts, {});
     if (!m_document)
         return;
-    m_navigator->refresh();
+    m_navigator->refresh(changed);
     const ElementRef shown = currentElement();
     if (!shown.isNull())
         m_editor->refresh();
-    m_summary->setDocument(m_document.get());
+    m_summary->refresh();
     if (!shown.isNull())
         showInGraph(shown); // a rule's parameter types may have changed
     else

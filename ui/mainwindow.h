@@ -1,6 +1,7 @@
 #pragma once
 
 #include "check/diagnostic.h"
+#include "document.h"
 #include "elementref.h"
 #include "util/result.h"
 
@@ -26,7 +27,6 @@ struct ChangeSet;
 namespace sema::ui {
 
 class ClassGraphWidget;
-class Document;
 class ElementEditor;
 class FieldUndo;
 class Navigator;
@@ -187,6 +187,7 @@ private:
     ElementRef m_pendingElement;
     bool m_showingElement = false;
     bool m_refreshPending = false;
+    Document::Parts m_changedParts; // since the last refresh
     QList<ElementRef> m_history;
     qsizetype m_historyPos = -1;
     bool m_walkingHistory = false;

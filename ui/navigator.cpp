@@ -223,16 +223,25 @@ QAbstractItemModel *Navigator::create(Page page)
     return nullptr;
 }
 
-void Navigator::refresh()
+void Navigator::refresh(Document::Parts changed)
 {
     if (!m_document)
         return;
+    using Part = Document::Part;
+    const Document::Parts shows[PageCount] = {
+        Part::TermNames | Part::Classification,
+        Part::Predicates | Part::TermNames, // the slots' names in the tooltips
+        Part::Groups | Part::Memberships,   // the counts
+        Part::Rules,
+        Part::Scripts,
+        Part::Tasks,
+    };
     const Stats s = m_document->model().elementCounts();
     m_counts = {s.terms,   s.predicates, s.groups, s.rules[0] + s.rules[1] + s.rules[2],
                 s.scripts, s.tasks};
     updateTitles();
     for (int p = 0; p < PageCount; ++p) {
-        if (!m_models[p])
+        if (!m_models[p] || !(changed & shows[p]))
             continue;
         NavigatorPage *page = m_pages[p];
         const NavigatorPage::ViewState state = page->saveState();

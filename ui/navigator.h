@@ -1,5 +1,6 @@
 #pragma once
 
+#include "document.h"
 #include "elementref.h"
 #include "navigatorpage.h"
 
@@ -43,8 +44,8 @@ public:
     static Page pageOf(ElementKind kind);
 
     // Reads the lists again after the model changed, keeping what is open,
-    // the current row and the filter.
-    void refresh();
+    // the current row and the filter: those the changed parts show.
+    void refresh(Document::Parts changed = Document::Part::Everything);
     // Shows the element: its page, its row (reading the term tree down to it).
     bool selectElement(const ElementRef &element);
     // Ctrl+F: the current page's filter.

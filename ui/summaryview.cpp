@@ -107,6 +107,28 @@ QStringList SummaryView::rows() const
 
 void SummaryView::setDocument(const Document *document)
 {
+    m_document = document;
+    refresh();
+}
+
+void SummaryView::refresh()
+{
+    m_stale = true;
+    if (isVisible())
+        fill();
+}
+
+void SummaryView::showEvent(QShowEvent *event)
+{
+    if (m_stale)
+        fill();
+    QWidget::showEvent(event);
+}
+
+void SummaryView::fill()
+{
+    m_stale = false;
+    const Document *document = m_document;
     clearRows();
     if (!document) {
         m_title->setText(tr("No model open"));

@@ -23,13 +23,20 @@ public:
     ~SummaryView() override;
 
     void setDocument(const Document *document);
+    // Reads the counts again after an edit; while hidden, only once shown
+    // (counting a million Props rows takes a while).
+    void refresh();
     // The counts as shown, label and value, for tests and for copying.
     QStringList rows() const;
 
 Q_SIGNALS:
     void openRequested();
 
+protected:
+    void showEvent(QShowEvent *event) override;
+
 private:
+    void fill(); // from m_document
     void addRow(const QString &label, const QString &value, const QString &detail = {});
     void clearRows();
 
@@ -42,6 +49,8 @@ private:
     QLabel *m_hint;
     QPushButton *m_open;
     QStringList m_rows;
+    const Document *m_document = nullptr;
+    bool m_stale = false;
 };
 
 } // namespace sema::ui

@@ -11,7 +11,9 @@ function(sema_gui_test name)
     target_link_libraries(${name} PRIVATE sema_ui sema_common Qt6::Test ${ARG_LIBS})
     target_compile_definitions(${name} PRIVATE
         SEMA_PAPER_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/paper"
-        SEMA_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+        SEMA_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+        SEMA_SAMPLE_DB="${PROJECT_BINARY_DIR}/samples/apartment.db")
+    add_dependencies(${name} sample_db)
     if(ARG_TRANSLATIONS)
         target_compile_definitions(${name} PRIVATE SEMA_QM_DIR="$<TARGET_FILE_DIR:sema>")
         add_dependencies(${name} sema)
@@ -36,3 +38,5 @@ sema_gui_test(tst_tableinspector SOURCES tst_tableinspector.cpp)
 sema_gui_test(tst_ruleform SOURCES tst_ruleform.cpp)
 # The predicate, script, task and group forms and the fact picker, through their widgets, with undo.
 sema_gui_test(tst_forms SOURCES tst_forms.h tst_forms.cpp tst_forms_script.cpp tst_forms_group.cpp)
+# What an edit makes the views read again, on the sample apartment.
+sema_gui_test(tst_refresh SOURCES tst_refresh.cpp)

@@ -1,0 +1,244 @@
+// What an edit makes the editor read again, on the sample apartment through the
+// main window: each edit drops only the caches of the parts it touched
+// (Document::partsOf), the navigator reads again only the lists that show them,
+// and the summary counts only once it is shown. Every view must still show the
+// model as it is after the edit, its undo and its redo.
+#include "document.h"
+#include "elementeditor.h"
+#include "factpicker.h"
+#include "groupform.h"
+#include "grouppropsmodel.h"
+#include "mainwindow.h"
+#include "model/model.h"
+#include "navigator.h"
+#include "navigatorpage.h"
+#include "summaryview.h"
+#include "termtreemodel.h"
+
+#include <QApplication>
+#include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTreeView>
+#include <QUndoStack>
+
+#include <memory>
+
+using namespace sema;
+using namespace sema::ui;
+using Part = Document::Part;
+
+namespace {
+
+QString L(const char *s)
+{
+    return QString::fromUtf8(s);
+}
+
+// The navigator row texts of a flat page (groups), as shown.
+QStringList rowTexts(NavigatorPage *page)
+{
+    QStringList out;
+    QAbstractItemModel *m = page->view()->model();
+    for (int r = 0; r < m->rowCount(); ++r)
+        out << m->index(r, 0).data().toString();
+    return out;
+}
+
+} // namespace
+
+class TestRefresh final : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase();
+    void init();
+    void cleanup();
+
+    void partsOfEachKindOfEdit();
+    void validityLeavesTheTermTreeAlone();
+    void classifyingFactReadsTheTreeAgain();
+    void summaryCountsOnceShown();
+
+private:
+    Document &doc() const { return *m_window->document(); }
+    Model &model() const { return doc().model(); }
+    Id termId(const char *name) const { return model().termId(L(name)).value_or(0); }
+    Id groupId(const char *name) const { return model().groupId(L(name)).value_or(0); }
+
+    QTemporaryDir m_dir;
+    int m_copies = 0;
+    std::unique_ptr<MainWindow> m_window;
+};
+
+void TestRefresh::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QVERIFY(m_dir.isValid());
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, m_dir.path());
+    QSettings().clear();
+}
+
+void TestRefresh::init()
+{
+    const QString path = m_dir.filePath(QStringLiteral("apartment-%1.db").arg(++m_copies));
+    QVERIFY(QFile::copy(QStringLiteral(SEMA_SAMPLE_DB), path));
+    QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner);
+    m_window = std::make_unique<MainWindow>();
+    m_window->resize(1280, 800);
+    m_window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    const Status s = m_window->loadFile(path);
+    QVERIFY2(s.ok(), qPrintable(s.error()));
+    QVERIFY(!doc().isReadOnly());
+}
+
+void TestRefresh::cleanup()
+{
+    m_window.reset();
+}
+
+void TestRefresh::partsOfEachKindOfEdit()
+{
+    const Id door = termId("Дверь-кабинета");
+    const Id morning = groupId("Утро");
+    const Id open = *model().findProp(*model().predicateId(L("_НАХОДИТСЯ-В-СОСТОЯНИИ_")),
+                                      {door, termId("Открыта")});
+
+    Result<Edit> rename = model().renameTerm(door, L("Дверь-кабинета-2"));
+    QVERIFY2(rename.ok(), qPrintable(rename.error()));
+    QCOMPARE(doc().partsOf(rename->changes), Part::TermNames | Part::Classification);
+
+    Result<Edit> validity = model().setValidity(morning, open, 55);
+    QVERIFY2(validity.ok(), qPrintable(validity.error()));
+    QCOMPARE(doc().partsOf(validity->changes), Document::Parts(Part::Memberships));
+
+    // A superclass is a prop of the classification predicate: the tree changes.
+    Result<Edit> superclass = model().addSuperclass(door, termId("Мебель"));
+    QVERIFY2(superclass.ok(), qPrintable(superclass.error()));
+    QVERIFY(doc().partsOf(superclass->changes) & Part::Classification);
+
+    // An ordinary fact is not.
+    Result<Edit> fact =
+        model().setValidity(morning,
+                            *model().findProp(*model().predicateId(L("_НАХОДИТСЯ-В-СОСТОЯНИИ_")),
+                                              {termId("Дверь-кухни"), termId("Открыта")}),
+                            75);
+    QVERIFY2(fact.ok(), qPrintable(fact.error()));
+    QVERIFY(!(doc().partsOf(fact->changes) & Part::Classification));
+
+    // A row of a table the document does not know: everything is read again.
+    ChangeSet unknown;
+    unknown.rows << RowChange{};
+    QCOMPARE(doc().partsOf(unknown), Document::Parts(Part::Everything));
+}
+
+void TestRefresh::validityLeavesTheTermTreeAlone()
+{
+    Navigator *nav = m_window->navigator();
+    QVERIFY(nav->model(Navigator::Terms));
+    QVERIFY(nav->model(Navigator::Groups));
+    TermTreeModel *tree = nav->termModel();
+    const Id morning = groupId("Утро");
+    const int members = int(model().memberships(morning).size());
+    const QString title = L("Утро (%1)").arg(members);
+    QVERIFY2(rowTexts(nav->page(Navigator::Groups)).contains(title),
+             qPrintable(rowTexts(nav->page(Navigator::Groups)).join(L(", "))));
+
+    // A validity set in the table: the form shows it, the term tree is the same one.
+    m_window->openElement({ElementKind::Group, morning});
+    GroupForm *form = m_window->editor()->groupForm();
+    QAbstractItemModel *shown = form->propsTable()->model();
+    const Id prop = shown->index(0, 0).data(GroupPropsModel::PropIdRole).toLongLong();
+    QVERIFY(shown->setData(shown->index(0, GroupPropsModel::ValidityColumn), 55));
+    QTRY_COMPARE(shown->index(0, GroupPropsModel::ValidityColumn).data().toInt(), 55);
+    QCOMPARE(doc().membershipsOfProp(prop).value(0).validity, 55);
+    QCOMPARE(nav->termModel(), tree);
+
+    // A new fact in the group: the group's count follows, the tree is still the same.
+    const Id inRoom = *model().predicateId(L("_НАХОДИТСЯ-В_"));
+    const QList<Id> where{termId("Стол-письменный"), termId("Спальня")};
+    QVERIFY(!model().findProp(inRoom, where));
+    form->factPicker()->setFact(inRoom, where);
+    QVERIFY2(form->factPicker()->fact(), qPrintable(form->factPicker()->problem()));
+    QTest::mouseClick(form->factPicker()->addButton(), Qt::LeftButton);
+    const QString more = L("Утро (%1)").arg(members + 1);
+    QTRY_VERIFY(rowTexts(nav->page(Navigator::Groups)).contains(more));
+    QCOMPARE(nav->termModel(), tree);
+    const Id added = *model().findProp(inRoom, where);
+    QCOMPARE(doc().propsOfTerm(termId("Спальня")).contains(added), true);
+    doc().undoStack()->undo();
+    QTRY_VERIFY(rowTexts(nav->page(Navigator::Groups)).contains(title));
+    QVERIFY(!doc().propsOfTerm(termId("Спальня")).contains(added));
+
+    // A rename is in the tree: that list is read again, with the new name.
+    const Id door = termId("Дверь-кабинета");
+    QVERIFY(doc().perform(model().renameTerm(door, L("Дверь-в-кабинет"))));
+    QTRY_VERIFY(nav->termModel() != tree);
+    const QList<Id> above = doc().ancestors(door);
+    nav->termModel()->fetchWhere(QSet<Id>(above.begin(), above.end()) + QSet<Id>{door});
+    const QModelIndexList rows = nav->termModel()->indexesOf(door);
+    QVERIFY(!rows.isEmpty());
+    QVERIFY(rows.first().data().toString().startsWith(L("Дверь-в-кабинет")));
+    QCOMPARE(doc().termName(door), L("Дверь-в-кабинет"));
+}
+
+void TestRefresh::classifyingFactReadsTheTreeAgain()
+{
+    // ЭТО(Дверь-кабинета, Мебель) added as a fact of a group is a superclass.
+    const Id door = termId("Дверь-кабинета");
+    const Id furniture = termId("Мебель");
+    QVERIFY(!doc().superclasses(door).contains(furniture));
+    const QList<Id> under = doc().subclasses(furniture);
+    Navigator *nav = m_window->navigator();
+    QVERIFY(nav->model(Navigator::Terms));
+    TermTreeModel *before = nav->termModel();
+    m_window->openElement({ElementKind::Group, groupId("Стационарная-модель")});
+    GroupForm *form = m_window->editor()->groupForm();
+    const Id isA = model().classificationPredicates().value(0);
+    form->factPicker()->setFact(isA, {door, furniture});
+    QVERIFY2(form->factPicker()->fact(), qPrintable(form->factPicker()->problem()));
+    QTest::mouseClick(form->factPicker()->addButton(), Qt::LeftButton);
+    QTRY_VERIFY(doc().superclasses(door).contains(furniture));
+    QVERIFY(doc().subclasses(furniture).contains(door));
+    QTRY_VERIFY(nav->termModel() != before);
+    const QList<Id> above = doc().ancestors(door);
+    nav->termModel()->fetchWhere(QSet<Id>(above.begin(), above.end()) + QSet<Id>{door});
+    QCOMPARE(nav->termModel()->indexesOf(door).size(), int(doc().superclasses(door).size()));
+
+    doc().undoStack()->undo();
+    QTRY_VERIFY(!doc().superclasses(door).contains(furniture));
+    QCOMPARE(doc().subclasses(furniture), under);
+}
+
+void TestRefresh::summaryCountsOnceShown()
+{
+    SummaryView *summary = m_window->summaryView();
+    QVERIFY(summary->isVisible());
+    const QString groups = L("Groups: %1").arg(model().groups().size());
+    auto hasRow = [&](const QString &start) {
+        for (const QString &row : summary->rows())
+            if (row.startsWith(start))
+                return true;
+        return false;
+    };
+    QVERIFY2(hasRow(groups), qPrintable(summary->rows().join(L("\n"))));
+
+    // An edit while an element is shown, then nothing selected: the summary is right.
+    m_window->openElement({ElementKind::Group, groupId("Утро")});
+    QTRY_VERIFY(!summary->isVisible());
+    QVERIFY(doc().perform(model().createGroup(L("Ночь"))));
+    QApplication::processEvents();
+    m_window->navigator()->page(Navigator::Groups)->clearSelection();
+    QTRY_VERIFY(summary->isVisible());
+    QVERIFY2(hasRow(L("Groups: %1").arg(model().groups().size())),
+             qPrintable(summary->rows().join(L("\n"))));
+    QVERIFY(!hasRow(groups));
+}
+
+QTEST_MAIN(TestRefresh)
+#include "tst_refresh.moc"
