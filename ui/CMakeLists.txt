@@ -73,6 +73,7 @@ add_library(sema_ui STATIC
     tableinspector.cpp
     mainwindow.h
     mainwindow.cpp
+    mainwindow_elements.cpp
     mainwindow_files.cpp
 )
 target_include_directories(sema_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

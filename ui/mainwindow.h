@@ -101,6 +101,7 @@ protected:
     void dropEvent(QDropEvent *event) override;
 
 private:
+    static constexpr int StatusMessageMs = 6000; // how long a status message stays
     void createActions();
     void createFileActions();
     void createEditActions();

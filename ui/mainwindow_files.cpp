@@ -37,7 +37,6 @@ namespace {
 
 const QString RecentFilesKey = QStringLiteral("recentFiles");
 const QString LastFileKey = QStringLiteral("lastFile");
-constexpr int StatusMessageMs = 6000;
 
 // A file next to the open model with its name and a suffix: where save dialogs
 // open (the current directory is the folder Sema was started in).
