@@ -52,6 +52,7 @@ add_library(sema_ui STATIC
     taskform.cpp
     statementlist.h
     statementlist.cpp
+    statementlist_args.cpp
     ruleform.h
     ruleform.cpp
     ruleform_params.cpp

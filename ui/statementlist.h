@@ -110,6 +110,9 @@ private:
     void showCurrent();
     void updateButtons();
     SlotRow &slotRow(int slot);
+    // The rows of the statement's slots, shown and filled; the rows past them hidden.
+    void showArgs(const Statement &statement);
+    void hideSlotRows(int from);
     QList<Id> slotTypes(const Statement &statement) const;
     bool fits(Id term, Id type) const;
     const StatementVariable *variable(const QString &name) const;
