@@ -27,7 +27,8 @@ endfunction()
 # The window: the navigator's trees, the filter, files, settings, screenshots.
 sema_gui_test(tst_mainwindow SOURCES tst_mainwindow.cpp TRANSLATIONS)
 # The editor's flows: edits through the forms, the tree and the text pane, undo, problems.
-sema_gui_test(tst_editor SOURCES tst_editor.cpp TRANSLATIONS)
+sema_gui_test(tst_editor SOURCES tst_editor.h tst_editor.cpp tst_editor_text.cpp tst_editor_docks.cpp
+    TRANSLATIONS)
 # The Problems dock: the checker's diagnostics live, a full check on a worker thread.
 sema_gui_test(tst_problems SOURCES tst_problems.cpp)
 # The Graph dock: classification DOT, Graphviz in-process, the SVG view, export.

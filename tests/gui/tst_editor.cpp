@@ -1,21 +1,17 @@
 // The editor's flows on a real model, offscreen, through the real widgets: a
 // new term classified by the form and by drag and drop, undo and redo with
-// readable history, the Problems dock following edits, a rule edited in the
-// text pane, validities edited in a group, delete with undo, navigation
-// history, and screenshots of each main view in both languages.
-#include "check/checker.h"
-#include "classgraph.h"
-#include "document.h"
+// readable history, validities edited in a group, delete with undo, rename,
+// undo keys in the fields, navigation history, the user's name from the
+// settings, and screenshots of each main view in both languages.
+#include "tst_editor.h"
+
 #include "elementeditor.h"
 #include "factpicker.h"
 #include "groupform.h"
 #include "grouppropsmodel.h"
-#include "mainwindow.h"
-#include "model/model.h"
 #include "navigator.h"
 #include "navigatorpage.h"
 #include "notation/loader.h"
-#include "notationhighlighter.h"
 #include "notationpane.h"
 #include "problemsdock.h"
 #include "problemsmodel.h"
@@ -24,48 +20,29 @@
 #include "termform.h"
 #include "termpicker.h"
 #include "termtreemodel.h"
-#include "typing.h"
 
-#include <QAbstractItemModelTester>
-#include <QAction>
 #include <QApplication>
 #include <QComboBox>
-#include <QKeyEvent>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPushButton>
 #include <QSettings>
-#include <QSortFilterProxyModel>
 #include <QSpinBox>
 #include <QSqlQuery>
 #include <QStandardPaths>
 #include <QTableView>
-#include <QTemporaryDir>
-#include <QTest>
-#include <QTextBlock>
-#include <QTextLayout>
 #include <QTimer>
 #include <QTranslator>
-#include <QTreeView>
-#include <QUndoGroup>
-#include <QUndoStack>
 
 #include <functional>
-#include <memory>
 
 using namespace sema;
 using namespace sema::ui;
+using namespace editortest;
 
 namespace {
-
-QString L(const char *s)
-{
-    return QString::fromUtf8(s);
-}
-
-using sematest::typeText;
 
 // Runs what and accepts the message box it opens; returns the box's details.
 QString acceptMessageBox(const std::function<void()> &what)
@@ -86,53 +63,6 @@ QString acceptMessageBox(const std::function<void()> &what)
 }
 
 } // namespace
-
-class TestEditor final : public QObject
-{
-    Q_OBJECT
-
-private Q_SLOTS:
-    void initTestCase();
-    void init();
-    void cleanup();
-
-    void newTermClassifiedByFormWithUndo();
-    void dragAddsAndMovesSuperclass();
-    void problemsFollowEdits();
-    void ruleEditedInTextPane();
-    void graphFollowsElement();
-    void textPaneUnderlinesErrors();
-    void textPaneTabIndents();
-    void newRuleWrittenInText();
-    void groupValiditiesEdited();
-    void deleteAndUndo();
-    void renameWithF2FollowsEverywhere();
-    void backAndForward();
-    void undoKeysInFields();
-    void settingsNameTheEditor();
-    void modelsPassTester();
-    void screenshots();
-
-private:
-    Model &model() const { return m_window->document()->model(); }
-    Id termId(const char *name) const { return model().termId(L(name)).value_or(0); }
-    QAction *action(const char *name) const
-    {
-        return m_window->findChild<QAction *>(QLatin1String(name));
-    }
-    QUndoStack *undo() const { return m_window->document()->undoStack(); }
-    // The rows of the term tree that show the term (reading the tree down to it).
-    QModelIndexList termRows(Id term) const;
-    bool waitForChecks() const;
-    QList<check::CheckId> problems() const;
-    void shoot(const QString &name, QSize size);
-
-    QTemporaryDir m_dir;
-    QString m_template;
-    QString m_modelPath;
-    std::unique_ptr<MainWindow> m_window;
-    int m_copies = 0;
-};
 
 void TestEditor::initTestCase()
 {
@@ -317,213 +247,6 @@ void TestEditor::dragAddsAndMovesSuperclass()
     });
     QVERIFY2(shown.contains(QStringLiteral("cycle")), qPrintable(shown));
     QCOMPARE(undo()->count(), steps);
-}
-
-void TestEditor::problemsFollowEdits()
-{
-    QVERIFY(waitForChecks());
-    // The paper's examples, as they are, have warnings (never-applicable rules, …) and no error.
-    const QList<check::CheckId> baseline = problems();
-    QCOMPARE(m_window->problems()->model()->count(check::Severity::Error), 0);
-    QVERIFY(!baseline.contains(check::CheckId::PropSlotType));
-
-    // Кабинет stops being a Комната: the props that put it in a Помещение slot are wrong.
-    m_window->openElement({ElementKind::Term, termId("Кабинет")});
-    TermForm *form = m_window->editor()->termForm();
-    QListWidgetItem *room =
-        form->superclassList()->findItems(L("Комната"), Qt::MatchExactly).value(0);
-    QVERIFY(room);
-    room->setSelected(true);
-    form->removeSelectedSuperclasses();
-    QTRY_VERIFY(problems().contains(check::CheckId::PropSlotType));
-    ProblemsModel *pm = m_window->problems()->model();
-    QVERIFY(pm->count(check::Severity::Error) > 0);
-    int row = -1;
-    for (int r = 0; r < pm->rowCount() && row < 0; ++r)
-        if (pm->at(r).check == check::CheckId::PropSlotType)
-            row = r;
-    const QString message = pm->index(row, 0).data().toString();
-    QVERIFY2(message.contains(L("Кабинет")), qPrintable(message));
-
-    // Double-click opens the element: a prop opens in its group, on its row.
-    QTreeView *view = m_window->problems()->view();
-    const QModelIndex shownRow =
-        qobject_cast<QSortFilterProxyModel *>(view->model())->mapFromSource(pm->index(row, 0));
-    view->scrollTo(shownRow);
-    // Qt 6.4's mouseDClick sends the double-click alone: press and release first, as a mouse does.
-    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, view->visualRect(shownRow).center());
-    QTest::mouseDClick(view->viewport(), Qt::LeftButton, {}, view->visualRect(shownRow).center());
-    QTRY_COMPARE(m_window->editor()->element().kind, ElementKind::Group);
-    QTableView *table = m_window->editor()->groupForm()->propsTable();
-    QTRY_VERIFY(table->hasFocus());
-    QVERIFY(table->currentIndex().data().toString().isEmpty() ||
-            table->model()
-                ->index(table->currentIndex().row(), 0)
-                .data()
-                .toString()
-                .contains(L("Кабинет")));
-
-    // Fix it (classify Кабинет again): the errors go.
-    m_window->openElement({ElementKind::Term, termId("Кабинет")});
-    form->superclassPicker()->setFocus();
-    form->superclassPicker()->setText(L("Комната"));
-    QTest::keyClick(form->superclassPicker(), Qt::Key_Return);
-    QTRY_COMPARE(problems(), baseline);
-    // Undo brings the problem back; a full re-check agrees with the incremental one.
-    QTest::keySequence(m_window.get(), QKeySequence::Undo);
-    QTRY_VERIFY(problems().contains(check::CheckId::PropSlotType));
-    const QList<check::CheckId> incremental = problems();
-    action("undoAction")->trigger(); // back to the sample
-    QTRY_COMPARE(problems(), baseline);
-    m_window->problems()->startFullCheck(m_modelPath);
-    QVERIFY(waitForChecks());
-    QCOMPARE(problems(), baseline);
-    QVERIFY(incremental.count(check::CheckId::PropSlotType) >= 1);
-}
-
-void TestEditor::ruleEditedInTextPane()
-{
-    QVERIFY(waitForChecks());
-    const Id rule = *model().ruleId(L("Дверь_закрылась"));
-    m_window->openElement({ElementKind::Rule, rule});
-    NotationPane *pane = m_window->editor()->notationPane();
-    NotationEdit *edit = pane->editor();
-    const QString printed = edit->toPlainText();
-    QVERIFY2(printed.contains(L("Закрота")), qPrintable(printed));
-
-    // Fix the paper's misprint in the text and apply it with Ctrl+Enter.
-    QString fixed = printed;
-    fixed.replace(L("Закрота"), L("Закрыта"));
-    edit->setFocus();
-    edit->selectAll();
-    typeText(edit, fixed);
-    QVERIFY(pane->isModified());
-    QTest::keyClick(edit, Qt::Key_Return, Qt::ControlModifier);
-    QTRY_VERIFY(!pane->isModified());
-    const std::optional<Rule> r = model().rule(rule);
-    QVERIFY(r);
-    QCOMPARE(r->section(Section::EffectAdd).value(0).args.value(1).termId, termId("Закрыта"));
-    QCOMPARE(undo()->text(undo()->count() - 1), L("Change rule Дверь_закрылась"));
-
-    // A constant that does not fit its slot: applied (the text is valid notation), and the
-    // Problems dock says what is wrong; the fix clears it.
-    QString wrong = edit->toPlainText();
-    wrong.replace(L("(Дверь-Х, Открыта))\n(Эффект+"), L("(Дверь-Х, Кабинет))\n(Эффект+"));
-    QVERIFY(wrong != edit->toPlainText());
-    edit->setPlainText(wrong);
-    QVERIFY(pane->apply());
-    QTRY_VERIFY(problems().contains(check::CheckId::RuleConstantSlotType));
-    QTest::keySequence(m_window.get(), QKeySequence::Undo);
-    QTRY_VERIFY(!problems().contains(check::CheckId::RuleConstantSlotType));
-    QTRY_VERIFY(edit->toPlainText().contains(L("(Дверь-Х, Открыта)")));
-}
-
-void TestEditor::graphFollowsElement()
-{
-    // A rule's parameter types, a predicate's slots; a group has no terms to draw.
-    const Rule rule = *model().rule(*model().ruleId(L("Движение-РБ-из_в_через_")));
-    m_window->openElement({ElementKind::Rule, rule.id});
-    QList<Id> types;
-    for (const RuleParam &p : rule.params)
-        types << p.typeTermId;
-    QCOMPARE(m_window->graph()->terms(), types);
-    const Predicate at = *model().predicate(*model().predicateId(L("_НАХОДИТСЯ-В_")));
-    m_window->openElement({ElementKind::Predicate, at.id});
-    QCOMPARE(m_window->graph()->terms(), at.slots);
-    m_window->openElement({ElementKind::Group, *model().groupId(L("Стационарная-модель"))});
-    QVERIFY(m_window->graph()->terms().isEmpty());
-    m_window->openElement({ElementKind::Term, termId("Шкаф")});
-    QCOMPARE(m_window->graph()->terms(), QList<Id>{termId("Шкаф")});
-}
-
-void TestEditor::textPaneUnderlinesErrors()
-{
-    const Id rule = *model().ruleId(L("Дверь_закрылась"));
-    m_window->openElement({ElementKind::Rule, rule});
-    NotationPane *pane = m_window->editor()->notationPane();
-    NotationEdit *edit = pane->editor();
-    QString text = edit->toPlainText();
-    text.replace(L("Открыта"), L("Открытая-настежь"));
-    edit->setPlainText(text);
-    pane->checkNow();
-    // An unknown term: underlined on its line, the message under the text; nothing applied.
-    QVERIFY(edit->highlighter()->errorLine() > 0);
-    QVERIFY2(edit->errorMessage().contains(L("Открытая-настежь")),
-             qPrintable(edit->errorMessage()));
-    QVERIFY(pane->statusText().contains(L("unknown term")));
-    const int steps = undo()->count();
-    QVERIFY(!pane->apply());
-    QCOMPARE(undo()->count(), steps);
-    const QTextBlock bad =
-        edit->document()->findBlockByNumber(edit->highlighter()->errorLine() - 1);
-    QVERIFY(bad.text().contains(L("Открытая-настежь")));
-    bool underlined = false;
-    for (const QTextLayout::FormatRange &f : bad.layout()->formats())
-        underlined = underlined || f.format.underlineStyle() == QTextCharFormat::WaveUnderline;
-    QVERIFY(underlined);
-
-    // Revert brings back the model's text and clears the error.
-    pane->revert();
-    QVERIFY(!pane->isModified());
-    QCOMPARE(edit->highlighter()->errorLine(), 0);
-}
-
-void TestEditor::textPaneTabIndents()
-{
-    m_window->openElement({ElementKind::Rule, *model().ruleId(L("Дверь_закрылась"))});
-    NotationEdit *edit = m_window->editor()->notationPane()->editor();
-    edit->setFocus();
-    QTRY_VERIFY(edit->hasFocus());
-    edit->setPlainText(L("Правило:\nа\nб\nв\n"));
-    // Tab: spaces to the next indent stop, never a tab character.
-    QTextCursor c(edit->document()->findBlockByNumber(1));
-    edit->setTextCursor(c);
-    QTest::keyClick(edit, Qt::Key_Tab);
-    QCOMPARE(edit->toPlainText(), L("Правило:\n  а\nб\nв\n"));
-    // Lines selected: each indented, one undo step; Shift+Tab takes it back.
-    c = QTextCursor(edit->document()->findBlockByNumber(1));
-    c.setPosition(edit->document()->findBlockByNumber(3).position(), QTextCursor::KeepAnchor);
-    edit->setTextCursor(c); // lines 2 and 3; line 4 starts where the selection ends
-    QTest::keyClick(edit, Qt::Key_Tab);
-    QCOMPARE(edit->toPlainText(), L("Правило:\n    а\n  б\nв\n"));
-    QTest::keyClick(edit, Qt::Key_Backtab, Qt::ShiftModifier);
-    QCOMPARE(edit->toPlainText(), L("Правило:\n  а\nб\nв\n"));
-    edit->undo();
-    QCOMPARE(edit->toPlainText(), L("Правило:\n    а\n  б\nв\n"));
-    // Ctrl+Tab leaves the text.
-    QTest::keyClick(edit, Qt::Key_Tab, Qt::ControlModifier);
-    QTRY_VERIFY(!edit->hasFocus());
-    QCOMPARE(edit->toPlainText(), L("Правило:\n    а\n  б\nв\n"));
-}
-
-void TestEditor::newRuleWrittenInText()
-{
-    action("newEventRuleAction")->trigger();
-    NotationPane *pane = m_window->editor()->notationPane();
-    NotationEdit *edit = pane->editor();
-    QVERIFY(pane->isNew());
-    QTRY_VERIFY(edit->hasFocus());
-    QString text = edit->toPlainText();
-    QVERIFY2(text.startsWith(L("Событие: Новое-событие")), qPrintable(text));
-    // The user writes the event: a door that is open may close.
-    text = L("Событие: Дверь-захлопнулась\n(Параметры: Дверь ?d)\n"
-             "(Предусловие: _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь ?d, Открыта))\n"
-             "(Эффект+: _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь ?d, Закрыта))\n"
-             "(Эффект-: _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь ?d, Открыта))\n(Вероятность: 10)\n");
-    edit->setPlainText(text);
-    pane->checkNow();
-    QCOMPARE(edit->highlighter()->errorLine(), 0);
-    QTest::keyClick(edit, Qt::Key_Return, Qt::ControlModifier);
-    const std::optional<Id> created = model().ruleId(L("Дверь-захлопнулась"));
-    QVERIFY(created);
-    QCOMPARE(model().rule(*created)->probability, std::optional<int>(10));
-    QCOMPARE(undo()->text(undo()->count() - 1), L("Create rule Дверь-захлопнулась"));
-    // It is shown as any rule is, and listed in the navigator.
-    QTRY_COMPARE(m_window->editor()->element(), (ElementRef{ElementKind::Rule, *created}));
-    QVERIFY(!pane->isNew());
-    QCOMPARE(m_window->navigator()->currentElement(), (ElementRef{ElementKind::Rule, *created}));
-    action("undoAction")->trigger();
-    QTRY_VERIFY(!model().ruleId(L("Дверь-захлопнулась")));
 }
 
 void TestEditor::groupValiditiesEdited()
@@ -739,34 +462,6 @@ void TestEditor::settingsNameTheEditor()
     QSettings().remove(QStringLiteral("ui/language"));
 }
 
-void TestEditor::modelsPassTester()
-{
-    QVERIFY(waitForChecks());
-    const QList<check::CheckId> baseline = problems();
-    std::vector<std::unique_ptr<QAbstractItemModelTester>> testers;
-    for (QAbstractItemModel *m : std::initializer_list<QAbstractItemModel *>{
-             m_window->problems()->model(), m_window->problems()->proxy(),
-             m_window->editor()->groupForm()->propsModel(),
-             m_window->editor()->groupForm()->propsProxy()})
-        testers.push_back(std::make_unique<QAbstractItemModelTester>(
-            m, QAbstractItemModelTester::FailureReportingMode::QtTest));
-    // Edits that add and remove rows in both.
-    const Id group = *model().groupId(L("Стационарная-модель"));
-    m_window->openElement({ElementKind::Group, group});
-    m_window->openElement({ElementKind::Term, termId("Кабинет")});
-    TermForm *form = m_window->editor()->termForm();
-    form->superclassList()->findItems(L("Комната"), Qt::MatchExactly).value(0)->setSelected(true);
-    form->removeSelectedSuperclasses();
-    QTRY_VERIFY(problems().contains(check::CheckId::PropSlotType));
-    m_window->openElement({ElementKind::Group, group});
-    GroupForm *groupForm = m_window->editor()->groupForm();
-    groupForm->propsTable()->selectRow(0);
-    QVERIFY(groupForm->removeSelected());
-    action("undoAction")->trigger();
-    action("undoAction")->trigger();
-    QTRY_COMPARE(problems(), baseline);
-}
-
 void TestEditor::shoot(const QString &name, QSize size)
 {
     m_window->resize(size);
@@ -811,4 +506,3 @@ void TestEditor::screenshots()
 }
 
 QTEST_MAIN(TestEditor)
-#include "tst_editor.moc"
