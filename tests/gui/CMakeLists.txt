@@ -25,7 +25,8 @@ function(sema_gui_test name)
 endfunction()
 
 # The window: the navigator's trees, the filter, files, settings, screenshots.
-sema_gui_test(tst_mainwindow SOURCES tst_mainwindow.cpp TRANSLATIONS)
+sema_gui_test(tst_mainwindow SOURCES tst_mainwindow.h tst_mainwindow.cpp tst_mainwindow_files.cpp
+    TRANSLATIONS)
 # The editor's flows: edits through the forms, the tree and the text pane, undo, problems.
 sema_gui_test(tst_editor SOURCES tst_editor.h tst_editor.cpp tst_editor_text.cpp tst_editor_docks.cpp
     TRANSLATIONS)
