@@ -193,6 +193,30 @@ void Document::invalidate(Parts parts)
     m_names.reset();
 }
 
+Document::Presence Document::presence(const ElementRef &element) const
+{
+    const auto of = [](const auto &found) {
+        return !found ? Presence::Missing : found->deleted ? Presence::Deleted : Presence::Live;
+    };
+    switch (element.kind) {
+    case ElementKind::Term:
+        return of(m_model->term(element.id));
+    case ElementKind::Predicate:
+        return of(m_model->predicate(element.id));
+    case ElementKind::Group:
+        return of(m_model->group(element.id));
+    case ElementKind::Rule:
+        return of(m_model->rule(element.id));
+    case ElementKind::Script:
+        return of(m_model->script(element.id));
+    case ElementKind::Task:
+        return of(m_model->task(element.id));
+    case ElementKind::None:
+        break;
+    }
+    return Presence::Missing;
+}
+
 QString Document::path() const
 {
     return m_db->path();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "elementref.h"
 #include "model/model.h"
 #include "model/types.h"
 #include "notation/keywords.h"
@@ -89,6 +90,11 @@ public:
     // caches dropped, changed() sent. A failed edit changes nothing and returns
     // its error; an edit that changed nothing is not recorded.
     Status perform(const Result<Edit> &edit);
+
+    // Whether the element is in the file: an undone creation leaves it Missing; a
+    // deleted one is kept (Deleted = 1) for the history.
+    enum class Presence { Missing, Deleted, Live };
+    Presence presence(const ElementRef &element) const;
 
     // --- terms and classification (cached) ---
     // Every live term's name, read in one query on first use.

@@ -132,6 +132,7 @@ private:
     void showElement(const ElementRef &element);
     void onDocumentChanged(const ChangeSet &changes, bool forward);
     void refreshViews();
+    void followInNavigator();
     void onSuperclassDropped(Id child, Id oldParent, Id parent, bool move);
     void createElement(ElementKind kind);
     // A predicate, rule, script or task: its template in the text pane.

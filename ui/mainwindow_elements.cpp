@@ -122,7 +122,13 @@ void MainWindow::refreshViews()
     if (!m_document)
         return;
     m_navigator->refresh(changed);
-    const ElementRef shown = currentElement();
+    ElementRef shown = currentElement();
+    if (!shown.isNull() && m_document->presence(shown) == Document::Presence::Missing) {
+        // Its creation was undone: nothing is left to edit.
+        showElement({});
+        shown = {};
+    }
+    followInNavigator();
     if (!shown.isNull())
         m_editor->refresh();
     m_summary->refresh();
@@ -198,8 +204,22 @@ void MainWindow::openElement(const ElementRef &element)
     if (m_refreshPending)
         refreshViews();
     // The navigator's selection shows it; when no row can (a deleted element), show it anyway.
+    if (m_document->presence(element) == Document::Presence::Missing)
+        return; // undone since it was listed (the history, a problem of the last check)
     if (!m_navigator->selectElement(element) || !(currentElement() == element))
         showElement(element);
+    followInNavigator();
+}
+
+void MainWindow::followInNavigator()
+{
+    // The navigator's current row is the element in the editor, or none: a row left on
+    // another element (when the filter hides the one shown) would ignore a click.
+    const ElementRef shown = currentElement();
+    if (shown.isNull() || m_navigator->currentElement() == shown)
+        return;
+    if (!m_navigator->selectElement(shown, true))
+        m_navigator->page(Navigator::pageOf(shown.kind))->clearSelection(true);
 }
 
 void MainWindow::goBack()

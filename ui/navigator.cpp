@@ -264,36 +264,12 @@ void Navigator::refresh(Document::Parts changed)
         if (page->restoreState(state, false) ||
             (p == currentPage() && !current.isNull() && selectElement(current)))
             continue;
-        if (!filter.isEmpty() && !current.isNull() && isLive(current))
+        if (!filter.isEmpty() && !current.isNull() &&
+            m_document->presence(current) == Document::Presence::Live)
             page->clearSelection(true);
         else
             page->restoreState(state, true);
     }
-}
-
-bool Navigator::isLive(const ElementRef &element) const
-{
-    const Model &m = m_document->model();
-    const auto live = [](const auto &found) {
-        return found && !found->deleted;
-    };
-    switch (element.kind) {
-    case ElementKind::Term:
-        return live(m.term(element.id));
-    case ElementKind::Predicate:
-        return live(m.predicate(element.id));
-    case ElementKind::Group:
-        return live(m.group(element.id));
-    case ElementKind::Rule:
-        return live(m.rule(element.id));
-    case ElementKind::Script:
-        return live(m.script(element.id));
-    case ElementKind::Task:
-        return live(m.task(element.id));
-    case ElementKind::None:
-        break;
-    }
-    return false;
 }
 
 Navigator::Page Navigator::pageOf(ElementKind kind)
@@ -316,7 +292,7 @@ Navigator::Page Navigator::pageOf(ElementKind kind)
     return Terms;
 }
 
-bool Navigator::selectElement(const ElementRef &element)
+bool Navigator::selectElement(const ElementRef &element, bool quietly)
 {
     if (!m_document || element.isNull())
         return false;
@@ -328,7 +304,7 @@ bool Navigator::selectElement(const ElementRef &element)
         path.insert(element.id);
         m_termModel->fetchWhere(path);
     }
-    return m_pages[page]->selectElement(element);
+    return m_pages[page]->selectElement(element, quietly);
 }
 
 void Navigator::focusFilter()

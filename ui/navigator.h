@@ -46,8 +46,9 @@ public:
     // Reads the lists again after the model changed, keeping what is open,
     // the current row and the filter: those the changed parts show.
     void refresh(Document::Parts changed = Document::Part::Everything);
-    // Shows the element: its page, its row (reading the term tree down to it).
-    bool selectElement(const ElementRef &element);
+    // Shows the element: its page, its row (reading the term tree down to it);
+    // quietly: without telling the editor, which shows it already.
+    bool selectElement(const ElementRef &element, bool quietly = false);
     // Ctrl+F: the current page's filter.
     void focusFilter();
 
@@ -63,7 +64,6 @@ private:
     void updateTitles();
     NavigatorPage::FilterPlan prepareTermFilter(const QString &text);
     // In the model and not deleted, whether or not a filter shows it.
-    bool isLive(const ElementRef &element) const;
     QAbstractItemModel *buildPredicates();
     QAbstractItemModel *buildGroups();
     QAbstractItemModel *buildRules();

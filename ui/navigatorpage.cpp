@@ -235,12 +235,14 @@ ElementRef NavigatorPage::currentElement() const
             current.data(ElementIdRole).toLongLong()};
 }
 
-bool NavigatorPage::selectElement(const ElementRef &element)
+bool NavigatorPage::selectElement(const ElementRef &element, bool quietly)
 {
     const QModelIndex i = findElement({}, element);
     if (!i.isValid())
         return false;
+    m_restoring = quietly;
     m_view->setCurrentIndex(i);
+    m_restoring = false;
     m_view->scrollTo(i);
     return true;
 }

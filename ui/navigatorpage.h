@@ -62,7 +62,7 @@ public:
     void clearSelection(bool quietly = false);
     // Makes the first row showing the element current; false when no row shows it
     // (a lazy model must have read the row first).
-    bool selectElement(const ElementRef &element);
+    bool selectElement(const ElementRef &element, bool quietly = false);
 
     // What the user sees of the list, kept across a rebuild of its model after an edit.
     struct ViewState

@@ -13,11 +13,16 @@
 #include "navigator.h"
 #include "navigatorpage.h"
 #include "summaryview.h"
+#include "termform.h"
 #include "termtreemodel.h"
+#include "typing.h"
 
+#include <QAction>
 #include <QApplication>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
+#include <QSortFilterProxyModel>
 #include <QStandardPaths>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -63,6 +68,8 @@ private Q_SLOTS:
     void validityLeavesTheTermTreeAlone();
     void classifyingFactReadsTheTreeAgain();
     void summaryCountsOnceShown();
+    void newTermsFollowTheNavigator();
+    void undoneCreationLeavesTheEditor();
 
 private:
     Document &doc() const { return *m_window->document(); }
@@ -238,6 +245,98 @@ void TestRefresh::summaryCountsOnceShown()
     QVERIFY2(hasRow(L("Groups: %1").arg(model().groups().size())),
              qPrintable(summary->rows().join(L("\n"))));
     QVERIFY(!hasRow(groups));
+}
+
+void TestRefresh::newTermsFollowTheNavigator()
+{
+    // Select Позиция, New Term, type its name: the navigator shows the new term.
+    Navigator *nav = m_window->navigator();
+    const Id position = termId("Позиция");
+    QVERIFY(nav->selectElement({ElementKind::Term, position}));
+    QTRY_COMPARE(m_window->currentElement(), (ElementRef{ElementKind::Term, position}));
+    auto newTerm = [&](const QString &name) -> Id {
+        m_window->findChild<QAction *>(QStringLiteral("newTermAction"))->trigger();
+        QLineEdit *edit = m_window->editor()->termForm()->nameEdit();
+        if (!QTest::qWaitFor([&] { return edit->hasFocus(); }))
+            return 0;
+        sematest::typeText(edit, name);
+        QTest::keyClick(edit, Qt::Key_Return);
+        QTest::qWaitFor([&] { return model().termId(name).has_value(); });
+        return model().termId(name).value_or(0);
+    };
+    const Id first = newTerm(L("Позиция-у-окна"));
+    QVERIFY(first);
+    QCOMPARE(doc().superclasses(first), QList<Id>{position});
+    QTRY_COMPARE(nav->currentElement(), (ElementRef{ElementKind::Term, first}));
+    QCOMPARE(m_window->currentElement(), (ElementRef{ElementKind::Term, first}));
+
+    // Back to Позиция by a click on its row, then another new term: under Позиция again.
+    NavigatorPage *page = nav->page(Navigator::Terms);
+    auto clickRow = [&](Id term) {
+        const QModelIndexList rows = nav->termModel()->indexesOf(term);
+        QVERIFY(!rows.isEmpty());
+        const QModelIndex row = page->proxy()->mapFromSource(rows.first());
+        QVERIFY(row.isValid());
+        page->view()->scrollTo(row);
+        QTest::mouseClick(page->view()->viewport(), Qt::LeftButton, {},
+                          page->view()->visualRect(row).center());
+        QTRY_COMPARE(m_window->currentElement(), (ElementRef{ElementKind::Term, term}));
+    };
+    clickRow(position);
+    const Id second = newTerm(L("Позиция-у-двери"));
+    QVERIFY(second);
+    QCOMPARE(doc().superclasses(second), QList<Id>{position});
+
+    // Under a filter the new term's first name does not match: no other row stays
+    // current meanwhile, and once named to match, its row is current.
+    page->filterEdit()->setFocus();
+    sematest::typeText(page->filterEdit(), L("позиция"));
+    page->applyFilter();
+    clickRow(position);
+    m_window->findChild<QAction *>(QStringLiteral("newTermAction"))->trigger();
+    const ElementRef unnamed = m_window->currentElement();
+    QVERIFY(unnamed.id != position);
+    QTRY_VERIFY(nav->currentElement() != (ElementRef{ElementKind::Term, position}));
+    QLineEdit *name = m_window->editor()->termForm()->nameEdit();
+    QTRY_VERIFY(name->hasFocus());
+    sematest::typeText(name, L("Позиция-у-шкафа"));
+    QTest::keyClick(name, Qt::Key_Return);
+    QTRY_COMPARE(doc().termName(unnamed.id), L("Позиция-у-шкафа"));
+    QTRY_COMPARE(nav->currentElement(), unnamed);
+    clickRow(position);
+    const Id fourth = newTerm(L("Позиция-у-кровати"));
+    QVERIFY(fourth);
+    QCOMPARE(doc().superclasses(fourth), QList<Id>{position});
+}
+
+void TestRefresh::undoneCreationLeavesTheEditor()
+{
+    m_window->findChild<QAction *>(QStringLiteral("newTermAction"))->trigger();
+    const ElementRef created = m_window->currentElement();
+    QCOMPARE(created.kind, ElementKind::Term);
+    QVERIFY(model().term(created.id));
+    doc().undoStack()->undo();
+    // The term is gone: the editor shows where it was, not what is no longer there.
+    QTRY_VERIFY(!model().term(created.id));
+    QTRY_COMPARE(m_window->currentElement(), (ElementRef{ElementKind::Term, RootTermId}));
+    QCOMPARE(m_window->navigator()->currentElement(), m_window->currentElement());
+
+    // Under a filter that hides the parent: nothing is left to show.
+    NavigatorPage *page = m_window->navigator()->page(Navigator::Terms);
+    page->filterEdit()->setText(L("Стол-"));
+    page->applyFilter();
+    doc().undoStack()->redo();
+    QTRY_VERIFY(model().term(created.id));
+    m_window->openElement(created);
+    QTRY_COMPARE(m_window->currentElement(), created);
+    doc().undoStack()->undo();
+    QTRY_VERIFY(m_window->summaryView()->isVisible());
+    QCOMPARE(m_window->currentElement(), ElementRef{});
+    // Back in the history: the term is not there to go back to.
+    m_window->goBack();
+    QVERIFY(m_window->currentElement() != created);
+    doc().undoStack()->redo();
+    QVERIFY(model().term(created.id));
 }
 
 QTEST_MAIN(TestRefresh)
