@@ -282,7 +282,8 @@ Result<QStringList> MainWindow::exportBlockers() const
     }
     QStringList lines;
     for (const check::Diagnostic &d : checker->exportBlockers())
-        lines.append(checker->location(d) + QStringLiteral(": ") + checker->message(d));
+        lines.append(ProblemsModel::elementText(*checker, d) + QStringLiteral(": ") +
+                     checker->message(d));
     return lines;
 }
 

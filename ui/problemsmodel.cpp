@@ -151,13 +151,129 @@ int ProblemsModel::columnCount(const QModelIndex &parent) const
     return parent.isValid() ? 0 : ColumnCount;
 }
 
+QString ProblemsModel::kindText(check::Kind kind)
+{
+    using check::Kind;
+    switch (kind) {
+    case Kind::Model:
+        return tr("Model", "the whole model, as where a problem is");
+    case Kind::Term:
+        return tr("Term");
+    case Kind::Predicate:
+        return tr("Predicate");
+    case Kind::Prop:
+        return tr("Prop");
+    case Kind::Group:
+        return tr("Group");
+    case Kind::Rule:
+        return tr("Rule");
+    case Kind::Script:
+        return tr("Script");
+    case Kind::Task:
+        return tr("Task");
+    }
+    return {};
+}
+
+QString ProblemsModel::propText(const check::Checker &checker, Id prop)
+{
+    const check::PropView *v = checker.mirror().propView(prop);
+    if (!v || v->terms.isEmpty())
+        return tr("#%1 (missing)", "a prop or fact the model does not have: its ID").arg(prop);
+    return checker.elementName({check::Kind::Prop, prop, 0});
+}
+
+QString ProblemsModel::placeText(const check::Checker &checker, const check::ElementRef &e)
+{
+    using check::Kind;
+    if (e.kind == Kind::Model)
+        return kindText(e.kind);
+    if (e.kind == Kind::Prop) // its text is its name: "ЭТО(Шкаф, Мебель)"
+        return tr("Prop %1", "a prop and its text: Prop ЭТО(Шкаф, Мебель)")
+            .arg(propText(checker, e.id));
+    const QString name = checker.elementName(e);
+    if (name.isEmpty())
+        return tr("%1 #%2", "an element without a name: its kind and ID, Group #12")
+            .arg(kindText(e.kind))
+            .arg(e.id);
+    return tr("%1 «%2»", "an element: its kind and name, Term «Шкаф»").arg(kindText(e.kind), name);
+}
+
+QString ProblemsModel::partText(const check::Checker &checker, const Diagnostic &d)
+{
+    using check::Kind;
+    using check::Part;
+    const check::Field &f = d.field;
+    const QString n = QString::number(f.index);
+    switch (f.part) {
+    case Part::Whole:
+        return {};
+    case Part::Name:
+        return tr("name", "the part of an element a problem is in");
+    case Part::Desc:
+        return tr("description", "the part of an element a problem is in");
+    case Part::Type:
+        return tr("type", "the part of a predicate or rule a problem is in");
+    case Part::Count:
+        return d.element.kind == Kind::Predicate ? tr("number of slots")
+               : d.element.kind == Kind::Rule    ? tr("number of parameters")
+                                                 : tr("number of steps");
+    case Part::TermTypes:
+        return tr("superclasses", "the part of a term a problem is in");
+    case Part::Slot:
+        return tr("slot %1").arg(n);
+    case Part::Member:
+        return tr("prop %1", "a prop in a group: prop ЭТО(Шкаф, Мебель)")
+            .arg(propText(checker, f.index));
+    case Part::Param: {
+        const auto rule = checker.mirror().rules.constFind(d.element.id);
+        if (rule != checker.mirror().rules.cend())
+            for (const check::VarRow &v : rule->vars)
+                if (v.live && v.no == f.index && !v.name.isEmpty())
+                    return tr("parameter %1 (%2)", "a rule's parameter: its number and variable")
+                        .arg(n, v.name);
+        return tr("parameter %1", "a rule's parameter: its number").arg(n);
+    }
+    case Part::Statement: {
+        const QString no = QString::number(f.sub);
+        // As the rule form's tabs name the sections.
+        return f.index == 1
+                   ? tr("precondition %1", "a rule's statement: its section and number").arg(no)
+               : f.index == 2
+                   ? tr("effect+ %1", "a rule's statement: its section and number").arg(no)
+                   : tr("effect− %1", "a rule's statement: its section and number").arg(no);
+    }
+    case Part::Threshold:
+        return tr("threshold", "the part of a rule a problem is in");
+    case Part::Probability:
+        return tr("probability", "the part of a rule a problem is in");
+    case Part::Step:
+        return tr("step %1", "a script's step: its number").arg(n);
+    case Part::Condition:
+        return f.index == 0 ? tr("precondition, fact %1", "a fact of a script's precondition")
+                                  .arg(propText(checker, f.sub))
+                            : tr("step %1, fact %2", "a fact checked after a script's step")
+                                  .arg(n, propText(checker, f.sub));
+    case Part::Context:
+        return tr("context %1", "the Nth group of a task's context").arg(n);
+    case Part::Goal:
+        return tr("goal %1", "a task's Nth goal").arg(n);
+    case Part::Key:
+        return tr("duplicate key", "rows of a table with the same key");
+    }
+    return {};
+}
+
+QString ProblemsModel::elementText(const check::Checker &checker, const Diagnostic &d)
+{
+    const QString where = placeText(checker, d.element);
+    const QString part = partText(checker, d);
+    return part.isEmpty() ? where : tr("%1, %2").arg(where, part);
+}
+
 QString ProblemsModel::elementText(const Diagnostic &d) const
 {
-    if (!m_checker)
-        return {};
-    const QString where = m_checker->location(d);
-    const QString part = check::Checker::fieldText(d.element.kind, d.field, true);
-    return part.isEmpty() ? where : tr("%1, %2").arg(where, part);
+    return m_checker ? elementText(*m_checker, d) : QString();
 }
 
 QVariant ProblemsModel::data(const QModelIndex &index, int role) const

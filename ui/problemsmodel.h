@@ -57,10 +57,20 @@ public:
     QVariant
     headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
 
-    // "Props 120 ЭТО(…), slot 2": the location and the part of the element.
+    // "Rule «Открыть-дверь», precondition 2", "Prop ЭТО(Шкаф, Мебель)", "Group #12":
+    // the element as the rest of the editor names it (its kind and its name, the
+    // ID only when it has no name), and the part of it, in the current language.
+    // The checker's own location() ("Rules 3 «…»") is sema-cli's, not this.
     QString elementText(const check::Diagnostic &d) const;
+    static QString elementText(const check::Checker &checker, const check::Diagnostic &d);
+    // "Term", "Rule", …: the kind of an element, a word for people.
+    static QString kindText(check::Kind kind);
 
 private:
+    static QString placeText(const check::Checker &checker, const check::ElementRef &e);
+    static QString partText(const check::Checker &checker, const check::Diagnostic &d);
+    static QString propText(const check::Checker &checker, Id prop);
+
     void removeDiagnostics(QList<check::Diagnostic> removed);
     void insertDiagnostics(QList<check::Diagnostic> added);
     void countAll();

@@ -201,6 +201,8 @@ void TestMainWindow::robotExportAsksAboutErrors()
     const QStringList blockers = m_window->exportBlockers().value();
     QCOMPARE(blockers.size(), 1);
     QVERIFY2(blockers.first().contains(QStringLiteral("999999")), qPrintable(blockers.first()));
+    // The element as the Problems dock names it, not the checker's "Props 120 …".
+    QVERIFY2(blockers.first().startsWith(QStringLiteral("Prop ")), qPrintable(blockers.first()));
     const Status refused = m_window->exportRobot(out);
     QVERIFY(!refused.ok());
     QVERIFY2(refused.error().contains(QStringLiteral("1 error")), qPrintable(refused.error()));

@@ -81,6 +81,7 @@ private Q_SLOTS:
     void fullCheckOfSample();
     void editAndUndoUpdateRows();
     void renameShowsNewName();
+    void elementColumn();
     void filters();
     void activation();
     void clearAndDestroyWhileChecking();
@@ -204,7 +205,7 @@ void TestProblems::fullCheckOfSample()
     QCOMPARE(m->index(never, 0).data(ProblemsModel::KindRole).toInt(), int(check::Kind::Rule));
     QCOMPARE(m->index(never, 0).data(ProblemsModel::SeverityRole).toInt(), int(Severity::Warning));
     const QString where = m->index(never, ProblemsModel::ElementColumn).data().toString();
-    QVERIFY2(where.startsWith(L("Rules ")) && where.contains(QStringLiteral(", precondition ")),
+    QVERIFY2(where.startsWith(L("Rule «")) && where.contains(QStringLiteral("», precondition ")),
              qPrintable(where));
     QVERIFY(!m->index(never, ProblemsModel::FixColumn).data().toString().isEmpty());
     const QString tip = m->index(never, 0).data(Qt::ToolTipRole).toString();
@@ -284,6 +285,89 @@ void TestProblems::renameShowsNewName()
         column(m, ProblemsModel::ProblemColumn).join(QLatin1Char('\n')).contains(L("«Кабинет»")));
     undo(cut);
     QCOMPARE(rowsOf(*m), m_baseline);
+}
+
+// The Element column names an element as the editor does: its kind as a word and
+// its name, then the part of it; never the table and ID the checker's location has.
+void TestProblems::elementColumn()
+{
+    check();
+    const Edit edit = removeSuperclass("Кабинет", "Комната");
+    m_widget->applyEdit(edit.changes, true);
+    ProblemsModel *m = m_widget->model();
+    const check::Checker *c = m->checker();
+    QVERIFY(c);
+    const QStringList where = column(m, ProblemsModel::ElementColumn);
+    const QStringList tips = column(m, ProblemsModel::ProblemColumn, Qt::ToolTipRole);
+    const QStringList ids = column(m, 0, ProblemsModel::CheckIdRole);
+    const QStringList tables{L("Terms "), L("Predicates "), L("Props "), L("Groups "),
+                             L("Rules "), L("Scripts "),    L("Tasks "), L("Model ")};
+    bool term = false, ruleField = false, statement = false, prop = false;
+    for (int r = 0; r < m->rowCount(); ++r) {
+        const check::Diagnostic d = m->at(r);
+        const QString &text = where[r];
+        QVERIFY2(!text.isEmpty(), qPrintable(ids[r]));
+        for (const QString &table : tables) {
+            QVERIFY2(!text.contains(table), qPrintable(text));
+            QVERIFY2(!tips[r].contains(L("Element: ") + table), qPrintable(tips[r]));
+        }
+        QVERIFY2(tips[r].contains(L("Element: ") + text), qPrintable(tips[r]));
+        const QString name = c->elementName(d.element);
+        // An element with a name is shown by it, never by its ID: "Rule «…»", then the part.
+        static const QHash<check::Kind, QString> words{
+            {check::Kind::Term, L("Term")},     {check::Kind::Predicate, L("Predicate")},
+            {check::Kind::Group, L("Group")},   {check::Kind::Rule, L("Rule")},
+            {check::Kind::Script, L("Script")}, {check::Kind::Task, L("Task")}};
+        if (!name.isEmpty() && words.contains(d.element.kind)) {
+            const QString place = words[d.element.kind] + L(" «") + name + L("»");
+            QVERIFY2(text == place || text.startsWith(place + L(", ")), qPrintable(text));
+        }
+        switch (d.element.kind) {
+        case check::Kind::Term:
+            QVERIFY2(!name.isEmpty(), qPrintable(text));
+            if (d.field.part == check::Part::Whole) {
+                QCOMPARE(text, L("Term «%1»").arg(name));
+                term = true;
+            }
+            break;
+        case check::Kind::Rule:
+            QVERIFY2(text.startsWith(L("Rule «%1»").arg(name)), qPrintable(text));
+            if (d.field.part == check::Part::Probability) {
+                QCOMPARE(text, L("Rule «%1», probability").arg(name));
+                ruleField = true;
+            } else if (d.field.part == check::Part::Statement && d.field.index == 1) {
+                QCOMPARE(text, L("Rule «%1», precondition %2").arg(name).arg(d.field.sub));
+                statement = true;
+            }
+            break;
+        case check::Kind::Prop:
+            // A prop's text is its name: "Prop НАХОДИТСЯ-В(Стол, Кабинет), slot 2".
+            QVERIFY2(text.startsWith(L("Prop %1").arg(name)), qPrintable(text));
+            if (d.field.part == check::Part::Slot) {
+                QCOMPARE(text, L("Prop %1, slot %2").arg(name).arg(d.field.index));
+                prop = true;
+            }
+            break;
+        case check::Kind::Group:
+            QVERIFY2(text.startsWith(name.isEmpty() ? L("Group #%1").arg(d.element.id)
+                                                    : L("Group «%1»").arg(name)),
+                     qPrintable(text));
+            break;
+        default:
+            break;
+        }
+    }
+    QVERIFY2(term && ruleField && statement && prop, qPrintable(where.join(QLatin1Char('\n'))));
+    // Filtering by kind keeps the words: every row the Terms filter shows says "Term".
+    QComboBox *kind = m_widget->kindCombo();
+    QCOMPARE(kind->itemText(kind->findData(int(check::Kind::Term))), L("Terms"));
+    kind->setCurrentIndex(kind->findData(int(check::Kind::Term)));
+    QSortFilterProxyModel *proxy = m_widget->proxy();
+    QVERIFY(proxy->rowCount() > 0);
+    for (const QString &text : column(proxy, ProblemsModel::ElementColumn))
+        QVERIFY2(text.startsWith(L("Term «")), qPrintable(text));
+    kind->setCurrentIndex(0);
+    undo(edit);
 }
 
 void TestProblems::filters()
