@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 
 #include <utility>
+#include <vector>
 
 namespace sema::ui {
 
@@ -82,7 +83,18 @@ bool ElementForm::perform(const Result<Edit> &edit)
         return true;
     }
     showMessage(s.error());
+    // A refused name or description stays as typed, for the user to correct.
+    std::vector<std::pair<QLineEdit *, QString>> typed;
+    for (QLineEdit *field : {m_name, m_desc})
+        if (field->isModified())
+            typed.emplace_back(field, field->text());
     refresh();
+    for (const auto &[field, text] : typed) {
+        field->setText(text);
+        field->setModified(true);
+        if (field->hasFocus())
+            field->selectAll();
+    }
     return false;
 }
 
@@ -123,7 +135,11 @@ Model &ElementForm::model() const
 
 void ElementForm::showMessage(const QString &message)
 {
-    m_message->setText(message);
+    // The core's messages start in lower case, to follow a file and line on the command line.
+    QString sentence = message;
+    if (!sentence.isEmpty())
+        sentence[0] = sentence[0].toUpper();
+    m_message->setText(sentence);
     m_message->show();
 }
 

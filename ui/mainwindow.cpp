@@ -173,7 +173,9 @@ void MainWindow::createEditActions()
     m_undoAction->setShortcut(QKeySequence::Undo);
     m_undoAction->setIcon(style()->standardIcon(QStyle::SP_ArrowBack));
     m_redoAction = new QAction(tr("&Redo"), this);
-    m_redoAction->setShortcut(QKeySequence::Redo);
+    // Both, whatever the platform's default: the menu shows the first.
+    m_redoAction->setShortcuts(
+        {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
     m_undoAction->setEnabled(false);
     m_redoAction->setEnabled(false);
     connect(m_undoAction, &QAction::triggered, m_undoGroup, &QUndoGroup::undo);

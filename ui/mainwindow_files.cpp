@@ -83,7 +83,8 @@ void MainWindow::createFileActions()
     connect(m_openAction, &QAction::triggered, this, &MainWindow::showOpenDialog);
 
     m_closeAction = new QAction(tr("&Close Model"), this);
-    m_closeAction->setShortcut(QKeySequence::Close);
+    m_closeAction->setShortcuts(
+        {QKeySequence(Qt::CTRL | Qt::Key_W), QKeySequence(Qt::CTRL | Qt::Key_F4)});
     m_closeAction->setStatusTip(tr("Close the open model"));
     connect(m_closeAction, &QAction::triggered, this, &MainWindow::closeFile);
 
@@ -118,7 +119,7 @@ void MainWindow::createFileActions()
     connect(m_saveAsSemaAction, &QAction::triggered, this, &MainWindow::showSaveAsSemaDialog);
 
     m_quitAction = new QAction(tr("&Quit"), this);
-    m_quitAction->setShortcut(QKeySequence::Quit);
+    m_quitAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Q));
     m_quitAction->setMenuRole(QAction::QuitRole);
     m_quitAction->setStatusTip(tr("Quit Sema"));
     connect(m_quitAction, &QAction::triggered, this, &QWidget::close);

@@ -23,6 +23,7 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMessageBox>
@@ -186,7 +187,13 @@ void TestEditor::newTermClassifiedByFormWithUndo()
     QTest::keySequence(m_window.get(), QKeySequence::Undo);
     QTRY_VERIFY(!model().fits(chair, termId("Мебель")));
     QTRY_COMPARE(form->superclassList()->count(), 1);
-    QTest::keySequence(m_window.get(), QKeySequence::Redo);
+    // Redo is both Ctrl+Shift+Z and Ctrl+Y, on every platform.
+    QTest::keySequence(m_window.get(), QKeySequence(QStringLiteral("Ctrl+Shift+Z")));
+    QTRY_VERIFY(model().fits(chair, termId("Мебель")));
+    QTRY_COMPARE(form->superclassList()->count(), 2);
+    QTest::keySequence(m_window.get(), QKeySequence::Undo);
+    QTRY_VERIFY(!model().fits(chair, termId("Мебель")));
+    QTest::keySequence(m_window.get(), QKeySequence(QStringLiteral("Ctrl+Y")));
     QTRY_VERIFY(model().fits(chair, termId("Мебель")));
     QTRY_COMPARE(form->superclassList()->count(), 2);
 
@@ -204,6 +211,34 @@ void TestEditor::newTermClassifiedByFormWithUndo()
     QTRY_COMPARE(form->superclassList()->count(), 1);
     QVERIFY(model().fits(chair, RootTermId)); // still, through Мебель
     QCOMPARE(undo()->text(undo()->count() - 1), L("Remove superclass Кресло-мягкое → Терм"));
+}
+
+void TestEditor::refusedNameStaysAsTyped()
+{
+    action("newTermAction")->trigger();
+    TermForm *form = m_window->editor()->termForm();
+    const Id created = m_window->currentElement().id;
+    QLineEdit *name = form->nameEdit();
+    QTRY_VERIFY(name->hasFocus());
+    const int steps = undo()->count();
+    // A name the model has: refused with one sentence; the field keeps what was typed.
+    typeText(name, L("Кабинет"));
+    QTest::keyClick(name, Qt::Key_Return);
+    auto *message = form->findChild<QLabel *>(QStringLiteral("formMessage"));
+    QTRY_VERIFY(message->isVisible());
+    QVERIFY2(message->text().startsWith(L("A term named 'Кабинет' already exists")),
+             qPrintable(message->text()));
+    QCOMPARE(undo()->count(), steps);
+    QCOMPARE(name->text(), L("Кабинет"));
+    QVERIFY(name->hasFocus());
+    QCOMPARE(name->selectedText(), L("Кабинет"));
+    // Corrected, it is taken.
+    QTest::keyClick(name, Qt::Key_End);
+    typeText(name, L("-2"));
+    QTest::keyClick(name, Qt::Key_Return);
+    QTRY_COMPARE(model().term(created)->name, L("Кабинет-2"));
+    QTRY_VERIFY(!message->isVisible());
+    QCOMPARE(name->text(), L("Кабинет-2"));
 }
 
 void TestEditor::dragAddsAndMovesSuperclass()

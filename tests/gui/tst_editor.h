@@ -40,6 +40,7 @@ private Q_SLOTS:
     void cleanup();
 
     void newTermClassifiedByFormWithUndo();
+    void refusedNameStaysAsTyped();
     void dragAddsAndMovesSuperclass();
     void problemsFollowEdits();
     void ruleEditedInTextPane();

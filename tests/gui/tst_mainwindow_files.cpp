@@ -179,8 +179,9 @@ void TestMainWindow::robotExportAsksAboutErrors()
     QVERIFY(QFile::remove(out));
 
     // A prop naming a term that is not there, written by another tool: an error the export
-    // does not repair (the editor itself never writes one).
-    m_window->closeFile();
+    // does not repair (the editor itself never writes one). Ctrl+W closes the model.
+    QTest::keySequence(m_window.get(), QKeySequence(QStringLiteral("Ctrl+W")));
+    QVERIFY(!m_window->document());
     {
         QSqlDatabase db =
             QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("other-tool"));

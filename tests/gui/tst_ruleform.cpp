@@ -206,12 +206,14 @@ void TestRuleForm::refusedRenameChangesNothing()
     QVERIFY2(message()->text().contains(L("already exists")), qPrintable(message()->text()));
     QCOMPARE(rule("Движение-РБ-из_в_через_"), before);
     QCOMPARE(undo()->count(), count);
-    QCOMPARE(m_form->nameEdit()->text(), L("Движение-РБ-из_в_через_"));
+    // The field keeps what was typed, for the user to correct.
+    QCOMPARE(m_form->nameEdit()->text(), L("Движение-РБ-в_от_до_"));
 
-    // The next edit that succeeds clears the message.
+    // The next edit that succeeds clears the message, and the form shows the model.
     enter(m_form->descEdit(), L("Через открытую дверь"));
     QCOMPARE(rule("Движение-РБ-из_в_через_").desc, L("Через открытую дверь"));
-    QVERIFY(!message()->isVisible());
+    QTRY_VERIFY(!message()->isVisible());
+    QTRY_COMPARE(m_form->nameEdit()->text(), L("Движение-РБ-из_в_через_"));
 }
 
 void TestRuleForm::focusFieldFindsTheParts()
