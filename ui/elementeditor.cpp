@@ -11,8 +11,10 @@
 #include "taskform.h"
 #include "termform.h"
 
+#include <QApplication>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPointer>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QStackedWidget>
@@ -45,6 +47,20 @@ QIcon iconOf(const Document &doc, const ElementRef &e)
     return {};
 }
 
+// The forms, one shown at a time. A stacked widget is as tall for a width as the
+// tallest of its pages, hidden ones too: only the page shown counts, or a form
+// with wrapped text makes every other one scroll.
+class FormStack final : public QStackedWidget
+{
+public:
+    using QStackedWidget::QStackedWidget;
+    int heightForWidth(int width) const override
+    {
+        const QWidget *page = currentWidget();
+        return page ? page->heightForWidth(width) : -1;
+    }
+};
+
 } // namespace
 
 ElementEditor::ElementEditor(QWidget *parent)
@@ -54,7 +70,7 @@ ElementEditor::ElementEditor(QWidget *parent)
     , m_subtitle(new QLabel(this))
     , m_splitter(new QSplitter(Qt::Vertical, this))
     , m_formScroll(new QScrollArea(m_splitter))
-    , m_forms(new QStackedWidget(m_formScroll))
+    , m_forms(new FormStack(m_formScroll))
     , m_termForm(new TermForm(m_forms))
     , m_groupForm(new GroupForm(m_forms))
     , m_ruleForm(new RuleForm(m_forms))
@@ -103,6 +119,16 @@ ElementEditor::ElementEditor(QWidget *parent)
     connect(m_notation, &NotationPane::elementApplied, this, [this](const ElementRef &e) {
         if (!(e == m_element))
             Q_EMIT openElement(e);
+    });
+    // A field that takes the focus (the row + opened, a new parameter's type, a field a
+    // problem names) may lie below what the pane shows: typing would go where the user
+    // cannot see. Once the form is laid out again, it is scrolled into view.
+    connect(qApp, &QApplication::focusChanged, this, [this](QWidget *, QWidget *now) {
+        if (!now || !m_formScroll->widget() || !m_formScroll->widget()->isAncestorOf(now))
+            return;
+        QMetaObject::invokeMethod(
+            this, [this, field = QPointer<QWidget>(now)] { revealFocus(field); },
+            Qt::QueuedConnection);
     });
 }
 
@@ -179,12 +205,55 @@ void ElementEditor::layoutFor(ElementKind kind, bool hasForm)
     m_formScroll->setVisible(hasForm);
     if (!hasForm)
         return;
-    const int total = std::max(200, m_splitter->height());
+    splitFor(kind);
+    // Shown the first time, the splitter and the form have their sizes once laid out.
+    QMetaObject::invokeMethod(
+        this,
+        [this, kind] {
+            QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+            if (m_element.kind == kind && currentForm() && m_formScroll->isVisible())
+                splitFor(kind);
+        },
+        Qt::QueuedConnection);
+}
+
+void ElementEditor::splitFor(ElementKind kind)
+{
+    const int total = std::max(200, m_splitter->height() - m_splitter->handleWidth());
     // A term's text is a line or two; a rule's is the rule, as long as its form.
-    const int text = kind == ElementKind::Term   ? total / 4
-                     : kind == ElementKind::Rule ? total * 2 / 5
-                                                 : total / 3;
+    int text = kind == ElementKind::Term   ? total / 4
+               : kind == ElementKind::Rule ? total * 2 / 5
+                                           : total / 3;
+    // A rule's form as tall as it asks, down to a few lines of text: the selected
+    // statement shows with its slots without scrolling (at 1280×800 too).
+    int form = 0;
+    if (ElementForm *f = currentForm(); f && kind == ElementKind::Rule) {
+        // A layout in a page not shown (a tab's) keeps the hints it had when last shown:
+        // asked again, the form's hint counts what its hidden pages hold now.
+        for (QWidget *w : f->findChildren<QWidget *>())
+            w->updateGeometry();
+        form = f->sizeHint().height();
+        if (f->hasHeightForWidth())
+            form = std::max(form, f->heightForWidth(m_splitter->width()));
+    }
+    const int least = std::max(m_notation->minimumSizeHint().height(), total / 4);
+    if (total - text < form)
+        text = std::max(least, total - form);
     m_splitter->setSizes({total - text, text});
+}
+
+void ElementEditor::revealFocus(QWidget *field)
+{
+    if (!field || !field->hasFocus() || !field->isVisible())
+        return;
+    // A field just shown has its place once the layouts it is in have run.
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+    QWidget *viewport = m_formScroll->viewport();
+    const QRect shown(field->mapTo(viewport, QPoint(0, 0)), field->size());
+    // A list taller than the pane, clicked into, stays where the user sees it.
+    if (viewport->rect().contains(shown) || shown.height() > viewport->height())
+        return;
+    m_formScroll->ensureWidgetVisible(field, 0, 12);
 }
 
 void ElementEditor::refresh()

@@ -54,6 +54,8 @@ public:
     ScriptForm *scriptForm() const { return m_scriptForm; }
     TaskForm *taskForm() const { return m_taskForm; }
     NotationPane *notationPane() const { return m_notation; }
+    // The form's scroll area (the form scrolls when the window is small).
+    QScrollArea *formScrollArea() const { return m_formScroll; }
 
 Q_SIGNALS:
     void openElement(const sema::ui::ElementRef &element);
@@ -63,6 +65,9 @@ private:
     QList<ElementForm *> forms() const;
     // The room the form and the text get: a term's text is a line, a rule's is all of it.
     void layoutFor(ElementKind kind, bool hasForm);
+    void splitFor(ElementKind kind);
+    // Scrolls the form so that the field with the focus shows (once laid out again).
+    void revealFocus(QWidget *field);
 
     Document *m_document = nullptr;
     ElementRef m_element;

@@ -80,6 +80,8 @@ RuleForm::RuleForm(QWidget *parent)
     m_probability->setToolTip(tr("How likely the event is to happen (0..100)"));
     m_probabilityHint->setObjectName(QStringLiteral("probabilityHint"));
     m_probabilityHint->setForegroundRole(QPalette::PlaceholderText);
+    // Wrapped, not cut: in Russian it is longer than what a narrow pane leaves beside the spins.
+    m_probabilityHint->setWordWrap(true);
 
     auto *fields = new QFormLayout;
     fields->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);

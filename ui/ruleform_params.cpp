@@ -62,6 +62,10 @@ QWidget *RuleForm::createParamsPage()
     m_params->setSelectionMode(QAbstractItemView::SingleSelection);
     m_params->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_params->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    // As tall as its rows, but as wide as the pane, whatever its columns ask: their
+    // hint grows with the stretched column, and would keep the form wider than the pane.
+    m_params->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
+    m_params->setMinimumWidth(300);
     m_params->setWordWrap(false);
     m_params->verticalHeader()->setDefaultSectionSize(nameEdit()->sizeHint().height() + 2);
     m_params->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
