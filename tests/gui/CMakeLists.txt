@@ -36,9 +36,10 @@ sema_gui_test(tst_problems SOURCES tst_problems.cpp)
 sema_gui_test(tst_graph SOURCES tst_graph.cpp LIBS Qt6::Svg)
 # The raw tables inspector: the tables as stored, filtered and sorted in SQL.
 sema_gui_test(tst_tableinspector SOURCES tst_tableinspector.cpp)
-# The rule form: parameters, sections of statements with slot-aware pickers, undo.
+# The rule form: parameters, sections of statements with slot-aware pickers, undo, and the
+# form in the main window at a user's sizes in Russian.
 sema_gui_test(tst_ruleform SOURCES tst_ruleform.h tst_ruleform.cpp tst_ruleform_params.cpp
-    tst_ruleform_statements.cpp)
+    tst_ruleform_statements.cpp tst_ruleform_window.cpp TRANSLATIONS)
 # The predicate, script, task and group forms and the fact picker, through their widgets, with undo.
 sema_gui_test(tst_forms SOURCES tst_forms.h tst_forms.cpp tst_forms_script.cpp tst_forms_group.cpp)
 # What an edit makes the views read again, on the sample apartment.

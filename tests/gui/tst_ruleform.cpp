@@ -14,7 +14,9 @@
 #include <QComboBox>
 #include <QDir>
 #include <QListWidget>
+#include <QSettings>
 #include <QSpinBox>
+#include <QStandardPaths>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QWheelEvent>
@@ -26,6 +28,12 @@ using namespace ruleformtest;
 void TestRuleForm::initTestCase()
 {
     QVERIFY(m_dir.isValid());
+    // The main window's settings (tst_ruleform_window.cpp): of this run only.
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("SemaTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_ruleform"));
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, m_dir.path());
+    QSettings().clear();
     m_template = m_dir.filePath(QStringLiteral("template.db"));
     Result<std::unique_ptr<Database>> db = Database::create(m_template, QStringLiteral("test"));
     QVERIFY2(db.ok(), qPrintable(db.error()));

@@ -1,7 +1,8 @@
-// The rule form test, in three files: what the form shows, its threshold,
+// The rule form test, in four files: what the form shows, its threshold,
 // probability, type and name, focusing a part and the screenshots in
 // tst_ruleform.cpp; the parameters in tst_ruleform_params.cpp; the statements
-// and their slots in tst_ruleform_statements.cpp.
+// and their slots in tst_ruleform_statements.cpp; the form in the main window
+// at a user's sizes, in Russian, in tst_ruleform_window.cpp.
 #pragma once
 
 #include "document.h"
@@ -18,6 +19,10 @@
 #include <QUndoStack>
 
 #include <memory>
+
+namespace sema::ui {
+class MainWindow;
+}
 
 namespace ruleformtest {
 
@@ -77,6 +82,8 @@ private Q_SLOTS:
     void refusedRenameChangesNothing();
     void focusFieldFindsTheParts();
     void screenshot();
+    void fitsTheWindowInRussian();
+    void windowScreenshots();
 
 private:
     using Id = sema::Id;
@@ -90,6 +97,11 @@ private:
     QUndoStack *undo() const { return m_doc->undoStack(); }
     QLabel *message() const { return m_form->findChild<QLabel *>(QStringLiteral("formMessage")); }
     void show(const char *rule);
+    // A main window of its own on a copy of the model, at this size.
+    void openWindow(std::unique_ptr<sema::ui::MainWindow> &window, QSize size);
+    // The rule in the window's editor, on this tab, its statement row selected, scrolled to the
+    // top.
+    void showInWindow(sema::ui::MainWindow &window, const char *rule, int tab, int row);
 
     QTemporaryDir m_dir;
     QString m_template;
