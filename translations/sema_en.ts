@@ -2783,6 +2783,165 @@
         <source>Fix</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Model</source>
+        <comment>the whole model, as where a problem is</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Task</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#%1 (missing)</source>
+        <comment>a prop or fact the model does not have: its ID</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prop %1</source>
+        <comment>a prop and its text: Prop ЭТО(Шкаф, Мебель)</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 #%2</source>
+        <comment>an element without a name: its kind and ID, Group #12</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 «%2»</source>
+        <comment>an element: its kind and name, Term «Шкаф»</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>name</source>
+        <comment>the part of an element a problem is in</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>description</source>
+        <comment>the part of an element a problem is in</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>type</source>
+        <comment>the part of a predicate or rule a problem is in</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>number of slots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>number of parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>number of steps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>superclasses</source>
+        <comment>the part of a term a problem is in</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slot %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>prop %1</source>
+        <comment>a prop in a group: prop ЭТО(Шкаф, Мебель)</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>parameter %1 (%2)</source>
+        <comment>a rule&apos;s parameter: its number and variable</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>parameter %1</source>
+        <comment>a rule&apos;s parameter: its number</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>precondition %1</source>
+        <comment>a rule&apos;s statement: its section and number</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>effect+ %1</source>
+        <comment>a rule&apos;s statement: its section and number</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>effect− %1</source>
+        <comment>a rule&apos;s statement: its section and number</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>threshold</source>
+        <comment>the part of a rule a problem is in</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>probability</source>
+        <comment>the part of a rule a problem is in</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1</source>
+        <comment>a script&apos;s step: its number</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>precondition, fact %1</source>
+        <comment>a fact of a script&apos;s precondition</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1, fact %2</source>
+        <comment>a fact checked after a script&apos;s step</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>context %1</source>
+        <comment>the Nth group of a task&apos;s context</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>goal %1</source>
+        <comment>a task&apos;s Nth goal</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>duplicate key</source>
+        <comment>rows of a table with the same key</comment>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::ProblemsWidget</name>

@@ -2811,6 +2811,165 @@
         <source>Fix</source>
         <translation>Исправление</translation>
     </message>
+    <message>
+        <source>Model</source>
+        <comment>the whole model, as where a problem is</comment>
+        <translation>Модель</translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation>Терм</translation>
+    </message>
+    <message>
+        <source>Predicate</source>
+        <translation>Предикат</translation>
+    </message>
+    <message>
+        <source>Prop</source>
+        <translation>Высказывание</translation>
+    </message>
+    <message>
+        <source>Group</source>
+        <translation>Группа</translation>
+    </message>
+    <message>
+        <source>Rule</source>
+        <translation>Правило</translation>
+    </message>
+    <message>
+        <source>Script</source>
+        <translation>Сценарий</translation>
+    </message>
+    <message>
+        <source>Task</source>
+        <translation>Задача</translation>
+    </message>
+    <message>
+        <source>#%1 (missing)</source>
+        <comment>a prop or fact the model does not have: its ID</comment>
+        <translation>№%1 (нет в модели)</translation>
+    </message>
+    <message>
+        <source>Prop %1</source>
+        <comment>a prop and its text: Prop ЭТО(Шкаф, Мебель)</comment>
+        <translation>Высказывание %1</translation>
+    </message>
+    <message>
+        <source>%1 #%2</source>
+        <comment>an element without a name: its kind and ID, Group #12</comment>
+        <translation>%1 №%2</translation>
+    </message>
+    <message>
+        <source>%1 «%2»</source>
+        <comment>an element: its kind and name, Term «Шкаф»</comment>
+        <translation>%1 «%2»</translation>
+    </message>
+    <message>
+        <source>name</source>
+        <comment>the part of an element a problem is in</comment>
+        <translation>имя</translation>
+    </message>
+    <message>
+        <source>description</source>
+        <comment>the part of an element a problem is in</comment>
+        <translation>описание</translation>
+    </message>
+    <message>
+        <source>type</source>
+        <comment>the part of a predicate or rule a problem is in</comment>
+        <translation>тип</translation>
+    </message>
+    <message>
+        <source>number of slots</source>
+        <translation>число слотов</translation>
+    </message>
+    <message>
+        <source>number of parameters</source>
+        <translation>число параметров</translation>
+    </message>
+    <message>
+        <source>number of steps</source>
+        <translation>число шагов</translation>
+    </message>
+    <message>
+        <source>superclasses</source>
+        <comment>the part of a term a problem is in</comment>
+        <translation>надклассы</translation>
+    </message>
+    <message>
+        <source>slot %1</source>
+        <translation>слот %1</translation>
+    </message>
+    <message>
+        <source>prop %1</source>
+        <comment>a prop in a group: prop ЭТО(Шкаф, Мебель)</comment>
+        <translation>высказывание %1</translation>
+    </message>
+    <message>
+        <source>parameter %1 (%2)</source>
+        <comment>a rule&apos;s parameter: its number and variable</comment>
+        <translation>параметр %1 (%2)</translation>
+    </message>
+    <message>
+        <source>parameter %1</source>
+        <comment>a rule&apos;s parameter: its number</comment>
+        <translation>параметр %1</translation>
+    </message>
+    <message>
+        <source>precondition %1</source>
+        <comment>a rule&apos;s statement: its section and number</comment>
+        <translation>предусловие %1</translation>
+    </message>
+    <message>
+        <source>effect+ %1</source>
+        <comment>a rule&apos;s statement: its section and number</comment>
+        <translation>эффект+ %1</translation>
+    </message>
+    <message>
+        <source>effect− %1</source>
+        <comment>a rule&apos;s statement: its section and number</comment>
+        <translation>эффект− %1</translation>
+    </message>
+    <message>
+        <source>threshold</source>
+        <comment>the part of a rule a problem is in</comment>
+        <translation>порог</translation>
+    </message>
+    <message>
+        <source>probability</source>
+        <comment>the part of a rule a problem is in</comment>
+        <translation>вероятность</translation>
+    </message>
+    <message>
+        <source>step %1</source>
+        <comment>a script&apos;s step: its number</comment>
+        <translation>шаг %1</translation>
+    </message>
+    <message>
+        <source>precondition, fact %1</source>
+        <comment>a fact of a script&apos;s precondition</comment>
+        <translation>предусловие, факт %1</translation>
+    </message>
+    <message>
+        <source>step %1, fact %2</source>
+        <comment>a fact checked after a script&apos;s step</comment>
+        <translation>шаг %1, факт %2</translation>
+    </message>
+    <message>
+        <source>context %1</source>
+        <comment>the Nth group of a task&apos;s context</comment>
+        <translation>контекст %1</translation>
+    </message>
+    <message>
+        <source>goal %1</source>
+        <comment>a task&apos;s Nth goal</comment>
+        <translation>цель %1</translation>
+    </message>
+    <message>
+        <source>duplicate key</source>
+        <comment>rows of a table with the same key</comment>
+        <translation>повтор ключа</translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::ProblemsWidget</name>
