@@ -132,15 +132,7 @@ void FactPicker::updateSlots()
     QStringList texts;
     for (TermPicker *t : std::as_const(m_slots))
         texts << t->text();
-    // Later: a slot's own Enter may be what got here.
-    auto drop = [](QWidget *w) {
-        w->hide();
-        w->deleteLater();
-    };
-    std::for_each(m_slots.begin(), m_slots.end(), drop);
-    std::for_each(m_punctuation.begin(), m_punctuation.end(), drop);
-    m_slots.clear();
-    m_punctuation.clear();
+    dropSlots();
     m_shown = pred->id;
     m_shownSlots = pred->slots;
 
@@ -243,16 +235,43 @@ void FactPicker::setFact(Id predicateId, const QList<Id> &terms)
     m_problem->hide();
 }
 
+void FactPicker::dropSlots()
+{
+    // Later: a slot's own Enter may be what got here.
+    auto drop = [](QWidget *w) {
+        w->hide();
+        w->deleteLater();
+    };
+    std::for_each(m_slots.begin(), m_slots.end(), drop);
+    std::for_each(m_punctuation.begin(), m_punctuation.end(), drop);
+    m_slots.clear();
+    m_punctuation.clear();
+    m_shown = 0;
+    m_shownSlots.clear();
+}
+
 void FactPicker::clear()
 {
-    // Ready for the next fact: a slot that had the focus is about to be greyed.
+    // A slot that had the focus is about to go.
     if (QWidget *f = QApplication::focusWidget(); f && isAncestorOf(f))
         m_predicate->setFocus();
     m_predicate->setText({});
+    dropSlots();
+    m_slotBox->hide();
+    m_problem->hide();
+}
+
+void FactPicker::nextFact()
+{
     for (TermPicker *t : std::as_const(m_slots))
         t->clear();
-    updateSlots();
     m_problem->hide();
+    if (m_slots.isEmpty()) {
+        clear();
+        return;
+    }
+    if (QWidget *f = QApplication::focusWidget(); f && isAncestorOf(f))
+        m_slots.first()->setFocus();
 }
 
 void FactPicker::showProblem(const QString &problem)

@@ -48,7 +48,11 @@ public:
     // Why fact() has none, for a message; empty when it has one.
     QString problem() const;
     void setFact(Id predicateId, const QList<Id> &terms);
+    // Empty: no predicate, no slots (another element is shown).
     void clear();
+    // After a fact was added: the same predicate, its slots emptied and the first
+    // one focused, for the next fact of the kind.
+    void nextFact();
     // The predicate the chooser names now (its slots are shown), if any.
     std::optional<Id> predicate() const;
 
@@ -68,6 +72,7 @@ Q_SIGNALS:
 private:
     // Shows the slots of the predicate the text names; keeps the slots' texts.
     void updateSlots();
+    void dropSlots();
     void submit();
     void showProblem(const QString &problem);
 

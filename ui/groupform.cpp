@@ -19,6 +19,8 @@
 #include <QStyledItemDelegate>
 #include <QTableView>
 
+#include <utility>
+
 namespace sema::ui {
 
 namespace {
@@ -135,9 +137,10 @@ GroupForm::GroupForm(QWidget *parent)
     connect(m_factPicker, &FactPicker::factChosen, this,
             [this](Id predicate, const QList<Id> &terms) {
                 // Refused: the fact stays as typed, to be corrected, and the reason in view.
-                if (addFact(predicate, terms))
-                    m_factPicker->clear();
-                else
+                if (addFact(predicate, terms)) {
+                    m_added = model().findProp(predicate, terms).value_or(0);
+                    m_factPicker->nextFact();
+                } else
                     revealMessage(m_factPicker);
             });
 }
@@ -160,7 +163,24 @@ void GroupForm::refresh()
         m_props->reload();
     else
         m_props->setGroup(doc, g->id);
+    if (const Id added = std::exchange(m_added, 0))
+        revealProp(added);
     updateButtons();
+}
+
+void GroupForm::revealProp(Id prop)
+{
+    // The new fact's row, selected and in view: what was just added is what the user
+    // looks for (the table is sorted, so it may be anywhere).
+    for (int r = 0; r < m_sorted->rowCount(); ++r) {
+        const QModelIndex i = m_sorted->index(r, 0);
+        if (i.data(GroupPropsModel::PropIdRole).toLongLong() == prop) {
+            m_table->selectionModel()->select(i, QItemSelectionModel::ClearAndSelect |
+                                                     QItemSelectionModel::Rows);
+            m_table->scrollTo(i);
+            return;
+        }
+    }
 }
 
 void GroupForm::refuse(const QString &message)

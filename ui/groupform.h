@@ -53,6 +53,7 @@ private:
     void applyName() override;
     void applyDesc() override;
     void updateButtons();
+    void revealProp(Id prop);
 
     QLineEdit *m_filter;
     QTableView *m_table;
@@ -62,6 +63,7 @@ private:
     QPushButton *m_bulkSet;
     QPushButton *m_remove;
     FactPicker *m_factPicker;
+    Id m_added = 0; // shown once the table has read it
 };
 
 } // namespace sema::ui

@@ -90,7 +90,7 @@ void ScriptForm::connectFacts(FactList *list, const std::function<int()> &stepNo
     connect(list, &FactList::factChosen, this,
             [this, list, stepNo](Id predicate, const QList<Id> &terms) {
                 if (addFact(stepNo(), predicate, terms))
-                    list->picker()->clear();
+                    list->picker()->nextFact();
             });
 }
 

@@ -133,7 +133,7 @@ TaskForm::TaskForm(QWidget *parent)
     connect(m_goal, &FactList::removeRequested, this, &TaskForm::removeGoal);
     connect(m_goal, &FactList::factChosen, this, [this](Id predicate, const QList<Id> &terms) {
         if (addGoal(predicate, terms))
-            m_goal->picker()->clear();
+            m_goal->picker()->nextFact();
     });
     connect(m_expect, &QComboBox::activated, this, [this] {
         const auto expect = ExpectedOutcome(m_expect->currentData().toInt());

@@ -67,11 +67,27 @@ void TestForms::groupFormKeepsARefusedFact()
     QCOMPARE(picker->slotPickers()[0]->text(), L("Стол-письменный"));
     QCOMPARE(picker->slotPickers()[1]->text(), L("Кабинет"));
 
-    // Corrected, it is added, and the picker is ready for the next fact.
+    // Corrected, it is added, and the picker is ready for the next fact of the kind.
     enter(picker->slotPickers()[1], L("Комната-А"));
     QCOMPARE(undo()->index(), steps + 1);
     QTRY_VERIFY(!formMessage(form)->isVisible());
+    QCOMPARE(picker->predicateChooser()->text(), L("НАХОДИТСЯ-В_"));
+    QCOMPARE(picker->slotPickers().size(), 2);
+    QVERIFY(picker->slotPickers()[0]->text().isEmpty());
+    QVERIFY(picker->slotPickers()[1]->text().isEmpty());
+    QVERIFY(picker->slotPickers()[0]->hasFocus());
+    // Its row is selected, and in view.
+    const Id added = *model().findProp(*model().predicateId(L("НАХОДИТСЯ-В_")),
+                                       {termId("Стол-письменный"), termId("Комната-А")});
+    QTRY_COMPARE(form->propsTable()->selectionModel()->selectedRows().size(), 1);
+    const QModelIndex row = form->propsTable()->selectionModel()->selectedRows().first();
+    QCOMPARE(row.data(GroupPropsModel::PropIdRole).toLongLong(), added);
+    QVERIFY(form->propsTable()->viewport()->rect().intersects(form->propsTable()->visualRect(row)));
+
+    // Another group: the picker is empty, with no slots left over.
+    form->showElement(*model().groupId(L("Предположения")));
     QVERIFY(picker->predicateChooser()->text().isEmpty());
+    QVERIFY(picker->slotPickers().isEmpty());
 }
 
 void TestForms::groupFormForgetsTheLastGroupsInput()

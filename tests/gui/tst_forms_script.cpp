@@ -125,8 +125,10 @@ void TestForms::scriptFormEditsTermsAndFacts()
     QCOMPARE(undo()->text(steps), L("Change script Движение-из-Комната-А-в-Комната-В"));
     QTRY_COMPARE(two->facts()->count(), 3);
     QCOMPARE(two->facts()->factLabel(2)->text(), L("РБ-НАХОДИТСЯ-В_(Кабинет)"));
-    QVERIFY(picker->predicateChooser()->text().isEmpty()); // ready for the next one
-    QVERIFY(picker->predicateChooser()->hasFocus());
+    // Ready for the next fact of the kind: the predicate kept, its slot empty and focused.
+    QCOMPARE(picker->predicateChooser()->text(), L("РБ-НАХОДИТСЯ-В_"));
+    QVERIFY(picker->slotPickers()[0]->text().isEmpty());
+    QVERIFY(picker->slotPickers()[0]->hasFocus());
     // The same fact again: the model refuses a fact listed twice, and nothing is created.
     picker->setFact(robotIn, {termId("Кабинет")});
     picker->addButton()->click();
