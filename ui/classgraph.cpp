@@ -58,7 +58,8 @@ private:
     };
 
     QList<Id> neighbours(Id term, Direction direction); // by value: the cache grows as it is read
-    const QString &name(Id term);
+    // By value: reading another name may grow m_terms and move what a reference points to.
+    QString name(Id term);
     QString description(Id term);
     void addNode(Id term);
     void addEdge(Id child, Id parent);
@@ -95,7 +96,7 @@ QList<Id> ClassificationWalk::neighbours(Id term, Direction direction)
     return *it;
 }
 
-const QString &ClassificationWalk::name(Id term)
+QString ClassificationWalk::name(Id term)
 {
     auto it = m_terms.find(term);
     if (it == m_terms.end()) {
