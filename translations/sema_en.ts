@@ -2674,6 +2674,13 @@
         <source>Applied: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message numerus="yes">
+        <source>%1 has %n fact(s): too many to show as text. Edit them in the table above; File ▸ Export ▸ Text Notation writes them all.</source>
+        <translation>
+            <numerusform>%1 has %n fact: too many to show as text. Edit them in the table above; File ▸ Export ▸ Text Notation writes them all.</numerusform>
+            <numerusform>%1 has %n facts: too many to show as text. Edit them in the table above; File ▸ Export ▸ Text Notation writes them all.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::PredicateForm</name>

@@ -2701,6 +2701,14 @@
         <source>Applied: %1</source>
         <translation>Применено: %1</translation>
     </message>
+    <message numerus="yes">
+        <source>%1 has %n fact(s): too many to show as text. Edit them in the table above; File ▸ Export ▸ Text Notation writes them all.</source>
+        <translation>
+            <numerusform>В группе %1 %n факт: слишком много, чтобы показать текстом. Правьте их в таблице выше; Файл ▸ Экспорт ▸ Текст в нотации записывает их все.</numerusform>
+            <numerusform>В группе %1 %n факта: слишком много, чтобы показать текстом. Правьте их в таблице выше; Файл ▸ Экспорт ▸ Текст в нотации записывает их все.</numerusform>
+            <numerusform>В группе %1 %n фактов: слишком много, чтобы показать текстом. Правьте их в таблице выше; Файл ▸ Экспорт ▸ Текст в нотации записывает их все.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::PredicateForm</name>

@@ -188,9 +188,13 @@ void Document::invalidate(Parts parts)
         m_membershipsByProp.clear();
     if (parts & (Part::Groups | Part::Memberships))
         m_groupSizes.reset();
-    // The printer and its names read any element: cheap to make again.
+    // The printer lays out the whole model; cheap to make again, it reads on demand.
     m_printer.reset();
-    m_names.reset();
+    // The names of elements and the texts of props: a group's table shows thousands of
+    // them, and a validity changes none.
+    if (parts & (Part::TermNames | Part::Predicates | Part::Props | Part::Rules | Part::Scripts |
+                 Part::Groups))
+        m_names.reset();
 }
 
 Document::Presence Document::presence(const ElementRef &element) const

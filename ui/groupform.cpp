@@ -7,6 +7,7 @@
 
 #include <QAction>
 #include <QFontDatabase>
+#include <QFontMetrics>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -19,6 +20,7 @@
 #include <QStyledItemDelegate>
 #include <QTableView>
 
+#include <algorithm>
 #include <utility>
 
 namespace sema::ui {
@@ -110,9 +112,21 @@ GroupForm::GroupForm(QWidget *parent)
     m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 8);
     QHeaderView *header = m_table->horizontalHeader();
     header->setSectionResizeMode(GroupPropsModel::FactColumn, QHeaderView::Stretch);
-    header->setSectionResizeMode(GroupPropsModel::ValidityColumn, QHeaderView::ResizeToContents);
-    header->setSectionResizeMode(GroupPropsModel::MeaningColumn, QHeaderView::ResizeToContents);
     header->setFont(font());
+    // Widths from the texts the columns can hold: ResizeToContents would measure every row
+    // after each edit, seconds for a group of 200 000 facts.
+    const QFontMetrics cells(mono), titles(header->font());
+    const auto fit = [&](int column, const QStringList &values) {
+        int width =
+            titles.horizontalAdvance(m_props->headerData(column, Qt::Horizontal).toString()) + 28;
+        for (const QString &v : values)
+            width = std::max(width, cells.horizontalAdvance(v) + 40); // the spin box's arrows
+        header->setSectionResizeMode(column, QHeaderView::Interactive);
+        header->resizeSection(column, width);
+    };
+    fit(GroupPropsModel::ValidityColumn, {QStringLiteral("100")});
+    fit(GroupPropsModel::MeaningColumn,
+        {GroupPropsModel::meaning(100), GroupPropsModel::meaning(0), GroupPropsModel::meaning(50)});
     body()->addWidget(m_table, 1);
     m_factPicker->setObjectName(QStringLiteral("groupFactPicker"));
     m_factPicker->setAddText(tr("Add to Group"));

@@ -26,6 +26,8 @@ namespace sema::ui {
 namespace {
 
 constexpr int CheckPauseMs = 300;
+// Printing, highlighting and parsing 200 000 lines takes seconds after every edit.
+constexpr int MaxGroupFactsAsText = 5000;
 
 std::optional<notation::ElementType> elementType(ElementKind kind)
 {
@@ -190,6 +192,12 @@ void NotationPane::setDocument(Document *document)
     showElement({});
 }
 
+bool NotationPane::tooLargeForText() const
+{
+    return m_document && m_element.kind == ElementKind::Group &&
+           m_document->groupSizes().value(m_element.id) > MaxGroupFactsAsText;
+}
+
 QString NotationPane::definition() const
 {
     if (!m_document || m_element.isNull())
@@ -202,6 +210,15 @@ QString NotationPane::definition() const
     case ElementKind::Predicate:
         return p.predicate(m_element.id);
     case ElementKind::Group:
+        if (tooLargeForText()) {
+            const int facts = m_document->groupSizes().value(m_element.id);
+            return QStringLiteral("# ") +
+                   tr("%1 has %n fact(s): too many to show as text. Edit them in the table "
+                      "above; File ▸ Export ▸ Text Notation writes them all.",
+                      nullptr, facts)
+                       .arg(m.groupLabel(m_element.id)) +
+                   QLatin1Char('\n');
+        }
         return p.group(m_element.id);
     case ElementKind::Rule:
         if (std::optional<Rule> r = m.rule(m_element.id))
@@ -321,7 +338,8 @@ void NotationPane::showElement(const ElementRef &element)
     m_stale = false;
     m_shown = definition();
     m_edit->setPlainText(m_shown);
-    m_edit->setReadOnly(!m_document || m_document->isReadOnly() || element.isNull());
+    m_edit->setReadOnly(!m_document || m_document->isReadOnly() || element.isNull() ||
+                        tooLargeForText());
     m_edit->setError(0, 0, {});
     m_checkTimer->stop();
     setStatus({}, false);
@@ -369,7 +387,8 @@ void NotationPane::setStatus(const QString &text, bool error)
 
 void NotationPane::updateButtons()
 {
-    const bool editable = m_document && !m_document->isReadOnly() && !m_element.isNull();
+    const bool editable =
+        m_document && !m_document->isReadOnly() && !m_element.isNull() && !tooLargeForText();
     m_apply->setEnabled(editable && isModified());
     m_revert->setEnabled(editable && (isModified() || m_stale));
 }

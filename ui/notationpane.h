@@ -86,6 +86,8 @@ private:
     QString templateText(ElementKind kind) const;
     // For a term: the superclass edges its groups hold, which its entry does not list.
     QString groupHeldNote() const;
+    // A group with more facts than a text pane serves well: shown in its table only.
+    bool tooLargeForText() const;
     void setStatus(const QString &text, bool error);
     void updateButtons();
 

@@ -12,6 +12,9 @@
 #include "model/model.h"
 #include "navigator.h"
 #include "navigatorpage.h"
+#include "notation/loader.h"
+#include "notationpane.h"
+#include "store/database.h"
 #include "summaryview.h"
 #include "termform.h"
 #include "termtreemodel.h"
@@ -20,6 +23,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QLineEdit>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSettings>
 #include <QSortFilterProxyModel>
@@ -70,6 +74,7 @@ private Q_SLOTS:
     void summaryCountsOnceShown();
     void newTermsFollowTheNavigator();
     void undoneCreationLeavesTheEditor();
+    void hugeGroupIsEditedInItsTable();
 
 private:
     Document &doc() const { return *m_window->document(); }
@@ -337,6 +342,52 @@ void TestRefresh::undoneCreationLeavesTheEditor()
     QVERIFY(m_window->currentElement() != created);
     doc().undoStack()->redo();
     QVERIFY(model().term(created.id));
+}
+
+void TestRefresh::hugeGroupIsEditedInItsTable()
+{
+    // 5 001 facts in one group: more than the text pane shows.
+    const QString path = m_dir.filePath(QStringLiteral("huge.txt"));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    QString text = L("Термы:\n");
+    for (int i = 1; i <= 5001; ++i)
+        text += L("  Коробка-%1 это Объект\n").arg(i);
+    text += L("Группа: Склад \"Коробки в кабинете\"\n");
+    for (int i = 1; i <= 5001; ++i)
+        text += L("  _НАХОДИТСЯ-В_(Коробка-%1, Кабинет) : 90\n").arg(i);
+    file.write(text.toUtf8());
+    file.close();
+    const QString modelPath = doc().path();
+    m_window->closeFile();
+    {
+        Result<std::unique_ptr<Database>> db = Database::open(modelPath, Database::Mode::ReadWrite);
+        QVERIFY2(db.ok(), qPrintable(db.error()));
+        Model m(*db.value());
+        Result<notation::LoadReport> r = notation::loadFile(m, path);
+        QVERIFY2(r.ok(), qPrintable(r.error()));
+    }
+    QVERIFY(m_window->loadFile(modelPath).ok());
+    const Id store = groupId("Склад");
+    m_window->openElement({ElementKind::Group, store});
+    QPlainTextEdit *pane = m_window->editor()->notationPane()->editor();
+    // The text pane says where to edit them, and takes no text.
+    QVERIFY2(pane->toPlainText().startsWith(L("# Склад has 5001 fact")),
+             qPrintable(pane->toPlainText()));
+    QVERIFY(pane->isReadOnly());
+    // The table has them all, and a validity set there is one step.
+    GroupForm *form = m_window->editor()->groupForm();
+    QAbstractItemModel *shown = form->propsTable()->model();
+    QCOMPARE(shown->rowCount(), 5001);
+    QVERIFY(shown->setData(shown->index(0, GroupPropsModel::ValidityColumn), 40));
+    QTRY_COMPARE(shown->index(0, GroupPropsModel::ValidityColumn).data().toInt(), 40);
+    QVERIFY(pane->toPlainText().startsWith(L("# Склад has 5001 fact")));
+    // One fact fewer: the text is back, and editable.
+    const Id first = shown->index(0, 0).data(GroupPropsModel::PropIdRole).toLongLong();
+    QVERIFY(doc().perform(model().removeFromGroup(store, first)));
+    QTRY_VERIFY(pane->toPlainText().startsWith(L("Группа: Склад")));
+    QVERIFY(!pane->isReadOnly());
+    QCOMPARE(pane->toPlainText().count(QLatin1Char('\n')), 5001);
 }
 
 QTEST_MAIN(TestRefresh)
