@@ -1,6 +1,6 @@
 // sema-bench-gui: the editor's window on a large model (docs/performance.md).
 //   sema-bench-gui --db MODEL.db [--repeat 5] [--edits 5] [--filter TEXT ...] [--seed 1]
-//                  [--only filter,select,edit,picker,parts,pieces]
+//                  [--only filter,select,edit,validity,picker,parts,pieces]
 // Drives a MainWindow on the offscreen platform (unless QT_QPA_PLATFORM says otherwise)
 // the way a user would, each step timed until the window has repainted:
 //   open    MainWindow::loadFile, then until the navigator's tree has painted; the full
@@ -11,18 +11,22 @@
 //   edit    a rename through Document::perform, until the deferred refresh of the views
 //           (MainWindow::refreshViews, a QTimer::singleShot(0)) has run and repainted;
 //           then its undo the same way;
+//   validity a validity set in the largest group's table, until the table has repainted
+//           (the term tree is not read again), then its undo;
 //   picker  the first focus of a TermPicker (every name, sorted), and an edit made while
 //           it has the focus;
 //   parts   the same edit, with each part of the refresh called in refreshViews' order and
 //           timed alone (the deferred refresh then runs untimed);
-//   pieces  what the refresh after an edit reads again (Document::invalidate drops every
-//           cache), each on a fresh Document: the cost of one cache miss.
+//   pieces  what the refresh after a rename reads again (Document::invalidate drops those
+//           caches), each on a fresh Document: the cost of one cache miss.
 // Every step gives its wall time and the GUI thread's CPU time: on a busy machine the
 // CPU time is the one to compare. The model is copied first: the given file is never edited.
 #include "bench_util.h"
 #include "classgraph.h"
 #include "document.h"
 #include "elementeditor.h"
+#include "groupform.h"
+#include "grouppropsmodel.h"
 #include "machine.h"
 #include "mainwindow.h"
 #include "navigator.h"
@@ -49,10 +53,12 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLineEdit>
+#include <QLocale>
 #include <QSet>
 #include <QSettings>
 #include <QSqlQuery>
 #include <QStandardPaths>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QTreeView>
@@ -264,6 +270,7 @@ private:
     void stageFilter();
     void stageSelect();
     void stageEdit(const QString &what, bool pickerFocused);
+    void stageValidity();
     void stagePicker();
     void stageParts();
     void stagePieces();
@@ -325,6 +332,8 @@ int Bench::run()
         stageSelect();
     if (wanted("edit"))
         stageEdit(QStringLiteral("edit: rename the term shown"), false);
+    if (wanted("validity"))
+        stageValidity();
     if (wanted("picker"))
         stagePicker();
     if (wanted("parts"))
@@ -598,6 +607,77 @@ void Bench::stageEdit(const QString &what, bool pickerFocused)
         undoTotal);
 }
 
+// (4b) A validity set in the largest group, as the table's spin box does, until the
+// table has repainted; then its undo. The edit touches PropGroups only: the navigator's
+// term tree must stay as it is.
+void Bench::stageValidity()
+{
+    Document *doc = m_window->document();
+    Id group = 0;
+    int most = -1;
+    for (auto it = doc->groupSizes().cbegin(); it != doc->groupSizes().cend(); ++it)
+        if (it.value() > most)
+            std::tie(group, most) = std::pair{it.key(), it.value()};
+    if (!group)
+        fail(QStringLiteral("the model has no group"));
+    m_window->openElement({ElementKind::Group, group});
+    GroupForm *groupForm = m_window->editor()->groupForm();
+    QTableView *table = groupForm->propsTable();
+    if (!waitUntil([&] { return table->isVisible() && table->model()->rowCount() > 0; }))
+        fail(QStringLiteral("the group form never showed its props"));
+    drainQueued();
+    m_probe.watch(table->viewport());
+    const TermTreeModel *tree = m_window->navigator()->termModel();
+    Series set, refresh, total, undoTotal;
+    for (int i = 0; i < m_edits; ++i) {
+        QAbstractItemModel *shown = table->model();
+        const QModelIndex v = shown->index(i % shown->rowCount(), GroupPropsModel::ValidityColumn);
+        const int value = v.data().toInt() == 37 ? 38 : 37;
+        m_probe.reset();
+        Clock t;
+        if (!shown->setData(v, value))
+            fail(QStringLiteral("the validity was refused"));
+        set.add(t);
+        if (!drainQueued())
+            fail(QStringLiteral("the deferred refresh did not run"));
+        refresh.add(t);
+        if (!painted({table->viewport()}))
+            fail(QStringLiteral("the table never repainted after the edit"));
+        total.add(t);
+        m_probe.reset();
+        t.start();
+        doc->undoStack()->undo();
+        if (!drainQueued() || !painted({table->viewport()}))
+            fail(QStringLiteral("the table never showed the undo"));
+        undoTotal.add(t);
+    }
+    if (m_window->navigator()->termModel() != tree)
+        fail(QStringLiteral("a validity edit read the term tree again"));
+    // The refresh's two big parts, each alone.
+    Series formPart, textPart;
+    for (int i = 0; i < m_repeat; ++i) {
+        Clock t;
+        groupForm->refresh();
+        formPart.add(t);
+        t.start();
+        m_window->editor()->notationPane()->refresh();
+        textPart.add(t);
+    }
+    const QString what = QStringLiteral("edit: a validity in the largest group (%1 props)")
+                             .arg(QLocale().toString(most));
+    add(what + QStringLiteral(": setData → Document::perform()"), set,
+        QStringLiteral("the spin box's edit, the undo stack, the incremental check"));
+    add(what + QStringLiteral(": … + the deferred refresh"), refresh,
+        QStringLiteral("the group table and the groups' list read again; not the term tree"));
+    add(QStringLiteral("**") + what + QStringLiteral(": … + repainted (total)**"), total);
+    add(QStringLiteral("**") + what + QStringLiteral(", undone: … + repainted (total)**"),
+        undoTotal);
+    add(what + QStringLiteral(": part: GroupForm::refresh"), formPart,
+        QStringLiteral("the props table read again and sorted"));
+    add(what + QStringLiteral(": part: NotationPane::refresh"), textPart,
+        QStringLiteral("the group printed in the notation, and highlighted"));
+}
+
 // (5) The TermPicker's candidates: every term's name, sorted, on its first focus.
 void Bench::stagePicker()
 {
@@ -663,9 +743,11 @@ void Bench::stageParts()
         std::function<void()> run;
     };
     const QList<Part> parts{
-        {"Navigator::refresh (stats, every page's model, the view state)",
+        {"Navigator::refresh after a rename (the counts, the term tree and predicates, "
+         "the view state)",
          [&] {
-             m_window->navigator()->refresh();
+             m_window->navigator()->refresh(Document::Part::TermNames |
+                                            Document::Part::Classification);
          }},
         {"TermForm::refresh (props index, name table)",
          [&] {
@@ -679,9 +761,9 @@ void Bench::stageParts()
          [&] {
              m_window->editor()->refresh();
          }},
-        {"SummaryView::setDocument (stats)",
+        {"SummaryView::refresh, hidden (counts once shown)",
          [&] {
-             m_window->summaryView()->setDocument(doc);
+             m_window->summaryView()->refresh();
          }},
         {"ClassGraphWidget::refresh (Graphviz)",
          [&] {
@@ -862,8 +944,8 @@ int main(int argc, char **argv)
     p.addOption({QStringLiteral("seed"), QStringLiteral("Seed of the terms chosen."),
                  QStringLiteral("N"), QStringLiteral("1")});
     p.addOption({QStringLiteral("only"),
-                 QStringLiteral("The steps after open to run, of filter, select, edit, picker, "
-                                "parts, pieces (comma-separated; for a profile)."),
+                 QStringLiteral("The steps after open to run, of filter, select, edit, validity, "
+                                "picker, parts, pieces (comma-separated; for a profile)."),
                  QStringLiteral("STEPS")});
     p.process(app);
     if (!p.isSet(QStringLiteral("db"))) {
