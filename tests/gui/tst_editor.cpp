@@ -510,17 +510,16 @@ void TestEditor::shoot(const QString &name, QSize size)
 void TestEditor::screenshots()
 {
     for (const bool russian : {false, true}) {
-        QTranslator ru;
-        if (russian) {
-            if (!ru.load(QStringLiteral(SEMA_QM_DIR "/sema_ru.qm")))
-                QSKIP("sema_ru.qm is not built");
-            QApplication::installTranslator(&ru);
-            m_window = std::make_unique<MainWindow>();
-            m_window->show();
-            QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-            QVERIFY(m_window->loadFile(m_modelPath).ok());
-        }
+        // As the application does: English takes its plural forms from sema_en.qm.
         const QString lang = russian ? QStringLiteral("ru") : QStringLiteral("en");
+        QTranslator translator;
+        if (!translator.load(QStringLiteral(SEMA_QM_DIR "/sema_%1.qm").arg(lang)))
+            QSKIP("the .qm files are not built");
+        QApplication::installTranslator(&translator);
+        m_window = std::make_unique<MainWindow>();
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QVERIFY(m_window->loadFile(m_modelPath).ok());
         QVERIFY(waitForChecks());
         for (const QSize size : {QSize(1280, 800), QSize(1920, 1080)}) {
             const QString suffix =
@@ -533,10 +532,8 @@ void TestEditor::screenshots()
                 {ElementKind::Rule, *model().ruleId(L("Движение-РБ-из_в_через_"))});
             shoot(QStringLiteral("editor_rule") + suffix, size);
         }
-        if (russian) {
-            m_window.reset();
-            QApplication::removeTranslator(&ru);
-        }
+        m_window.reset();
+        QApplication::removeTranslator(&translator);
     }
 }
 
