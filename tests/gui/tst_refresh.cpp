@@ -266,8 +266,9 @@ void TestRefresh::newTermsFollowTheNavigator()
             return 0;
         sematest::typeText(edit, name);
         QTest::keyClick(edit, Qt::Key_Return);
-        QTest::qWaitFor([&] { return model().termId(name).has_value(); });
-        return model().termId(name).value_or(0);
+        if (!QTest::qWaitFor([&] { return model().termId(name).has_value(); }))
+            return 0;
+        return *model().termId(name);
     };
     const Id first = newTerm(L("Позиция-у-окна"));
     QVERIFY(first);
