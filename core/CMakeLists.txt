@@ -56,6 +56,18 @@ add_library(sema_core STATIC
     check/render.cpp
     export/robotexport.h
     export/robotexport.cpp
+    reason/facts.h
+    reason/facts.cpp
+    reason/world.h
+    reason/world.cpp
+    reason/grounding.h
+    reason/grounding.cpp
+    reason/graphplan.h
+    reason/graphplan.cpp
+    reason/planner.h
+    reason/planner.cpp
+    reason/planformat.h
+    reason/planformat.cpp
 )
 target_include_directories(sema_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sema_core PUBLIC sema_common Qt6::Core Qt6::Sql PRIVATE SQLite::SQLite3)

@@ -1,6 +1,7 @@
 // sema-cli: the headless contract of DESIGN §5. Exit codes: 0 success,
 // 1 errors found in the input, 2 bad usage / unreadable file / not a model.
 #include "check/checker.h"
+#include "cli.h"
 #include "export/robotexport.h"
 #include "model/model.h"
 #include "notation/loader.h"
@@ -18,36 +19,9 @@
 #include <cstdio>
 
 using namespace sema;
+using namespace sema::cli;
 
 namespace {
-
-enum Exit { Ok = 0, InputErrors = 1, Usage = 2 };
-
-QTextStream &err()
-{
-    static QTextStream s(stderr);
-    return s;
-}
-
-QTextStream &out()
-{
-    static QTextStream s(stdout);
-    return s;
-}
-
-int fail(int code, const QString &message)
-{
-    err() << "sema-cli: " << message << Qt::endl;
-    return code;
-}
-
-QString userName()
-{
-    for (const char *var : {"SEMA_USER", "USER", "USERNAME"})
-        if (qEnvironmentVariableIsSet(var) && !qEnvironmentVariable(var).isEmpty())
-            return qEnvironmentVariable(var);
-    return QStringLiteral("sema");
-}
 
 // "12 terms, 3 predicates, …" for the summaries of load and export.
 QString counts(std::initializer_list<std::pair<qint64, const char *>> items)
@@ -120,11 +94,6 @@ int cmdLoad(const QStringList &args)
                      {report->tasks, "tasks"}})
           << Qt::endl;
     return Ok;
-}
-
-Result<std::unique_ptr<Database>> openForReading(const QString &path)
-{
-    return Database::open(path, Database::Mode::ReadOnly);
 }
 
 int cmdDump(const QStringList &args, const QString &lang)
@@ -331,7 +300,19 @@ int main(int argc, char **argv)
                  QStringLiteral("Language: of dump's keywords (default ru), of check's messages "
                                 "(default en)."),
                  QStringLiteral("LANG")});
-    p.addOption({QStringLiteral("json"), QStringLiteral("check: one JSON document on stdout.")});
+    p.addOption(
+        {QStringLiteral("json"), QStringLiteral("check, plan: one JSON document on stdout.")});
+    p.addOption({QStringLiteral("context"),
+                 QStringLiteral("plan: the groups of the context, in order (names or IDs)."),
+                 QStringLiteral("G1,G2")});
+    p.addOption({QStringLiteral("goal"), QStringLiteral("plan: a goal fact (repeatable)."),
+                 QStringLiteral("FACT")});
+    p.addOption({QStringLiteral("task"),
+                 QStringLiteral("plan: the context and goal of a saved task."),
+                 QStringLiteral("NAME")});
+    p.addOption({QStringLiteral("max-levels"),
+                 QStringLiteral("plan: give up past this many parallel steps."),
+                 QStringLiteral("N")});
     p.addOption({QStringLiteral("force"),
                  QStringLiteral("export --robot: export even a model with errors.")});
     if (!p.parse(QCoreApplication::arguments()))
@@ -369,6 +350,8 @@ int main(int argc, char **argv)
         return cmdStats(args);
     if (command == QLatin1String("export"))
         return cmdExport(args, p);
+    if (command == QLatin1String("plan"))
+        return cmdPlan(args, p);
     return fail(Usage,
                 QStringLiteral(
                     "unknown command '%1' (expected init, load, dump, check, stats or export; see "

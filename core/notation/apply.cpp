@@ -2,6 +2,7 @@
 
 #include "notation/applier.h"
 #include "notation/parser.h"
+#include "notation/resolver.h"
 
 #include <QRegularExpression>
 
@@ -124,6 +125,25 @@ Status checkDefinition(const Model &m, ElementType type, Id id, const QString &t
     if (Result<Id> r = dry.run(); !r)
         return Error{r.error()};
     return {};
+}
+
+Result<std::pair<Id, QList<Id>>> resolveFact(const Model &m, const QString &text)
+{
+    const Result<FactAst> f = parseFact(text);
+    if (!f)
+        return Error{f.error()};
+    detail::Resolver resolver(m, QString());
+    resolver.lookUpModel();
+    try {
+        if (f->isClassification)
+            resolver.readClassification();
+        return resolver.fact(*f);
+    } catch (const detail::Failure &failure) {
+        // A one-line text: "1:7: message" reads better as "column 7: message".
+        if (const std::optional<TextPosition> p = errorPosition(failure.message))
+            return Error{QStringLiteral("column %1: %2").arg(p->column).arg(p->message)};
+        return Error{failure.message};
+    }
 }
 
 std::optional<TextPosition> errorPosition(const QString &error)

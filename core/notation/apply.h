@@ -46,6 +46,12 @@ Result<Edit> applyDefinition(Model &m, ElementType type, Id id, const QString &t
 // applyDefinition alone.
 Status checkDefinition(const Model &m, ElementType type, Id id, const QString &text);
 
+// One fact as the command line and the plan panel take it
+// (`РБ-НАХОДИТСЯ-НА_(Позиция-Кухня)`, or `A это B`): the predicate and terms
+// it names in the model, which need not be a prop. Errors are "column N:
+// message", at the offending character or name.
+Result<std::pair<Id, QList<Id>>> resolveFact(const Model &m, const QString &text);
+
 // The place an error names, for the editor's underline; 1-based.
 struct TextPosition
 {

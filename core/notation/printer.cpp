@@ -172,14 +172,23 @@ QString Printer::name(const QString &n) const
     return Lexer::quoteIfNeeded(n);
 }
 
-QString Printer::section(Keyword k, const QStringList &items) const
+namespace {
+
+QString sectionText(Language lang, Keyword k, const QStringList &items)
 {
-    const QString open = QLatin1Char('(') + kw(k) + QLatin1Char(':');
+    const QString open = QLatin1Char('(') + spelling(k, lang) + QLatin1Char(':');
     if (items.isEmpty())
         return open + QStringLiteral(" )");
     if (items.size() == 1)
         return open + QLatin1Char(' ') + items.first() + QLatin1Char(')');
     return open + QStringLiteral("\n  ") + items.join(QStringLiteral("\n  ")) + QLatin1Char(')');
+}
+
+} // namespace
+
+QString Printer::section(Keyword k, const QStringList &items) const
+{
+    return sectionText(m_lang, k, items);
 }
 
 QString Printer::statement(const Statement &st) const
@@ -222,26 +231,18 @@ QString Printer::rule(const Rule &r) const
     return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
 }
 
-QString Printer::facts(const QList<ScriptFact> &facts) const
+QStringList Printer::facts(const QList<ScriptFact> &facts) const
 {
     QStringList out;
     for (const ScriptFact &f : facts)
         out << m_names.fact(f.propId) + (f.control ? QStringLiteral("*") : QString());
-    return out.join(QStringLiteral("\n  "));
+    return out;
 }
 
 QString Printer::script(const Script &s) const
 {
-    QStringList lines;
-    lines << kw(Keyword::Plan) + QStringLiteral(": ") + name(s.name);
-    if (!s.desc.isEmpty())
-        lines << section(Keyword::Description, {Lexer::quoted(s.desc)});
-    QStringList pre;
-    for (const ScriptFact &f : s.precondition)
-        pre << m_names.fact(f.propId) + (f.control ? QStringLiteral("*") : QString());
-    lines << section(Keyword::Precondition, pre);
-    for (qsizetype i = 0; i < s.steps.size(); ++i) {
-        const ScriptStep &st = s.steps[i];
+    QList<PlanTextStep> steps;
+    for (const ScriptStep &st : s.steps) {
         QString action;
         if (st.isScript) {
             action =
@@ -253,9 +254,29 @@ QString Printer::script(const Script &s) const
             action = name(m_names.rule(st.ruleOrScriptId)) + QLatin1Char('(') +
                      terms.join(QStringLiteral(", ")) + QLatin1Char(')');
         }
-        QString line = QStringLiteral("(%1: ").arg(i + 1) + action;
-        if (!st.facts.isEmpty())
-            line += QStringLiteral("\n  ") + facts(st.facts);
+        steps.append({action, facts(st.facts)});
+    }
+    return planText(m_lang, s.name, s.desc, facts(s.precondition), steps);
+}
+
+QString planText(Language lang,
+                 const QString &name,
+                 const QString &desc,
+                 const QStringList &precondition,
+                 const QList<PlanTextStep> &steps)
+{
+    auto section = [&](Keyword k, const QStringList &items) {
+        return sectionText(lang, k, items);
+    };
+    QStringList lines;
+    lines << spelling(Keyword::Plan, lang) + QStringLiteral(": ") + Lexer::quoteIfNeeded(name);
+    if (!desc.isEmpty())
+        lines << section(Keyword::Description, {Lexer::quoted(desc)});
+    lines << section(Keyword::Precondition, precondition);
+    for (qsizetype i = 0; i < steps.size(); ++i) {
+        QString line = QStringLiteral("(%1: ").arg(i + 1) + steps[i].action;
+        if (!steps[i].facts.isEmpty())
+            line += QStringLiteral("\n  ") + steps[i].facts.join(QStringLiteral("\n  "));
         lines << line + QLatin1Char(')');
     }
     return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');

@@ -6,6 +6,7 @@
 #include <QHash>
 #include <QSet>
 #include <QString>
+#include <QStringList>
 
 #include <functional>
 #include <optional>
@@ -56,6 +57,22 @@ private:
     mutable std::optional<Id> m_classification;
 };
 
+// One step of a plan as printed: its action, and the facts checked after it
+// (each already printed, with its '*' when it is a control fact).
+struct PlanTextStep
+{
+    QString action;
+    QStringList facts;
+};
+
+// A plan in the paper's format (§6), as a Script prints: what the planner
+// prints too, so that its plans load back as Scripts.
+QString planText(Language lang,
+                 const QString &name,
+                 const QString &desc,
+                 const QStringList &precondition,
+                 const QList<PlanTextStep> &steps);
+
 class Printer final
 {
 public:
@@ -98,7 +115,7 @@ private:
     QString name(const QString &n) const;
     QString statement(const Statement &st) const;
     QString section(Keyword k, const QStringList &items) const;
-    QString facts(const QList<ScriptFact> &facts) const;
+    QStringList facts(const QList<ScriptFact> &facts) const;
 
     const Model &m_model;
     Language m_lang;

@@ -1,0 +1,146 @@
+// sema-cli plan: the planner from the command line (DESIGN §5).
+#include "cli.h"
+#include "model/model.h"
+#include "notation/apply.h"
+#include "reason/planformat.h"
+#include "reason/planner.h"
+#include "reason/world.h"
+
+#include <QJsonDocument>
+
+namespace sema::cli {
+
+namespace {
+
+// --context G1,G2: groups by name or numeric ID, in order.
+Result<QList<Id>> contextGroups(const Model &model, const QString &list)
+{
+    QList<Id> out;
+    for (const QString &part : list.split(QLatin1Char(','))) {
+        const QString name = part.trimmed();
+        if (name.isEmpty())
+            return Error{QStringLiteral("--context: an empty group name in '%1'").arg(list)};
+        const std::optional<Id> g = model.groupId(name);
+        if (!g)
+            return Error{QStringLiteral("--context: no group '%1' in the model").arg(name)};
+        out << *g;
+    }
+    return out;
+}
+
+struct Goal
+{
+    QList<Id> context;
+    std::vector<reason::FactId> facts;
+    QString name; // the task's, when planning a task
+};
+
+Result<Goal> goalFromOptions(const Model &model, reason::World &world, const QCommandLineParser &p)
+{
+    Goal goal;
+    const QString taskName = p.value(QStringLiteral("task"));
+    if (!taskName.isEmpty()) {
+        const std::optional<Id> id = model.taskId(taskName);
+        if (!id)
+            return Error{QStringLiteral("--task: no task '%1' in the model").arg(taskName)};
+        const Task t = *model.task(*id);
+        goal.context = t.context;
+        goal.name = t.name;
+        for (Id prop : t.goal)
+            goal.facts.push_back(world.propFact(prop));
+    }
+    if (p.isSet(QStringLiteral("context"))) {
+        Result<QList<Id>> c = contextGroups(model, p.value(QStringLiteral("context")));
+        if (!c)
+            return Error{c.error()};
+        goal.context = *c;
+    }
+    const QStringList goals = p.values(QStringLiteral("goal"));
+    if (!goals.isEmpty())
+        goal.facts.clear();
+    for (const QString &text : goals) {
+        Result<std::pair<Id, QList<Id>>> f = notation::resolveFact(model, text);
+        if (!f)
+            return Error{QStringLiteral("--goal '%1': %2").arg(text, f.error())};
+        goal.facts.push_back(
+            world.facts().intern(f->first, {f->second.cbegin(), f->second.cend()}));
+    }
+    if (taskName.isEmpty() && !p.isSet(QStringLiteral("context")))
+        return Error{QStringLiteral("plan needs --context G1,G2 (or --task NAME)")};
+    if (goal.facts.empty())
+        return Error{QStringLiteral("plan needs at least one --goal 'FACT' (or --task NAME)")};
+    return goal;
+}
+
+} // namespace
+
+int cmdPlan(const QStringList &args, const QCommandLineParser &p)
+{
+    if (args.size() != 1)
+        return fail(Usage, QStringLiteral("plan takes one model: MODEL.db --context G1,G2 --goal "
+                                          "'FACT'"));
+    auto db = openForReading(args[0]);
+    if (!db)
+        return fail(Usage, db.error());
+    Model model(*db.value(), userName());
+    reason::World world(model);
+    Result<Goal> goal = goalFromOptions(model, world, p);
+    if (!goal)
+        return fail(Usage, goal.error());
+    reason::PlannerOptions options;
+    if (p.isSet(QStringLiteral("max-levels"))) {
+        bool ok = false;
+        options.maxLevels = p.value(QStringLiteral("max-levels")).toInt(&ok);
+        if (!ok || options.maxLevels < 0)
+            return fail(Usage, QStringLiteral("--max-levels takes a number of steps, not '%1'")
+                                   .arg(p.value(QStringLiteral("max-levels"))));
+    }
+    reason::Planner planner(world);
+    const reason::PlanResult r = planner.plan(goal->context, goal->facts, options);
+    const notation::Language lang = p.value(QStringLiteral("lang")) == QLatin1String("en")
+                                        ? notation::Language::English
+                                        : notation::Language::Russian;
+    const reason::PlanPrinter printer(world, lang);
+    for (const QString &w : r.warnings)
+        err() << "sema-cli: warning: " << w << Qt::endl;
+    const bool found = r.outcome == reason::PlanResult::Outcome::Found;
+    if (p.isSet(QStringLiteral("json"))) {
+        out() << QString::fromUtf8(QJsonDocument(printer.json(r)).toJson(QJsonDocument::Indented));
+    } else if (found) {
+        out() << QStringLiteral("# %1 step(s) in %2 parallel step(s), validity %3; ground: %4 "
+                                "facts, %5 actions; %6 ms\n")
+                     .arg(r.plan.steps.size())
+                     .arg(r.plan.levels)
+                     .arg(r.plan.validity)
+                     .arg(r.groundFacts)
+                     .arg(r.groundActions)
+                     .arg(r.milliseconds)
+              << printer.text(r.plan,
+                              goal->name.isEmpty() ? printer.nameFor(goal->facts) : goal->name);
+    }
+    out().flush();
+    switch (r.outcome) {
+    case reason::PlanResult::Outcome::Found:
+        return Ok;
+    case reason::PlanResult::Outcome::Cancelled:
+        return fail(Usage, QStringLiteral("planning was cancelled"));
+    case reason::PlanResult::Outcome::LengthExceeded:
+        return fail(NoPlan, QStringLiteral("no plan of at most %1 steps").arg(options.maxLevels));
+    case reason::PlanResult::Outcome::NoPlan:
+        break;
+    }
+    if (!r.unreachable.empty()) {
+        QStringList names;
+        for (reason::FactId f : r.unreachable)
+            names << printer.fact(f);
+        return fail(NoPlan, QStringLiteral("no plan: %1 can never hold in this context (the "
+                                           "context does not hold it, and no action that can "
+                                           "apply adds it)")
+                                .arg(names.join(QStringLiteral(", "))));
+    }
+    return fail(NoPlan, QStringLiteral("no plan: every goal can be reached, but not all of them "
+                                       "together (the planning graph levelled off at level %1)")
+                            .arg(r.levelOff));
+}
+
+} // namespace sema::cli

@@ -1,0 +1,432 @@
+#include "reason/graphplan.h"
+
+#include <algorithm>
+#include <bit>
+#include <optional>
+
+namespace sema::reason {
+
+namespace {
+
+std::uint64_t pairKey(int p, int q)
+{
+    if (p > q)
+        std::swap(p, q);
+    return (static_cast<std::uint64_t>(p) << 32) | static_cast<std::uint32_t>(q);
+}
+
+bool intersects(std::span<const int> a, std::span<const int> b)
+{
+    auto i = a.begin(), j = b.begin();
+    while (i != a.end() && j != b.end()) {
+        if (*i < *j)
+            ++i;
+        else if (*j < *i)
+            ++j;
+        else
+            return true;
+    }
+    return false;
+}
+
+} // namespace
+
+std::size_t PlanningGraph::GoalSetHash::operator()(const std::vector<int> &v) const
+{
+    std::size_t h = v.size();
+    for (int x : v)
+        h ^= static_cast<std::size_t>(x) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    return h;
+}
+
+PlanningGraph::PlanningGraph(StripsTask task)
+    : m_task(std::move(task))
+{
+    const int n = m_task.facts;
+    m_actions = static_cast<int>(m_task.actions.size());
+    // Facts no action adds or deletes never change: true ones leave the
+    // preconditions, and an action needing a false one can never apply.
+    std::vector<char> changes(n, 0), initially(n, 0);
+    for (const StripsAction &a : m_task.actions) {
+        for (int f : a.add)
+            changes[f] = 1;
+        for (int f : a.del)
+            changes[f] = 1;
+    }
+    for (int f : m_task.init)
+        initially[f] = 1;
+    std::vector<char> impossible(m_actions, 0);
+    for (int i = 0; i < m_actions; ++i) {
+        std::vector<int> &pre = m_task.actions[i].pre;
+        for (int f : pre)
+            if (!changes[f] && !initially[f])
+                impossible[i] = 1;
+        std::erase_if(pre, [&](int f) { return !changes[f]; });
+    }
+
+    m_selfFact.resize(n);
+    for (int f = 0; f < n; ++f)
+        m_selfFact[f] = f;
+    m_adders.resize(n);
+    m_consumers.resize(n);
+    for (int i = 0; i < m_actions; ++i) {
+        if (impossible[i])
+            continue;
+        for (int f : m_task.actions[i].add)
+            m_adders[f].push_back(i);
+        for (int f : m_task.actions[i].pre)
+            m_consumers[f].push_back(i);
+    }
+    m_factLevel.assign(n, Never);
+    m_actionLevel.assign(m_actions, Never);
+    m_missing.resize(m_actions);
+    for (int f : m_task.init)
+        if (m_factLevel[f] == Never) {
+            m_factLevel[f] = 0;
+            m_present.push_back(f);
+        }
+    for (int i = 0; i < m_actions; ++i) {
+        int missing = impossible[i] ? Never : 0;
+        if (!impossible[i])
+            for (int f : m_task.actions[i].pre)
+                missing += m_factLevel[f] == Never;
+        m_missing[i] = missing;
+        if (missing == 0)
+            m_pending.push_back(i);
+    }
+    m_mutex.assign(n, Row((n + 63) / 64, 0));
+    m_noGoods.resize(1);
+}
+
+std::span<const int> PlanningGraph::pre(int x) const
+{
+    if (x < m_actions)
+        return m_task.actions[x].pre;
+    return {&m_selfFact[x - m_actions], 1};
+}
+
+std::span<const int> PlanningGraph::add(int x) const
+{
+    if (x < m_actions)
+        return m_task.actions[x].add;
+    return {&m_selfFact[x - m_actions], 1};
+}
+
+std::span<const int> PlanningGraph::del(int x) const
+{
+    if (x < m_actions)
+        return m_task.actions[x].del;
+    return {};
+}
+
+void PlanningGraph::setBit(int p, int q, bool on)
+{
+    const std::uint64_t mq = std::uint64_t(1) << (q & 63), mp = std::uint64_t(1) << (p & 63);
+    if (on) {
+        m_mutex[p][q >> 6] |= mq;
+        m_mutex[q][p >> 6] |= mp;
+    } else {
+        m_mutex[p][q >> 6] &= ~mq;
+        m_mutex[q][p >> 6] &= ~mp;
+    }
+}
+
+bool PlanningGraph::factsMutex(int level, int p, int q) const
+{
+    if (p == q || m_factLevel[p] > level || m_factLevel[q] > level)
+        return false;
+    if (bit(p, q))
+        return true;
+    const auto it = m_removedAt.find(pairKey(p, q));
+    return it != m_removedAt.end() && level < it->second;
+}
+
+bool PlanningGraph::interfere(int a, int b) const
+{
+    return intersects(del(a), pre(b)) || intersects(del(a), add(b)) || intersects(del(b), pre(a)) ||
+           intersects(del(b), add(a));
+}
+
+bool PlanningGraph::actionsMutex(int level, int a, int b) const
+{
+    if (a == b)
+        return false;
+    if (interfere(a, b))
+        return true;
+    for (int p : pre(a))
+        for (int q : pre(b))
+            if (factsMutex(level, p, q))
+                return true;
+    return false;
+}
+
+// Not mutex at level+1 iff some pair of their achievers at action level
+// `level` is not mutex (one action adding both counts as such a pair).
+bool PlanningGraph::factsMutexAfter(int level, int p, int q)
+{
+    auto achievers = [&](int f, std::vector<int> &out) {
+        out.clear();
+        if (m_factLevel[f] <= level)
+            out.push_back(m_actions + f); // the no-op first: it is the usual witness
+        for (int a : m_adders[f])
+            if (m_actionLevel[a] <= level)
+                out.push_back(a);
+    };
+    static thread_local std::vector<int> ap, aq;
+    achievers(p, ap);
+    achievers(q, aq);
+    for (int a : ap)
+        for (int b : aq) {
+            ++m_counters.mutexChecks;
+            if (a == b || !actionsMutex(level, a, b))
+                return false;
+        }
+    return true;
+}
+
+bool PlanningGraph::expand()
+{
+    const int k = m_levels;
+    std::vector<int> newActions;
+    std::erase_if(m_pending, [&](int a) {
+        const std::span<const int> p = pre(a);
+        for (std::size_t i = 0; i < p.size(); ++i)
+            for (std::size_t j = i + 1; j < p.size(); ++j)
+                if (factsMutex(k, p[i], p[j]))
+                    return false;
+        m_actionLevel[a] = k;
+        newActions.push_back(a);
+        return true;
+    });
+    std::vector<int> newFacts;
+    for (int a : newActions)
+        for (int f : add(a))
+            if (m_factLevel[f] == Never) {
+                m_factLevel[f] = k + 1;
+                newFacts.push_back(f);
+                for (int c : m_consumers[f])
+                    if (--m_missing[c] == 0)
+                        m_pending.push_back(c);
+            }
+
+    // Pairs mutex at k that stop being mutex at k+1: only a pair of achievers
+    // that is new at action level k can witness it, either because an
+    // achiever is new, or because a pair of their preconditions stopped
+    // being mutex at k.
+    std::vector<std::pair<int, int>> removed;
+    auto release = [&](int p, int q) {
+        if (p == q || !bit(p, q))
+            return;
+        setBit(p, q, false);
+        m_removedAt[pairKey(p, q)] = k + 1;
+        removed.emplace_back(p, q);
+    };
+    std::vector<int> fresh = newActions; // and the no-ops of the facts new at k
+    for (int f : m_present)
+        if (m_factLevel[f] == k && k > 0)
+            fresh.push_back(m_actions + f);
+    std::vector<int> partners;
+    for (int a : fresh)
+        for (int p : add(a)) {
+            if (m_factLevel[p] > k)
+                continue; // new at k+1: computed below
+            partners.clear();
+            const Row &row = m_mutex[p];
+            for (std::size_t w = 0; w < row.size(); ++w)
+                for (std::uint64_t bits = row[w]; bits; bits &= bits - 1)
+                    partners.push_back(static_cast<int>(w * 64 + std::countr_zero(bits)));
+            for (int q : partners) {
+                bool witness = std::binary_search(add(a).begin(), add(a).end(), q);
+                for (std::size_t i = 0; !witness && i < m_adders[q].size(); ++i) {
+                    const int b = m_adders[q][i];
+                    witness = m_actionLevel[b] <= k && !actionsMutex(k, a, b);
+                }
+                if (!witness && m_factLevel[q] <= k)
+                    witness = !actionsMutex(k, a, m_actions + q);
+                ++m_counters.mutexChecks;
+                if (witness)
+                    release(p, q);
+            }
+        }
+    for (const auto &[x, y] : m_lastRemoved) {
+        auto users = [&](int f, std::vector<int> &out) {
+            out.assign(1, m_actions + f);
+            for (int c : m_consumers[f])
+                if (m_actionLevel[c] < k)
+                    out.push_back(c);
+        };
+        static thread_local std::vector<int> ux, uy;
+        users(x, ux);
+        users(y, uy);
+        for (int a : ux)
+            for (int b : uy) {
+                if (a == b || actionsMutex(k, a, b))
+                    continue;
+                for (int p : add(a))
+                    for (int q : add(b))
+                        if (m_factLevel[p] <= k && m_factLevel[q] <= k)
+                            release(p, q);
+            }
+    }
+    // Facts new at k+1 against every fact present there.
+    const std::size_t old = m_present.size();
+    m_present.insert(m_present.end(), newFacts.begin(), newFacts.end());
+    for (std::size_t i = old; i < m_present.size(); ++i) {
+        const int p = m_present[i];
+        for (std::size_t j = 0; j < i; ++j) {
+            const int q = m_present[j];
+            if (factsMutexAfter(k, p, q))
+                setBit(p, q, true);
+        }
+    }
+    m_lastRemoved = std::move(removed);
+    m_levels = k + 1;
+    m_noGoods.resize(m_levels + 1);
+    const bool changed = !newActions.empty() || !newFacts.empty() || !m_lastRemoved.empty();
+    if (!changed)
+        m_levelOff = k;
+    return changed;
+}
+
+bool PlanningGraph::goalsReachable(int level) const
+{
+    const std::vector<int> &g = m_task.goal;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+        if (m_factLevel[g[i]] > level)
+            return false;
+        for (std::size_t j = i + 1; j < g.size(); ++j)
+            if (factsMutex(level, g[i], g[j]))
+                return false;
+    }
+    return true;
+}
+
+std::vector<int> PlanningGraph::unreachableGoals() const
+{
+    std::vector<int> out;
+    for (int g : m_task.goal)
+        if (m_factLevel[g] == Never)
+            out.push_back(g);
+    return out;
+}
+
+bool PlanningGraph::assign(int level,
+                           const std::vector<int> &goals,
+                           std::size_t next,
+                           std::vector<int> &chosen,
+                           std::vector<char> &covered)
+{
+    while (next < goals.size() && covered[next])
+        ++next;
+    if (next == goals.size()) {
+        std::vector<int> sub;
+        for (int a : chosen)
+            for (int f : pre(a))
+                sub.push_back(f);
+        std::sort(sub.begin(), sub.end());
+        sub.erase(std::unique(sub.begin(), sub.end()), sub.end());
+        m_chosenAt[level - 1] = chosen;
+        return extract(level - 1, sub);
+    }
+    const int g = goals[next];
+    auto tryAchiever = [&](int a) {
+        for (int b : chosen)
+            if (actionsMutex(level - 1, a, b))
+                return false;
+        ++m_counters.searchNodes;
+        std::vector<std::size_t> marked;
+        for (std::size_t i = next; i < goals.size(); ++i)
+            if (!covered[i] && std::binary_search(add(a).begin(), add(a).end(), goals[i])) {
+                covered[i] = 1;
+                marked.push_back(i);
+            }
+        chosen.push_back(a);
+        const bool ok = assign(level, goals, next, chosen, covered);
+        chosen.pop_back();
+        for (std::size_t i : marked)
+            covered[i] = 0;
+        return ok;
+    };
+    if (m_factLevel[g] <= level - 1 && tryAchiever(m_actions + g))
+        return true;
+    if (cancelled())
+        return false;
+    for (int a : m_adders[g])
+        if (m_actionLevel[a] <= level - 1 && tryAchiever(a))
+            return true;
+    return false;
+}
+
+bool PlanningGraph::extract(int level, const std::vector<int> &goals)
+{
+    if (level == 0)
+        return true; // goals present at level 0 are initial facts
+    auto &noGoods = m_noGoods[static_cast<std::size_t>(level)];
+    if (noGoods.contains(goals))
+        return false;
+    // The hardest goals (latest to appear) first: they fail soonest.
+    std::vector<int> order = goals;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return m_factLevel[a] > m_factLevel[b]; });
+    std::vector<int> chosen;
+    std::vector<char> covered(order.size(), 0);
+    if (assign(level, order, 0, chosen, covered))
+        return true;
+    if (!cancelled()) {
+        noGoods.insert(goals);
+        ++m_counters.noGoods;
+    }
+    return false;
+}
+
+PlanningGraph::Outcome PlanningGraph::solve(const GraphPlanOptions &options)
+{
+    m_cancel = options.cancel;
+    m_plan.clear();
+    int level = 0;
+    std::optional<std::size_t> noGoodsAtLevelOff;
+    for (;;) {
+        if (cancelled())
+            return Outcome::Cancelled;
+        if (goalsReachable(level)) {
+            if (m_noGoods.size() < static_cast<std::size_t>(level) + 1)
+                m_noGoods.resize(static_cast<std::size_t>(level) + 1);
+            m_chosenAt.assign(static_cast<std::size_t>(level), {});
+            if (extract(level, m_task.goal)) {
+                for (auto &step : m_chosenAt) {
+                    std::erase_if(step, [&](int a) { return a >= m_actions; });
+                    std::sort(step.begin(), step.end());
+                }
+                m_plan = m_chosenAt;
+                return Outcome::Found;
+            }
+            if (cancelled())
+                return Outcome::Cancelled;
+            // Blum & Furst's termination: past level-off, a stage that adds
+            // no no-good at the level-off level proves there is no plan.
+            if (m_levelOff >= 0 && level > m_levelOff) {
+                const std::size_t now = m_noGoods[static_cast<std::size_t>(m_levelOff)].size();
+                if (noGoodsAtLevelOff == now)
+                    return Outcome::NoPlan;
+                noGoodsAtLevelOff = now;
+            }
+        } else if (m_levelOff >= 0 && level >= m_levelOff) {
+            return Outcome::NoPlan; // the goals never appear together
+        }
+        if (level >= options.maxLevels)
+            return Outcome::LengthExceeded;
+        ++level;
+        if (m_levelOff < 0 && m_levels < level) {
+            expand();
+            if (options.progress)
+                options.progress(
+                    m_levels, static_cast<int>(m_present.size()),
+                    static_cast<int>(std::count_if(m_actionLevel.begin(), m_actionLevel.end(),
+                                                   [](int l) { return l != Never; })));
+        }
+        if (m_noGoods.size() < static_cast<std::size_t>(level) + 1)
+            m_noGoods.resize(static_cast<std::size_t>(level) + 1);
+    }
+}
+
+} // namespace sema::reason

@@ -1,0 +1,358 @@
+#include "reason/planner.h"
+
+#include "reason/graphplan.h"
+#include "reason/world.h"
+
+#include <QElapsedTimer>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace sema::reason {
+
+namespace {
+
+// The planning task for one validity bound b: only facts with validity >= b
+// take part, so every plan of it has validity >= b. A fluent fact f becomes
+// one STRIPS fact per level l of `levels` — "f holds with validity >= l" —
+// where the levels are b and the thresholds above it. An action has a copy
+// per level it can guarantee: the copy at l needs its preconditions at l,
+// makes its Effect+ facts hold at l and below (and no longer above: their
+// validity is now the minimum of the preconditions), and deletes its Effect-
+// facts at every level. Every plan of the encoding is a plan of the model;
+// every plan of the model is one of the encoding, with each step at the
+// level its preconditions really have.
+struct Encoding
+{
+    StripsTask task;
+    std::vector<int> levels;
+    std::vector<FactId> fluent;               // dense index -> fact
+    std::unordered_map<FactId, int> fluentIx; // fact -> dense index
+    std::vector<int> groundAction;            // STRIPS action -> Grounding::actions index
+    bool impossible = false;                  // a static goal below the bound
+
+    int L() const { return static_cast<int>(levels.size()); }
+    int levelFor(int required) const
+    {
+        // The first level at or above `required` (levels hold every threshold above b).
+        const auto it = std::lower_bound(levels.begin(), levels.end(), required);
+        return it == levels.end() ? L() - 1 : static_cast<int>(it - levels.begin());
+    }
+    int fluentIndex(FactId f)
+    {
+        auto [it, added] = fluentIx.emplace(f, static_cast<int>(fluent.size()));
+        if (added)
+            fluent.push_back(f);
+        return it->second;
+    }
+    int fact(int ix, int level) const { return ix * L() + level; }
+};
+
+int initialValidity(const Grounding &g, FactId f)
+{
+    const auto it = g.initial.find(f);
+    return it == g.initial.end() ? 0 : it->second;
+}
+
+Encoding encode(const World &world, const Grounding &g, const std::vector<FactId> &goals, int bound)
+{
+    Encoding e;
+    std::set<int> levels{bound};
+    for (const GroundRule &a : g.actions)
+        if (a.threshold > bound)
+            levels.insert(a.threshold);
+    if (Planner::GoalThreshold > bound)
+        levels.insert(Planner::GoalThreshold);
+    e.levels.assign(levels.begin(), levels.end());
+    const int L = e.L();
+    const FactTable &facts = world.facts();
+
+    for (int ai = 0; ai < static_cast<int>(g.actions.size()); ++ai) {
+        const GroundRule &a = g.actions[ai];
+        int staticMin = 100;
+        std::vector<int> fluentPre, add, del;
+        for (FactId p : a.pre) {
+            if (g.isStatic(facts, p))
+                staticMin = std::min(staticMin, initialValidity(g, p));
+            else
+                fluentPre.push_back(e.fluentIndex(p));
+        }
+        for (FactId f : a.add)
+            add.push_back(e.fluentIndex(f));
+        for (FactId f : a.del)
+            if (std::find(a.add.begin(), a.add.end(), f) == a.add.end())
+                del.push_back(e.fluentIndex(f));
+        for (int l = e.levelFor(std::max(bound, a.threshold)); l < L; ++l) {
+            if (e.levels[l] > staticMin)
+                break;
+            StripsAction s;
+            for (int p : fluentPre)
+                s.pre.push_back(e.fact(p, l));
+            for (int f : add) {
+                for (int j = 0; j <= l; ++j)
+                    s.add.push_back(e.fact(f, j));
+                for (int j = l + 1; j < L; ++j)
+                    s.del.push_back(e.fact(f, j));
+            }
+            for (int f : del)
+                for (int j = 0; j < L; ++j)
+                    s.del.push_back(e.fact(f, j));
+            for (auto *v : {&s.pre, &s.add, &s.del}) {
+                std::sort(v->begin(), v->end());
+                v->erase(std::unique(v->begin(), v->end()), v->end());
+            }
+            e.task.actions.push_back(std::move(s));
+            e.groundAction.push_back(ai);
+        }
+    }
+    const int goalLevel = e.levelFor(std::max(bound, Planner::GoalThreshold));
+    for (FactId f : goals) {
+        if (g.isStatic(facts, f)) {
+            if (initialValidity(g, f) < e.levels[goalLevel])
+                e.impossible = true;
+            continue;
+        }
+        e.task.goal.push_back(e.fact(e.fluentIndex(f), goalLevel));
+    }
+    for (const auto &[f, v] : g.initial) {
+        if (g.isStatic(facts, f) || v < bound)
+            continue;
+        const int ix = e.fluentIndex(f);
+        for (int l = 0; l < L && e.levels[l] <= v; ++l)
+            e.task.init.push_back(e.fact(ix, l));
+    }
+    std::sort(e.task.init.begin(), e.task.init.end());
+    std::sort(e.task.goal.begin(), e.task.goal.end());
+    e.task.goal.erase(std::unique(e.task.goal.begin(), e.task.goal.end()), e.task.goal.end());
+    e.task.facts = static_cast<int>(e.fluent.size()) * L;
+    return e;
+}
+
+struct Run
+{
+    PlanningGraph::Outcome outcome = PlanningGraph::Outcome::NoPlan;
+    Plan plan;
+    int levels = 0, levelOff = -1;
+    bool impossible = false;
+};
+
+Run search(const World &world,
+           const Grounding &g,
+           const std::vector<FactId> &goals,
+           int bound,
+           int maxLevels,
+           const PlannerOptions &options)
+{
+    Run run;
+    Encoding e = encode(world, g, goals, bound);
+    if (e.impossible) {
+        run.impossible = true;
+        return run;
+    }
+    PlanningGraph graph(std::move(e.task));
+    GraphPlanOptions o;
+    o.maxLevels = maxLevels;
+    o.cancel = options.cancel;
+    if (options.progress)
+        o.progress = [&](int level, int, int) {
+            options.progress(QStringLiteral("plan"), level);
+        };
+    run.outcome = graph.solve(o);
+    run.levels = graph.levelsBuilt();
+    run.levelOff = graph.levelOff();
+    if (run.outcome != PlanningGraph::Outcome::Found)
+        return run;
+    int level = 0;
+    for (const std::vector<int> &step : graph.plan()) {
+        if (step.empty())
+            continue;
+        for (int a : step) {
+            const GroundRule &ga = g.actions[e.groundAction[a]];
+            PlanStep s;
+            s.rule = ga.rule;
+            s.terms = ga.binding;
+            s.level = level;
+            s.pre = ga.pre;
+            s.add = ga.add;
+            s.del = ga.del;
+            run.plan.steps.push_back(std::move(s));
+        }
+        ++level;
+    }
+    run.plan.levels = level;
+    return run;
+}
+
+// The validities a plan can have: those of the context's usable facts.
+std::vector<int> candidateBounds(const Grounding &g)
+{
+    int lowest = Planner::GoalThreshold;
+    for (const GroundRule &a : g.actions)
+        lowest = std::min(lowest, a.threshold);
+    std::set<int> values{100};
+    for (const auto &[f, v] : g.initial)
+        if (v >= lowest)
+            values.insert(v);
+    return {values.begin(), values.end()};
+}
+
+} // namespace
+
+Planner::Planner(World &world)
+    : m_world(world)
+{}
+
+PlanResult Planner::plan(const QList<Id> &context,
+                         const std::vector<FactId> &goals,
+                         const PlannerOptions &options)
+{
+    QElapsedTimer timer;
+    timer.start();
+    PlanResult r;
+    if (options.progress)
+        options.progress(QStringLiteral("ground"), 0);
+    m_grounding = ground(m_world, m_world.context(context), {options.cancel});
+    const Grounding &g = m_grounding;
+    r.warnings = g.warnings;
+    r.groundFacts = g.reachableFacts;
+    r.groundActions = static_cast<qsizetype>(g.actions.size());
+    r.groundEvents = static_cast<qsizetype>(g.events.size());
+    r.groundDerivations = static_cast<qsizetype>(g.derivations.size());
+    auto finish = [&](PlanResult::Outcome o) {
+        r.outcome = o;
+        r.milliseconds = timer.elapsed();
+        return r;
+    };
+    if (options.cancel && options.cancel->load())
+        return finish(PlanResult::Outcome::Cancelled);
+    for (FactId f : goals)
+        if (static_cast<std::size_t>(f) >= g.reachable.size() || !g.reachable[f])
+            r.unreachable.push_back(f);
+    if (!r.unreachable.empty())
+        return finish(PlanResult::Outcome::NoPlan);
+
+    const std::vector<int> bounds = candidateBounds(g);
+    Run best = search(m_world, g, goals, bounds.front(), options.maxLevels, options);
+    ++r.searches;
+    r.graphLevels = best.levels;
+    r.levelOff = best.levelOff;
+    if (best.outcome != PlanningGraph::Outcome::Found) {
+        r.goalsConflict = !best.impossible;
+        switch (best.outcome) {
+        case PlanningGraph::Outcome::Cancelled:
+            return finish(PlanResult::Outcome::Cancelled);
+        case PlanningGraph::Outcome::LengthExceeded:
+            return finish(PlanResult::Outcome::LengthExceeded);
+        default:
+            return finish(PlanResult::Outcome::NoPlan);
+        }
+    }
+    annotate(m_world, g, goals, best.plan);
+
+    // The highest bound that still admits a plan of the shortest length:
+    // feasibility only shrinks as the bound grows, so bisect the candidates.
+    const int shortest = best.plan.levels;
+    std::vector<int> higher;
+    for (int b : bounds)
+        if (b > best.plan.validity)
+            higher.push_back(b);
+    std::size_t lo = 0, hi = higher.size(); // answers lie in higher[lo, hi)
+    while (lo < hi) {
+        const std::size_t mid = (lo + hi) / 2;
+        Run run = search(m_world, g, goals, higher[mid], shortest, options);
+        ++r.searches;
+        if (run.outcome == PlanningGraph::Outcome::Cancelled)
+            return finish(PlanResult::Outcome::Cancelled);
+        if (run.outcome == PlanningGraph::Outcome::Found && run.plan.levels <= shortest) {
+            annotate(m_world, g, goals, run.plan);
+            best = std::move(run);
+            lo = static_cast<std::size_t>(
+                std::upper_bound(higher.begin(), higher.end(), best.plan.validity) -
+                higher.begin());
+        } else {
+            hi = mid;
+        }
+    }
+    r.plan = std::move(best.plan);
+    return finish(PlanResult::Outcome::Found);
+}
+
+void annotate(const World &world, const Grounding &g, const std::vector<FactId> &goals, Plan &plan)
+{
+    const FactTable &facts = world.facts();
+    std::unordered_map<FactId, std::vector<const GroundRule *>> eventsDeleting;
+    for (const GroundRule &e : g.events)
+        if (e.probability != 0)
+            for (FactId f : e.del)
+                eventsDeleting[f].push_back(&e);
+
+    Validities state = g.initial;
+    std::vector<Validities> states{state};
+    std::unordered_map<FactId, int> producer; // fact -> step that last added it
+    std::vector<FactId> fromContext;
+    auto need = [&](FactId f) {
+        if (!producer.contains(f) &&
+            std::find(fromContext.begin(), fromContext.end(), f) == fromContext.end())
+            fromContext.push_back(f);
+    };
+    auto validityIn = [](const Validities &s, FactId f) {
+        const auto it = s.find(f);
+        return it == s.end() ? 0 : it->second;
+    };
+    int planValidity = 100;
+    for (int i = 0; i < static_cast<int>(plan.steps.size()); ++i) {
+        PlanStep &step = plan.steps[i];
+        int v = 100;
+        for (FactId p : step.pre) {
+            v = std::min(v, validityIn(state, p));
+            need(p);
+        }
+        step.validity = v;
+        planValidity = std::min(planValidity, v);
+        for (FactId d : step.del)
+            state.erase(d);
+        for (FactId f : step.add) {
+            state[f] = v;
+            producer[f] = i;
+        }
+        states.push_back(state);
+    }
+    for (FactId f : goals) {
+        need(f);
+        planValidity = std::min(planValidity, validityIn(state, f));
+    }
+    plan.validity = planValidity;
+
+    // A certain fact nothing changes is the map, not worth checking.
+    auto worthChecking = [&](FactId f) {
+        return !g.isStatic(facts, f) || validityIn(g.initial, f) < 100;
+    };
+    auto threatened = [&](FactId f, const Validities &s) {
+        const auto it = eventsDeleting.find(f);
+        if (it == eventsDeleting.end())
+            return false;
+        for (const GroundRule *e : it->second) {
+            bool fires = true;
+            for (FactId p : e->pre)
+                fires = fires && validityIn(s, p) >= e->threshold;
+            if (fires)
+                return true;
+        }
+        return false;
+    };
+    const int n = static_cast<int>(plan.steps.size());
+    auto list = [&](int after, const std::vector<FactId> &which) {
+        std::vector<PlanFact> out;
+        for (FactId f : which)
+            if (worthChecking(f))
+                out.push_back(
+                    {f, validityIn(states[after], f), after < n && threatened(f, states[after])});
+        return out;
+    };
+    plan.precondition = list(0, fromContext);
+    for (int i = 0; i < n; ++i)
+        plan.steps[i].facts = list(i + 1, i + 1 < n ? plan.steps[i + 1].pre : goals);
+}
+
+} // namespace sema::reason
