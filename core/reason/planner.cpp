@@ -30,6 +30,7 @@ struct Encoding
     std::vector<FactId> fluent;               // dense index -> fact
     std::unordered_map<FactId, int> fluentIx; // fact -> dense index
     std::vector<int> groundAction;            // STRIPS action -> Grounding::actions index
+    std::vector<int> actionLevel;             // STRIPS action -> its validity level
     bool impossible = false;                  // a static goal below the bound
 
     int L() const { return static_cast<int>(levels.size()); }
@@ -104,6 +105,7 @@ Encoding encode(const World &world, const Grounding &g, const std::vector<FactId
             }
             e.task.actions.push_back(std::move(s));
             e.groundAction.push_back(ai);
+            e.actionLevel.push_back(l);
         }
     }
     const int goalLevel = e.levelFor(std::max(bound, Planner::GoalThreshold));
@@ -135,6 +137,7 @@ struct Run
     Plan plan;
     int levels = 0, levelOff = -1;
     bool impossible = false;
+    std::shared_ptr<SearchGraph> graph;
 };
 
 Run search(const World &world,
@@ -150,7 +153,14 @@ Run search(const World &world,
         run.impossible = true;
         return run;
     }
-    PlanningGraph graph(std::move(e.task));
+    run.graph = std::make_shared<SearchGraph>();
+    run.graph->graph = std::make_shared<PlanningGraph>(std::move(e.task));
+    run.graph->bound = bound;
+    run.graph->levels = e.levels;
+    run.graph->fluent = e.fluent;
+    run.graph->groundAction = e.groundAction;
+    run.graph->actionLevel = e.actionLevel;
+    PlanningGraph &graph = *run.graph->graph;
     GraphPlanOptions o;
     o.maxLevels = maxLevels;
     o.cancel = options.cancel;
@@ -237,6 +247,7 @@ PlanResult Planner::plan(const QList<Id> &context,
     ++r.searches;
     r.graphLevels = best.levels;
     r.levelOff = best.levelOff;
+    r.graph = best.graph;
     if (best.outcome != PlanningGraph::Outcome::Found) {
         r.goalsConflict = !best.impossible;
         switch (best.outcome) {
@@ -275,6 +286,7 @@ PlanResult Planner::plan(const QList<Id> &context,
         }
     }
     r.plan = std::move(best.plan);
+    r.graph = best.graph;
     return finish(PlanResult::Outcome::Found);
 }
 

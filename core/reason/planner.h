@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace sema::reason {
@@ -52,6 +53,25 @@ struct PlannerOptions
     std::function<void(const QString &, int)> progress;
 };
 
+class PlanningGraph;
+
+// The planning graph a search built, with what its STRIPS facts and actions
+// stand for: fact x is "fluent[x / L] holds with validity >= levels[x % L]"
+// (L = levels.size()), action a is the ground action groundAction[a] of
+// the grounding, at validity level actionLevel[a].
+struct SearchGraph
+{
+    std::shared_ptr<PlanningGraph> graph;
+    int bound = 0;                 // facts below this validity took no part
+    std::vector<int> levels;       // validity levels, from bound up
+    std::vector<FactId> fluent;    // STRIPS fact / L -> the model's fact
+    std::vector<int> groundAction; // STRIPS action -> Grounding::actions index
+    std::vector<int> actionLevel;  // STRIPS action -> index into levels
+
+    FactId fact(int x) const { return fluent[static_cast<std::size_t>(x) / levels.size()]; }
+    int factValidity(int x) const { return levels[static_cast<std::size_t>(x) % levels.size()]; }
+};
+
 struct PlanResult
 {
     enum class Outcome { Found, NoPlan, Cancelled, LengthExceeded };
@@ -62,6 +82,9 @@ struct PlanResult
     qsizetype groundFacts = 0, groundActions = 0, groundEvents = 0, groundDerivations = 0;
     int graphLevels = 0, levelOff = -1;
     int searches = 0; // GraphPlan runs: the shortest length, then the validity bounds tried
+    // The graph of the search that gave the plan (or proved there is none);
+    // empty when planning stopped before building one.
+    std::shared_ptr<const SearchGraph> graph;
     qint64 milliseconds = 0;
     QStringList warnings;
 };
