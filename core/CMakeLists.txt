@@ -68,6 +68,8 @@ add_library(sema_core STATIC
     reason/planner.cpp
     reason/planformat.h
     reason/planformat.cpp
+    reason/validate.h
+    reason/validate.cpp
 )
 target_include_directories(sema_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sema_core PUBLIC sema_common Qt6::Core Qt6::Sql PRIVATE SQLite::SQLite3)

@@ -22,6 +22,8 @@ add_dependencies(tst_notation sample_db)
 add_dependencies(tst_check sample_db)
 sema_core_test(tst_checkcases)
 add_dependencies(tst_checkcases sema-cli)
+sema_core_test(tst_planner)
+add_dependencies(tst_planner sema-cli sample_db)
 
 if(SEMA_BUILD_GUI)
     add_subdirectory(gui)

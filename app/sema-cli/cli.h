@@ -24,5 +24,6 @@ QString userName();
 Result<std::unique_ptr<Database>> openForReading(const QString &path);
 
 int cmdPlan(const QStringList &args, const QCommandLineParser &p);
+int cmdValidate(const QStringList &args, const QCommandLineParser &p);
 
 } // namespace sema::cli

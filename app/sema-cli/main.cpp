@@ -352,6 +352,8 @@ int main(int argc, char **argv)
         return cmdExport(args, p);
     if (command == QLatin1String("plan"))
         return cmdPlan(args, p);
+    if (command == QLatin1String("validate"))
+        return cmdValidate(args, p);
     return fail(Usage,
                 QStringLiteral(
                     "unknown command '%1' (expected init, load, dump, check, stats or export; see "

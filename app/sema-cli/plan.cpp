@@ -2,8 +2,10 @@
 #include "cli.h"
 #include "model/model.h"
 #include "notation/apply.h"
+#include "notation/loader.h"
 #include "reason/planformat.h"
 #include "reason/planner.h"
+#include "reason/validate.h"
 #include "reason/world.h"
 
 #include <QJsonDocument>
@@ -141,6 +143,51 @@ int cmdPlan(const QStringList &args, const QCommandLineParser &p)
     return fail(NoPlan, QStringLiteral("no plan: every goal can be reached, but not all of them "
                                        "together (the planning graph levelled off at level %1)")
                             .arg(r.levelOff));
+}
+
+int cmdValidate(const QStringList &args, const QCommandLineParser &p)
+{
+    if (args.size() != 2)
+        return fail(Usage, QStringLiteral("validate takes two arguments: MODEL.db PLAN.txt "
+                                          "--context G1,G2"));
+    auto db = openForReading(args[0]);
+    if (!db)
+        return fail(Usage, db.error());
+    Result<QString> text = notation::readTextFile(args[1]);
+    if (!text)
+        return fail(Usage, text.error());
+    Model model(*db.value(), userName());
+    QList<Id> context;
+    if (p.isSet(QStringLiteral("task"))) {
+        const std::optional<Id> id = model.taskId(p.value(QStringLiteral("task")));
+        if (!id)
+            return fail(Usage, QStringLiteral("--task: no task '%1' in the model")
+                                   .arg(p.value(QStringLiteral("task"))));
+        context = model.task(*id)->context;
+    }
+    if (p.isSet(QStringLiteral("context"))) {
+        Result<QList<Id>> c = contextGroups(model, p.value(QStringLiteral("context")));
+        if (!c)
+            return fail(Usage, c.error());
+        context = *c;
+    } else if (!p.isSet(QStringLiteral("task"))) {
+        return fail(Usage, QStringLiteral("validate needs --context G1,G2 (or --task NAME)"));
+    }
+    reason::World world(model);
+    Result<reason::PlanValidation> v = reason::validatePlan(world, context, *text, args[1]);
+    if (!v)
+        return fail(Usage, v.error());
+    for (const reason::PlanProblem &problem : v->problems)
+        out() << args[1] << ':' << problem.line << ':' << problem.column << ": " << problem.message
+              << '\n';
+    if (v->valid)
+        out() << args[1]
+              << QStringLiteral(": valid: %1 step(s), validity %2")
+                     .arg(v->plan.steps.size())
+                     .arg(v->plan.validity)
+              << '\n';
+    out().flush();
+    return v->valid ? Ok : InputErrors;
 }
 
 } // namespace sema::cli

@@ -127,23 +127,29 @@ Status checkDefinition(const Model &m, ElementType type, Id id, const QString &t
     return {};
 }
 
-Result<std::pair<Id, QList<Id>>> resolveFact(const Model &m, const QString &text)
+Result<std::pair<Id, QList<Id>>> resolveFact(const Model &m, const FactAst &fact)
 {
-    const Result<FactAst> f = parseFact(text);
-    if (!f)
-        return Error{f.error()};
     detail::Resolver resolver(m, QString());
     resolver.lookUpModel();
     try {
-        if (f->isClassification)
+        if (fact.isClassification)
             resolver.readClassification();
-        return resolver.fact(*f);
+        return resolver.fact(fact);
     } catch (const detail::Failure &failure) {
-        // A one-line text: "1:7: message" reads better as "column 7: message".
-        if (const std::optional<TextPosition> p = errorPosition(failure.message))
-            return Error{QStringLiteral("column %1: %2").arg(p->column).arg(p->message)};
         return Error{failure.message};
     }
+}
+
+Result<std::pair<Id, QList<Id>>> resolveFact(const Model &m, const QString &text)
+{
+    const Result<FactAst> f = parseFact(text);
+    Result<std::pair<Id, QList<Id>>> r = f ? resolveFact(m, *f) : Error{f.error()};
+    if (r)
+        return r;
+    // A one-line text: "1:7: message" reads better as "column 7: message".
+    if (const std::optional<TextPosition> p = errorPosition(r.error()))
+        return Error{QStringLiteral("column %1: %2").arg(p->column).arg(p->message)};
+    return r;
 }
 
 std::optional<TextPosition> errorPosition(const QString &error)

@@ -5,6 +5,7 @@
 // task), the user edits it and applies it as one undoable edit.
 
 #include "model/model.h"
+#include "notation/ast.h"
 
 #include <optional>
 
@@ -51,6 +52,9 @@ Status checkDefinition(const Model &m, ElementType type, Id id, const QString &t
 // it names in the model, which need not be a prop. Errors are "column N:
 // message", at the offending character or name.
 Result<std::pair<Id, QList<Id>>> resolveFact(const Model &m, const QString &text);
+// The same for a fact already parsed (a plan's, a task's); errors are
+// "line:column: message" at the fact's place in its text.
+Result<std::pair<Id, QList<Id>>> resolveFact(const Model &m, const FactAst &fact);
 
 // The place an error names, for the editor's underline; 1-based.
 struct TextPosition

@@ -309,21 +309,29 @@ Result<LoadReport> load(Model &model, const Document &doc, bool journal)
     return loader.report;
 }
 
-Result<LoadReport> loadFile(Model &model, const QString &path, bool journal)
+Result<QString> readTextFile(const QString &path)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
         return Error{QStringLiteral("%1: %2").arg(path, f.errorString())};
     const QByteArray bytes = f.readAll();
     QStringDecoder decoder(QStringDecoder::Utf8);
-    const QString text = decoder(bytes);
+    QString text = decoder(bytes);
     if (decoder.hasError())
         return Error{QCoreApplication::translate("Loader",
                                                  "%1: not valid UTF-8 text (the notation is UTF-8)")
                          .arg(path)};
+    return text;
+}
+
+Result<LoadReport> loadFile(Model &model, const QString &path, bool journal)
+{
+    const Result<QString> text = readTextFile(path);
+    if (!text)
+        return Error{text.error()};
     QElapsedTimer timer;
     timer.start();
-    Result<Document> doc = parse(text, path);
+    Result<Document> doc = parse(*text, path);
     if (qEnvironmentVariableIsSet("SEMA_PROFILE"))
         qInfo("load: %-12s %6lld ms", "parse", timer.elapsed());
     if (!doc)

@@ -21,5 +21,7 @@ Result<LoadReport> load(Model &model, const Document &doc, bool journal = false)
 
 // Reads a UTF-8 file, parses and loads it.
 Result<LoadReport> loadFile(Model &model, const QString &path, bool journal = false);
+// A notation file's text; an error for a file that cannot be read or is not UTF-8.
+Result<QString> readTextFile(const QString &path);
 
 } // namespace sema::notation

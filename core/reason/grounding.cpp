@@ -490,4 +490,17 @@ Grounding ground(World &world, const Validities &context, const GroundingOptions
     return out;
 }
 
+std::optional<GroundRule> bindRule(World &world, const Rule &rule, const QList<Id> &terms)
+{
+    QStringList ignored;
+    const std::optional<Schema> s = schemaOf(rule, ignored);
+    if (!s || terms.size() != rule.params.size())
+        return std::nullopt;
+    std::vector<Id> binding(s->varType.size(), 0);
+    for (qsizetype i = 0; i < terms.size(); ++i)
+        if (const int v = s->paramVar[static_cast<std::size_t>(i)]; v >= 0)
+            binding[static_cast<std::size_t>(v)] = terms[i];
+    return groundRule(world.facts(), *s, binding);
+}
+
 } // namespace sema::reason

@@ -7,6 +7,7 @@
 #include <QStringList>
 
 #include <atomic>
+#include <optional>
 #include <vector>
 
 namespace sema::reason {
@@ -58,5 +59,11 @@ struct GroundingOptions
 // validity of the facts it is derived from, and the highest such value over
 // its derivations (a rule applies only when they reach its threshold).
 Grounding ground(World &world, const Validities &context, const GroundingOptions &options = {});
+
+// The binding of one rule to the given terms (one per parameter, constants
+// included), without checking that they fit the parameters' types: what a
+// plan written by hand names. nullopt when the rule cannot be read or the
+// number of terms differs.
+std::optional<GroundRule> bindRule(World &world, const Rule &rule, const QList<Id> &terms);
 
 } // namespace sema::reason

@@ -1,0 +1,389 @@
+// The planner on the sample apartment and on the paper's §6 example: plans,
+// validities, control facts, the paper's format, validate, and the CLI.
+#include "notation/apply.h"
+#include "notation/loader.h"
+#include "reason/planformat.h"
+#include "reason/planner.h"
+#include "reason/validate.h"
+#include "reason/world.h"
+#include "testutil.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTest>
+
+using namespace sema;
+using namespace sema::reason;
+
+namespace {
+
+QString L(const char *s)
+{
+    return QString::fromUtf8(s);
+}
+
+// The world of the paper's plan (§6): its vocabulary, and the facts the
+// plan's precondition names, with the map facts its two rules need.
+const char *paperWorld = R"(
+Группа: План-статьи
+  РБ-НАХОДИТСЯ-НА_(Позиция-С)
+  РБ-НАХОДИТСЯ-В_(Комната-А)
+  _НАХОДИТСЯ-В_(Позиция-С, Комната-А)
+  _НАХОДИТСЯ-В_(Дверь-Х, Комната-А)
+  _НАХОДИТСЯ-В_(Дверь-Х, Комната-В)
+  _НАХОДИТСЯ-В_(Объект-Z, Комната-В)
+  _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь-Х, Открыта) : 70
+)";
+
+// The paper's event as the sample writes it: the paper's own (§6) deletes
+// «Открота», a typo, so it threatens nothing.
+const char *doorEvent = R"(
+Событие: Дверь-закрылась
+(Параметры: Дверь ?д)
+(Предусловие: _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь ?д, Открыта))
+(Эффект+: _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь ?д, Закрыта))
+(Эффект-: _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь ?д, Открыта))
+(Вероятность: 5)
+)";
+
+} // namespace
+
+class TestPlanner : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    std::unique_ptr<Database> m_sampleDb;
+    std::unique_ptr<Model> m_sample;
+
+    FactId fact(World &w, const Model &m, const QString &text)
+    {
+        Result<std::pair<Id, QList<Id>>> f = notation::resolveFact(m, text);
+        if (!f)
+            qFatal("%s: %s", qPrintable(text), qPrintable(f.error()));
+        return w.facts().intern(f->first, {f->second.cbegin(), f->second.cend()});
+    }
+    QList<Id> groups(const Model &m, const QStringList &names)
+    {
+        QList<Id> out;
+        for (const QString &n : names)
+            out << *m.groupId(n);
+        return out;
+    }
+    bool loadPaper(test::Fixture &f)
+    {
+        const Result<QString> vocabulary = notation::readTextFile(
+            test::sourcePath(QStringLiteral("tests/data/paper/vocabulary.txt")));
+        return vocabulary && f.load(*vocabulary) && f.load(L(paperWorld));
+    }
+
+private Q_SLOTS:
+    void initTestCase();
+    void sampleTasks_data();
+    void sampleTasks();
+    void sampleTaskPlansValidate();
+    void paperPlanWithControlFacts();
+    void paperEventWithItsTyposThreatensNothing();
+    void paperPlanAsPrintedFailsAtStep2();
+    void validateSaysWhy();
+    void cliContract();
+};
+
+void TestPlanner::initTestCase()
+{
+    const QString copy = m_dir.filePath(QStringLiteral("apartment.db"));
+    QVERIFY(QFile::copy(QStringLiteral(SEMA_SAMPLE_DB), copy));
+    auto db = Database::open(copy, Database::Mode::ReadOnly);
+    QVERIFY2(db, qPrintable(db.error()));
+    m_sampleDb = std::move(db).value();
+    m_sample = std::make_unique<Model>(*m_sampleDb);
+}
+
+void TestPlanner::sampleTasks_data()
+{
+    QTest::addColumn<QString>("task");
+    QTest::addColumn<int>("steps"); // -1: no plan
+    QTest::addColumn<int>("validity");
+    // The lengths and validities samples/apartment.txt works out by hand.
+    QTest::newRow("kitchen-morning") << L("В-кухню-утром") << 3 << 70;
+    QTest::newRow("study-evening") << L("В-кабинет-вечером") << 6 << 70;
+    QTest::newRow("balcony") << L("На-балкон-нельзя") << -1 << 0;
+    QTest::newRow("draught") << L("Из-кабинета-на-кухню-на-сквозняке") << 7 << 100;
+    QTest::newRow("bedroom-light") << L("Выключить-свет-в-спальне") << 6 << 60;
+    QTest::newRow("charge-evening") << L("На-зарядку-вечером") << 7 << 70;
+    QTest::newRow("bookcase") << L("К-книжному-шкафу") << 1 << 100;
+}
+
+void TestPlanner::sampleTasks()
+{
+    QFETCH(QString, task);
+    QFETCH(int, steps);
+    QFETCH(int, validity);
+    World world(*m_sample);
+    const Task t = *m_sample->task(*m_sample->taskId(task));
+    std::vector<FactId> goals;
+    for (Id p : t.goal)
+        goals.push_back(world.propFact(p));
+    Planner planner(world);
+    const PlanResult r = planner.plan(t.context, goals);
+    QVERIFY(r.groundActions > 0);
+    if (steps < 0) {
+        QCOMPARE(r.outcome, PlanResult::Outcome::NoPlan);
+        QCOMPARE(r.unreachable.size(), std::size_t(1));
+        QCOMPARE(PlanPrinter(world).fact(r.unreachable.front()),
+                 L("РБ-НАХОДИТСЯ-НА_(Позиция-Балкон-Сушилка)"));
+        return;
+    }
+    QCOMPARE(r.outcome, PlanResult::Outcome::Found);
+    QCOMPARE(int(r.plan.steps.size()), steps);
+    QCOMPARE(r.plan.levels, steps); // one robot: no two steps in parallel
+    QCOMPARE(r.plan.validity, validity);
+    QVERIFY(r.plan.steps.size() <= std::size_t(t.maxSteps.value_or(1000)));
+    QVERIFY(r.plan.validity >= t.minValidity.value_or(0));
+    // Each step's validity is what its preconditions have; none below its rule's threshold.
+    for (const PlanStep &s : r.plan.steps)
+        QVERIFY(s.validity >= world.rule(s.rule)->effectiveThreshold());
+}
+
+void TestPlanner::sampleTaskPlansValidate()
+{
+    // Every plan the planner prints loads back through validate, and is valid.
+    for (const Task &t : m_sample->tasks()) {
+        if (t.expect == ExpectedOutcome::NoPlan)
+            continue;
+        World world(*m_sample);
+        std::vector<FactId> goals;
+        for (Id p : t.goal)
+            goals.push_back(world.propFact(p));
+        Planner planner(world);
+        const PlanResult r = planner.plan(t.context, goals);
+        QCOMPARE(r.outcome, PlanResult::Outcome::Found);
+        const QString text = PlanPrinter(world).text(r.plan, t.name);
+        Result<PlanValidation> v = validatePlan(world, t.context, text);
+        QVERIFY2(v, qPrintable(v.error()));
+        QVERIFY2(v->valid,
+                 qPrintable(t.name + L(": ") +
+                            (v->problems.isEmpty() ? QString() : v->problems[0].message)));
+        QCOMPARE(v->plan.validity, r.plan.validity);
+        QCOMPARE(v->plan.steps.size(), r.plan.steps.size());
+    }
+}
+
+void TestPlanner::paperPlanWithControlFacts()
+{
+    test::Fixture f;
+    QVERIFY(loadPaper(f));
+    QVERIFY(f.load(L(doorEvent)));
+    World world(*f.model);
+    Planner planner(world);
+    const PlanResult r = planner.plan(groups(*f.model, {L("План-статьи")}),
+                                      {fact(world, *f.model, L("РБ-НАХОДИТСЯ-В_(Комната-В)"))});
+    QCOMPARE(r.outcome, PlanResult::Outcome::Found);
+    // The paper's two first steps, with the door a control fact during steps
+    // 1 and 2 and not after (§6); its validity is the door's 70.
+    QCOMPARE(PlanPrinter(world).text(r.plan, L("Движение-из-Комната-А-в-Комната-В")),
+             L("План: Движение-из-Комната-А-в-Комната-В\n"
+               "(Предусловие:\n"
+               "  РБ-НАХОДИТСЯ-В_(Комната-А)\n"
+               "  РБ-НАХОДИТСЯ-НА_(Позиция-С)\n"
+               "  _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь-Х, Открыта)*)\n"
+               "(1: Движение-РБ-в_от_до_(Комната-А, Позиция-С, Дверь-Х)\n"
+               "  РБ-НАХОДИТСЯ-В_(Комната-А)\n"
+               "  РБ-НАХОДИТСЯ-У_(Дверь-Х)\n"
+               "  _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь-Х, Открыта)*)\n"
+               "(2: Движение-РБ-из_в_через_(Комната-А, Комната-В, Дверь-Х)\n"
+               "  РБ-НАХОДИТСЯ-В_(Комната-В))\n"));
+    QCOMPARE(r.plan.validity, 70);
+    QCOMPARE(r.plan.steps[1].validity, 70);
+    QCOMPARE(r.plan.steps[0].validity, 100);
+    // The English keywords print the same plan.
+    QVERIFY(PlanPrinter(world, notation::Language::English)
+                .text(r.plan, L("P"))
+                .startsWith(L("Plan: P\n(Precondition:\n")));
+}
+
+void TestPlanner::paperEventWithItsTyposThreatensNothing()
+{
+    test::Fixture f;
+    QVERIFY(loadPaper(f));
+    const Result<QString> event = notation::readTextFile(
+        test::sourcePath(QStringLiteral("tests/data/paper/event_door_closed.txt")));
+    QVERIFY(event && f.load(*event));
+    World world(*f.model);
+    Planner planner(world);
+    const PlanResult r = planner.plan(groups(*f.model, {L("План-статьи")}),
+                                      {fact(world, *f.model, L("РБ-НАХОДИТСЯ-В_(Комната-В)"))});
+    QCOMPARE(r.outcome, PlanResult::Outcome::Found);
+    QCOMPARE(r.groundEvents, 1);
+    // The event deletes «Открота», not «Открыта»: nothing is a control fact.
+    for (const PlanFact &pf : r.plan.precondition)
+        QVERIFY(!pf.control);
+    for (const PlanStep &s : r.plan.steps)
+        for (const PlanFact &pf : s.facts)
+            QVERIFY(!pf.control);
+}
+
+void TestPlanner::paperPlanAsPrintedFailsAtStep2()
+{
+    test::Fixture f;
+    QVERIFY(loadPaper(f));
+    World world(*f.model);
+    const Result<QString> text = notation::readTextFile(
+        test::sourcePath(QStringLiteral("tests/data/paper/plan_room_a_to_b.txt")));
+    QVERIFY(text);
+    Result<PlanValidation> v =
+        validatePlan(world, groups(*f.model, {L("План-статьи")}), *text, L("plan.txt"));
+    QVERIFY2(v, qPrintable(v.error()));
+    QVERIFY(!v->valid);
+    // Step 2 lists РБ-2-НАХОДИТСЯ-У_, which no action makes true.
+    QCOMPARE(v->problems.size(), 2);
+    QCOMPARE(v->problems[0].step, 2);
+    QVERIFY2(v->problems[0].message.contains(L("РБ-2-НАХОДИТСЯ-У_(Дверь-Х)")),
+             qPrintable(v->problems[0].message));
+    QCOMPARE(v->problems[0].line, 27);
+    // With the paper's spelling fixed, the plan is valid up to its sub-plan.
+    QString fixed = *text;
+    fixed.replace(L("РБ-2-НАХОДИТСЯ"), L("РБ-НАХОДИТСЯ"));
+    v = validatePlan(world, groups(*f.model, {L("План-статьи")}), fixed);
+    QVERIFY2(v && v->valid, qPrintable(v ? v->problems.value(0).message : v.error()));
+    QCOMPARE(v->plan.steps.size(), std::size_t(2)); // the sub-plan has no steps
+    QCOMPARE(v->plan.validity, 70);
+}
+
+void TestPlanner::validateSaysWhy()
+{
+    World world(*m_sample);
+    const QList<Id> evening =
+        groups(*m_sample, {L("Стационарная-модель"), L("Вечер"), L("Старт-Док")});
+    const QList<Id> morning =
+        groups(*m_sample, {L("Стационарная-модель"), L("Утро"), L("Старт-Док")});
+    const QString plan = L("План: П\n(Предусловие: РБ-НАХОДИТСЯ-НА_(Позиция-Прихожая-Док))\n"
+                           "(1: Движение-РБ-в_от_до_(Прихожая, Позиция-Прихожая-Док, "
+                           "Дверь-коридора))\n"
+                           "(2: Движение-РБ-из_в_через_(Прихожая, Коридор, Дверь-коридора))\n"
+                           "(3: Движение-РБ-в_от-двери_до-двери_(Коридор, Дверь-коридора, "
+                           "Дверь-кабинета))\n"
+                           "(4: Движение-РБ-из_в_через_(Коридор, Кабинет, Дверь-кабинета))\n");
+    // In the morning the study's door is open (80): valid, validity 80.
+    Result<PlanValidation> v = validatePlan(world, morning, plan);
+    QVERIFY(v && v->valid);
+    QCOMPARE(v->plan.validity, 80);
+    // In the evening it is open at 30, below the threshold 50: both numbers.
+    v = validatePlan(world, evening, plan);
+    QVERIFY(v && !v->valid);
+    QCOMPARE(v->problems.size(), 1);
+    QCOMPARE(v->problems[0].step, 4);
+    QVERIFY2(v->problems[0].message.contains(L("validity 30, below the rule's threshold 50")),
+             qPrintable(v->problems[0].message));
+    // A window is not a door.
+    QString window = plan;
+    window.replace(L("Дверь-коридора))\n(2"), L("Окно-кухни))\n(2"));
+    v = validatePlan(world, morning, window);
+    QVERIFY(v && !v->valid);
+    QCOMPARE(v->problems[0].step, 1);
+    QVERIFY2(v->problems[0].message.contains(L("Окно-кухни does not fit parameter ?до")),
+             qPrintable(v->problems[0].message));
+    // Passing the same door twice: the first pass left the corridor.
+    QString twice = plan;
+    twice.replace(L("(3: Движение-РБ-в_от-двери_до-двери_(Коридор, Дверь-коридора, "
+                    "Дверь-кабинета))"),
+                  L("(3: Движение-РБ-из_в_через_(Прихожая, Коридор, Дверь-коридора))"));
+    v = validatePlan(world, morning, twice);
+    QVERIFY(v && !v->valid);
+    QCOMPARE(v->problems[0].step, 3);
+    QVERIFY2(v->problems[0].message.contains(L("РБ-НАХОДИТСЯ-В_(Прихожая)")) &&
+                 v->problems[0].message.contains(L("step 2 made it false")),
+             qPrintable(v->problems[0].message));
+    // Not a plan at all: an error, not a problem.
+    QVERIFY(!validatePlan(world, morning, L("Термы:\n  А это Терм\n")));
+}
+
+void TestPlanner::cliContract()
+{
+    const QString db = QStringLiteral(SEMA_SAMPLE_DB);
+    QString out, err;
+    const QStringList kitchen{L("plan"),      db,
+                              L("--context"), L("Стационарная-модель,Утро,Старт-Док"),
+                              L("--goal"),    L("РБ-НАХОДИТСЯ-НА_(Позиция-Кухня-Холодильник)")};
+    QCOMPARE(test::runCli(kitchen, &out, &err), 0);
+    QVERIFY2(out.contains(L("(3: Движение-РБ-в_от-двери_до-позиции_(Кухня, Дверь-кухни, "
+                            "Позиция-Кухня-Холодильник)")),
+             qPrintable(out));
+    // The printed plan is valid, through the CLI too.
+    const QString planFile = m_dir.filePath(QStringLiteral("план.txt"));
+    QFile pf(planFile);
+    QVERIFY(pf.open(QIODevice::WriteOnly));
+    pf.write(out.toUtf8());
+    pf.close();
+    QCOMPARE(test::runCli({L("validate"), db, planFile, L("--context"),
+                           L("Стационарная-модель,Утро,Старт-Док")},
+                          &out, &err),
+             0);
+    QVERIFY2(out.contains(L("valid: 3 step(s), validity 70")), qPrintable(out));
+    QCOMPARE(test::runCli({L("validate"), db, planFile, L("--context"),
+                           L("Стационарная-модель,Вечер,Старт-Док")},
+                          &out, &err),
+             0); // the kitchen door is open at 80 in the evening
+    QCOMPARE(test::runCli(
+                 {L("validate"), db, planFile, L("--context"), L("Стационарная-модель,Старт-Док")},
+                 &out, &err),
+             1); // no door state at all
+    QVERIFY2(out.contains(L(":6:3: precondition: the plan checks _НАХОДИТСЯ-В-СОСТОЯНИИ_"
+                            "(Дверь-кухни, Открыта) here, but it is false at this point")),
+             qPrintable(out));
+
+    // JSON: DESIGN §5's fields.
+    QCOMPARE(test::runCli(kitchen + QStringList{L("--json")}, &out, &err), 0);
+    const QJsonObject o = QJsonDocument::fromJson(out.toUtf8()).object();
+    QCOMPARE(o.value(L("found")).toBool(), true);
+    QCOMPARE(o.value(L("length")).toInt(), 3);
+    QCOMPARE(o.value(L("validity")).toInt(), 70);
+    const QJsonArray pre = o.value(L("precondition")).toArray();
+    QCOMPARE(pre.size(), 3);
+    QCOMPARE(pre[2].toObject().value(L("fact")).toString(),
+             L("_НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь-кухни, Открыта)"));
+    QCOMPARE(pre[2].toObject().value(L("control")).toBool(), true);
+    const QJsonArray steps = o.value(L("steps")).toArray();
+    QCOMPARE(steps.size(), 3);
+    QCOMPARE(steps[0].toObject().value(L("no")).toInt(), 1);
+    QCOMPARE(steps[0].toObject().value(L("action")).toString(), L("Движение-РБ-в_от_до_"));
+    QCOMPARE(steps[0].toObject().value(L("terms")).toArray().size(), 3);
+    QVERIFY(steps[0].toObject().value(L("facts")).toArray().size() > 0);
+
+    // No plan: exit 3, the unreachable goal named.
+    QCOMPARE(test::runCli({L("plan"), db, L("--task"), L("На-балкон-нельзя")}, &out, &err), 3);
+    QVERIFY2(err.contains(L("РБ-НАХОДИТСЯ-НА_(Позиция-Балкон-Сушилка) can never hold")),
+             qPrintable(err));
+    // A malformed goal: exit 2, the column of the offending character.
+    QCOMPARE(test::runCli({L("plan"), db, L("--context"), L("Утро"), L("--goal"),
+                           L("РБ-НАХОДИТСЯ-НА_(Позиция-Кухня")},
+                          &out, &err),
+             2);
+    QVERIFY2(err.contains(L("column")), qPrintable(err));
+    QCOMPARE(test::runCli({L("plan"), db, L("--context"), L("Утро"), L("--goal"),
+                           L("РБ-НАХОДИТСЯ-НА_(Позиция-Кухнн)")},
+                          &out, &err),
+             2);
+    QVERIFY2(err.contains(L("column 18")) && err.contains(L("Позиция-Кухнн")), qPrintable(err));
+    // Groups by numeric ID work as names do; an unknown group is named.
+    QCOMPARE(test::runCli({L("plan"), db, L("--context"), L("Нет-такой"), L("--goal"),
+                           L("РБ-НАХОДИТСЯ-НА_(Позиция-Кухня-Холодильник)")},
+                          &out, &err),
+             2);
+    QVERIFY2(err.contains(L("no group 'Нет-такой'")), qPrintable(err));
+    const QString ids = QStringLiteral("%1,%2,%3")
+                            .arg(*m_sample->groupId(L("Стационарная-модель")))
+                            .arg(*m_sample->groupId(L("Утро")))
+                            .arg(*m_sample->groupId(L("Старт-Док")));
+    QCOMPARE(test::runCli({L("plan"), db, L("--context"), ids, L("--goal"),
+                           L("РБ-НАХОДИТСЯ-НА_(Позиция-Кухня-Холодильник)"), L("--json")},
+                          &out, &err),
+             0);
+    QCOMPARE(QJsonDocument::fromJson(out.toUtf8()).object().value(L("validity")).toInt(), 70);
+}
+
+QTEST_GUILESS_MAIN(TestPlanner)
+#include "tst_planner.moc"
