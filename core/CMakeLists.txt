@@ -62,6 +62,8 @@ add_library(sema_core STATIC
     reason/world.cpp
     reason/grounding.h
     reason/grounding.cpp
+    reason/derived.h
+    reason/derived.cpp
     reason/graphplan.h
     reason/graphplan.cpp
     reason/planner.h

@@ -1,11 +1,14 @@
 #include "reason/planner.h"
 
+#include "reason/derived.h"
 #include "reason/graphplan.h"
 #include "reason/world.h"
 
+#include <QCoreApplication>
 #include <QElapsedTimer>
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -32,6 +35,9 @@ struct Encoding
     std::vector<int> groundAction;            // STRIPS action -> Grounding::actions index
     std::vector<int> actionLevel;             // STRIPS action -> its validity level
     bool impossible = false;                  // a static goal below the bound
+    // A derived goal: the goal is one STRIPS fact after all the others, made
+    // true by a last step (groundAction -1) per way the goals can hold.
+    bool goalStep = false;
 
     int L() const { return static_cast<int>(levels.size()); }
     int levelFor(int required) const
@@ -56,66 +62,100 @@ int initialValidity(const Grounding &g, FactId f)
     return it == g.initial.end() ? 0 : it->second;
 }
 
-Encoding encode(const World &world, const Grounding &g, const std::vector<FactId> &goals, int bound)
+Encoding encode(const World &world,
+                const Grounding &g,
+                Derivations &derived,
+                const std::vector<FactId> &goals,
+                int bound,
+                QStringList &warnings)
 {
     Encoding e;
     std::set<int> levels{bound};
-    for (const GroundRule &a : g.actions)
-        if (a.threshold > bound)
-            levels.insert(a.threshold);
+    for (const auto *rules : {&g.actions, &g.derivations})
+        for (const GroundRule &a : *rules)
+            if (a.threshold > bound)
+                levels.insert(a.threshold);
     if (Planner::GoalThreshold > bound)
         levels.insert(Planner::GoalThreshold);
     e.levels.assign(levels.begin(), levels.end());
     const int L = e.L();
     const FactTable &facts = world.facts();
+    bool truncated = false;
+    // The ways a list of facts can hold together, derived ones expanded.
+    auto ways = [&](const std::vector<FactId> &list, int need, int &staticMin) {
+        std::vector<Support> out{Support{}};
+        for (FactId p : list) {
+            if (g.isStatic(facts, p)) {
+                staticMin = std::min(staticMin, initialValidity(g, p));
+                continue;
+            }
+            if (!derived.derivable(p)) {
+                for (Support &s : out)
+                    s.facts.emplace_back(p, need);
+                continue;
+            }
+            std::vector<Support> of = derived.supports(p);
+            for (Support &s : of)
+                for (auto &[f, n] : s.facts)
+                    n = std::max(n, need);
+            out = combine(out, of, Derivations::MaxSupports, truncated);
+        }
+        return out;
+    };
 
     for (int ai = 0; ai < static_cast<int>(g.actions.size()); ++ai) {
         const GroundRule &a = g.actions[ai];
         int staticMin = 100;
-        std::vector<int> fluentPre, add, del;
-        for (FactId p : a.pre) {
-            if (g.isStatic(facts, p))
-                staticMin = std::min(staticMin, initialValidity(g, p));
-            else
-                fluentPre.push_back(e.fluentIndex(p));
-        }
+        const std::vector<Support> pres = ways(a.pre, a.threshold, staticMin);
+        std::vector<int> add, del;
         for (FactId f : a.add)
             add.push_back(e.fluentIndex(f));
         for (FactId f : a.del)
             if (std::find(a.add.begin(), a.add.end(), f) == a.add.end())
                 del.push_back(e.fluentIndex(f));
-        for (int l = e.levelFor(std::max(bound, a.threshold)); l < L; ++l) {
-            if (e.levels[l] > staticMin)
-                break;
-            StripsAction s;
-            for (int p : fluentPre)
-                s.pre.push_back(e.fact(p, l));
-            for (int f : add) {
-                for (int j = 0; j <= l; ++j)
-                    s.add.push_back(e.fact(f, j));
-                for (int j = l + 1; j < L; ++j)
-                    s.del.push_back(e.fact(f, j));
+        for (const Support &pre : pres) {
+            const int cap = std::min(staticMin, pre.staticMin);
+            for (int l = e.levelFor(std::max(bound, a.threshold)); l < L; ++l) {
+                if (e.levels[l] > cap)
+                    break;
+                StripsAction s;
+                for (const auto &[p, need] : pre.facts)
+                    s.pre.push_back(e.fact(e.fluentIndex(p), std::max(l, e.levelFor(need))));
+                for (int f : add) {
+                    for (int j = 0; j <= l; ++j)
+                        s.add.push_back(e.fact(f, j));
+                    for (int j = l + 1; j < L; ++j)
+                        s.del.push_back(e.fact(f, j));
+                }
+                for (int f : del)
+                    for (int j = 0; j < L; ++j)
+                        s.del.push_back(e.fact(f, j));
+                e.task.actions.push_back(std::move(s));
+                e.groundAction.push_back(ai);
+                e.actionLevel.push_back(l);
             }
-            for (int f : del)
-                for (int j = 0; j < L; ++j)
-                    s.del.push_back(e.fact(f, j));
-            for (auto *v : {&s.pre, &s.add, &s.del}) {
-                std::sort(v->begin(), v->end());
-                v->erase(std::unique(v->begin(), v->end()), v->end());
-            }
-            e.task.actions.push_back(std::move(s));
-            e.groundAction.push_back(ai);
-            e.actionLevel.push_back(l);
         }
     }
-    const int goalLevel = e.levelFor(std::max(bound, Planner::GoalThreshold));
-    for (FactId f : goals) {
-        if (g.isStatic(facts, f)) {
-            if (initialValidity(g, f) < e.levels[goalLevel])
-                e.impossible = true;
-            continue;
+    const int goalNeed = std::max(bound, Planner::GoalThreshold);
+    int goalCap = 100;
+    const std::vector<Support> goalWays = ways(goals, goalNeed, goalCap);
+    if (goalCap < goalNeed)
+        e.impossible = true; // a static goal below the bound
+    e.goalStep = goalWays.size() != 1;
+    const int goalFact = static_cast<int>(std::numeric_limits<int>::max()); // placed below
+    for (const Support &w : goalWays) {
+        std::vector<int> pre;
+        for (const auto &[f, need] : w.facts)
+            pre.push_back(e.fact(e.fluentIndex(f), e.levelFor(need)));
+        if (!e.goalStep) {
+            e.task.goal = pre;
+            break;
         }
-        e.task.goal.push_back(e.fact(e.fluentIndex(f), goalLevel));
+        if (w.staticMin < goalNeed)
+            continue;
+        e.task.actions.push_back(StripsAction{pre, {goalFact}, {}});
+        e.groundAction.push_back(-1);
+        e.actionLevel.push_back(0);
     }
     for (const auto &[f, v] : g.initial) {
         if (g.isStatic(facts, f) || v < bound)
@@ -124,10 +164,28 @@ Encoding encode(const World &world, const Grounding &g, const std::vector<FactId
         for (int l = 0; l < L && e.levels[l] <= v; ++l)
             e.task.init.push_back(e.fact(ix, l));
     }
+    e.task.facts = static_cast<int>(e.fluent.size()) * L;
+    if (e.goalStep) {
+        // The goal fact gets the first index after the fluents' ones.
+        for (StripsAction &s : e.task.actions)
+            std::replace(s.add.begin(), s.add.end(), goalFact, e.task.facts);
+        e.task.goal = {e.task.facts};
+        ++e.task.facts;
+    }
+    for (StripsAction &s : e.task.actions)
+        for (auto *v : {&s.pre, &s.add, &s.del}) {
+            std::sort(v->begin(), v->end());
+            v->erase(std::unique(v->begin(), v->end()), v->end());
+        }
     std::sort(e.task.init.begin(), e.task.init.end());
     std::sort(e.task.goal.begin(), e.task.goal.end());
     e.task.goal.erase(std::unique(e.task.goal.begin(), e.task.goal.end()), e.task.goal.end());
-    e.task.facts = static_cast<int>(e.fluent.size()) * L;
+    if (truncated || derived.truncated())
+        warnings << QCoreApplication::translate(
+                        "Planner",
+                        "A derived fact has more than %1 derivations; the planner uses the first "
+                        "%1 of them, and may miss a plan that needs another")
+                        .arg(Derivations::MaxSupports);
     return e;
 }
 
@@ -142,13 +200,15 @@ struct Run
 
 Run search(const World &world,
            const Grounding &g,
+           Derivations &derived,
            const std::vector<FactId> &goals,
            int bound,
            int maxLevels,
-           const PlannerOptions &options)
+           const PlannerOptions &options,
+           QStringList &warnings)
 {
     Run run;
-    Encoding e = encode(world, g, goals, bound);
+    Encoding e = encode(world, g, derived, goals, bound, warnings);
     if (e.impossible) {
         run.impossible = true;
         return run;
@@ -162,7 +222,7 @@ Run search(const World &world,
     run.graph->actionLevel = e.actionLevel;
     PlanningGraph &graph = *run.graph->graph;
     GraphPlanOptions o;
-    o.maxLevels = maxLevels;
+    o.maxLevels = maxLevels + (e.goalStep ? 1 : 0);
     o.cancel = options.cancel;
     if (options.progress)
         o.progress = [&](int level, int, int) {
@@ -175,9 +235,11 @@ Run search(const World &world,
         return run;
     int level = 0;
     for (const std::vector<int> &step : graph.plan()) {
-        if (step.empty())
-            continue;
+        if (std::none_of(step.begin(), step.end(), [&](int a) { return e.groundAction[a] >= 0; }))
+            continue; // the goal step, or no-ops only
         for (int a : step) {
+            if (e.groundAction[a] < 0)
+                continue;
             const GroundRule &ga = g.actions[e.groundAction[a]];
             PlanStep s;
             s.rule = ga.rule;
@@ -198,8 +260,9 @@ Run search(const World &world,
 std::vector<int> candidateBounds(const Grounding &g)
 {
     int lowest = Planner::GoalThreshold;
-    for (const GroundRule &a : g.actions)
-        lowest = std::min(lowest, a.threshold);
+    for (const auto *rules : {&g.actions, &g.derivations})
+        for (const GroundRule &a : *rules)
+            lowest = std::min(lowest, a.threshold);
     std::set<int> values{100};
     for (const auto &[f, v] : g.initial)
         if (v >= lowest)
@@ -243,7 +306,9 @@ PlanResult Planner::plan(const QList<Id> &context,
         return finish(PlanResult::Outcome::NoPlan);
 
     const std::vector<int> bounds = candidateBounds(g);
-    Run best = search(m_world, g, goals, bounds.front(), options.maxLevels, options);
+    Derivations derived(m_world, g);
+    Run best =
+        search(m_world, g, derived, goals, bounds.front(), options.maxLevels, options, r.warnings);
     ++r.searches;
     r.graphLevels = best.levels;
     r.levelOff = best.levelOff;
@@ -271,7 +336,7 @@ PlanResult Planner::plan(const QList<Id> &context,
     std::size_t lo = 0, hi = higher.size(); // answers lie in higher[lo, hi)
     while (lo < hi) {
         const std::size_t mid = (lo + hi) / 2;
-        Run run = search(m_world, g, goals, higher[mid], shortest, options);
+        Run run = search(m_world, g, derived, goals, higher[mid], shortest, options, r.warnings);
         ++r.searches;
         if (run.outcome == PlanningGraph::Outcome::Cancelled)
             return finish(PlanResult::Outcome::Cancelled);
@@ -299,7 +364,9 @@ void annotate(const World &world, const Grounding &g, const std::vector<FactId> 
             for (FactId f : e.del)
                 eventsDeleting[f].push_back(&e);
 
-    Validities state = g.initial;
+    const Derivations derived(world, g);
+    Validities base = g.initial; // what the context and the steps made true
+    Validities state = derived.close(base);
     std::vector<Validities> states{state};
     std::unordered_map<FactId, int> producer; // fact -> step that last added it
     std::vector<FactId> fromContext;
@@ -323,11 +390,16 @@ void annotate(const World &world, const Grounding &g, const std::vector<FactId> 
         step.validity = v;
         planValidity = std::min(planValidity, v);
         for (FactId d : step.del)
-            state.erase(d);
+            base.erase(d);
         for (FactId f : step.add) {
-            state[f] = v;
+            base[f] = v;
             producer[f] = i;
         }
+        state = derived.close(base);
+        if (!derived.empty()) // derived facts the step made true are its own
+            for (const auto &[f, fv] : state)
+                if (!states.back().contains(f))
+                    producer[f] = i;
         states.push_back(state);
     }
     for (FactId f : goals) {

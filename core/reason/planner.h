@@ -68,7 +68,12 @@ struct SearchGraph
     std::vector<int> groundAction; // STRIPS action -> Grounding::actions index
     std::vector<int> actionLevel;  // STRIPS action -> index into levels
 
-    FactId fact(int x) const { return fluent[static_cast<std::size_t>(x) / levels.size()]; }
+    // NoFact for the goal fact a derived goal adds after the fluents' ones.
+    FactId fact(int x) const
+    {
+        const std::size_t i = static_cast<std::size_t>(x) / levels.size();
+        return i < fluent.size() ? fluent[i] : NoFact;
+    }
     int factValidity(int x) const { return levels[static_cast<std::size_t>(x) % levels.size()]; }
 };
 

@@ -3,6 +3,7 @@
 #include "model/model.h"
 #include "notation/apply.h"
 #include "notation/parser.h"
+#include "reason/derived.h"
 #include "reason/grounding.h"
 #include "reason/planformat.h"
 #include "reason/world.h"
@@ -174,7 +175,9 @@ validatePlan(World &world, const QList<Id> &context, const QString &text, const 
     auto problem = [&](int step, const notation::Pos &p, const QString &message) {
         out.problems.append({step, p.line, p.column, message});
     };
-    Validities state = g.initial;
+    const Derivations derived(world, g);
+    Validities base = g.initial;
+    Validities state = derived.close(base);
     std::unordered_map<FactId, QString> deletedBy; // fact -> the step that made it false
     auto checkListed = [&](int step, const QString &label, const std::vector<Listed> &list) {
         for (const Listed &l : list)
@@ -253,12 +256,13 @@ validatePlan(World &world, const QList<Id> &context, const QString &text, const 
         if (!out.problems.isEmpty())
             break;
         for (FactId d : bound->del)
-            if (state.erase(d))
+            if (base.erase(d))
                 deletedBy[d] = st.label;
         for (FactId a : bound->add) {
-            state[a] = v;
+            base[a] = v;
             deletedBy.erase(a);
         }
+        state = derived.close(base);
         PlanStep ps;
         ps.rule = rule.id;
         ps.terms = st.terms;

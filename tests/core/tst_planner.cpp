@@ -48,6 +48,59 @@ const char *doorEvent = R"(
 (Вероятность: 5)
 )";
 
+// The robot's room is not stored: a Logic rule derives it from its position,
+// and actions change the position. Комната-2 lies between 1 and 3.
+const char *derivedRoom = R"(
+Термы:
+  Место это Терм
+  Помещение это Место
+  Позиция это Место
+  Дверь это Терм
+  Состояние это Терм
+  Открыта это Состояние
+  Комната-1 это Помещение
+  Комната-2 это Помещение
+  Комната-3 это Помещение
+  П1 это Позиция
+  П2а это Позиция
+  П2б это Позиция
+  П3 это Позиция
+  Д12 это Дверь
+  Д23 это Дверь
+Предикаты:
+  Позиция РБ-НА_(Позиция)
+  Позиция РБ-В_(Помещение)
+  Позиция _В_(Позиция, Помещение)
+  Позиция _У-ДВЕРИ_(Позиция, Дверь)
+  Состояние _СОСТОЯНИЕ_(Дверь, Состояние)
+Группа: Мир
+  _В_(П1, Комната-1)
+  _В_(П2а, Комната-2)
+  _В_(П2б, Комната-2)
+  _В_(П3, Комната-3)
+  _У-ДВЕРИ_(П1, Д12)
+  _У-ДВЕРИ_(П2а, Д12)
+  _У-ДВЕРИ_(П2б, Д23)
+  _У-ДВЕРИ_(П3, Д23)
+  _СОСТОЯНИЕ_(Д12, Открыта) : 90
+  _СОСТОЯНИЕ_(Д23, Открыта) : 80
+  РБ-НА_(П1)
+Логика: Комната-робота
+(Параметры: Позиция ?п, Помещение ?к)
+(Предусловие: РБ-НА_(Позиция ?п) _В_(Позиция ?п, Помещение ?к))
+(Эффект+: РБ-В_(Помещение ?к))
+Действие: По-комнате
+(Параметры: Помещение ?к, Позиция ?от, Позиция ?до)
+(Предусловие: РБ-В_(Помещение ?к) РБ-НА_(Позиция ?от) _В_(Позиция ?до, Помещение ?к))
+(Эффект+: РБ-НА_(Позиция ?до))
+(Эффект-: РБ-НА_(Позиция ?от))
+Действие: Через-дверь
+(Параметры: Позиция ?от, Позиция ?до, Дверь ?д)
+(Предусловие: РБ-НА_(Позиция ?от) _У-ДВЕРИ_(Позиция ?от, Дверь ?д) _У-ДВЕРИ_(Позиция ?до, Дверь ?д) _СОСТОЯНИЕ_(Дверь ?д, Открыта))
+(Эффект+: РБ-НА_(Позиция ?до))
+(Эффект-: РБ-НА_(Позиция ?от))
+)";
+
 } // namespace
 
 class TestPlanner : public QObject
@@ -89,6 +142,7 @@ private Q_SLOTS:
     void paperEventWithItsTyposThreatensNothing();
     void paperPlanAsPrintedFailsAtStep2();
     void validateSaysWhy();
+    void derivedFactsAreReDerived();
     void cliContract();
 };
 
@@ -299,6 +353,40 @@ void TestPlanner::validateSaysWhy()
              qPrintable(v->problems[0].message));
     // Not a plan at all: an error, not a problem.
     QVERIFY(!validatePlan(world, morning, L("Термы:\n  А это Терм\n")));
+}
+
+void TestPlanner::derivedFactsAreReDerived()
+{
+    test::Fixture f;
+    QVERIFY(f.load(L(derivedRoom)));
+    World world(*f.model);
+    Planner planner(world);
+    const QList<Id> context = groups(*f.model, {L("Мир")});
+    // A derived goal: the robot is in Комната-3 once it stands on П3.
+    PlanResult r = planner.plan(context, {fact(world, *f.model, L("РБ-В_(Комната-3)"))});
+    QCOMPARE(r.outcome, PlanResult::Outcome::Found);
+    QVERIFY(r.groundDerivations > 0);
+    QCOMPARE(r.plan.levels, 3); // П1 → П2а (door), П2а → П2б (room), П2б → П3 (door)
+    QCOMPARE(r.plan.validity, 80);
+    const PlanPrinter printer(world);
+    QCOMPARE(printer.action(r.plan.steps[1]), L("По-комнате(Комната-2, П2а, П2б)"));
+    // Step 2 needs the derived РБ-В_(Комната-2): it is listed after step 1.
+    QStringList after1;
+    for (const PlanFact &pf : r.plan.steps[0].facts)
+        after1 << printer.fact(pf.fact);
+    QVERIFY2(after1.contains(L("РБ-В_(Комната-2)")), qPrintable(after1.join(L("; "))));
+    // The plan validates; moving by room in Комната-1 after leaving it does not:
+    // the derived fact went away with the position it came from.
+    const QString text = printer.text(r.plan, L("П"));
+    Result<PlanValidation> v = validatePlan(world, context, text);
+    QVERIFY2(v && v->valid, qPrintable(v ? v->problems.value(0).message : v.error()));
+    v = validatePlan(world, context,
+                     L("План: П\n(Предусловие: )\n(1: Через-дверь(П1, П2а, Д12))\n"
+                       "(2: По-комнате(Комната-1, П2а, П1))\n"));
+    QVERIFY(v && !v->valid);
+    QCOMPARE(v->problems[0].step, 2);
+    QVERIFY2(v->problems[0].message.contains(L("РБ-В_(Комната-1)")),
+             qPrintable(v->problems[0].message));
 }
 
 void TestPlanner::cliContract()
