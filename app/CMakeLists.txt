@@ -1,3 +1,4 @@
+add_subdirectory(graphviz)
 add_subdirectory(sema-cli)
 if(SEMA_BUILD_GUI)
     add_subdirectory(sema)

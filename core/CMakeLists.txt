@@ -54,6 +54,10 @@ add_library(sema_core STATIC
     check/checker.h
     check/checker.cpp
     check/render.cpp
+    export/dot.h
+    export/dot.cpp
+    export/plandot.h
+    export/plandot.cpp
     export/robotexport.h
     export/robotexport.cpp
     reason/facts.h

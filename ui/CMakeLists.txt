@@ -60,8 +60,6 @@ add_library(sema_ui STATIC
     elementeditor.cpp
     settingsdialog.h
     settingsdialog.cpp
-    graphviz.h
-    graphviz.cpp
     svggraphview.h
     svggraphview.cpp
     classgraph.h
@@ -80,11 +78,9 @@ add_library(sema_ui STATIC
 target_include_directories(sema_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Qt6::Svg: the icons are SVG, drawn by the SVG icon engine plugin that Qt6::Svg backs.
 target_link_libraries(sema_ui PUBLIC sema_core sema_common Qt6::Widgets PRIVATE Qt6::Svg)
-# Graphviz in-process (DESIGN §1): the graph docks lay out DOT and render SVG with
-# libgvc; Qt6::SvgWidgets shows it (QGraphicsSvgItem).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc libcgraph)
-target_link_libraries(sema_ui PRIVATE PkgConfig::GVC Qt6::SvgWidgets)
+# The graph docks lay out DOT with libgvc (sema_graphviz); Qt6::SvgWidgets shows
+# the SVG (QGraphicsSvgItem).
+target_link_libraries(sema_ui PUBLIC sema_graphviz PRIVATE Qt6::SvgWidgets)
 
 set(sema_icons
     sema.svg

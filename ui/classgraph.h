@@ -1,6 +1,6 @@
 #pragma once
 
-#include "graphviz.h"
+#include "graphviz/graphviz.h"
 #include "model/types.h"
 
 #include <QWidget>

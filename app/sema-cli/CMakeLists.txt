@@ -1,5 +1,5 @@
 add_executable(sema-cli main.cpp cli.h cli.cpp plan.cpp)
-target_link_libraries(sema-cli PRIVATE sema_core)
+target_link_libraries(sema-cli PRIVATE sema_core sema_graphviz)
 target_compile_definitions(sema-cli PRIVATE SEMA_VERSION="${PROJECT_VERSION}")
 
 # The check messages in Russian (check --lang ru): the GUI's .ts files, which

@@ -310,6 +310,12 @@ int main(int argc, char **argv)
     p.addOption({QStringLiteral("task"),
                  QStringLiteral("plan: the context and goal of a saved task."),
                  QStringLiteral("NAME")});
+    for (const auto &[name, what] :
+         {std::pair{"dot", "plan: the plan as a Graphviz DOT file."},
+          std::pair{"svg", "plan: the plan drawn as SVG."},
+          std::pair{"graph-dot", "plan: the planning graph (the part leading to the goal) as DOT."},
+          std::pair{"graph-svg", "plan: the planning graph drawn as SVG."}})
+        p.addOption({QString::fromLatin1(name), QString::fromLatin1(what), QStringLiteral("FILE")});
     p.addOption({QStringLiteral("max-levels"),
                  QStringLiteral("plan: give up past this many parallel steps."),
                  QStringLiteral("N")});

@@ -1,5 +1,8 @@
 // sema-cli plan: the planner from the command line (DESIGN §5).
 #include "cli.h"
+#include "export/plandot.h"
+#include "export/robotexport.h"
+#include "graphviz/graphviz.h"
 #include "model/model.h"
 #include "notation/apply.h"
 #include "notation/loader.h"
@@ -74,6 +77,41 @@ Result<Goal> goalFromOptions(const Model &model, reason::World &world, const QCo
     return goal;
 }
 
+// --dot/--svg FILE: the plan; --graph-dot/--graph-svg FILE: its planning graph.
+int writeGraphs(const reason::World &world,
+                const reason::Grounding &g,
+                const reason::PlanResult &r,
+                const std::vector<reason::FactId> &goals,
+                const QCommandLineParser &p)
+{
+    const bool found = r.outcome == reason::PlanResult::Outcome::Found;
+    for (const char *option : {"dot", "svg", "graph-dot", "graph-svg"}) {
+        const QString name = QString::fromLatin1(option);
+        if (!p.isSet(name))
+            continue;
+        const bool planGraph = !name.startsWith(QLatin1String("graph"));
+        if (planGraph && !found)
+            return fail(NoPlan, QStringLiteral("--%1: no plan to draw").arg(name));
+        if (!planGraph && !r.graph)
+            return fail(NoPlan, QStringLiteral("--%1: no planning graph was built (a goal can "
+                                               "never hold)")
+                                    .arg(name));
+        const DotGraph graph =
+            planGraph ? planDot(world, g, r.plan, goals)
+                      : planningGraphDot(world, g, *r.graph, found ? &r.plan : nullptr);
+        QByteArray bytes = graph.dot;
+        if (name.endsWith(QLatin1String("svg"))) {
+            Result<QByteArray> svg = renderSvg(graph.dot);
+            if (!svg)
+                return fail(InputErrors, QStringLiteral("--%1: %2").arg(name, svg.error()));
+            bytes = *svg;
+        }
+        if (Status s = writeFile(p.value(name), bytes); !s)
+            return fail(Usage, s.error());
+    }
+    return Ok;
+}
+
 } // namespace
 
 int cmdPlan(const QStringList &args, const QCommandLineParser &p)
@@ -106,6 +144,8 @@ int cmdPlan(const QStringList &args, const QCommandLineParser &p)
     for (const QString &w : r.warnings)
         err() << "sema-cli: warning: " << w << Qt::endl;
     const bool found = r.outcome == reason::PlanResult::Outcome::Found;
+    if (int failed = writeGraphs(world, planner.grounding(), r, goal->facts, p); failed != Ok)
+        return failed;
     if (p.isSet(QStringLiteral("json"))) {
         out() << QString::fromUtf8(QJsonDocument(printer.json(r)).toJson(QJsonDocument::Indented));
     } else if (found) {

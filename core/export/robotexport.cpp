@@ -18,15 +18,20 @@ namespace sema {
 
 namespace {} // namespace
 
-Status writeTextFile(const QString &path, const QString &text)
+Status writeFile(const QString &path, const QByteArray &bytes)
 {
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
         return Error{QStringLiteral("%1: %2").arg(path, f.errorString())};
-    f.write(text.toUtf8());
+    f.write(bytes);
     if (!f.commit())
         return Error{QStringLiteral("%1: %2").arg(path, f.errorString())};
     return {};
+}
+
+Status writeTextFile(const QString &path, const QString &text)
+{
+    return writeFile(path, text.toUtf8());
 }
 
 Result<RobotExportReport>

@@ -21,7 +21,8 @@ struct RobotExportReport
 Result<RobotExportReport>
 exportRobotDatabase(const Model &model, const QString &target, const QString &user);
 
-// Writes text atomically (QSaveFile): the old file stays until the new one is complete.
-Status writeTextFile(const QString &path, const QString &text);
+// Writes atomically (QSaveFile): the old file stays until the new one is complete.
+Status writeFile(const QString &path, const QByteArray &bytes);
+Status writeTextFile(const QString &path, const QString &text); // UTF-8
 
 } // namespace sema

@@ -47,6 +47,12 @@ struct Grounding
     {
         return !fluentPredicates.contains(facts.predicate(f));
     }
+    // A certain fact nothing changes: the map, never worth checking in a plan.
+    bool isMap(const FactTable &facts, FactId f) const
+    {
+        const auto it = initial.find(f);
+        return isStatic(facts, f) && it != initial.end() && it->second == 100;
+    }
 };
 
 struct GroundingOptions

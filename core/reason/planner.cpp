@@ -408,30 +408,29 @@ void annotate(const World &world, const Grounding &g, const std::vector<FactId> 
     }
     plan.validity = planValidity;
 
-    // A certain fact nothing changes is the map, not worth checking.
-    auto worthChecking = [&](FactId f) {
-        return !g.isStatic(facts, f) || validityIn(g.initial, f) < 100;
-    };
-    auto threatened = [&](FactId f, const Validities &s) {
+    // The first event that can fire in s and falsify f, or -1.
+    auto threat = [&](FactId f, const Validities &s) {
         const auto it = eventsDeleting.find(f);
         if (it == eventsDeleting.end())
-            return false;
+            return -1;
         for (const GroundRule *e : it->second) {
             bool fires = true;
             for (FactId p : e->pre)
                 fires = fires && validityIn(s, p) >= e->threshold;
             if (fires)
-                return true;
+                return static_cast<int>(e - g.events.data());
         }
-        return false;
+        return -1;
     };
     const int n = static_cast<int>(plan.steps.size());
     auto list = [&](int after, const std::vector<FactId> &which) {
         std::vector<PlanFact> out;
-        for (FactId f : which)
-            if (worthChecking(f))
-                out.push_back(
-                    {f, validityIn(states[after], f), after < n && threatened(f, states[after])});
+        for (FactId f : which) {
+            if (g.isMap(facts, f))
+                continue;
+            const int t = after < n ? threat(f, states[after]) : -1;
+            out.push_back({f, validityIn(states[after], f), t >= 0, t});
+        }
         return out;
     };
     plan.precondition = list(0, fromContext);

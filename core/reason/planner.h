@@ -23,6 +23,7 @@ struct PlanFact
     FactId fact = NoFact;
     int validity = 100;
     bool control = false;
+    int threat = -1; // a control fact: the Grounding::events index that could falsify it
 };
 
 struct PlanStep

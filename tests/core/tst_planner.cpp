@@ -1,5 +1,6 @@
 // The planner on the sample apartment and on the paper's §6 example: plans,
 // validities, control facts, the paper's format, validate, and the CLI.
+#include "export/plandot.h"
 #include "notation/apply.h"
 #include "notation/loader.h"
 #include "reason/planformat.h"
@@ -12,6 +13,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRegularExpression>
 #include <QTest>
 
 using namespace sema;
@@ -143,6 +145,7 @@ private Q_SLOTS:
     void paperPlanAsPrintedFailsAtStep2();
     void validateSaysWhy();
     void derivedFactsAreReDerived();
+    void planAndPlanningGraphAsDot();
     void cliContract();
 };
 
@@ -389,6 +392,51 @@ void TestPlanner::derivedFactsAreReDerived()
              qPrintable(v->problems[0].message));
 }
 
+void TestPlanner::planAndPlanningGraphAsDot()
+{
+    test::Fixture f;
+    QVERIFY(loadPaper(f));
+    QVERIFY(f.load(L(doorEvent)));
+    World world(*f.model);
+    Planner planner(world);
+    const std::vector<FactId> goals{fact(world, *f.model, L("РБ-НАХОДИТСЯ-В_(Комната-В)"))};
+    const PlanResult r = planner.plan(groups(*f.model, {L("План-статьи")}), goals);
+    QCOMPARE(r.outcome, PlanResult::Outcome::Found);
+    const DotGraph plan = planDot(world, planner.grounding(), r.plan, goals);
+    const QString dot = QString::fromUtf8(plan.dot);
+    QCOMPARE(plan.nodeIds,
+             (QStringList{L("context"), L("step-1"), L("step-2"), L("goal"), L("event-0")}));
+    // The door is a causal link from the context to step 2, a control one, in
+    // red, with the event that threatens it.
+    QVERIFY2(dot.contains(L("\"context\" -> \"step-2\" [label=\"_НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь-Х, "
+                            "Открыта)*\", color=\"#c0392b\"")),
+             qPrintable(dot));
+    QVERIFY2(dot.contains(L("\"event-0\" -> \"step-2\"")), qPrintable(dot));
+    QVERIFY2(dot.contains(L("Дверь-закрылась(Дверь-Х)\\nprobability 5%")), qPrintable(dot));
+    QVERIFY2(dot.contains(L("\"step-1\" -> \"step-2\" [label=\"РБ-НАХОДИТСЯ-У_(Дверь-Х)\"]")),
+             qPrintable(dot));
+    QVERIFY2(dot.contains(L("\"step-2\" -> \"goal\" [label=\"РБ-НАХОДИТСЯ-В_(Комната-В)\"]")),
+             qPrintable(dot));
+    // The planning graph: three fact levels, the plan's actions in bold.
+    QVERIFY(r.graph);
+    const DotGraph pg = planningGraphDot(world, planner.grounding(), *r.graph, &r.plan);
+    const QString pgDot = QString::fromUtf8(pg.dot);
+    for (const char *cluster :
+         {"cluster-f-0", "cluster-a-0", "cluster-f-1", "cluster-a-1", "cluster-f-2"})
+        QVERIFY2(pgDot.contains(L(cluster)), cluster);
+    QVERIFY(!pgDot.contains(L("cluster-f-3")));
+    QVERIFY2(pgDot.contains(L("Движение-РБ-из_в_через_(Комната-А, Комната-В, Дверь-Х)\", "
+                              "style=\"rounded,bold,filled\"")),
+             qPrintable(pgDot));
+    // Every edge joins two drawn nodes: no node Graphviz would make up.
+    static const QRegularExpression edge(QStringLiteral("\"([^\"]+)\" -> \"([^\"]+)\""));
+    for (auto it = edge.globalMatch(pgDot); it.hasNext();) {
+        const QRegularExpressionMatch m = it.next();
+        QVERIFY2(pg.nodeIds.contains(m.captured(1)) && pg.nodeIds.contains(m.captured(2)),
+                 qPrintable(m.captured(0)));
+    }
+}
+
 void TestPlanner::cliContract()
 {
     const QString db = QStringLiteral(SEMA_SAMPLE_DB);
@@ -422,6 +470,23 @@ void TestPlanner::cliContract()
     QVERIFY2(out.contains(L(":6:3: precondition: the plan checks _НАХОДИТСЯ-В-СОСТОЯНИИ_"
                             "(Дверь-кухни, Открыта) here, but it is false at this point")),
              qPrintable(out));
+
+    // The plan and its planning graph drawn by Graphviz, in-process.
+    const QString svg = m_dir.filePath(QStringLiteral("план.svg"));
+    const QString graphSvg = m_dir.filePath(QStringLiteral("граф.svg"));
+    QCOMPARE(test::runCli(kitchen + QStringList{L("--svg"), svg, L("--graph-svg"), graphSvg}, &out,
+                          &err),
+             0);
+    for (const QString &file : {svg, graphSvg}) {
+        const QString text = QString::fromUtf8(test::readBytes(file));
+        // Graphviz writes '-' as "&#45;" in SVG text.
+        QVERIFY2(text.contains(L("<svg")) && text.contains(L("Движение&#45;РБ&#45;из_в_через_")),
+                 qPrintable(file));
+    }
+    QVERIFY(QString::fromUtf8(test::readBytes(svg)).contains(L("<title>step&#45;3</title>")));
+    QCOMPARE(test::runCli({L("plan"), db, L("--task"), L("На-балкон-нельзя"), L("--svg"), svg},
+                          &out, &err),
+             3);
 
     // JSON: DESIGN §5's fields.
     QCOMPARE(test::runCli(kitchen + QStringList{L("--json")}, &out, &err), 0);

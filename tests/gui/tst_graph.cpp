@@ -2,7 +2,7 @@
 // holds, depth, the node cap, escaping), Graphviz in-process (real SVG, errors
 // for bad DOT), the view (clicks on nodes, zoom, SVG/PNG export) and a screenshot.
 #include "classgraph.h"
-#include "graphviz.h"
+#include "graphviz/graphviz.h"
 #include "model/model.h"
 #include "notation/loader.h"
 #include "store/database.h"

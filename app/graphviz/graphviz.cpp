@@ -1,4 +1,4 @@
-#include "graphviz.h"
+#include "graphviz/graphviz.h"
 
 #include <QCoreApplication>
 
@@ -6,32 +6,9 @@
 #include <graphviz/gvc.h>
 #include <memory>
 
-namespace sema::ui {
+namespace sema {
 
 namespace {
-
-QByteArray quoted(const QString &text, bool label)
-{
-    QString out;
-    out.reserve(text.size() + 2);
-    out += QLatin1Char('"');
-    for (QChar c : text) {
-        if (c == QLatin1Char('"') || c == QLatin1Char('\\'))
-            out += QLatin1Char('\\') + c;
-        else if (c == QLatin1Char('\n'))
-            out += QLatin1String("\\n");
-        else if (c == QLatin1Char('\r'))
-            continue; // a CRLF line break is one break
-        else if (c.unicode() < 0x20)
-            out += QLatin1Char(' ');
-        else if (label && c == QLatin1Char('&'))
-            out += QLatin1String("&amp;");
-        else
-            out += c;
-    }
-    out += QLatin1Char('"');
-    return out.toUtf8();
-}
 
 // Graphviz reports through one process-wide hook; renderSvg points it here for
 // the duration of a call, so the messages reach the user instead of stderr.
@@ -92,41 +69,6 @@ GVC_t *graphvizContext()
 
 } // namespace
 
-QByteArray dotString(const QString &text)
-{
-    return quoted(text, false);
-}
-
-QByteArray dotLabel(const QString &text)
-{
-    return quoted(text, true);
-}
-
-QByteArray dotHtml(const QString &text)
-{
-    QString out;
-    out.reserve(text.size());
-    for (QChar c : text) {
-        if (c == QLatin1Char('&'))
-            out += QLatin1String("&amp;");
-        else if (c == QLatin1Char('<'))
-            out += QLatin1String("&lt;");
-        else if (c == QLatin1Char('>'))
-            out += QLatin1String("&gt;");
-        else if (c == QLatin1Char('"'))
-            out += QLatin1String("&quot;");
-        else if (c == QLatin1Char('\n'))
-            out += QLatin1String("<BR/>");
-        else if (c == QLatin1Char('\r'))
-            continue;
-        else if (c.unicode() < 0x20)
-            out += QLatin1Char(' ');
-        else
-            out += c;
-    }
-    return out.toUtf8();
-}
-
 Result<QByteArray> renderSvg(const QByteArray &dot)
 {
     GVC_t *gvc = graphvizContext();
@@ -159,4 +101,4 @@ Result<QByteArray> renderSvg(const QByteArray &dot)
     return QByteArray(data, qsizetype(length));
 }
 
-} // namespace sema::ui
+} // namespace sema

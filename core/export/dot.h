@@ -1,12 +1,13 @@
 #pragma once
 
-#include "util/result.h"
+// DOT text for Graphviz: the core writes graphs as DOT (the plan, the
+// planning graph); the GUI and the CLI lay them out with libgvc.
 
 #include <QByteArray>
 #include <QString>
 #include <QStringList>
 
-namespace sema::ui {
+namespace sema {
 
 // A DOT graph ready for renderSvg, with the `id` given to each node: Graphviz
 // copies it onto the node's <g> element, which is how a view finds a node in
@@ -33,10 +34,4 @@ QByteArray dotLabel(const QString &text);
 // reaches the SVG as font-weight, which a bold fontname does not.
 QByteArray dotHtml(const QString &text);
 
-// Lays dot out with Graphviz's "dot" engine and renders it as SVG, in-process
-// (libgvc). On a graph Graphviz cannot read or lay out, the error says why in
-// Graphviz's words. GUI thread only: libcgraph's error hook, its parser and the
-// shared GVC context are process-global and not thread-safe.
-Result<QByteArray> renderSvg(const QByteArray &dot);
-
-} // namespace sema::ui
+} // namespace sema

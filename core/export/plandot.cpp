@@ -1,0 +1,265 @@
+#include "export/plandot.h"
+
+#include "reason/graphplan.h"
+#include "reason/planformat.h"
+#include "reason/world.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <set>
+#include <unordered_map>
+
+namespace sema {
+
+using namespace reason;
+
+namespace {
+
+class Tr
+{
+    Q_DECLARE_TR_FUNCTIONS(PlanGraph)
+};
+
+QByteArray attr(const char *name, const QByteArray &value)
+{
+    return QByteArray(name) + '=' + value;
+}
+
+const QByteArray header =
+    "  graph [fontname=\"DejaVu Sans\", fontsize=10, nodesep=0.3, ranksep=0.45];\n"
+    "  node [fontname=\"DejaVu Sans\", fontsize=10, shape=box, style=rounded];\n"
+    "  edge [fontname=\"DejaVu Sans\", fontsize=9, color=\"#4a5a70\"];\n";
+
+} // namespace
+
+DotGraph
+planDot(const World &world, const Grounding &g, const Plan &plan, const std::vector<FactId> &goals)
+{
+    const PlanPrinter names(world);
+    DotGraph out;
+    QByteArray &dot = out.dot;
+    dot = "digraph plan {\n  rankdir=TB;\n" + header;
+    auto node = [&](const QString &id, const QByteArray &attrs) {
+        dot += "  " + dotString(id) + " [" + attrs + "];\n";
+        out.nodeIds << id;
+    };
+    node(QStringLiteral("context"),
+         attr("label", dotLabel(Tr::tr("Context"))) +
+             ", shape=box, style=\"rounded,filled\", fillcolor=\"#e8eef8\"");
+    const int n = static_cast<int>(plan.steps.size());
+    for (int i = 0; i < n; ++i) {
+        const PlanStep &s = plan.steps[static_cast<std::size_t>(i)];
+        node(QStringLiteral("step-%1").arg(i + 1),
+             attr("label", dotLabel(QStringLiteral("%1: %2\n").arg(i + 1).arg(names.action(s)) +
+                                    Tr::tr("validity %1").arg(s.validity))));
+    }
+    node(QStringLiteral("goal"), attr("label", dotLabel(Tr::tr("Goal"))) +
+                                     ", shape=doubleoctagon, style=filled, fillcolor=\"#eaf6e8\"");
+    // Steps in order, whatever the links say.
+    QString previous = QStringLiteral("context");
+    for (int i = 1; i <= n + 1; ++i) {
+        const QString next = i <= n ? QStringLiteral("step-%1").arg(i) : QStringLiteral("goal");
+        dot +=
+            "  " + dotString(previous) + " -> " + dotString(next) + " [style=invis, weight=10];\n";
+        previous = next;
+    }
+
+    // Which step (or the context, -1) last made each fact true before step i;
+    // the control marks of the list checked just before it.
+    std::unordered_map<FactId, int> producer;
+    std::set<int> threats;
+    auto link = [&](FactId f, int consumer, const std::vector<PlanFact> &listBefore) {
+        if (g.isMap(world.facts(), f))
+            return;
+        const auto it = producer.find(f);
+        const QString from = it == producer.end() ? QStringLiteral("context")
+                                                  : QStringLiteral("step-%1").arg(it->second + 1);
+        const QString to =
+            consumer < n ? QStringLiteral("step-%1").arg(consumer + 1) : QStringLiteral("goal");
+        const auto listed = std::find_if(listBefore.begin(), listBefore.end(),
+                                         [f](const PlanFact &p) { return p.fact == f; });
+        const bool control = listed != listBefore.end() && listed->control;
+        QByteArray attrs =
+            attr("label", dotLabel(names.fact(f) + (control ? QStringLiteral("*") : QString())));
+        if (control) {
+            attrs += ", color=\"#c0392b\", fontcolor=\"#c0392b\", penwidth=2";
+            threats.insert(listed->threat);
+            dot += "  " + dotString(QStringLiteral("event-%1").arg(listed->threat)) + " -> " +
+                   dotString(to) + " [style=dashed, color=\"#c0392b\", constraint=false];\n";
+        }
+        dot += "  " + dotString(from) + " -> " + dotString(to) + " [" + attrs + "];\n";
+    };
+    for (int i = 0; i <= n; ++i) {
+        const std::vector<PlanFact> &before =
+            i == 0 ? plan.precondition : plan.steps[static_cast<std::size_t>(i - 1)].facts;
+        const std::vector<FactId> &needs =
+            i < n ? plan.steps[static_cast<std::size_t>(i)].pre : goals;
+        for (FactId f : needs)
+            link(f, i, before);
+        if (i < n)
+            for (FactId f : plan.steps[static_cast<std::size_t>(i)].add)
+                producer[f] = i;
+    }
+    for (int e : threats) {
+        const GroundRule &ev = g.events[static_cast<std::size_t>(e)];
+        PlanStep as;
+        as.rule = ev.rule;
+        as.terms = ev.binding;
+        QString label = names.action(as);
+        if (ev.probability >= 0)
+            label += QLatin1Char('\n') + Tr::tr("probability %1%").arg(ev.probability);
+        node(QStringLiteral("event-%1").arg(e),
+             attr("label", dotLabel(label)) +
+                 ", shape=diamond, style=filled, fillcolor=\"#fbeaea\", color=\"#c0392b\"");
+    }
+    dot += "}\n";
+    return out;
+}
+
+DotGraph planningGraphDot(const World &world,
+                          const Grounding &g,
+                          const SearchGraph &sg,
+                          const Plan *plan,
+                          int maxPerLevel)
+{
+    const PlanningGraph &pg = *sg.graph;
+    const StripsTask &task = pg.task();
+    const PlanPrinter names(world);
+    const std::vector<std::vector<int>> none;
+    const std::vector<std::vector<int>> &chosen = plan ? pg.plan() : none;
+    const int top = plan ? static_cast<int>(chosen.size()) : pg.levelsBuilt();
+    const auto T = static_cast<std::size_t>(top);
+    auto chosenAt = [&](std::size_t level) {
+        return level < chosen.size() ? std::set<int>(chosen[level].begin(), chosen[level].end())
+                                     : std::set<int>();
+    };
+
+    // Backwards from the goals: the facts and actions that lead to them.
+    std::vector<std::vector<int>> facts(T + 1), actions(T);
+    std::set<int> wanted(task.goal.begin(), task.goal.end());
+    for (int level = top; level >= 0; --level) {
+        for (int f : wanted)
+            if (pg.factLevel(f) <= level)
+                facts[static_cast<std::size_t>(level)].push_back(f);
+        if (level == 0)
+            break;
+        std::set<int> acts, next;
+        for (int f : facts[static_cast<std::size_t>(level)]) {
+            if (pg.factLevel(f) <= level - 1)
+                next.insert(f); // its no-op
+            for (int a = 0; a < static_cast<int>(task.actions.size()); ++a)
+                if (pg.actionLevel(a) <= level - 1 &&
+                    std::binary_search(task.actions[a].add.begin(), task.actions[a].add.end(), f))
+                    acts.insert(a);
+        }
+        for (int a : acts)
+            next.insert(task.actions[a].pre.begin(), task.actions[a].pre.end());
+        actions[static_cast<std::size_t>(level - 1)].assign(acts.begin(), acts.end());
+        wanted = std::move(next);
+    }
+
+    // What is drawn: the plan's part first, then the rest up to maxPerLevel.
+    const std::set<int> goals(task.goal.begin(), task.goal.end());
+    auto keep = [&](std::vector<int> items, const std::set<int> &first) {
+        std::stable_partition(items.begin(), items.end(), [&](int x) { return first.contains(x); });
+        const std::size_t all = items.size();
+        if (static_cast<int>(items.size()) > maxPerLevel)
+            items.resize(static_cast<std::size_t>(maxPerLevel));
+        return std::pair{std::set<int>(items.begin(), items.end()), all - items.size()};
+    };
+    std::vector<std::set<int>> factShown(T + 1), actionShown(T), planFacts(T + 1);
+    std::vector<std::size_t> factHidden(T + 1), actionHidden(T);
+    for (std::size_t l = 0; l <= T; ++l) {
+        planFacts[l] = goals;
+        if (l < T)
+            for (int a : chosenAt(l))
+                planFacts[l].insert(task.actions[a].pre.begin(), task.actions[a].pre.end());
+        std::tie(factShown[l], factHidden[l]) = keep(facts[l], planFacts[l]);
+        if (l < T)
+            std::tie(actionShown[l], actionHidden[l]) = keep(actions[l], chosenAt(l));
+    }
+
+    auto factLabel = [&](int x) -> QString {
+        const FactId f = sg.fact(x);
+        QString text = f == NoFact ? Tr::tr("the goal") : names.fact(f);
+        if (sg.levels.size() > 1)
+            text += QStringLiteral(" ≥ %1").arg(sg.factValidity(x));
+        return text;
+    };
+    auto actionLabel = [&](int a) -> QString {
+        const int ga = sg.groundAction[static_cast<std::size_t>(a)];
+        if (ga < 0)
+            return Tr::tr("goal reached");
+        PlanStep s;
+        s.rule = g.actions[static_cast<std::size_t>(ga)].rule;
+        s.terms = g.actions[static_cast<std::size_t>(ga)].binding;
+        return names.action(s);
+    };
+    auto factId = [](std::size_t l, int f) {
+        return QStringLiteral("f-%1-%2").arg(l).arg(f);
+    };
+    auto actionId = [](std::size_t l, int a) {
+        return QStringLiteral("a-%1-%2").arg(l).arg(a);
+    };
+    auto more = [](const QString &id, std::size_t hidden) -> QByteArray {
+        return "    " + dotString(id) + " [shape=plaintext, label=" +
+               dotLabel(Tr::tr("… %n more", nullptr, static_cast<int>(hidden))) + "];\n";
+    };
+
+    DotGraph out;
+    QByteArray &dot = out.dot;
+    dot = "digraph planning_graph {\n  rankdir=LR;\n" + header;
+    for (std::size_t l = 0; l <= T; ++l) {
+        dot += "  subgraph " + dotString(QStringLiteral("cluster-f-%1").arg(l)) +
+               " {\n    label=" + dotLabel(Tr::tr("Facts, level %1").arg(l)) + ";\n";
+        for (int f : factShown[l]) {
+            QByteArray attrs = attr("label", dotLabel(factLabel(f)));
+            if (l == T && goals.contains(f))
+                attrs += ", style=\"rounded,bold,filled\", fillcolor=\"#eaf6e8\"";
+            else if (planFacts[l].contains(f) && plan)
+                attrs += ", penwidth=2";
+            dot += "    " + dotString(factId(l, f)) + " [" + attrs + "];\n";
+            out.nodeIds << factId(l, f);
+        }
+        if (factHidden[l])
+            dot += more(QStringLiteral("f-%1-more").arg(l), factHidden[l]);
+        dot += "  }\n";
+        if (l == T)
+            break;
+        dot += "  subgraph " + dotString(QStringLiteral("cluster-a-%1").arg(l)) +
+               " {\n    label=" + dotLabel(Tr::tr("Actions, level %1").arg(l)) + ";\n";
+        const std::set<int> inPlan = chosenAt(l);
+        for (int a : actionShown[l]) {
+            QByteArray attrs = attr("label", dotLabel(actionLabel(a)));
+            if (inPlan.contains(a))
+                attrs += ", style=\"rounded,bold,filled\", fillcolor=\"#fff4d6\"";
+            dot += "    " + dotString(actionId(l, a)) + " [" + attrs + "];\n";
+            out.nodeIds << actionId(l, a);
+        }
+        if (actionHidden[l])
+            dot += more(QStringLiteral("a-%1-more").arg(l), actionHidden[l]);
+        dot += "  }\n";
+    }
+    // Edges between drawn nodes only: preconditions, effects, and no-ops.
+    for (std::size_t l = 0; l < T; ++l) {
+        for (int a : actionShown[l]) {
+            for (int p : task.actions[a].pre)
+                if (factShown[l].contains(p))
+                    dot +=
+                        "  " + dotString(factId(l, p)) + " -> " + dotString(actionId(l, a)) + ";\n";
+            for (int q : task.actions[a].add)
+                if (factShown[l + 1].contains(q))
+                    dot += "  " + dotString(actionId(l, a)) + " -> " + dotString(factId(l + 1, q)) +
+                           ";\n";
+        }
+        for (int f : factShown[l])
+            if (factShown[l + 1].contains(f))
+                dot += "  " + dotString(factId(l, f)) + " -> " + dotString(factId(l + 1, f)) +
+                       " [style=dotted, arrowhead=none, color=\"#a0a8b4\"];\n";
+    }
+    dot += "}\n";
+    return out;
+}
+
+} // namespace sema
