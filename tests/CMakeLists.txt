@@ -24,6 +24,7 @@ sema_core_test(tst_checkcases)
 add_dependencies(tst_checkcases sema-cli)
 sema_core_test(tst_planner)
 add_dependencies(tst_planner sema-cli sample_db)
+sema_core_test(tst_planner_brute)
 
 if(SEMA_BUILD_GUI)
     add_subdirectory(gui)
