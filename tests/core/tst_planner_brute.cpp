@@ -859,6 +859,9 @@ private:
             r.types << pick(m_paramTypes);
             list << QStringLiteral("%1 %2").arg(r.types.last(), r.vars.last());
         }
+        if (chance(15))
+            list << pick(m_pool); // a fixed constant parameter, bound to itself
+
         return QStringLiteral("(Параметры: %1)\n").arg(list.join(QStringLiteral(", ")));
     }
 
@@ -1296,6 +1299,7 @@ private Q_SLOTS:
     void laterGroupOverrides();
     void unreachableGoalHasNoPlan();
     void goalsThatExcludeEachOther();
+    void goalsAlreadyHold();
     void loweringWithinAStep();
 };
 
@@ -1308,6 +1312,7 @@ void TestPlannerBrute::randomModels()
     int briefDiffs = 0, independentDiffs = 0, stepValidityDiffs = 0;
     QString firstBrief, firstIndependent;
     QStringList failures;
+    QString firstText, firstOutcome; // the first failing case, to load again from its text
     while (compared < wanted && seed < 4 * wanted) {
         ++seed;
         Generator gen(static_cast<quint32>(seed));
@@ -1351,6 +1356,7 @@ void TestPlannerBrute::randomModels()
         const QString where = QStringLiteral("seed %1\n%2planner's plan:\n%3\n")
                                   .arg(seed)
                                   .arg(text, planText(m, c.result.plan));
+        const qsizetype failuresBefore = failures.size();
         if (const QString e = compare(c, leveled, Semantics::Leveled); !e.isEmpty())
             failures << QStringLiteral("%1\n%2").arg(e, where);
         if (planFound) {
@@ -1386,6 +1392,22 @@ void TestPlannerBrute::randomModels()
                                      outcomeText(c.result), where);
             }
         }
+        if (firstText.isEmpty() && failures.size() > failuresBefore) {
+            firstText = text;
+            firstOutcome = outcomeText(c.result);
+        }
+    }
+    if (!failures.isEmpty()) {
+        // The printed text must be the whole case: loaded on its own, with its
+        // task, it gives the planner's answer again.
+        Case again = loadCase(firstText);
+        planTask(again, QStringLiteral("Проверка"));
+        failures[0] +=
+            again.error.isEmpty() && outcomeText(again.result) == firstOutcome
+                ? QStringLiteral("(the text alone gives the planner's answer again)")
+                : QStringLiteral("(the text alone does NOT give the planner's answer "
+                                 "again: %1)")
+                      .arg(again.error.isEmpty() ? outcomeText(again.result) : again.error);
     }
     qInfo("%d random models compared (%d with a plan, %d with none, %d with a parallel step), "
           "%d too big skipped",
@@ -1583,6 +1605,44 @@ void TestPlannerBrute::goalsThatExcludeEachOther()
     QVERIFY2(v.isEmpty(), qPrintable(v));
     QVERIFY(c.result.unreachable.empty());
     QVERIFY(c.result.goalsConflict);
+}
+
+// Goals that already hold need no step, and the plan is as valid as they
+// are. Where РБ-2 is in Прихожая only with validity 40, it cannot drive from
+// there (threshold 50).
+void TestPlannerBrute::goalsAlreadyHold()
+{
+    Case c = loadCase(apartment(QStringLiteral(R"(Группа: Утро
+  _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь-кухни, Открыта)
+Группа: Где-то
+  РБ-В_(Прихожая) : 70
+Группа: Вряд-ли
+  РБ-В_(Прихожая) : 40)"),
+                                {}, QStringLiteral(R"(Задача: Уже-там
+(Контекст: Карта, Утро, Старт)
+(Цель: РБ-В_(Прихожая))
+Задача: Наверное-там
+(Контекст: Карта, Утро, Где-то)
+(Цель: РБ-В_(Прихожая) _СОЕДИНЯЕТ_(Дверь-кухни, Прихожая, Кухня))
+Задача: Вряд-ли-там
+(Контекст: Карта, Утро, Вряд-ли)
+(Цель: РБ-В_(Кухня)))")));
+    QVERIFY2(c.error.isEmpty(), qPrintable(c.error));
+    const struct
+    {
+        const char *task;
+        Expected expected;
+    } cases[] = {
+        {"Уже-там", {true, 0, 100}},
+        {"Наверное-там", {true, 0, 70}},
+        {"Вряд-ли-там", {false}},
+    };
+    for (const auto &k : cases) {
+        planTask(c, QString::fromUtf8(k.task));
+        const QString v = verdict(c, k.expected);
+        QVERIFY2(v.isEmpty(),
+                 qPrintable(QStringLiteral("%1: %2").arg(QString::fromUtf8(k.task), v)));
+    }
 }
 
 // Two actions of one parallel step, one adding a fact another reads, at a
