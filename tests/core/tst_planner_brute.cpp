@@ -1301,6 +1301,7 @@ private Q_SLOTS:
     void goalsThatExcludeEachOther();
     void goalsAlreadyHold();
     void loweringWithinAStep();
+    void parallelStepReadsTheStateBeforeIt();
 };
 
 void TestPlannerBrute::randomModels()
@@ -1689,6 +1690,56 @@ void TestPlannerBrute::loweringWithinAStep()
     // Фотосъёмка first: done second, it would read _ВИДНА_ at 60.
     QCOMPARE(c.result.plan.steps.size(), 2u);
     QCOMPARE(c.model->rule(c.result.plan.steps[0].rule)->name, QStringLiteral("Фотосъёмка_"));
+}
+
+// An action of a parallel step that adds a precondition of another action
+// of the same step, at a higher validity than it had, does not make that
+// precondition surer for the other: all the actions of a step apply in the
+// state before it. Осмотр-двери_(Дверь-кухни) relies on _ВИДНА_ at 70, and
+// so does the plan. With a second door seen at 90 the plan through it is
+// the most valid one of one step.
+void TestPlannerBrute::parallelStepReadsTheStateBeforeIt()
+{
+    const QString text = QStringLiteral(R"(Предикаты:
+  Состояние _ОСВЕЩЕНА_(Комната)
+  Состояние _ВИДНА_(Дверь)
+  Состояние _ОСМОТРЕНА_(Комната)
+Термы:
+  Комната это Терм
+  Дверь это Терм
+  Кухня это Комната
+  Дверь-кухни это Дверь
+  %1
+Группа: Вечер
+  _ВИДНА_(Дверь-кухни) : 70
+  %2
+Действие: Включение-света_
+(Параметры: Комната ?к)
+(Эффект+: _ОСВЕЩЕНА_(?к) _ВИДНА_(Дверь-кухни))
+Действие: Осмотр_через_
+(Параметры: Комната ?к, Дверь ?д)
+(Предусловие: _ВИДНА_(?д))
+(Эффект+: _ОСМОТРЕНА_(?к))
+Задача: Проверка
+(Контекст: Вечер)
+(Цель: _ОСВЕЩЕНА_(Кухня) _ОСМОТРЕНА_(Кухня)))");
+    QStringList failures;
+    {
+        Case c = loadCase(text.arg(QString(), QString()));
+        planTask(c, QStringLiteral("Проверка"));
+        if (const QString v = verdict(c, {true, 1, 70}); !v.isEmpty())
+            failures << QStringLiteral("one door: ") + v;
+    }
+    {
+        Case c = loadCase(text.arg(QStringLiteral("Дверь-спальни это Дверь"),
+                                   QStringLiteral("_ВИДНА_(Дверь-спальни) : 90")));
+        planTask(c, QStringLiteral("Проверка"));
+        if (const QString v = verdict(c, {true, 1, 90}); !v.isEmpty())
+            failures << QStringLiteral("two doors: ") + v;
+        else if (!planUses(c, QStringLiteral("Дверь-спальни")))
+            failures << QStringLiteral("two doors: the plan does not go through Дверь-спальни");
+    }
+    QVERIFY2(failures.isEmpty(), qPrintable(failures.join(QLatin1Char('\n'))));
 }
 
 QTEST_GUILESS_MAIN(TestPlannerBrute)
