@@ -1302,6 +1302,7 @@ private Q_SLOTS:
     void goalsAlreadyHold();
     void loweringWithinAStep();
     void parallelStepReadsTheStateBeforeIt();
+    void sameFactAddedAtTwoValidities();
 };
 
 void TestPlannerBrute::randomModels()
@@ -1740,6 +1741,46 @@ void TestPlannerBrute::parallelStepReadsTheStateBeforeIt()
             failures << QStringLiteral("two doors: the plan does not go through Дверь-спальни");
     }
     QVERIFY2(failures.isEmpty(), qPrintable(failures.join(QLatin1Char('\n'))));
+}
+
+// Two actions of one parallel step may add the same fact at different
+// validities: it then has the lower one (any order of the two leaves it at
+// least that sure), and neither action's other effects lose validity.
+// Открывание-двери_ (threshold 80, on a fact of 90) and Включение-света_ (on
+// an assumption of 60) both mark the kitchen checked: one parallel step.
+void TestPlannerBrute::sameFactAddedAtTwoValidities()
+{
+    Case c = loadCase(QStringLiteral(R"(Предикаты:
+  Состояние _ЗАКРЫТА_(Дверь)
+  Состояние _ОТКРЫТА_(Дверь)
+  Состояние _СВЕТ-ВЫКЛЮЧЕН_(Комната)
+  Состояние _СВЕТ-ВКЛЮЧЕН_(Комната)
+  Состояние _ПРОВЕРЕНА_(Комната)
+Термы:
+  Комната это Терм
+  Дверь это Терм
+  Кухня это Комната
+  Дверь-кухни это Дверь
+Группа: Вечер
+  _ЗАКРЫТА_(Дверь-кухни) : 90
+  _СВЕТ-ВЫКЛЮЧЕН_(Кухня) : 60
+Действие: Открывание-двери_
+(Параметры: Дверь ?д)
+(Предусловие: _ЗАКРЫТА_(?д))
+(Эффект+: _ОТКРЫТА_(?д) _ПРОВЕРЕНА_(Кухня))
+(Эффект-: _ЗАКРЫТА_(?д))
+(Порог: 80)
+Действие: Включение-света_
+(Параметры: Комната ?к)
+(Предусловие: _СВЕТ-ВЫКЛЮЧЕН_(?к))
+(Эффект+: _СВЕТ-ВКЛЮЧЕН_(?к) _ПРОВЕРЕНА_(?к))
+(Эффект-: _СВЕТ-ВЫКЛЮЧЕН_(?к))
+Задача: Проверка
+(Контекст: Вечер)
+(Цель: _ОТКРЫТА_(Дверь-кухни) _СВЕТ-ВКЛЮЧЕН_(Кухня)))"));
+    planTask(c, QStringLiteral("Проверка"));
+    const QString v = verdict(c, {true, 1, 60}, Semantics::Independent);
+    QVERIFY2(v.isEmpty(), qPrintable(v));
 }
 
 QTEST_GUILESS_MAIN(TestPlannerBrute)
