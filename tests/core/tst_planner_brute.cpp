@@ -1303,6 +1303,7 @@ private Q_SLOTS:
     void loweringWithinAStep();
     void parallelStepReadsTheStateBeforeIt();
     void sameFactAddedAtTwoValidities();
+    void logicRuleOverChangingFacts();
 };
 
 void TestPlannerBrute::randomModels()
@@ -1781,6 +1782,45 @@ void TestPlannerBrute::sameFactAddedAtTwoValidities()
     planTask(c, QStringLiteral("Проверка"));
     const QString v = verdict(c, {true, 1, 60}, Semantics::Independent);
     QVERIFY2(v.isEmpty(), qPrintable(v));
+}
+
+// The state is always closed under the Logic rules (DESIGN §3), also under
+// one that reads a fact actions change: once in Кухня, lit at 80, РБ-2 sees
+// it. (The solver knows static Logic rules only: the planner is checked by
+// hand here.)
+void TestPlannerBrute::logicRuleOverChangingFacts()
+{
+    Case c = loadCase(QStringLiteral(R"(Предикаты:
+  Позиция РБ-В_(Помещение)
+  Позиция _СОЕДИНЯЕТ_(Помещение, Помещение)
+  Состояние _ОСВЕЩЕНО_(Помещение)
+  Состояние РБ-ВИДИТ_(Помещение)
+Термы:
+  Помещение это Терм
+  Прихожая это Помещение
+  Кухня это Помещение
+Группа: Вечер
+  РБ-В_(Прихожая)
+  _СОЕДИНЯЕТ_(Прихожая, Кухня)
+  _ОСВЕЩЕНО_(Кухня) : 80
+Действие: Проезд_из_в_
+(Параметры: Помещение ?из, Помещение ?в)
+(Предусловие: РБ-В_(?из) _СОЕДИНЯЕТ_(?из, ?в))
+(Эффект+: РБ-В_(?в))
+(Эффект-: РБ-В_(?из))
+Логика: Видимость
+(Параметры: Помещение ?п)
+(Предусловие: РБ-В_(?п) _ОСВЕЩЕНО_(?п))
+(Эффект+: РБ-ВИДИТ_(?п))
+Задача: Проверка
+(Контекст: Вечер)
+(Цель: РБ-ВИДИТ_(Кухня)))"));
+    planTask(c, QStringLiteral("Проверка"));
+    QVERIFY2(c.error.isEmpty(), qPrintable(c.error));
+    QVERIFY2(c.result.outcome == reason::PlanResult::Outcome::Found,
+             qPrintable(outcomeText(c.result)));
+    QCOMPARE(c.result.plan.levels, 1);
+    QCOMPARE(c.result.plan.validity, 80);
 }
 
 QTEST_GUILESS_MAIN(TestPlannerBrute)
