@@ -70,6 +70,7 @@ add_library(sema_core STATIC
     reason/derived.cpp
     reason/graphplan.h
     reason/graphplan.cpp
+    reason/graphplan_search.cpp
     reason/planner.h
     reason/planner.cpp
     reason/planformat.h

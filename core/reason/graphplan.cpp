@@ -1,8 +1,13 @@
 #include "reason/graphplan.h"
 
+#include <queue>
+
 #include <algorithm>
 #include <bit>
+#include <iterator>
 #include <optional>
+#include <tuple>
+#include <unordered_set>
 
 namespace sema::reason {
 
@@ -30,14 +35,6 @@ bool intersects(std::span<const int> a, std::span<const int> b)
 }
 
 } // namespace
-
-std::size_t PlanningGraph::GoalSetHash::operator()(const std::vector<int> &v) const
-{
-    std::size_t h = v.size();
-    for (int x : v)
-        h ^= static_cast<std::size_t>(x) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-    return h;
-}
 
 PlanningGraph::PlanningGraph(StripsTask task)
     : m_task(std::move(task))
@@ -137,6 +134,8 @@ bool PlanningGraph::factsMutex(int level, int p, int q) const
         return false;
     if (bit(p, q))
         return true;
+    if (level >= m_levels)
+        return false; // every pair removed so far was removed at or below m_levels
     const auto it = m_removedAt.find(pairKey(p, q));
     return it != m_removedAt.end() && level < it->second;
 }
@@ -310,75 +309,6 @@ std::vector<int> PlanningGraph::unreachableGoals() const
     return out;
 }
 
-bool PlanningGraph::assign(int level,
-                           const std::vector<int> &goals,
-                           std::size_t next,
-                           std::vector<int> &chosen,
-                           std::vector<char> &covered)
-{
-    while (next < goals.size() && covered[next])
-        ++next;
-    if (next == goals.size()) {
-        std::vector<int> sub;
-        for (int a : chosen)
-            for (int f : pre(a))
-                sub.push_back(f);
-        std::sort(sub.begin(), sub.end());
-        sub.erase(std::unique(sub.begin(), sub.end()), sub.end());
-        m_chosenAt[level - 1] = chosen;
-        return extract(level - 1, sub);
-    }
-    const int g = goals[next];
-    auto tryAchiever = [&](int a) {
-        for (int b : chosen)
-            if (actionsMutex(level - 1, a, b))
-                return false;
-        ++m_counters.searchNodes;
-        std::vector<std::size_t> marked;
-        for (std::size_t i = next; i < goals.size(); ++i)
-            if (!covered[i] && std::binary_search(add(a).begin(), add(a).end(), goals[i])) {
-                covered[i] = 1;
-                marked.push_back(i);
-            }
-        chosen.push_back(a);
-        const bool ok = assign(level, goals, next, chosen, covered);
-        chosen.pop_back();
-        for (std::size_t i : marked)
-            covered[i] = 0;
-        return ok;
-    };
-    if (m_factLevel[g] <= level - 1 && tryAchiever(m_actions + g))
-        return true;
-    if (cancelled())
-        return false;
-    for (int a : m_adders[g])
-        if (m_actionLevel[a] <= level - 1 && tryAchiever(a))
-            return true;
-    return false;
-}
-
-bool PlanningGraph::extract(int level, const std::vector<int> &goals)
-{
-    if (level == 0)
-        return true; // goals present at level 0 are initial facts
-    auto &noGoods = m_noGoods[static_cast<std::size_t>(level)];
-    if (noGoods.contains(goals))
-        return false;
-    // The hardest goals (latest to appear) first: they fail soonest.
-    std::vector<int> order = goals;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return m_factLevel[a] > m_factLevel[b]; });
-    std::vector<int> chosen;
-    std::vector<char> covered(order.size(), 0);
-    if (assign(level, order, 0, chosen, covered))
-        return true;
-    if (!cancelled()) {
-        noGoods.insert(goals);
-        ++m_counters.noGoods;
-    }
-    return false;
-}
-
 PlanningGraph::Outcome PlanningGraph::solve(const GraphPlanOptions &options)
 {
     m_cancel = options.cancel;
@@ -392,7 +322,8 @@ PlanningGraph::Outcome PlanningGraph::solve(const GraphPlanOptions &options)
             if (m_noGoods.size() < static_cast<std::size_t>(level) + 1)
                 m_noGoods.resize(static_cast<std::size_t>(level) + 1);
             m_chosenAt.assign(static_cast<std::size_t>(level), {});
-            if (extract(level, m_task.goal)) {
+            std::vector<int> conflict;
+            if (extract(level, m_task.goal, conflict)) {
                 for (auto &step : m_chosenAt) {
                     std::erase_if(step, [&](int a) { return a >= m_actions; });
                     std::sort(step.begin(), step.end());
@@ -403,11 +334,18 @@ PlanningGraph::Outcome PlanningGraph::solve(const GraphPlanOptions &options)
             if (cancelled())
                 return Outcome::Cancelled;
             // Blum & Furst's termination: past level-off, a stage that adds
-            // no no-good at the level-off level proves there is no plan.
-            if (m_levelOff >= 0 && level > m_levelOff) {
+            // no no-good at the level-off level. Their proof needs the memos
+            // to be the failed goal sets themselves; ours are the smaller
+            // conflict sets, so the stall only calls for the proof: a
+            // search of every reachable state.
+            if (m_levelOff >= 0 && level > m_levelOff && !m_solvable) {
                 const std::size_t now = m_noGoods[static_cast<std::size_t>(m_levelOff)].size();
-                if (noGoodsAtLevelOff == now)
-                    return Outcome::NoPlan;
+                if (noGoodsAtLevelOff == now) {
+                    const std::optional<bool> reachable = goalStateReachable(options.stateLimit);
+                    if (reachable == false)
+                        return Outcome::NoPlan;
+                    m_solvable = true; // or too many states to tell: search on
+                }
                 noGoodsAtLevelOff = now;
             }
         } else if (m_levelOff >= 0 && level >= m_levelOff) {
@@ -427,6 +365,64 @@ PlanningGraph::Outcome PlanningGraph::solve(const GraphPlanOptions &options)
         if (m_noGoods.size() < static_cast<std::size_t>(level) + 1)
             m_noGoods.resize(static_cast<std::size_t>(level) + 1);
     }
+}
+
+std::optional<bool> PlanningGraph::goalStateReachable(std::size_t limit) const
+{
+    // Greedy best-first over the states (sorted fact lists), fewest unmet
+    // goals first: it finds a goal state soon when there is one, and visits
+    // every reachable state when there is none.
+    struct Hash
+    {
+        std::size_t operator()(const std::vector<int> &v) const
+        {
+            std::size_t h = v.size();
+            for (int x : v)
+                h ^= static_cast<std::size_t>(x) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+            return h;
+        }
+    };
+    const std::vector<int> &goal = m_task.goal;
+    auto unmet = [&](const std::vector<int> &s) {
+        int n = 0;
+        for (int g : goal)
+            n += !std::binary_search(s.begin(), s.end(), g);
+        return n;
+    };
+    std::vector<int> start = m_task.init;
+    std::sort(start.begin(), start.end());
+    start.erase(std::unique(start.begin(), start.end()), start.end());
+    std::unordered_set<std::vector<int>, Hash> seen{start};
+    using Entry = std::tuple<int, std::size_t, std::vector<int>>; // unmet, order, state
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    std::size_t order = 0;
+    open.emplace(unmet(start), order++, start);
+    while (!open.empty()) {
+        const auto [h, o, s] = open.top();
+        open.pop();
+        if (h == 0)
+            return true;
+        if (cancelled())
+            return std::nullopt;
+        for (int a = 0; a < m_actions; ++a) {
+            const StripsAction &act = m_task.actions[a];
+            if (m_missing[a] == Never ||
+                !std::includes(s.begin(), s.end(), act.pre.begin(), act.pre.end()))
+                continue;
+            std::vector<int> t, u;
+            std::set_difference(s.begin(), s.end(), act.del.begin(), act.del.end(),
+                                std::back_inserter(t));
+            std::set_union(t.begin(), t.end(), act.add.begin(), act.add.end(),
+                           std::back_inserter(u));
+            if (!seen.insert(u).second)
+                continue;
+            if (seen.size() > limit)
+                return std::nullopt;
+            const int hu = unmet(u);
+            open.emplace(hu, order++, std::move(u));
+        }
+    }
+    return false;
 }
 
 } // namespace sema::reason

@@ -3,9 +3,9 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 namespace sema::reason {
@@ -26,6 +26,8 @@ struct StripsTask
 struct GraphPlanOptions
 {
     int maxLevels = 100000; // give up (LengthExceeded) past this many steps
+    // The proof that there is no plan searches at most this many states.
+    std::size_t stateLimit = 2'000'000;
     const std::atomic<bool> *cancel = nullptr;
     // Called after each level is built: level, facts and actions present.
     std::function<void(int, int, int)> progress;
@@ -82,12 +84,26 @@ private:
     bool factsMutexAfter(int level, int p, int q);
     bool expand(); // builds the next level; false when nothing changed
     bool goalsReachable(int level) const;
-    bool extract(int level, const std::vector<int> &goals);
+    // Backward search with explanation-based learning and dependency-directed
+    // backtracking (Kambhampati 2000): a failure returns the goals that
+    // explain it, which become the no-good memoised (smaller than the goal
+    // set, so it prunes more), and a choice that the explanation does not
+    // involve is not retried. On failure, conflict holds a subset of goals.
+    bool extract(int level, const std::vector<int> &goals, std::vector<int> &conflict);
+    struct Choice
+    {
+        int action;
+        int goal; // the index (in the level's goal order) it was chosen for
+    };
     bool assign(int level,
-                const std::vector<int> &goals,
+                const std::vector<int> &order,
                 std::size_t next,
-                std::vector<int> &chosen,
-                std::vector<char> &covered);
+                std::vector<int> &owner,
+                std::vector<Choice> &chosen,
+                std::vector<int> &conflict);
+    // Whether a state holding the goals is reachable at all; nullopt past
+    // `limit` states (or when cancelled).
+    std::optional<bool> goalStateReachable(std::size_t limit) const;
     bool cancelled() const { return m_cancel && m_cancel->load(std::memory_order_relaxed); }
 
     StripsTask m_task;
@@ -100,13 +116,29 @@ private:
     std::vector<std::pair<int, int>> m_lastRemoved;     // pairs removed at the newest level
     std::vector<int> m_present;                         // facts present at the newest level
     int m_levels = 0, m_levelOff = -1;
+    bool m_solvable = false; // a goal state is known to be reachable
     const std::atomic<bool> *m_cancel = nullptr;
 
-    struct GoalSetHash
+    // No-goods of one level: sets of facts that cannot all hold there. A trie
+    // of sorted sets, asked whether a goal set contains any of them.
+    class NoGoods
     {
-        std::size_t operator()(const std::vector<int> &v) const;
+    public:
+        void insert(const std::vector<int> &sorted);
+        const std::vector<int> *subsetOf(const std::vector<int> &sorted) const;
+        std::size_t size() const { return m_sets.size(); }
+
+    private:
+        struct Node
+        {
+            std::vector<std::pair<int, int>> children; // (fact, node), by fact
+            int set = -1;                              // index into m_sets when one ends here
+        };
+        int find(const Node &n, const std::vector<int> &g, std::size_t from) const;
+        std::vector<Node> m_nodes{Node{}};
+        std::vector<std::vector<int>> m_sets;
     };
-    std::vector<std::unordered_set<std::vector<int>, GoalSetHash>> m_noGoods; // per level
+    std::vector<NoGoods> m_noGoods; // per level
     std::vector<std::vector<int>> m_plan;
     std::vector<std::vector<int>> m_chosenAt; // per level, during extraction
     Counters m_counters;

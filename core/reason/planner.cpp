@@ -342,10 +342,13 @@ PlanResult Planner::plan(const QList<Id> &context,
             return finish(PlanResult::Outcome::Cancelled);
         if (run.outcome == PlanningGraph::Outcome::Found && run.plan.levels <= shortest) {
             annotate(m_world, g, goals, run.plan);
+            Q_ASSERT(run.plan.validity >= higher[mid]);
             best = std::move(run);
-            lo = static_cast<std::size_t>(
-                std::upper_bound(higher.begin(), higher.end(), best.plan.validity) -
-                higher.begin());
+            // Its validity is at least the bound, often more: skip what it beats.
+            lo = std::max(mid + 1,
+                          static_cast<std::size_t>(
+                              std::upper_bound(higher.begin(), higher.end(), best.plan.validity) -
+                              higher.begin()));
         } else {
             hi = mid;
         }
@@ -380,11 +383,20 @@ void annotate(const World &world, const Grounding &g, const std::vector<FactId> 
         return it == s.end() ? 0 : it->second;
     };
     int planValidity = 100;
+    // The steps of one parallel level all read the state before the level
+    // (as GraphPlan chose them), and a fact two of them add gets the lower
+    // validity; the lists after each step follow the steps one by one.
+    Validities levelStart = state;
+    std::unordered_map<FactId, int> addedInLevel;
     for (int i = 0; i < static_cast<int>(plan.steps.size()); ++i) {
         PlanStep &step = plan.steps[i];
+        if (i == 0 || step.level != plan.steps[i - 1].level) {
+            levelStart = state;
+            addedInLevel.clear();
+        }
         int v = 100;
         for (FactId p : step.pre) {
-            v = std::min(v, validityIn(state, p));
+            v = std::min(v, validityIn(levelStart, p));
             need(p);
         }
         step.validity = v;
@@ -392,7 +404,10 @@ void annotate(const World &world, const Grounding &g, const std::vector<FactId> 
         for (FactId d : step.del)
             base.erase(d);
         for (FactId f : step.add) {
-            base[f] = v;
+            auto [it, first] = addedInLevel.emplace(f, v);
+            if (!first)
+                it->second = std::min(it->second, v);
+            base[f] = it->second;
             producer[f] = i;
         }
         state = derived.close(base);

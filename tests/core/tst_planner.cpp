@@ -146,6 +146,7 @@ private Q_SLOTS:
     void validateSaysWhy();
     void derivedFactsAreReDerived();
     void planAndPlanningGraphAsDot();
+    void noPlanIsProvedWhenGoalsAreReachableOneByOne();
     void cliContract();
 };
 
@@ -435,6 +436,48 @@ void TestPlanner::planAndPlanningGraphAsDot()
         QVERIFY2(pg.nodeIds.contains(m.captured(1)) && pg.nodeIds.contains(m.captured(2)),
                  qPrintable(m.captured(0)));
     }
+}
+
+void TestPlanner::noPlanIsProvedWhenGoalsAreReachableOneByOne()
+{
+    // Three things for two shelves: any two fit, all three never do. No two
+    // goals are mutex, so only the search can tell.
+    test::Fixture f;
+    QVERIFY(f.load(L(R"(
+Термы:
+  Вещь это Терм
+  Полка это Терм
+  Книга-1 это Вещь
+  Книга-2 это Вещь
+  Книга-3 это Вещь
+  Полка-1 это Полка
+  Полка-2 это Полка
+Предикаты:
+  Состояние _СВОБОДНА_(Полка)
+  Позиция _НА_(Вещь, Полка)
+Группа: Старт
+  _СВОБОДНА_(Полка-1)
+  _СВОБОДНА_(Полка-2)
+Действие: Поставить
+(Параметры: Вещь ?в, Полка ?п)
+(Предусловие: _СВОБОДНА_(Полка ?п))
+(Эффект+: _НА_(Вещь ?в, Полка ?п))
+(Эффект-: _СВОБОДНА_(Полка ?п))
+)")));
+    World world(*f.model);
+    Planner planner(world);
+    const QList<Id> context = groups(*f.model, {L("Старт")});
+    PlanResult r = planner.plan(context, {fact(world, *f.model, L("_НА_(Книга-1, Полка-1)")),
+                                          fact(world, *f.model, L("_НА_(Книга-2, Полка-2)"))});
+    QCOMPARE(r.outcome, PlanResult::Outcome::Found);
+    QCOMPARE(r.plan.levels, 1); // both at once
+    r = planner.plan(context, {fact(world, *f.model, L("_НА_(Книга-1, Полка-1)")),
+                               fact(world, *f.model, L("_НА_(Книга-2, Полка-2)")),
+                               fact(world, *f.model, L("_НА_(Книга-3, Полка-1)"))});
+    QCOMPARE(r.outcome, PlanResult::Outcome::NoPlan);
+    QVERIFY(r.unreachable.empty());
+    QVERIFY(r.goalsConflict);
+    QVERIFY(r.levelOff >= 0);
 }
 
 void TestPlanner::cliContract()
