@@ -1744,11 +1744,12 @@ void TestPlannerBrute::parallelStepReadsTheStateBeforeIt()
     QVERIFY2(failures.isEmpty(), qPrintable(failures.join(QLatin1Char('\n'))));
 }
 
-// Two actions of one parallel step may add the same fact at different
-// validities: it then has the lower one (any order of the two leaves it at
-// least that sure), and neither action's other effects lose validity.
-// Открывание-двери_ (threshold 80, on a fact of 90) and Включение-света_ (on
-// an assumption of 60) both mark the kitchen checked: one parallel step.
+// Two actions that would give one fact different validities interfere: done
+// one after the other, the fact ends with the validity of whichever ran last,
+// so they are not independent and cannot share a parallel step
+// (docs/planner.md). Открывание-двери_ (threshold 80, on a fact of 90) and
+// Включение-света_ (on an assumption of 60) both mark the kitchen checked:
+// two parallel steps, validity 60.
 void TestPlannerBrute::sameFactAddedAtTwoValidities()
 {
     Case c = loadCase(QStringLiteral(R"(Предикаты:
@@ -1780,7 +1781,7 @@ void TestPlannerBrute::sameFactAddedAtTwoValidities()
 (Контекст: Вечер)
 (Цель: _ОТКРЫТА_(Дверь-кухни) _СВЕТ-ВКЛЮЧЕН_(Кухня)))"));
     planTask(c, QStringLiteral("Проверка"));
-    const QString v = verdict(c, {true, 1, 60}, Semantics::Independent);
+    const QString v = verdict(c, {true, 2, 60}, Semantics::Leveled);
     QVERIFY2(v.isEmpty(), qPrintable(v));
 }
 
