@@ -95,27 +95,6 @@ PlanningGraph::PlanningGraph(StripsTask task)
     m_noGoods.resize(1);
 }
 
-std::span<const int> PlanningGraph::pre(int x) const
-{
-    if (x < m_actions)
-        return m_task.actions[x].pre;
-    return {&m_selfFact[x - m_actions], 1};
-}
-
-std::span<const int> PlanningGraph::add(int x) const
-{
-    if (x < m_actions)
-        return m_task.actions[x].add;
-    return {&m_selfFact[x - m_actions], 1};
-}
-
-std::span<const int> PlanningGraph::del(int x) const
-{
-    if (x < m_actions)
-        return m_task.actions[x].del;
-    return {};
-}
-
 void PlanningGraph::setBit(int p, int q, bool on)
 {
     const std::uint64_t mq = std::uint64_t(1) << (q & 63), mp = std::uint64_t(1) << (p & 63);
@@ -146,10 +125,39 @@ bool PlanningGraph::interfere(int a, int b) const
            intersects(del(b), add(a));
 }
 
+bool PlanningGraph::stableActionsMutex(int a, int b) const
+{
+    const int all = m_actions + m_task.facts;
+    if (m_stableMutex.empty())
+        m_stableMutex.resize(static_cast<std::size_t>(all));
+    Row &row = m_stableMutex[static_cast<std::size_t>(a)];
+    if (row.empty()) {
+        // Two bits per entry: known, and mutex.
+        row.assign(static_cast<std::size_t>((2 * all + 63) / 64), 0);
+    }
+    const std::size_t known = static_cast<std::size_t>(2 * b), mutex = known + 1;
+    if (!((row[known >> 6] >> (known & 63)) & 1)) {
+        bool m = interfere(a, b);
+        for (std::size_t i = 0; !m && i < pre(a).size(); ++i)
+            for (int q : pre(b))
+                if (factsMutex(m_levels, pre(a)[i], q)) {
+                    m = true;
+                    break;
+                }
+        row[known >> 6] |= std::uint64_t(1) << (known & 63);
+        if (m)
+            row[mutex >> 6] |= std::uint64_t(1) << (mutex & 63);
+    }
+    return (row[mutex >> 6] >> (mutex & 63)) & 1;
+}
+
 bool PlanningGraph::actionsMutex(int level, int a, int b) const
 {
     if (a == b)
         return false;
+    // 4096 actions and no-ops: 4 MB of rows at most.
+    if (m_levelOff >= 0 && level >= m_levelOff && m_actions + m_task.facts <= 4096)
+        return stableActionsMutex(a, b);
     if (interfere(a, b))
         return true;
     for (int p : pre(a))

@@ -74,9 +74,23 @@ public:
 
 private:
     using Row = std::vector<std::uint64_t>;
-    std::span<const int> pre(int x) const;
-    std::span<const int> add(int x) const;
-    std::span<const int> del(int x) const;
+    std::span<const int> pre(int x) const
+    {
+        return x < m_actions ? std::span<const int>(m_task.actions[x].pre)
+                             : std::span<const int>(&m_selfFact[x - m_actions], 1);
+    }
+    std::span<const int> add(int x) const
+    {
+        return x < m_actions ? std::span<const int>(m_task.actions[x].add)
+                             : std::span<const int>(&m_selfFact[x - m_actions], 1);
+    }
+    std::span<const int> del(int x) const
+    {
+        return x < m_actions ? std::span<const int>(m_task.actions[x].del) : std::span<const int>();
+    }
+    // Past level-off the action mutexes no longer change: kept as bitset rows,
+    // each computed when first asked for (not for graphs too large for it).
+    bool stableActionsMutex(int a, int b) const;
     bool interfere(int a, int b) const;
     bool bit(int p, int q) const { return (m_mutex[p][q >> 6] >> (q & 63)) & 1; }
     void setBit(int p, int q, bool on);
@@ -116,7 +130,8 @@ private:
     std::vector<std::pair<int, int>> m_lastRemoved;     // pairs removed at the newest level
     std::vector<int> m_present;                         // facts present at the newest level
     int m_levels = 0, m_levelOff = -1;
-    bool m_solvable = false; // a goal state is known to be reachable
+    bool m_solvable = false;                // a goal state is known to be reachable
+    mutable std::vector<Row> m_stableMutex; // per action or no-op; empty until computed
     const std::atomic<bool> *m_cancel = nullptr;
 
     // No-goods of one level: sets of facts that cannot all hold there. A trie
