@@ -1690,6 +1690,134 @@
     </message>
 </context>
 <context>
+    <name>PlanGraph</name>
+    <message>
+        <source>Context</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>validity %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>probability %1%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the goal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>goal reached</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>… %n more</source>
+        <translation>
+            <numerusform>… %n more</numerusform>
+            <numerusform>… %n more</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Facts, level %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Actions, level %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>Planner</name>
+    <message>
+        <source>Rule «%1»: %2 is not one of its parameters; the planner leaves the rule out (see sema-cli check)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A derived fact has more than %1 derivations; the planner uses the first %1 of them, and may miss a plan that needs another</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>Validator</name>
+    <message>
+        <source>step %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no plan &apos;%2&apos; among the model&apos;s scripts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no Action rule &apos;%2&apos; in the model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unknown term &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the sub-plans nest too deep (a plan that contains itself?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (plan %2, precondition)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (plan %2, step %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: expected exactly one plan (План: …), found %2 plan(s) and %3 other element(s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the text</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the plan checks %2 here, but it is false at this point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>precondition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 takes %3 term(s), the plan gives %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: parameter %2 of %3 is the constant %4, the plan gives %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 does not fit parameter %3 of %4 (expected a term below %5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: rule %2 cannot be read (see sema-cli check)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: precondition %2 of %3 does not hold: %4 made it false</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: precondition %2 of %3 does not hold: no group of the context holds it, and no earlier step adds it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: precondition %2 of %3 has validity %4, below the rule&apos;s threshold %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>The editor of the RB-2 robot&apos;s semantic model.</source>

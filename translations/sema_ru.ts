@@ -1705,6 +1705,135 @@
     </message>
 </context>
 <context>
+    <name>PlanGraph</name>
+    <message>
+        <source>Context</source>
+        <translation>Контекст</translation>
+    </message>
+    <message>
+        <source>validity %1</source>
+        <translation>достоверность %1</translation>
+    </message>
+    <message>
+        <source>Goal</source>
+        <translation>Цель</translation>
+    </message>
+    <message>
+        <source>probability %1%</source>
+        <translation>вероятность %1%</translation>
+    </message>
+    <message>
+        <source>the goal</source>
+        <translation>цель</translation>
+    </message>
+    <message>
+        <source>goal reached</source>
+        <translation>цель достигнута</translation>
+    </message>
+    <message numerus="yes">
+        <source>… %n more</source>
+        <translation>
+            <numerusform>… ещё %n</numerusform>
+            <numerusform>… ещё %n</numerusform>
+            <numerusform>… ещё %n</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Facts, level %1</source>
+        <translation>Факты, уровень %1</translation>
+    </message>
+    <message>
+        <source>Actions, level %1</source>
+        <translation>Действия, уровень %1</translation>
+    </message>
+</context>
+<context>
+    <name>Planner</name>
+    <message>
+        <source>Rule «%1»: %2 is not one of its parameters; the planner leaves the rule out (see sema-cli check)</source>
+        <translation>Правило «%1»: %2 — не его параметр; Планировщик не использует это правило (см. sema-cli check)</translation>
+    </message>
+    <message>
+        <source>A derived fact has more than %1 derivations; the planner uses the first %1 of them, and may miss a plan that needs another</source>
+        <translation>У выводимого Факта больше %1 выводов; Планировщик использует первые %1 из них и может не найти план, которому нужен другой</translation>
+    </message>
+</context>
+<context>
+    <name>Validator</name>
+    <message>
+        <source>step %1</source>
+        <translation>шаг %1</translation>
+    </message>
+    <message>
+        <source>%1: no plan &apos;%2&apos; among the model&apos;s scripts</source>
+        <translation>%1: среди Сценариев модели нет плана «%2»</translation>
+    </message>
+    <message>
+        <source>%1: no Action rule &apos;%2&apos; in the model</source>
+        <translation>%1: в модели нет Правила типа Действие «%2»</translation>
+    </message>
+    <message>
+        <source>%1: unknown term &apos;%2&apos;</source>
+        <translation>%1: неизвестный Терм «%2»</translation>
+    </message>
+    <message>
+        <source>%1: the sub-plans nest too deep (a plan that contains itself?)</source>
+        <translation>%1: подпланы вложены слишком глубоко (план содержит сам себя?)</translation>
+    </message>
+    <message>
+        <source>%1 (plan %2, precondition)</source>
+        <translation>%1 (план %2, предусловие)</translation>
+    </message>
+    <message>
+        <source>%1 (plan %2, step %3)</source>
+        <translation>%1 (план %2, шаг %3)</translation>
+    </message>
+    <message>
+        <source>%1: expected exactly one plan (План: …), found %2 plan(s) and %3 other element(s)</source>
+        <translation>%1: ожидался ровно один план (План: …), найдено планов: %2, других элементов: %3</translation>
+    </message>
+    <message>
+        <source>the text</source>
+        <translation>текст</translation>
+    </message>
+    <message>
+        <source>%1: the plan checks %2 here, but it is false at this point</source>
+        <translation>%1: план проверяет здесь %2, но в этот момент это ложно</translation>
+    </message>
+    <message>
+        <source>precondition</source>
+        <translation>предусловие</translation>
+    </message>
+    <message>
+        <source>%1: %2 takes %3 term(s), the plan gives %4</source>
+        <translation>%1: у %2 параметров %3, в плане Термов %4</translation>
+    </message>
+    <message>
+        <source>%1: parameter %2 of %3 is the constant %4, the plan gives %5</source>
+        <translation>%1: параметр %2 правила %3 — константа %4, в плане %5</translation>
+    </message>
+    <message>
+        <source>%1: %2 does not fit parameter %3 of %4 (expected a term below %5)</source>
+        <translation>%1: %2 не подходит к параметру %3 правила %4 (ожидался Терм ниже %5)</translation>
+    </message>
+    <message>
+        <source>%1: rule %2 cannot be read (see sema-cli check)</source>
+        <translation>%1: правило %2 не читается (см. sema-cli check)</translation>
+    </message>
+    <message>
+        <source>%1: precondition %2 of %3 does not hold: %4 made it false</source>
+        <translation>%1: предусловие %2 правила %3 не выполнено: его сделал ложным %4</translation>
+    </message>
+    <message>
+        <source>%1: precondition %2 of %3 does not hold: no group of the context holds it, and no earlier step adds it</source>
+        <translation>%1: предусловие %2 правила %3 не выполнено: его нет ни в одной группе контекста, и ни один предыдущий шаг его не добавляет</translation>
+    </message>
+    <message>
+        <source>%1: precondition %2 of %3 has validity %4, below the rule&apos;s threshold %5</source>
+        <translation>%1: у предусловия %2 правила %3 достоверность %4, ниже порога правила %5</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>The editor of the RB-2 robot&apos;s semantic model.</source>
