@@ -60,6 +60,9 @@ add_library(sema_core STATIC
     export/plandot.cpp
     export/robotexport.h
     export/robotexport.cpp
+    export/pddl.h
+    export/pddl.cpp
+    export/pddlfiles.cpp
     reason/facts.h
     reason/facts.cpp
     reason/world.h
