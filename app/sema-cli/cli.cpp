@@ -1,5 +1,9 @@
 #include "cli.h"
 
+#include "model/model.h"
+#include "notation/apply.h"
+#include "reason/world.h"
+
 namespace sema::cli {
 
 QTextStream &err()
@@ -31,6 +35,69 @@ QString userName()
 Result<std::unique_ptr<Database>> openForReading(const QString &path)
 {
     return Database::open(path, Database::Mode::ReadOnly);
+}
+
+Result<QList<Id>> contextGroups(const Model &model, const QString &list)
+{
+    QList<Id> out;
+    for (const QString &part : list.split(QLatin1Char(','))) {
+        const QString name = part.trimmed();
+        if (name.isEmpty())
+            return Error{QStringLiteral("--context: an empty group name in '%1'").arg(list)};
+        const std::optional<Id> g = model.groupId(name);
+        if (!g)
+            return Error{QStringLiteral("--context: no group '%1' in the model").arg(name)};
+        out << *g;
+    }
+    return out;
+}
+
+Result<Goal> goalFromOptions(const Model &model,
+                             reason::World &world,
+                             const QCommandLineParser &p,
+                             const QString &command)
+{
+    Goal goal;
+    const QString taskName = p.value(QStringLiteral("task"));
+    if (!taskName.isEmpty()) {
+        const std::optional<Id> id = model.taskId(taskName);
+        if (!id)
+            return Error{QStringLiteral("--task: no task '%1' in the model").arg(taskName)};
+        const Task t = *model.task(*id);
+        goal.context = t.context;
+        goal.name = t.name;
+        for (Id prop : t.goal) {
+            const reason::FactId f = world.propFact(prop);
+            if (f == reason::NoFact)
+                return Error{QStringLiteral("--task '%1': its goal names prop %2, which the model "
+                                            "no longer has (see sema-cli check)")
+                                 .arg(taskName)
+                                 .arg(prop)};
+            goal.facts.push_back(f);
+        }
+    }
+    if (p.isSet(QStringLiteral("context"))) {
+        Result<QList<Id>> c = contextGroups(model, p.value(QStringLiteral("context")));
+        if (!c)
+            return Error{c.error()};
+        goal.context = *c;
+    }
+    const QStringList goals = p.values(QStringLiteral("goal"));
+    if (!goals.isEmpty())
+        goal.facts.clear();
+    for (const QString &text : goals) {
+        Result<std::pair<Id, QList<Id>>> f = notation::resolveFact(model, text);
+        if (!f)
+            return Error{QStringLiteral("--goal '%1': %2").arg(text, f.error())};
+        goal.facts.push_back(
+            world.facts().intern(f->first, {f->second.cbegin(), f->second.cend()}));
+    }
+    if (taskName.isEmpty() && !p.isSet(QStringLiteral("context")))
+        return Error{QStringLiteral("%1 needs --context G1,G2 (or --task NAME)").arg(command)};
+    if (goal.facts.empty())
+        return Error{
+            QStringLiteral("%1 needs at least one --goal 'FACT' (or --task NAME)").arg(command)};
+    return goal;
 }
 
 } // namespace sema::cli

@@ -3,6 +3,8 @@
 // What the sema-cli commands share: the exit codes of DESIGN §5 and the
 // streams they write to.
 
+#include "model/types.h"
+#include "reason/facts.h"
 #include "store/database.h"
 #include "util/result.h"
 
@@ -11,6 +13,14 @@
 #include <QTextStream>
 
 #include <memory>
+#include <vector>
+
+namespace sema {
+class Model;
+namespace reason {
+class World;
+}
+} // namespace sema
 
 namespace sema::cli {
 
@@ -23,7 +33,24 @@ int fail(int code, const QString &message);
 QString userName();
 Result<std::unique_ptr<Database>> openForReading(const QString &path);
 
+// --context G1,G2: groups by name or numeric ID, in order.
+Result<QList<Id>> contextGroups(const Model &model, const QString &list);
+
+// What to plan for: --task NAME, and --context and --goal (which override the
+// task's). command names the command in the errors ("plan needs …").
+struct Goal
+{
+    QList<Id> context;
+    std::vector<reason::FactId> facts;
+    QString name; // the task's, when planning a task
+};
+Result<Goal> goalFromOptions(const Model &model,
+                             reason::World &world,
+                             const QCommandLineParser &p,
+                             const QString &command);
+
 int cmdPlan(const QStringList &args, const QCommandLineParser &p);
 int cmdValidate(const QStringList &args, const QCommandLineParser &p);
+int cmdExportPddl(const QStringList &args, const QCommandLineParser &p);
 
 } // namespace sema::cli

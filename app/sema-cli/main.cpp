@@ -46,6 +46,9 @@ const char *usageText =
     "recomputed);\n"
     "                                  refused while the model has errors, unless --force\n"
     "  export MODEL.db --text FILE     the model in text notation, to a file\n"
+    "  export MODEL.db --pddl DIR (--context G1,G2 --goal FACT… | --task NAME)\n"
+    "                                  the planning problem as PDDL: DIR/domain.pddl and\n"
+    "                                  DIR/problem.pddl\n"
     "\n"
     "Exit codes: 0 success, 1 errors in the input, 2 bad usage or a file that is not a model.\n";
 
@@ -235,12 +238,15 @@ int refuseExportWithErrors(const Database &db, const QString &path, bool force)
 int cmdExport(const QStringList &args, const QCommandLineParser &p)
 {
     if (args.size() != 1)
-        return fail(Usage, QStringLiteral(
-                               "export takes one model: MODEL.db (--robot OUT.db | --text FILE)"));
-    const bool robot = p.isSet(QStringLiteral("robot")), text = p.isSet(QStringLiteral("text"));
-    if (robot == text)
-        return fail(Usage,
-                    QStringLiteral("export needs exactly one of --robot OUT.db or --text FILE"));
+        return fail(Usage, QStringLiteral("export takes one model: MODEL.db (--robot OUT.db | "
+                                          "--text FILE | --pddl DIR)"));
+    const bool robot = p.isSet(QStringLiteral("robot")), text = p.isSet(QStringLiteral("text")),
+               pddl = p.isSet(QStringLiteral("pddl"));
+    if (int(robot) + int(text) + int(pddl) != 1)
+        return fail(Usage, QStringLiteral("export needs exactly one of --robot OUT.db, --text FILE "
+                                          "or --pddl DIR"));
+    if (pddl)
+        return cmdExportPddl(args, p);
     auto db = openForReading(args[0]);
     if (!db)
         return fail(Usage, db.error());
@@ -296,6 +302,9 @@ int main(int argc, char **argv)
                  QStringLiteral("FILE")});
     p.addOption({QStringLiteral("text"), QStringLiteral("Export the text notation to FILE."),
                  QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("pddl"),
+                 QStringLiteral("Export the planning problem as PDDL into DIR."),
+                 QStringLiteral("DIR")});
     p.addOption({QStringLiteral("lang"),
                  QStringLiteral("Language: of dump's keywords (default ru), of check's messages "
                                 "(default en)."),
@@ -303,12 +312,14 @@ int main(int argc, char **argv)
     p.addOption(
         {QStringLiteral("json"), QStringLiteral("check, plan: one JSON document on stdout.")});
     p.addOption({QStringLiteral("context"),
-                 QStringLiteral("plan: the groups of the context, in order (names or IDs)."),
+                 QStringLiteral("plan, export --pddl: the groups of the context, in order (names "
+                                "or IDs)."),
                  QStringLiteral("G1,G2")});
-    p.addOption({QStringLiteral("goal"), QStringLiteral("plan: a goal fact (repeatable)."),
+    p.addOption({QStringLiteral("goal"),
+                 QStringLiteral("plan, export --pddl: a goal fact (repeatable)."),
                  QStringLiteral("FACT")});
     p.addOption({QStringLiteral("task"),
-                 QStringLiteral("plan: the context and goal of a saved task."),
+                 QStringLiteral("plan, export --pddl: the context and goal of a saved task."),
                  QStringLiteral("NAME")});
     for (const auto &[name, what] :
          {std::pair{"dot", "plan: the plan as a Graphviz DOT file."},

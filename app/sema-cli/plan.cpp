@@ -4,7 +4,6 @@
 #include "export/robotexport.h"
 #include "graphviz/graphviz.h"
 #include "model/model.h"
-#include "notation/apply.h"
 #include "notation/loader.h"
 #include "reason/planformat.h"
 #include "reason/planner.h"
@@ -16,66 +15,6 @@
 namespace sema::cli {
 
 namespace {
-
-// --context G1,G2: groups by name or numeric ID, in order.
-Result<QList<Id>> contextGroups(const Model &model, const QString &list)
-{
-    QList<Id> out;
-    for (const QString &part : list.split(QLatin1Char(','))) {
-        const QString name = part.trimmed();
-        if (name.isEmpty())
-            return Error{QStringLiteral("--context: an empty group name in '%1'").arg(list)};
-        const std::optional<Id> g = model.groupId(name);
-        if (!g)
-            return Error{QStringLiteral("--context: no group '%1' in the model").arg(name)};
-        out << *g;
-    }
-    return out;
-}
-
-struct Goal
-{
-    QList<Id> context;
-    std::vector<reason::FactId> facts;
-    QString name; // the task's, when planning a task
-};
-
-Result<Goal> goalFromOptions(const Model &model, reason::World &world, const QCommandLineParser &p)
-{
-    Goal goal;
-    const QString taskName = p.value(QStringLiteral("task"));
-    if (!taskName.isEmpty()) {
-        const std::optional<Id> id = model.taskId(taskName);
-        if (!id)
-            return Error{QStringLiteral("--task: no task '%1' in the model").arg(taskName)};
-        const Task t = *model.task(*id);
-        goal.context = t.context;
-        goal.name = t.name;
-        for (Id prop : t.goal)
-            goal.facts.push_back(world.propFact(prop));
-    }
-    if (p.isSet(QStringLiteral("context"))) {
-        Result<QList<Id>> c = contextGroups(model, p.value(QStringLiteral("context")));
-        if (!c)
-            return Error{c.error()};
-        goal.context = *c;
-    }
-    const QStringList goals = p.values(QStringLiteral("goal"));
-    if (!goals.isEmpty())
-        goal.facts.clear();
-    for (const QString &text : goals) {
-        Result<std::pair<Id, QList<Id>>> f = notation::resolveFact(model, text);
-        if (!f)
-            return Error{QStringLiteral("--goal '%1': %2").arg(text, f.error())};
-        goal.facts.push_back(
-            world.facts().intern(f->first, {f->second.cbegin(), f->second.cend()}));
-    }
-    if (taskName.isEmpty() && !p.isSet(QStringLiteral("context")))
-        return Error{QStringLiteral("plan needs --context G1,G2 (or --task NAME)")};
-    if (goal.facts.empty())
-        return Error{QStringLiteral("plan needs at least one --goal 'FACT' (or --task NAME)")};
-    return goal;
-}
 
 // --dot/--svg FILE: the plan; --graph-dot/--graph-svg FILE: its planning graph.
 int writeGraphs(const reason::World &world,
@@ -124,7 +63,7 @@ int cmdPlan(const QStringList &args, const QCommandLineParser &p)
         return fail(Usage, db.error());
     Model model(*db.value(), userName());
     reason::World world(model);
-    Result<Goal> goal = goalFromOptions(model, world, p);
+    Result<Goal> goal = goalFromOptions(model, world, p, QStringLiteral("plan"));
     if (!goal)
         return fail(Usage, goal.error());
     reason::PlannerOptions options;

@@ -1,0 +1,42 @@
+// sema-cli export --pddl: the planning problem of a context for classical
+// planners (docs/cli.md).
+#include "cli.h"
+#include "export/pddl.h"
+#include "model/model.h"
+#include "reason/world.h"
+
+#include <QFileInfo>
+
+namespace sema::cli {
+
+int cmdExportPddl(const QStringList &args, const QCommandLineParser &p)
+{
+    auto db = openForReading(args[0]);
+    if (!db)
+        return fail(Usage, db.error());
+    Model model(*db.value(), userName());
+    reason::World world(model);
+    Result<Goal> goal = goalFromOptions(model, world, p, QStringLiteral("export --pddl"));
+    if (!goal)
+        return fail(Usage, goal.error());
+    const pddl::Problem problem{goal->context, goal->facts, QFileInfo(args[0]).completeBaseName(),
+                                goal->name};
+    const pddl::Export e = pddl::exportPddl(world, problem);
+    for (const QString &w : e.warnings)
+        err() << "sema-cli: warning: " << w << Qt::endl;
+    const QString dir = p.value(QStringLiteral("pddl"));
+    if (Status s = pddl::writePddl(e, dir); !s)
+        return fail(Usage, s.error());
+    QStringList levels;
+    for (int v : e.levels)
+        levels << QString::number(v);
+    out() << dir << ": domain.pddl (" << e.actionCount << " actions), problem.pddl ("
+          << e.objectCount << " objects, " << e.initCount << " initial facts, "
+          << goal->facts.size() << " goal(s)); validity "
+          << (e.levels.size() == 1 ? QStringLiteral(">= %1").arg(e.levels.front())
+                                   : QStringLiteral("levels ") + levels.join(QStringLiteral(", ")))
+          << Qt::endl;
+    return Ok;
+}
+
+} // namespace sema::cli
