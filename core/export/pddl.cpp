@@ -150,9 +150,10 @@ void Builder::classifyRules()
             for (Section sec : {Section::Precondition, Section::EffectAdd})
                 for (const Statement &st : r.section(sec))
                     fluent = fluent || m_g.fluentPredicates.contains(st.predicateId);
-            m_e.omitted << head + (fluent ? QStringLiteral(" — reads facts that actions change; "
-                                                           "Sema's planner does not apply it "
-                                                           "within a plan either")
+            m_e.omitted << head + (fluent ? QStringLiteral(" — reads facts that actions change: "
+                                                           "STRIPS has no derived predicates "
+                                                           "(Sema's planner re-derives it after "
+                                                           "every step)")
                                           : QStringLiteral(" — static: its conclusions are in "
                                                            "the initial state"));
             continue;
