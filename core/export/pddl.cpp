@@ -440,7 +440,11 @@ QString Builder::header(const QString &what) const
                             "action a-vN\n; is rule a with every precondition at >= N (its "
                             "threshold at most N); its\n; Effect+ facts then hold at N and below. "
                             "Facts below %2 are left out, as\n; Sema's planner does at its lowest "
-                            "bound: the same plans as Sema.\n")
+                            "bound: the same plans as Sema.\n; Fast Downward's translator "
+                            "cannot tell which level of a fact an action\n; deletes and makes "
+                            "these deletes conditional effects; for astar(lmcut()),\n; which "
+                            "has none, run it with --translate-options\n; "
+                            "--invariant-generation-max-candidates 0.\n")
                  .arg(levels.join(QStringLiteral(", ")))
                  .arg(m_e.levels.front());
     }
