@@ -5,6 +5,10 @@
 add_executable(sema-gen gen_model.cpp)
 target_link_libraries(sema-gen PRIVATE sema_common Qt6::Core)
 
+# Planning benchmarks as models: apartments (chain, grid) and gripper (bench/planner_bench.sh).
+add_executable(sema-gen-planning gen_planning.cpp)
+target_link_libraries(sema-gen-planning PRIVATE sema_common Qt6::Core)
+
 # The benchmark driver: the core API directly, timed with QElapsedTimer.
 add_executable(sema-bench bench_core.cpp bench_stages.cpp bench_stages.h bench_util.h machine.h)
 target_link_libraries(sema-bench PRIVATE sema_core)
