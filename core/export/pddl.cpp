@@ -1,6 +1,7 @@
 #include "export/pddl.h"
 
 #include "model/model.h"
+#include "notation/keywords.h"
 #include "reason/grounding.h"
 #include "reason/planner.h"
 #include "reason/world.h"
@@ -60,15 +61,7 @@ QString levelSuffix(int validity)
 
 QString ruleKind(int typeId)
 {
-    switch (static_cast<RuleType>(typeId)) {
-    case RuleType::Logic:
-        return QStringLiteral("Логика");
-    case RuleType::Action:
-        return QStringLiteral("Действие");
-    case RuleType::Event:
-        return QStringLiteral("Событие");
-    }
-    return {};
+    return notation::spelling(notation::ruleHeader(typeId), notation::Language::Russian);
 }
 
 class Builder

@@ -1,5 +1,7 @@
 #include "keywords.h"
 
+#include "model/types.h"
+
 #include <QHash>
 
 namespace sema::notation {
@@ -70,6 +72,13 @@ QString spelling(Keyword k, Language lang)
         if (s.keyword == k)
             return QString::fromUtf8(lang == Language::Russian ? s.russian : s.english);
     return {};
+}
+
+Keyword ruleHeader(int typeId)
+{
+    return typeId == int(RuleType::Logic)   ? Keyword::Logic
+           : typeId == int(RuleType::Event) ? Keyword::Event
+                                            : Keyword::Action;
 }
 
 bool isHeader(Keyword k)

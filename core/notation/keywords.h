@@ -43,6 +43,8 @@ enum class Language { Russian, English };
 
 Keyword keyword(const QString &word);
 QString spelling(Keyword k, Language lang);
+// The header a rule of this RuleTypes ID is written under (Логика, Действие, Событие).
+Keyword ruleHeader(int typeId);
 bool isHeader(Keyword k);
 // The English spelling of the paper's five predicate types (PredicateTypes IDs
 // 1..5); empty for other IDs, which print under their database name.

@@ -203,9 +203,7 @@ QString Printer::statement(const Statement &st) const
 
 QString Printer::rule(const Rule &r) const
 {
-    const Keyword header = r.typeId == int(RuleType::Logic)   ? Keyword::Logic
-                           : r.typeId == int(RuleType::Event) ? Keyword::Event
-                                                              : Keyword::Action;
+    const Keyword header = ruleHeader(r.typeId);
     QStringList lines;
     lines << kw(header) + QStringLiteral(": ") + name(r.name);
     QStringList params;
