@@ -14,6 +14,7 @@
 #include "reason/world.h"
 #include "testutil.h"
 
+#include <QFile>
 #include <QRandomGenerator>
 #include <QTest>
 
@@ -163,24 +164,20 @@ Problem readProblem(const Model &m, const QList<Id> &context, const std::vector<
                 for (const Statement &st : r.section(s))
                     changed.insert(st.predicateId);
 
-    // Every binding of a rule: the cross product of its parameters' values.
-    auto groundAll = [&](const Rule &r, const std::function<void(const QList<Id> &)> &emit) {
-        std::vector<std::vector<Id>> values;
-        for (const RuleParam &param : r.params)
-            values.push_back(param.isConstant() ? std::vector<Id>{param.typeTermId}
-                                                : below(param.typeTermId));
-        QList<Id> binding(r.params.size());
-        std::function<void(qsizetype)> next = [&](qsizetype i) {
-            if (i == r.params.size()) {
-                emit(binding);
-                return;
-            }
-            for (Id t : values[static_cast<std::size_t>(i)]) {
-                binding[i] = t;
-                next(i + 1);
-            }
-        };
-        next(0);
+    std::map<Id, std::set<Id>> belowSets; // type -> the terms a parameter of it binds to
+    auto fits = [&](Id term, Id type) {
+        auto it = belowSets.find(type);
+        if (it == belowSets.end()) {
+            const std::vector<Id> b = below(type);
+            it = belowSets.emplace(type, std::set<Id>(b.begin(), b.end())).first;
+        }
+        return it->second.contains(term);
+    };
+    auto paramOf = [](const Rule &r, const Arg &a) {
+        qsizetype i = 0;
+        while (i < r.params.size() && r.params[i].varName != a.varName)
+            ++i;
+        return i;
     };
     auto atoms = [&](const Rule &r, Section s, const QList<Id> &binding) {
         std::vector<int> out;
@@ -191,9 +188,7 @@ Problem readProblem(const Model &m, const QList<Id> &context, const std::vector<
                     k.push_back(a.termId);
                     continue;
                 }
-                qsizetype i = 0;
-                while (i < r.params.size() && r.params[i].varName != a.varName)
-                    ++i;
+                const qsizetype i = paramOf(r, a);
                 if (i == r.params.size()) {
                     p.error = QStringLiteral("%1: %2 is no parameter").arg(r.name, a.varName);
                     return out;
@@ -204,45 +199,144 @@ Problem readProblem(const Model &m, const QList<Id> &context, const std::vector<
         }
         return distinct(out);
     };
+    auto validityOf = [&](int f) {
+        const auto it = validity.find(f);
+        return it == validity.end() ? 0 : it->second;
+    };
+    // The fact a statement names once every variable in it is bound, or -1.
+    auto boundFact = [&](const Rule &r, const Statement &st, const QList<Id> &binding) {
+        Key k{st.predicateId};
+        for (const Arg &a : st.args) {
+            const Id t = a.isVar ? binding[paramOf(r, a)] : a.termId;
+            if (t == 0)
+                return -1;
+            k.push_back(t);
+        }
+        return p.fact(k);
+    };
 
-    // Static Logic rules to a fixpoint: a derived fact gets the minimum
-    // validity of its preconditions, the highest over its derivations.
-    std::vector<Action> logic;
+    // Every binding of a rule: the cross product of its parameters' values,
+    // cut as soon as a precondition on a fact no action changes is bound and
+    // falls below the rule's threshold (it can never hold).
+    auto groundAll = [&](const Rule &r, const std::function<void(const QList<Id> &)> &emit) {
+        std::vector<std::vector<Id>> values;
+        for (const RuleParam &param : r.params)
+            values.push_back(param.isConstant() ? std::vector<Id>{param.typeTermId}
+                                                : below(param.typeTermId));
+        QList<Id> binding(r.params.size(), 0);
+        auto staticFails = [&]() {
+            for (const Statement &st : r.section(Section::Precondition)) {
+                if (changed.contains(st.predicateId))
+                    continue;
+                const int f = boundFact(r, st, binding);
+                if (f >= 0 && validityOf(f) < r.effectiveThreshold())
+                    return true;
+            }
+            return false;
+        };
+        std::function<void(qsizetype)> next = [&](qsizetype i) {
+            if (i == r.params.size()) {
+                emit(binding);
+                return;
+            }
+            for (Id t : values[static_cast<std::size_t>(i)]) {
+                binding[i] = t;
+                if (!staticFails())
+                    next(i + 1);
+            }
+            binding[i] = 0;
+        };
+        next(0);
+    };
+
+    // Static Logic rules to a fixpoint, round by round: each round matches
+    // every rule's preconditions, one after another, against the facts that
+    // hold (at the rule's threshold) — a lookup once a precondition is fully
+    // bound — and a derived fact gets the minimum validity of its
+    // preconditions, the highest over its derivations.
     for (const Rule &r : rules) {
         if (r.typeId != static_cast<int>(RuleType::Logic))
             continue;
-        for (Section s : {Section::Precondition, Section::EffectAdd, Section::EffectDel})
-            for (const Statement &st : r.section(s))
+        for (Section sec : {Section::Precondition, Section::EffectAdd, Section::EffectDel})
+            for (const Statement &st : r.section(sec))
                 if (changed.contains(st.predicateId))
                     p.error = QStringLiteral("Logic rule %1 reads or writes a changing fact: "
                                              "the solver knows only static Logic rules")
                                   .arg(r.name);
-        groundAll(r, [&](const QList<Id> &b) {
-            logic.push_back({r.id,
-                             b,
-                             atoms(r, Section::Precondition, b),
-                             atoms(r, Section::EffectAdd, b),
-                             {},
-                             r.effectiveThreshold()});
-        });
     }
-    for (bool grew = true; grew;) {
+    for (bool grew = true; grew && p.error.isEmpty();) {
         grew = false;
-        for (const Action &l : logic) {
-            int v = 100;
-            for (int f : l.pre) {
-                const auto it = validity.find(f);
-                // A false precondition never holds, whatever the threshold.
-                v = std::min(v, it == validity.end() || it->second < l.threshold ? 0 : it->second);
-            }
-            if (v <= 0)
+        std::map<Id, std::vector<int>> holding; // predicate -> facts that hold
+        for (const auto &[f, v] : validity)
+            if (v > 0)
+                holding[p.keys[static_cast<std::size_t>(f)][0]].push_back(f);
+        std::vector<std::pair<int, int>> derived;
+        for (const Rule &r : rules) {
+            if (r.typeId != static_cast<int>(RuleType::Logic))
                 continue;
-            for (int h : l.add)
-                if (int &cur = validity[h]; cur < v) {
-                    cur = v;
-                    grew = true;
+            const QList<Statement> &pre = r.section(Section::Precondition);
+            const int threshold = r.effectiveThreshold();
+            QList<Id> binding(r.params.size(), 0);
+            for (qsizetype i = 0; i < r.params.size(); ++i)
+                if (r.params[i].isConstant())
+                    binding[i] = r.params[i].typeTermId;
+            std::function<void(qsizetype, int)> match = [&](qsizetype s, int v) {
+                if (s == pre.size()) {
+                    // A parameter no precondition binds ranges over its type.
+                    const qsizetype free = binding.indexOf(0);
+                    if (free < 0) {
+                        for (int h : atoms(r, Section::EffectAdd, binding))
+                            derived.emplace_back(h, v);
+                        return;
+                    }
+                    for (Id t : below(r.params[free].typeTermId)) {
+                        binding[free] = t;
+                        match(s, v);
+                    }
+                    binding[free] = 0;
+                    return;
                 }
+                const Statement &st = pre[s];
+                if (const int f = boundFact(r, st, binding); f >= 0) {
+                    if (validityOf(f) >= threshold)
+                        match(s + 1, std::min(v, validityOf(f)));
+                    return;
+                }
+                for (int f : holding[st.predicateId]) {
+                    const Key &k = p.keys[static_cast<std::size_t>(f)];
+                    if (k.size() != static_cast<std::size_t>(st.args.size()) + 1 ||
+                        validityOf(f) < threshold)
+                        continue;
+                    QList<qsizetype> set;
+                    bool ok = true;
+                    for (qsizetype j = 0; ok && j < st.args.size(); ++j) {
+                        const Arg &a = st.args[j];
+                        const Id t = k[static_cast<std::size_t>(j) + 1];
+                        if (!a.isVar) {
+                            ok = t == a.termId;
+                            continue;
+                        }
+                        const qsizetype i = paramOf(r, a);
+                        if (binding[i] != 0) {
+                            ok = binding[i] == t;
+                        } else if ((ok = fits(t, r.params[i].typeTermId))) {
+                            binding[i] = t;
+                            set << i;
+                        }
+                    }
+                    if (ok)
+                        match(s + 1, std::min(v, validityOf(f)));
+                    for (qsizetype i : set)
+                        binding[i] = 0;
+                }
+            };
+            match(0, 100);
         }
+        for (const auto &[h, v] : derived)
+            if (int &cur = validity[h]; cur < v) {
+                cur = v;
+                grew = true;
+            }
     }
 
     // Action rules with effects are the operators (one without is a reflex).
@@ -1201,7 +1295,10 @@ QString verdict(const Case &c, Expected e, Semantics sem = Semantics::Leveled)
         (found && (c.result.plan.levels != e.levels || c.result.plan.validity != e.validity)))
         out << QStringLiteral("the planner gives %1, expected %2")
                    .arg(outcomeText(c.result), answerText(want));
-    if (a.found != e.found || (a.found && (a.levels != e.levels || a.validity != e.validity)))
+    if (a.gaveUp)
+        out << QStringLiteral("the brute force (%1) gave up: too many states")
+                   .arg(QLatin1String(semanticsName(sem)));
+    else if (a.found != e.found || (a.found && (a.levels != e.levels || a.validity != e.validity)))
         out << QStringLiteral("the brute force (%1) gives %2, expected %3")
                    .arg(QLatin1String(semanticsName(sem)), answerText(a), answerText(want));
     if (found)
@@ -1304,6 +1401,7 @@ private Q_SLOTS:
     void parallelStepReadsTheStateBeforeIt();
     void sameFactAddedAtTwoValidities();
     void logicRuleOverChangingFacts();
+    void sampleTasks();
 };
 
 void TestPlannerBrute::randomModels()
@@ -1822,6 +1920,36 @@ void TestPlannerBrute::logicRuleOverChangingFacts()
              qPrintable(outcomeText(c.result)));
     QCOMPARE(c.result.plan.levels, 1);
     QCOMPARE(c.result.plan.validity, 80);
+}
+
+// The sample apartment's own tasks, with the lengths and validities its
+// comments work out by hand: the planner and the brute force agree on them.
+void TestPlannerBrute::sampleTasks()
+{
+    QFile f(QStringLiteral(SEMA_SOURCE_DIR "/samples/apartment.txt"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    Case c = loadCase(QString::fromUtf8(f.readAll()));
+    QVERIFY2(c.error.isEmpty(), qPrintable(c.error));
+    const struct
+    {
+        const char *task;
+        Expected expected;
+    } tasks[] = {
+        {"В-кухню-утром", {true, 3, 70}},
+        {"В-кабинет-вечером", {true, 6, 70}},
+        {"На-балкон-нельзя", {false, 0, 0}},
+        {"Из-кабинета-на-кухню-на-сквозняке", {true, 7, 100}},
+        {"Выключить-свет-в-спальне", {true, 6, 60}},
+        {"На-зарядку-вечером", {true, 7, 70}},
+        {"К-книжному-шкафу", {true, 1, 100}},
+    };
+    QStringList failures;
+    for (const auto &t : tasks) {
+        planTask(c, QString::fromUtf8(t.task));
+        if (const QString v = verdict(c, t.expected); !v.isEmpty())
+            failures << QString::fromUtf8(t.task) + QStringLiteral(": ") + v;
+    }
+    QVERIFY2(failures.isEmpty(), qPrintable(failures.join(QLatin1Char('\n'))));
 }
 
 QTEST_GUILESS_MAIN(TestPlannerBrute)
