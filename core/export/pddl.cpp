@@ -543,4 +543,23 @@ Export exportPddl(reason::World &world, const Problem &problem)
     return e;
 }
 
+QString planText(const Export &e, const reason::Plan &plan)
+{
+    QString out;
+    for (const reason::PlanStep &step : plan.steps) {
+        const QStringList names = e.actions.value(step.rule);
+        int level = 0;
+        for (int l = 0; l < static_cast<int>(e.levels.size()) && l < names.size(); ++l)
+            if (e.levels[static_cast<std::size_t>(l)] <= step.validity && !names[l].isEmpty())
+                level = l;
+        QString line = QLatin1Char('(') + names.value(level);
+        const QStringList params = e.parameters.value(step.rule);
+        for (qsizetype i = 0; i < step.terms.size(); ++i)
+            if (!params.value(i).isEmpty()) // a fixed constant is no PDDL parameter
+                line += QLatin1Char(' ') + e.objects.value(step.terms[i]);
+        out += line + QStringLiteral(")\n");
+    }
+    return out;
+}
+
 } // namespace sema::pddl

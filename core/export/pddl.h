@@ -13,7 +13,8 @@
 
 namespace sema::reason {
 class World;
-}
+struct Plan;
+} // namespace sema::reason
 
 namespace sema::pddl {
 
@@ -63,6 +64,12 @@ QString identifier(const QString &name, const QString &prefix);
 // at its lowest validity bound: the same ground actions apply in the same
 // states, so both have the same plans.
 Export exportPddl(reason::World &world, const Problem &problem);
+
+// A plan of Sema's in the PDDL plan format, one "(action object …)" per
+// line, sequentially, in the names of e: what VAL's Validate and the other
+// planners' tools read. A step applied to preconditions at validity v uses
+// the action's copy at the highest level at or below v.
+QString planText(const Export &e, const reason::Plan &plan);
 
 // Writes DIR/domain.pddl and DIR/problem.pddl, creating DIR as needed. Both
 // are written to temporary files first and renamed only when both are

@@ -325,7 +325,15 @@ void TestPddl::cliWritesBothFilesAtomically()
     QVERIFY2(out.contains(QStringLiteral("validity levels 50, 60")), qPrintable(out));
     QCOMPARE(test::readBytes(sample()), before); // read-only
     QCOMPARE(QDir(dir).entryList(QDir::Files | QDir::Hidden),
-             (QStringList{QStringLiteral("domain.pddl"), QStringLiteral("problem.pddl")}));
+             (QStringList{QStringLiteral("domain.pddl"), QStringLiteral("problem.pddl"),
+                          QStringLiteral("sema.plan")}));
+    // Sema's plan in PDDL plan syntax, at the levels its steps reach (60 for
+    // the opening's threshold), for VAL or another planner's tools.
+    const QStringList plan = test::readText(QDir(dir).filePath(QStringLiteral("sema.plan")))
+                                 .split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QCOMPARE(plan.size(), 6);
+    QCOMPARE(plan[3], QStringLiteral("(otkryvanie-dveri-v60 dver-kabineta)"));
+    QVERIFY(out.contains(QStringLiteral("sema.plan (6 steps)")));
     const QString domain = test::readText(QDir(dir).filePath(QStringLiteral("domain.pddl")));
     QVERIFY(domain.contains(QStringLiteral("(define (domain apartment)")));
     // Again with --context and --goal over the old files: replaced.
@@ -339,6 +347,13 @@ void TestPddl::cliWritesBothFilesAtomically()
     const QString problem = test::readText(QDir(dir).filePath(QStringLiteral("problem.pddl")));
     QVERIFY(problem.contains(QStringLiteral("(define (problem goal)")));
     QVERIFY(problem.contains(QStringLiteral("(rb-nakhoditsya-na pozitsiya-kukhnya-stol)")));
+    QCOMPARE(QDir(dir).entryList(QDir::Files | QDir::Hidden).size(), 3);
+    // A problem Sema finds no plan for leaves no plan of another problem behind.
+    QCOMPARE(test::runCli({QStringLiteral("export"), sample(), QStringLiteral("--pddl"), dir,
+                           QStringLiteral("--task"), QStringLiteral("На-балкон-нельзя")},
+                          &out, &err),
+             0);
+    QVERIFY2(out.contains(QStringLiteral("Sema finds no plan")), qPrintable(out));
     QCOMPARE(QDir(dir).entryList(QDir::Files | QDir::Hidden).size(), 2);
 }
 
