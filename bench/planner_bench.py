@@ -6,7 +6,9 @@ For each instance of bench/gen_planning.cpp (apartments: chain and grid,
 the model database, times `sema-cli plan --task NAME --json` end to end
 from the database file, exports the task with `export --pddl` and, when
 FAST_DOWNWARD names fast-downward.py, runs Fast Downward on the export
-with `--alias lama-first` and with `astar(lmcut())` (optimal). It prints
+with `--alias lama-first` and with `astar(lmcut())` (optimal); when
+VAL_VALIDATE names VAL's Validate, checks Sema's plan (the export's
+sema.plan) against the exported domain and problem. It prints
 a markdown table on stdout, progress on stderr.
 
     bench/planner_bench.py [--build DIR] [--work DIR] [--only REGEX] [--timeout S]
@@ -102,6 +104,9 @@ def main():
     fd = os.environ.get("FAST_DOWNWARD")
     if fd and not os.path.isfile(fd):
         sys.exit(f"planner_bench: FAST_DOWNWARD={fd}: no such file (expected fast-downward.py)")
+    val = os.environ.get("VAL_VALIDATE")
+    if val and not os.access(val, os.X_OK):
+        sys.exit(f"planner_bench: VAL_VALIDATE={val}: not an executable (expected VAL's Validate)")
     work = o.work or tempfile.mkdtemp(prefix="sema-planner-bench-")
     os.makedirs(work, exist_ok=True)
 
@@ -113,6 +118,8 @@ def main():
     head = ["instance", "ground facts", "ground actions", "Sema s (planner ms)", "Sema steps"]
     if fd:
         head += ["FD lama-first s", "lama steps", "FD lmcut s", "lmcut steps (optimal)"]
+    if val:
+        head += ["VAL on Sema's plan"]
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
     for name, args, task in instances():
@@ -141,6 +148,16 @@ def main():
             for search in ("lama", "lmcut"):
                 s, length = fast_downward(fd, pddl, search, o.timeout)
                 row += [seconds(s) if s is not None else f"> {o.timeout:.0f}", str(length)]
+        if val:
+            # export --pddl writes Sema's plan beside the files (none when it has none).
+            plan = os.path.join(pddl, "sema.plan")
+            if not os.path.exists(plan):
+                row += ["no plan"]
+            else:
+                v = subprocess.run([val, os.path.join(pddl, "domain.pddl"),
+                                    os.path.join(pddl, "problem.pddl"), plan],
+                                   capture_output=True, text=True)
+                row += ["valid" if "Plan valid" in v.stdout else "**invalid**"]
         print("| " + " | ".join(row) + " |", flush=True)
     if not o.work:
         shutil.rmtree(work)
