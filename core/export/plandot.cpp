@@ -7,6 +7,7 @@
 #include <QCoreApplication>
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <unordered_map>
 
@@ -68,7 +69,7 @@ planDot(const World &world, const Grounding &g, const Plan &plan, const std::vec
     // Which step (or the context, -1) last made each fact true before step i;
     // the control marks of the list checked just before it.
     std::unordered_map<FactId, int> producer;
-    std::set<int> threats;
+    std::map<int, QString> threats; // event -> the first step whose link it threatens
     auto link = [&](FactId f, int consumer, const std::vector<PlanFact> &listBefore) {
         if (g.isMap(world.facts(), f))
             return;
@@ -84,7 +85,7 @@ planDot(const World &world, const Grounding &g, const Plan &plan, const std::vec
             attr("label", dotLabel(names.fact(f) + (control ? QStringLiteral("*") : QString())));
         if (control) {
             attrs += ", color=\"#c0392b\", fontcolor=\"#c0392b\", penwidth=2";
-            threats.insert(listed->threat);
+            threats.emplace(listed->threat, to); // the first step it threatens
             dot += "  " + dotString(QStringLiteral("event-%1").arg(listed->threat)) + " -> " +
                    dotString(to) + " [style=dashed, color=\"#c0392b\", constraint=false];\n";
         }
@@ -101,7 +102,7 @@ planDot(const World &world, const Grounding &g, const Plan &plan, const std::vec
             for (FactId f : plan.steps[static_cast<std::size_t>(i)].add)
                 producer[f] = i;
     }
-    for (int e : threats) {
+    for (const auto &[e, step] : threats) {
         const GroundRule &ev = g.events[static_cast<std::size_t>(e)];
         PlanStep as;
         as.rule = ev.rule;
@@ -112,6 +113,9 @@ planDot(const World &world, const Grounding &g, const Plan &plan, const std::vec
         node(QStringLiteral("event-%1").arg(e),
              attr("label", dotLabel(label)) +
                  ", shape=diamond, style=filled, fillcolor=\"#fbeaea\", color=\"#c0392b\"");
+        // Beside the step it threatens, not above the whole plan.
+        dot += "  { rank=same; " + dotString(QStringLiteral("event-%1").arg(e)) + "; " +
+               dotString(step) + "; }\n";
     }
     dot += "}\n";
     return out;

@@ -413,6 +413,7 @@ void TestPlanner::planAndPlanningGraphAsDot()
                             "Открыта)*\", color=\"#c0392b\"")),
              qPrintable(dot));
     QVERIFY2(dot.contains(L("\"event-0\" -> \"step-2\"")), qPrintable(dot));
+    QVERIFY2(dot.contains(L("{ rank=same; \"event-0\"; \"step-2\"; }")), qPrintable(dot));
     QVERIFY2(dot.contains(L("Дверь-закрылась(Дверь-Х)\\nprobability 5%")), qPrintable(dot));
     QVERIFY2(dot.contains(L("\"step-1\" -> \"step-2\" [label=\"РБ-НАХОДИТСЯ-У_(Дверь-Х)\"]")),
              qPrintable(dot));
