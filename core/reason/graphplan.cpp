@@ -308,15 +308,6 @@ bool PlanningGraph::goalsReachable(int level) const
     return true;
 }
 
-std::vector<int> PlanningGraph::unreachableGoals() const
-{
-    std::vector<int> out;
-    for (int g : m_task.goal)
-        if (m_factLevel[g] == Never)
-            out.push_back(g);
-    return out;
-}
-
 PlanningGraph::Outcome PlanningGraph::solve(const GraphPlanOptions &options)
 {
     m_cancel = options.cancel;

@@ -63,8 +63,6 @@ public:
     int actionLevel(int a) const { return m_actionLevel[a]; }
     bool factsMutex(int level, int p, int q) const;
     bool actionsMutex(int level, int a, int b) const;
-    // Goals that are never reached, after a NoPlan.
-    std::vector<int> unreachableGoals() const;
 
     struct Counters
     {
