@@ -78,6 +78,8 @@ add_library(sema_core STATIC
     reason/planner.cpp
     reason/planformat.h
     reason/planformat.cpp
+    reason/flatten.h
+    reason/flatten.cpp
     reason/validate.h
     reason/validate.cpp
 )

@@ -336,8 +336,10 @@ bool isFluentLogic(const Schema &s, const QSet<Id> &fluent)
 void closeStatic(World &world,
                  const std::vector<const Schema *> &rules,
                  Validities &state,
-                 const GroundingOptions &options)
+                 const GroundingOptions &options,
+                 std::vector<GroundRule> *keep)
 {
+    QSet<QByteArray> kept;
     for (bool changed = !rules.empty(); changed && !cancelled(options);) {
         changed = false;
         FactIndex index(world.facts());
@@ -348,16 +350,23 @@ void closeStatic(World &world,
             const auto it = state.find(f);
             return it != state.end() && it->second >= s.threshold;
         });
-        for (const Schema *s : rules) {
+        for (int i = 0; i < static_cast<int>(rules.size()); ++i) {
+            const Schema *s = rules[i];
             std::vector<Id> binding(s->varType.size(), 0);
             std::vector<char> matched(s->pre.size(), 0);
             joiner.join(*s, binding, matched, [&](const Schema &sc, const std::vector<Id> &b) {
-                const GroundRule g = groundRule(world.facts(), sc, b);
+                GroundRule g = groundRule(world.facts(), sc, b);
                 int v = 100;
                 for (FactId p : g.pre)
                     v = std::min(v, state.at(p));
                 for (FactId h : g.add)
                     derived.emplace_back(h, v);
+                if (keep) {
+                    if (const QByteArray key = bindingKey(i, b); !kept.contains(key)) {
+                        kept.insert(key);
+                        keep->push_back(std::move(g));
+                    }
+                }
             });
         }
         for (const auto &[h, v] : derived) {
@@ -396,7 +405,8 @@ Grounding ground(World &world, const Validities &context, const GroundingOptions
     }
 
     out.initial = context;
-    closeStatic(world, staticLogic, out.initial, options);
+    closeStatic(world, staticLogic, out.initial, options,
+                options.keepStatics ? &out.statics : nullptr);
 
     // Relaxed reachability, driven by each fact as it becomes reachable.
     FactTable &facts = world.facts();
@@ -501,6 +511,45 @@ std::optional<GroundRule> bindRule(World &world, const Rule &rule, const QList<I
         if (const int v = s->paramVar[static_cast<std::size_t>(i)]; v >= 0)
             binding[static_cast<std::size_t>(v)] = terms[i];
     return groundRule(world.facts(), *s, binding);
+}
+
+std::vector<GroundRule>
+applicable(World &world, const std::vector<const Rule *> &rules, const Validities &state)
+{
+    QStringList ignored;
+    std::vector<Schema> schemas;
+    QSet<Id> read;
+    for (const Rule *r : rules)
+        if (std::optional<Schema> s = schemaOf(*r, ignored)) {
+            for (const Atom &a : s->pre)
+                read.insert(a.predicate);
+            schemas.push_back(std::move(*s));
+        }
+    std::vector<FactId> candidates;
+    for (const auto &[f, v] : state)
+        if (read.contains(world.facts().predicate(f)))
+            candidates.push_back(f);
+    std::sort(candidates.begin(), candidates.end()); // the same bindings in the same order
+    FactIndex index(world.facts());
+    for (FactId f : candidates)
+        index.add(f);
+    Joiner joiner(world, index, [&](const Schema &s, FactId f) {
+        const auto it = state.find(f);
+        return it != state.end() && it->second >= s.threshold;
+    });
+    std::vector<GroundRule> out;
+    for (int i = 0; i < static_cast<int>(schemas.size()); ++i) {
+        QSet<QByteArray> seen;
+        std::vector<Id> binding(schemas[i].varType.size(), 0);
+        std::vector<char> matched(schemas[i].pre.size(), 0);
+        joiner.join(schemas[i], binding, matched, [&](const Schema &s, const std::vector<Id> &b) {
+            if (const QByteArray key = bindingKey(i, b); !seen.contains(key)) {
+                seen.insert(key);
+                out.push_back(groundRule(world.facts(), s, b));
+            }
+        });
+    }
+    return out;
 }
 
 } // namespace sema::reason

@@ -39,6 +39,7 @@ struct Grounding
     std::vector<GroundRule> actions;     // Action rules with effects: the planner's operators
     std::vector<GroundRule> events;      // Event rules whose preconditions can hold
     std::vector<GroundRule> derivations; // Logic rules over changing facts, re-derived every step
+    std::vector<GroundRule> statics;     // with keepStatics: the static Logic bindings that applied
     std::vector<char> reachable;         // per FactId: can hold in some state
     qsizetype reachableFacts = 0;
     QStringList warnings; // rules the grounding could not read (a checker error names them)
@@ -58,6 +59,9 @@ struct Grounding
 struct GroundingOptions
 {
     const std::atomic<bool> *cancel = nullptr;
+    // Keep the static Logic bindings that applied, for a simulated world that
+    // re-closes a sample of the context's facts under them.
+    bool keepStatics = false;
 };
 
 // Grounds the world's rules from the context's facts. Static Logic rules are
@@ -71,5 +75,11 @@ Grounding ground(World &world, const Validities &context, const GroundingOptions
 // plan written by hand names. nullopt when the rule cannot be read or the
 // number of terms differs.
 std::optional<GroundRule> bindRule(World &world, const Rule &rule, const QList<Id> &terms);
+
+// Every binding of the rules whose preconditions all hold in state with at
+// least the rule's threshold: what can apply or fire there. In the rules'
+// order, each rule's bindings in a fixed order.
+std::vector<GroundRule>
+applicable(World &world, const std::vector<const Rule *> &rules, const Validities &state);
 
 } // namespace sema::reason

@@ -280,12 +280,19 @@ PlanResult Planner::plan(const QList<Id> &context,
                          const std::vector<FactId> &goals,
                          const PlannerOptions &options)
 {
+    return plan(m_world.context(context), goals, options);
+}
+
+PlanResult Planner::plan(const Validities &state,
+                         const std::vector<FactId> &goals,
+                         const PlannerOptions &options)
+{
     QElapsedTimer timer;
     timer.start();
     PlanResult r;
     if (options.progress)
         options.progress(QStringLiteral("ground"), 0);
-    m_grounding = ground(m_world, m_world.context(context), {options.cancel});
+    m_grounding = ground(m_world, state, {options.cancel});
     const Grounding &g = m_grounding;
     r.warnings = g.warnings;
     r.groundFacts = g.reachableFacts;

@@ -110,6 +110,11 @@ public:
     PlanResult plan(const QList<Id> &context,
                     const std::vector<FactId> &goals,
                     const PlannerOptions &options = {});
+    // From a state rather than a context: what the Monitor believes after a
+    // plan went wrong.
+    PlanResult plan(const Validities &state,
+                    const std::vector<FactId> &goals,
+                    const PlannerOptions &options = {});
 
     // The grounding of the last plan() call, for the views that explain it.
     const Grounding &grounding() const { return m_grounding; }

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "reason/planner.h"
+#include "reason/flatten.h"
 #include "util/result.h"
 
 #include <QList>
@@ -9,22 +9,6 @@
 namespace sema::reason {
 
 class World;
-
-// What is wrong with a plan, placed at the step (0: the precondition list)
-// and at the line and column of the plan's text it concerns.
-struct PlanProblem
-{
-    int step = 0;
-    int line = 0, column = 0;
-    QString message;
-};
-
-struct PlanValidation
-{
-    bool valid = false;
-    Plan plan; // the steps up to the first failing one, sub-plans expanded
-    QList<PlanProblem> problems;
-};
 
 // Checks a plan written in the paper's format (a Script's notation, by hand
 // or by another planner) step by step in a context, as the robot would run
