@@ -82,6 +82,14 @@ add_library(sema_core STATIC
     reason/flatten.cpp
     reason/validate.h
     reason/validate.cpp
+    monitor/truth.h
+    monitor/truth.cpp
+    monitor/simulation.h
+    monitor/simulator.cpp
+    monitor/report.h
+    monitor/report.cpp
+    monitor/tasks.h
+    monitor/tasks.cpp
 )
 target_include_directories(sema_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sema_core PUBLIC sema_common Qt6::Core Qt6::Sql PRIVATE SQLite::SQLite3)

@@ -52,5 +52,7 @@ Result<Goal> goalFromOptions(const Model &model,
 int cmdPlan(const QStringList &args, const QCommandLineParser &p);
 int cmdValidate(const QStringList &args, const QCommandLineParser &p);
 int cmdExportPddl(const QStringList &args, const QCommandLineParser &p);
+int cmdSimulate(const QStringList &args, const QCommandLineParser &p);
+int cmdTest(const QStringList &args, const QCommandLineParser &p);
 
 } // namespace sema::cli

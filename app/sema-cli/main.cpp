@@ -330,6 +330,19 @@ int main(int argc, char **argv)
     p.addOption({QStringLiteral("max-levels"),
                  QStringLiteral("plan: give up past this many parallel steps."),
                  QStringLiteral("N")});
+    for (const auto &[name, what, value] :
+         {std::tuple{"seed", "simulate: the seed of the run (of the first run with --runs).", "N"},
+          std::tuple{"runs", "simulate: Monte Carlo over this many seeds.", "K"},
+          std::tuple{"inject", "simulate: make FACT false at a step: 'STEP[@during]:FACT'.",
+                     "WHERE:FACT"},
+          std::tuple{"sense", "simulate: a sensor reading at a step: 'STEP[@during]:FACT'.",
+                     "WHERE:FACT"},
+          std::tuple{"max-replans", "simulate: how often the Monitor may replan (default 5).",
+                     "N"}})
+        p.addOption(
+            {QString::fromLatin1(name), QString::fromLatin1(what), QString::fromLatin1(value)});
+    p.addOption({QStringLiteral("no-scripts"),
+                 QStringLiteral("simulate: always ask the planner, never a stored Script.")});
     p.addOption({QStringLiteral("force"),
                  QStringLiteral("export --robot: export even a model with errors.")});
     if (!p.parse(QCoreApplication::arguments()))
@@ -371,6 +384,10 @@ int main(int argc, char **argv)
         return cmdPlan(args, p);
     if (command == QLatin1String("validate"))
         return cmdValidate(args, p);
+    if (command == QLatin1String("simulate"))
+        return cmdSimulate(args, p);
+    if (command == QLatin1String("test"))
+        return cmdTest(args, p);
     return fail(Usage,
                 QStringLiteral(
                     "unknown command '%1' (expected init, load, dump, check, stats or export; see "

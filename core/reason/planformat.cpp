@@ -22,11 +22,16 @@ QString PlanPrinter::fact(FactId f) const
 
 QString PlanPrinter::action(const PlanStep &step) const
 {
-    QStringList terms;
-    for (Id t : step.terms)
-        terms << notation::Lexer::quoteIfNeeded(m_names.term(t));
-    return notation::Lexer::quoteIfNeeded(m_names.rule(step.rule)) + QLatin1Char('(') +
-           terms.join(QStringLiteral(", ")) + QLatin1Char(')');
+    return action(step.rule, step.terms);
+}
+
+QString PlanPrinter::action(Id rule, const QList<Id> &terms) const
+{
+    QStringList names;
+    for (Id t : terms)
+        names << notation::Lexer::quoteIfNeeded(m_names.term(t));
+    return notation::Lexer::quoteIfNeeded(m_names.rule(rule)) + QLatin1Char('(') +
+           names.join(QStringLiteral(", ")) + QLatin1Char(')');
 }
 
 QStringList PlanPrinter::facts(const std::vector<PlanFact> &list) const
@@ -83,7 +88,7 @@ QString outcomeName(PlanResult::Outcome o)
 
 } // namespace
 
-QJsonObject PlanPrinter::json(const PlanResult &r) const
+QJsonObject PlanPrinter::json(const Plan &plan) const
 {
     auto factList = [&](const std::vector<PlanFact> &list) {
         QJsonArray out;
@@ -93,28 +98,35 @@ QJsonObject PlanPrinter::json(const PlanResult &r) const
                                    {QStringLiteral("control"), f.control}});
         return out;
     };
+    QJsonArray steps;
+    for (qsizetype i = 0; i < static_cast<qsizetype>(plan.steps.size()); ++i) {
+        const PlanStep &s = plan.steps[static_cast<std::size_t>(i)];
+        QJsonArray terms;
+        for (Id t : s.terms)
+            terms.append(m_names.term(t));
+        steps.append(QJsonObject{{QStringLiteral("no"), i + 1},
+                                 {QStringLiteral("action"), m_names.rule(s.rule)},
+                                 {QStringLiteral("terms"), terms},
+                                 {QStringLiteral("level"), s.level + 1},
+                                 {QStringLiteral("validity"), s.validity},
+                                 {QStringLiteral("facts"), factList(s.facts)}});
+    }
+    return QJsonObject{{QStringLiteral("length"), static_cast<qint64>(plan.steps.size())},
+                       {QStringLiteral("levels"), plan.levels},
+                       {QStringLiteral("validity"), plan.validity},
+                       {QStringLiteral("precondition"), factList(plan.precondition)},
+                       {QStringLiteral("steps"), steps}};
+}
+
+QJsonObject PlanPrinter::json(const PlanResult &r) const
+{
     const bool found = r.outcome == PlanResult::Outcome::Found;
     QJsonObject o{{QStringLiteral("found"), found},
                   {QStringLiteral("outcome"), outcomeName(r.outcome)}};
     if (found) {
-        QJsonArray steps;
-        for (qsizetype i = 0; i < static_cast<qsizetype>(r.plan.steps.size()); ++i) {
-            const PlanStep &s = r.plan.steps[static_cast<std::size_t>(i)];
-            QJsonArray terms;
-            for (Id t : s.terms)
-                terms.append(m_names.term(t));
-            steps.append(QJsonObject{{QStringLiteral("no"), i + 1},
-                                     {QStringLiteral("action"), m_names.rule(s.rule)},
-                                     {QStringLiteral("terms"), terms},
-                                     {QStringLiteral("level"), s.level + 1},
-                                     {QStringLiteral("validity"), s.validity},
-                                     {QStringLiteral("facts"), factList(s.facts)}});
-        }
-        o.insert(QStringLiteral("length"), static_cast<qint64>(r.plan.steps.size()));
-        o.insert(QStringLiteral("levels"), r.plan.levels);
-        o.insert(QStringLiteral("validity"), r.plan.validity);
-        o.insert(QStringLiteral("precondition"), factList(r.plan.precondition));
-        o.insert(QStringLiteral("steps"), steps);
+        const QJsonObject plan = json(r.plan);
+        for (auto it = plan.begin(); it != plan.end(); ++it)
+            o.insert(it.key(), it.value());
     }
     QJsonArray unreachable;
     for (FactId f : r.unreachable)

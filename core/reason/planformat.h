@@ -20,10 +20,13 @@ public:
 
     QString fact(FactId f) const;
     QString action(const PlanStep &step) const; // Rule(T1, …, Tn)
+    QString action(Id rule, const QList<Id> &terms) const;
     QString text(const Plan &plan, const QString &name, const QString &desc = {}) const;
     // The name a plan prints under when it has none: "Цель-" and the goal facts.
     QString nameFor(const std::vector<FactId> &goals) const;
     QJsonObject json(const PlanResult &result) const;
+    QJsonObject json(const Plan &plan) const; // length, levels, validity, precondition, steps
+    const notation::NameTable &names() const { return m_names; }
 
 private:
     QStringList facts(const std::vector<PlanFact> &list) const;

@@ -1,0 +1,528 @@
+#include "model/model.h"
+#include "monitor/simulation.h"
+#include "monitor/truth.h"
+#include "reason/flatten.h"
+#include "reason/grounding.h"
+#include "reason/planformat.h"
+#include "reason/world.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
+
+namespace sema::monitor {
+
+using namespace sema::reason;
+
+namespace {
+
+class Tr
+{
+    Q_DECLARE_TR_FUNCTIONS(Simulation)
+};
+
+int validityIn(const Validities &s, FactId f)
+{
+    const auto it = s.find(f);
+    return it == s.end() ? 0 : it->second;
+}
+
+// The beliefs as a key: plans are a pure function of them.
+std::string beliefKey(const Validities &belief)
+{
+    std::vector<std::pair<FactId, int>> sorted(belief.begin(), belief.end());
+    std::sort(sorted.begin(), sorted.end());
+    return std::string(reinterpret_cast<const char *>(sorted.data()),
+                       sorted.size() * sizeof(sorted.front()));
+}
+
+} // namespace
+
+// One run: the world as it is, what the Monitor believes, and the trace.
+struct Simulator::Agent
+{
+    Simulator &sim;
+    RunResult &r;
+    Rng rng;
+    const std::vector<Injection> &injections;
+    std::vector<char> used;
+    bool tracing;
+    Truth truth;
+    Validities belief;
+    int plan = 0; // 1-based index of the plan being done
+
+    TraceEntry &log(TraceEntry::Kind kind, int step, Moment when)
+    {
+        static thread_local TraceEntry sink;
+        if (!tracing) {
+            sink = TraceEntry{};
+            return sink;
+        }
+        TraceEntry &e = r.trace.emplace_back();
+        e.kind = kind;
+        e.plan = plan;
+        e.step = step;
+        e.runStep = r.steps + 1;
+        e.when = when;
+        return e;
+    }
+
+    void sample()
+    {
+        const Validities context = sim.m_world.context(sim.m_context);
+        std::vector<std::pair<FactId, int>> facts(context.begin(), context.end());
+        std::sort(facts.begin(), facts.end());
+        std::unordered_set<FactId> base;
+        for (const auto &[f, v] : facts) {
+            const bool holds = v >= 100 || rng.chance(v);
+            if (holds)
+                base.insert(f);
+            if (v < 100) {
+                TraceEntry &e = log(TraceEntry::Kind::Assumption, 0, Moment::Before);
+                e.fact = f;
+                e.validity = v;
+                e.holds = holds;
+            }
+        }
+        truth.reset(std::move(base));
+    }
+
+    void handOver(const std::shared_ptr<const ChosenPlan> &chosen)
+    {
+        r.plans.push_back(chosen);
+        plan = static_cast<int>(r.plans.size());
+        log(chosen->found() ? TraceEntry::Kind::Plan : TraceEntry::Kind::NoPlan, 0, Moment::Before);
+    }
+
+    // Injected faults and sensor readings at this point, then the reflexes.
+    void inject(int step, Moment when)
+    {
+        Validities readings;
+        for (std::size_t i = 0; i < injections.size(); ++i) {
+            const Injection &in = injections[i];
+            if (used[i] || in.step != r.steps + 1 || in.when != when)
+                continue;
+            used[i] = 1;
+            std::vector<FactId> added, removed;
+            if (in.reading)
+                readings[in.fact] = 100;
+            else
+                truth.change({}, {in.fact}, &added, &removed);
+            TraceEntry &e =
+                log(in.reading ? TraceEntry::Kind::Reading : TraceEntry::Kind::Fault, step, when);
+            e.fact = in.fact;
+            e.removed = std::move(removed);
+        }
+        const std::vector<const Rule *> &reflexes = sim.m_possible->reflexRules();
+        if (reflexes.empty())
+            return;
+        Validities sensed;
+        if (!readings.empty()) {
+            sensed = truth.state();
+            sensed.insert(readings.begin(), readings.end());
+        }
+        for (const GroundRule &g :
+             applicable(sim.m_world, reflexes, readings.empty() ? truth.state() : sensed)) {
+            TraceEntry &e = log(TraceEntry::Kind::Reflex, step, when);
+            e.rule = g.rule;
+            e.terms = g.binding;
+        }
+    }
+
+    std::optional<Failure> fail(int step, Moment when, FactId f, FailureKind kind)
+    {
+        Failure out{plan, step, r.steps + 1, when, f, kind};
+        TraceEntry &e = log(TraceEntry::Kind::Failure, step, when);
+        e.fact = f;
+        e.failure = kind;
+        r.failures.push_back(out);
+        return out;
+    }
+
+    std::optional<Failure>
+    check(const std::vector<PlanFact> &list, int step, Moment when, bool controlOnly)
+    {
+        std::vector<BeliefChange> verified;
+        for (const PlanFact &pf : list) {
+            if (controlOnly && !pf.control)
+                continue;
+            const bool holds = truth.holds(pf.fact);
+            TraceEntry &e = log(TraceEntry::Kind::Check, step, when);
+            e.fact = pf.fact;
+            e.control = pf.control;
+            e.holds = holds;
+            if (!holds)
+                return fail(step, when, pf.fact,
+                            controlOnly ? FailureKind::Control : FailureKind::Listed);
+            // Seen true: a fact now, unless it is derived (then its sources are what count).
+            const int before = validityIn(belief, pf.fact);
+            if (before < 100 && !sim.derived(pf.fact))
+                verified.push_back({pf.fact, before, 100});
+        }
+        if (!verified.empty()) {
+            for (const BeliefChange &c : verified)
+                belief[c.fact] = 100;
+            log(TraceEntry::Kind::Belief, step, when).beliefs = std::move(verified);
+        }
+        return std::nullopt;
+    }
+
+    void fireEvents(int step)
+    {
+        const std::vector<const Rule *> &events = sim.m_possible->eventRules();
+        if (events.empty())
+            return;
+        for (const GroundRule &g : applicable(sim.m_world, events, truth.state())) {
+            if (g.probability <= 0 || !rng.chance(g.probability))
+                continue;
+            // An earlier event of this step may have made it impossible.
+            if (!std::all_of(g.pre.begin(), g.pre.end(), [&](FactId p) { return truth.holds(p); }))
+                continue;
+            std::vector<FactId> added, removed;
+            truth.change(g.add, g.del, &added, &removed);
+            if (added.empty() && removed.empty())
+                continue;
+            TraceEntry &e = log(TraceEntry::Kind::Event, step, Moment::During);
+            e.rule = g.rule;
+            e.terms = g.binding;
+            e.added = std::move(added);
+            e.removed = std::move(removed);
+        }
+    }
+
+    // Does the plan; nullopt when the goal holds at its end.
+    std::optional<Failure> execute(const Plan &p)
+    {
+        const int n = static_cast<int>(p.steps.size());
+        for (int i = 0; i <= n; ++i) {
+            const std::vector<PlanFact> &list = i == 0 ? p.precondition : p.steps[i - 1].facts;
+            const int step = i < n ? i + 1 : n;
+            const Moment at = i < n ? Moment::Before : Moment::After;
+            inject(step, Moment::Before);
+            if (std::optional<Failure> f = check(list, step, at, false))
+                return f;
+            if (i == n) {
+                for (FactId g : sim.m_goals)
+                    if (!truth.holds(g))
+                        return fail(step, at, g, FailureKind::Goal);
+                return std::nullopt;
+            }
+            const PlanStep &s = p.steps[i];
+            for (FactId pre : s.pre)
+                if (!truth.holds(pre))
+                    return fail(step, Moment::Before, pre, FailureKind::Precondition);
+            fireEvents(step);
+            inject(step, Moment::During);
+            if (std::optional<Failure> f = check(list, step, Moment::During, true))
+                return f;
+            std::vector<FactId> added, removed;
+            truth.change(s.add, s.del, &added, &removed);
+            TraceEntry &e = log(TraceEntry::Kind::Step, step, Moment::During);
+            e.rule = s.rule;
+            e.terms = s.terms;
+            e.added = std::move(added);
+            e.removed = std::move(removed);
+            ++r.steps;
+            belief = sim.predict(belief, s);
+        }
+        return std::nullopt;
+    }
+
+    // The agent reported f false. The Monitor believes it, and, when events
+    // that could have fired in what it believed explain it, what every one of
+    // them would also have done (the door that is not open is closed).
+    void believeFailure(const Failure &f)
+    {
+        const Validities closed = sim.m_possible->derivations().close(belief);
+        std::vector<const GroundRule *> causes;
+        const std::vector<GroundRule> events =
+            applicable(sim.m_world, sim.m_possible->eventRules(), closed);
+        for (const GroundRule &g : events)
+            if (g.probability != 0 && std::find(g.del.begin(), g.del.end(), f.fact) != g.del.end())
+                causes.push_back(&g);
+        std::vector<BeliefChange> changes;
+        if (const int before = validityIn(belief, f.fact); before > 0) {
+            belief.erase(f.fact);
+            changes.push_back({f.fact, before, 0});
+        }
+        TraceEntry &e = log(TraceEntry::Kind::Belief, f.step, f.when);
+        e.fact = f.fact;
+        if (!causes.empty()) {
+            std::set<FactId> adds(causes.front()->add.begin(), causes.front()->add.end());
+            std::set<FactId> dels(causes.front()->del.begin(), causes.front()->del.end());
+            int v = 100;
+            for (const GroundRule *c : causes) {
+                std::set<FactId> a, d;
+                std::set_intersection(adds.begin(), adds.end(), c->add.begin(), c->add.end(),
+                                      std::inserter(a, a.end()));
+                adds = std::move(a);
+                const std::set<FactId> cd(c->del.begin(), c->del.end());
+                std::set_intersection(dels.begin(), dels.end(), cd.begin(), cd.end(),
+                                      std::inserter(d, d.end()));
+                dels = std::move(d);
+                for (FactId p : c->pre)
+                    v = std::min(v, validityIn(closed, p));
+            }
+            for (FactId d : dels)
+                if (const int before = validityIn(belief, d); before > 0) {
+                    belief.erase(d);
+                    changes.push_back({d, before, 0});
+                }
+            for (FactId a : adds)
+                if (const int before = validityIn(belief, a); before < v) {
+                    belief[a] = v;
+                    changes.push_back({a, before, v});
+                }
+            if (causes.size() == 1) {
+                e.rule = causes.front()->rule;
+                e.terms = causes.front()->binding;
+            }
+        }
+        e.beliefs = std::move(changes);
+    }
+};
+
+Simulator::Simulator(World &world,
+                     const QList<Id> &context,
+                     std::vector<FactId> goals,
+                     MonitorOptions options)
+    : m_world(world)
+    , m_context(context)
+    , m_goals(std::move(goals))
+    , m_options(options)
+{
+    const Validities groups = world.context(context);
+    m_start = ground(world, groups).initial;
+    m_possible = std::make_unique<PossibleWorld>(world, groups);
+    for (const Rule *r : m_possible->eventRules())
+        if (!r->probability)
+            m_warnings << Tr::tr("Event «%1» has no probability: the simulation never fires it")
+                              .arg(r->name);
+}
+
+Simulator::~Simulator() = default;
+
+bool Simulator::derived(FactId f) const
+{
+    return m_possible->derived(f);
+}
+
+Validities Simulator::predict(const Validities &belief, const PlanStep &step) const
+{
+    const Validities closed = m_possible->derivations().close(belief);
+    int v = 100;
+    for (FactId p : step.pre)
+        v = std::min(v, validityIn(closed, p));
+    Validities out = belief;
+    for (FactId d : step.del)
+        out.erase(d);
+    if (v > 0)
+        for (FactId a : step.add)
+            out[a] = v;
+    return out;
+}
+
+std::shared_ptr<const ChosenPlan> Simulator::scriptFor(const Validities &belief)
+{
+    const Grounding g = ground(m_world, belief);
+    std::optional<FlatPlan> best;
+    PlanValidation bestCheck;
+    Id bestId = 0;
+    for (const Script &s : m_world.model().scripts()) {
+        Result<FlatPlan> flat = flatten(m_world, s.id);
+        if (!flat)
+            continue; // the checker reports a script that cannot be read
+        PlanValidation v = checkPlan(m_world, g, *flat);
+        if (!v.valid || !std::all_of(m_goals.begin(), m_goals.end(), [&](FactId f) {
+                return validityIn(v.finalState, f) >= Planner::GoalThreshold;
+            }))
+            continue;
+        // The shortest, then the most valid, then the first.
+        if (best && (v.plan.steps.size() > bestCheck.plan.steps.size() ||
+                     (v.plan.steps.size() == bestCheck.plan.steps.size() &&
+                      v.plan.validity <= bestCheck.plan.validity)))
+            continue;
+        best = std::move(flat).value();
+        bestCheck = std::move(v);
+        bestId = s.id;
+    }
+    if (!best)
+        return nullptr;
+    // The Script's own lists and control facts, sub-plans' preconditions
+    // checked before the step that follows them.
+    auto chosen = std::make_shared<ChosenPlan>();
+    chosen->script = bestId;
+    Plan &plan = chosen->plan;
+    plan.steps = std::move(bestCheck.plan.steps);
+    for (PlanStep &s : plan.steps)
+        s.facts.clear();
+    std::vector<PlanFact> *list = &plan.precondition;
+    std::size_t next = 0;
+    for (const ListedFact &l : best->precondition)
+        list->push_back({l.fact, 0, l.control, -1});
+    for (const FlatStep &st : best->steps) {
+        if (st.rule != 0)
+            list = &plan.steps[next++].facts;
+        for (const ListedFact &l : st.facts) {
+            auto same = std::find_if(list->begin(), list->end(),
+                                     [&](const PlanFact &p) { return p.fact == l.fact; });
+            if (same == list->end())
+                list->push_back({l.fact, 0, l.control, -1});
+            else
+                same->control = same->control || l.control;
+        }
+    }
+    // The validity each listed fact is believed to have where it is checked.
+    Validities state = belief;
+    auto fill = [&](std::vector<PlanFact> &facts) {
+        const Validities closed = m_possible->derivations().close(state);
+        for (PlanFact &f : facts)
+            f.validity = validityIn(closed, f.fact);
+    };
+    fill(plan.precondition);
+    for (PlanStep &s : plan.steps) {
+        state = predict(state, s);
+        fill(s.facts);
+    }
+    plan.levels = static_cast<int>(plan.steps.size());
+    plan.validity = bestCheck.plan.validity;
+    return chosen;
+}
+
+std::shared_ptr<const ChosenPlan> Simulator::choose(const Validities &belief)
+{
+    const std::string key = beliefKey(belief);
+    if (const auto it = m_plans.find(key); it != m_plans.end())
+        return it->second;
+    std::shared_ptr<const ChosenPlan> chosen = m_options.scriptsFirst ? scriptFor(belief) : nullptr;
+    if (!chosen) {
+        Planner planner(m_world);
+        PlannerOptions o;
+        o.cancel = m_options.cancel;
+        o.maxLevels = m_options.maxLevels;
+        PlanResult r = planner.plan(belief, m_goals, o);
+        auto c = std::make_shared<ChosenPlan>();
+        c->plan = std::move(r.plan);
+        c->outcome = r.outcome;
+        c->unreachable = std::move(r.unreachable);
+        c->warnings = std::move(r.warnings);
+        chosen = std::move(c);
+    }
+    if (chosen->outcome != PlanResult::Outcome::Cancelled)
+        m_plans.emplace(key, chosen);
+    return chosen;
+}
+
+std::shared_ptr<const ChosenPlan> Simulator::firstPlan()
+{
+    return choose(m_start);
+}
+
+RunResult Simulator::run(std::uint64_t seed, const std::vector<Injection> &injections, bool trace)
+{
+    RunResult r;
+    r.seed = seed;
+    Agent a{*this,
+            r,
+            Rng(seed),
+            injections,
+            std::vector<char>(injections.size(), 0),
+            trace,
+            Truth(*m_possible),
+            m_start};
+    a.sample();
+    std::shared_ptr<const ChosenPlan> plan = choose(a.belief);
+    a.handOver(plan);
+    if (!plan->found()) {
+        r.end = plan->outcome == PlanResult::Outcome::Cancelled ? RunResult::End::Cancelled
+                                                                : RunResult::End::NoPlan;
+        return r;
+    }
+    for (;;) {
+        const std::optional<Failure> failure = a.execute(plan->plan);
+        if (!failure) {
+            a.log(TraceEntry::Kind::Reached, static_cast<int>(plan->plan.steps.size()),
+                  Moment::After);
+            r.end = RunResult::End::Reached;
+            return r;
+        }
+        a.believeFailure(*failure);
+        if (r.replans >= m_options.maxReplans) {
+            a.log(TraceEntry::Kind::Limit, failure->step, failure->when);
+            r.end = RunResult::End::ReplanLimit;
+            return r;
+        }
+        ++r.replans;
+        a.log(TraceEntry::Kind::Replan, failure->step, failure->when);
+        plan = choose(a.belief);
+        a.handOver(plan);
+        if (!plan->found()) {
+            r.end = plan->outcome == PlanResult::Outcome::Cancelled
+                        ? RunResult::End::Cancelled
+                        : RunResult::End::NoPlanAfterFailure;
+            return r;
+        }
+    }
+}
+
+Statistics Simulator::monteCarlo(std::uint64_t firstSeed,
+                                 int runs,
+                                 const std::vector<Injection> &injections,
+                                 const std::function<void(int, int)> &progress)
+{
+    QElapsedTimer timer;
+    timer.start();
+    Statistics s;
+    s.firstSeed = firstSeed;
+    std::map<FactId, FailureCount> byFact;
+    double steps = 0, replans = 0;
+    for (int i = 0; i < runs; ++i) {
+        if (m_options.cancel && m_options.cancel->load()) {
+            s.cancelled = true;
+            break;
+        }
+        const RunResult r = run(firstSeed + static_cast<std::uint64_t>(i), injections, false);
+        if (r.end == RunResult::End::Cancelled) {
+            s.cancelled = true;
+            break;
+        }
+        ++s.runs;
+        s.reached += r.reached() ? 1 : 0;
+        s.noPlan += r.end == RunResult::End::NoPlan || r.end == RunResult::End::NoPlanAfterFailure;
+        s.replanLimit += r.end == RunResult::End::ReplanLimit;
+        steps += r.steps;
+        replans += r.replans;
+        std::set<FactId> seen;
+        for (const Failure &f : r.failures) {
+            FailureCount &c = byFact[f.fact];
+            c.fact = f.fact;
+            ++c.failures;
+            if (seen.insert(f.fact).second) {
+                ++c.runs;
+                c.unreached += r.reached() ? 0 : 1;
+            }
+        }
+        if (progress)
+            progress(i + 1, runs);
+    }
+    if (s.runs > 0) {
+        s.meanSteps = steps / s.runs;
+        s.meanReplans = replans / s.runs;
+    }
+    const Validities context = m_world.context(m_context);
+    for (auto &[f, c] : byFact) {
+        c.validity = validityIn(context, f);
+        s.failures.push_back(c);
+    }
+    std::stable_sort(
+        s.failures.begin(), s.failures.end(),
+        [](const FailureCount &a, const FailureCount &b) { return a.failures > b.failures; });
+    s.milliseconds = timer.elapsed();
+    return s;
+}
+
+} // namespace sema::monitor
