@@ -121,8 +121,8 @@ QString Report::facts(const std::vector<FactId> &list) const
 QString Report::planSource(const ChosenPlan &plan) const
 {
     if (plan.script != 0)
-        return Tr::tr("script %1").arg(m_printer.names().script(plan.script));
-    return Tr::tr("the planner's");
+        return Tr::tr("the Script %1").arg(m_printer.names().script(plan.script));
+    return Tr::tr("the planner's plan");
 }
 
 QString Report::place(const TraceEntry &e) const
@@ -167,7 +167,7 @@ QString Report::describe(const RunResult &run, const TraceEntry &e) const
             .arg(e.holds ? Tr::tr("true") : Tr::tr("false"));
     case TraceEntry::Kind::Plan: {
         const ChosenPlan &p = *run.plans[static_cast<std::size_t>(e.plan - 1)];
-        return Tr::tr("the Monitor hands over %1 plan: %2 step(s), validity %3")
+        return Tr::tr("the Monitor hands over %1: %2 step(s), validity %3")
             .arg(planSource(p))
             .arg(p.plan.steps.size())
             .arg(p.plan.validity);

@@ -73,22 +73,17 @@ struct Simulator::Agent
 
     void sample()
     {
-        const Validities context = sim.m_world.context(sim.m_context);
-        std::vector<std::pair<FactId, int>> facts(context.begin(), context.end());
-        std::sort(facts.begin(), facts.end());
-        std::unordered_set<FactId> base;
-        for (const auto &[f, v] : facts) {
-            const bool holds = v >= 100 || rng.chance(v);
+        std::vector<FactId> drawnTrue;
+        for (const auto &[f, v] : sim.m_possible->assumptions()) {
+            const bool holds = rng.chance(v);
             if (holds)
-                base.insert(f);
-            if (v < 100) {
-                TraceEntry &e = log(TraceEntry::Kind::Assumption, 0, Moment::Before);
-                e.fact = f;
-                e.validity = v;
-                e.holds = holds;
-            }
+                drawnTrue.push_back(f);
+            TraceEntry &e = log(TraceEntry::Kind::Assumption, 0, Moment::Before);
+            e.fact = f;
+            e.validity = v;
+            e.holds = holds;
         }
-        truth.reset(std::move(base));
+        truth.start(drawnTrue);
     }
 
     void handOver(const std::shared_ptr<const ChosenPlan> &chosen)
@@ -122,11 +117,11 @@ struct Simulator::Agent
             return;
         Validities sensed;
         if (!readings.empty()) {
-            sensed = truth.state();
+            sensed = truth.watched();
             sensed.insert(readings.begin(), readings.end());
         }
         for (const GroundRule &g :
-             applicable(sim.m_world, reflexes, readings.empty() ? truth.state() : sensed)) {
+             applicable(sim.m_world, reflexes, readings.empty() ? truth.watched() : sensed)) {
             TraceEntry &e = log(TraceEntry::Kind::Reflex, step, when);
             e.rule = g.rule;
             e.terms = g.binding;
@@ -176,7 +171,7 @@ struct Simulator::Agent
         const std::vector<const Rule *> &events = sim.m_possible->eventRules();
         if (events.empty())
             return;
-        for (const GroundRule &g : applicable(sim.m_world, events, truth.state())) {
+        for (const GroundRule &g : applicable(sim.m_world, events, truth.watched())) {
             if (g.probability <= 0 || !rng.chance(g.probability))
                 continue;
             // An earlier event of this step may have made it impossible.
@@ -313,10 +308,11 @@ bool Simulator::derived(FactId f) const
 
 Validities Simulator::predict(const Validities &belief, const PlanStep &step) const
 {
-    const Validities closed = m_possible->derivations().close(belief);
+    const Derivations &derived = m_possible->derivations();
+    const Validities closed = derived.empty() ? Validities{} : derived.close(belief);
     int v = 100;
     for (FactId p : step.pre)
-        v = std::min(v, validityIn(closed, p));
+        v = std::min(v, validityIn(derived.empty() ? belief : closed, p));
     Validities out = belief;
     for (FactId d : step.del)
         out.erase(d);

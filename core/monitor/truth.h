@@ -5,6 +5,7 @@
 #include "reason/grounding.h"
 
 #include <QList>
+#include <QSet>
 
 #include <cstdint>
 #include <memory>
@@ -37,7 +38,8 @@ private:
 
 // What every run in one context shares: the possible world — every fact the
 // context, the actions and the events can ever make true — grounded once,
-// with the static Logic bindings that close a sample of it.
+// with the static Logic bindings that close a sample of it, and the closure
+// of what is certain (true in every run).
 class PossibleWorld final
 {
 public:
@@ -48,46 +50,71 @@ public:
     const reason::Derivations &derivations() const { return *m_derived; }
     const std::vector<const Rule *> &eventRules() const { return m_events; }
     const std::vector<const Rule *> &reflexRules() const { return m_reflexes; }
-    const std::vector<const Rule *> &logicRules() const { return m_logic; }
+    // The context's assumptions (0 < validity < 100), in the order they are drawn.
+    const std::vector<std::pair<reason::FactId, int>> &assumptions() const { return m_assumptions; }
 
-    // base closed under every Logic rule, each fact true (validity 100).
-    reason::Validities close(const std::unordered_set<reason::FactId> &base) const;
     // True in every state where what it is derived from is: a fault cannot
     // make it false by itself.
     bool derived(reason::FactId f) const;
 
 private:
+    friend class Truth;
+    bool staticRelevant(reason::FactId f) const
+    {
+        return static_cast<std::size_t>(f) < m_staticFact.size() && m_staticFact[f];
+    }
+
     reason::World &m_world;
     reason::Grounding m_g;
     std::unique_ptr<reason::Derivations> m_derived;
-    std::vector<const Rule *> m_events, m_reflexes, m_logic;
+    std::vector<const Rule *> m_events, m_reflexes;
+    QSet<Id> m_watched; // predicates events and reflexes read
+    std::vector<std::pair<reason::FactId, int>> m_assumptions;
+    std::vector<reason::FactId> m_certain;
     std::unordered_map<reason::FactId, std::vector<int>> m_staticReaders; // fact -> statics
     std::vector<int> m_staticNeeds; // per static binding: its distinct preconditions
-    std::unordered_set<reason::FactId> m_staticHeads;
+    std::vector<char> m_staticFact; // per fact: a static binding reads or derives it
+    bool m_certainClosed = false;
+    std::vector<char> m_certainTrue; // the certain facts closed under the statics
+    std::vector<int> m_needsAfterCertain;
 };
 
 // The world of one run, as it really is: every fact true or false. It starts
-// from a sample of the context and changes by the robot's actions, by events
-// and by injected faults.
+// from the certain facts and a sample of the assumptions, and changes by the
+// robot's actions, by events and by injected faults; it is always closed
+// under the Logic rules.
 class Truth final
 {
 public:
     explicit Truth(const PossibleWorld &possible);
 
-    bool holds(reason::FactId f) const { return m_state.contains(f); }
-    const reason::Validities &state() const { return m_state; }
-    // Makes facts true or false; returns the facts that changed in the
-    // closed state, derived ones included.
+    void start(const std::vector<reason::FactId> &trueAssumptions);
+    bool holds(reason::FactId f) const
+    {
+        return static_cast<std::size_t>(f) < m_true.size() && m_true[f];
+    }
+    // The true facts of the predicates that events and reflexes read: what
+    // their bindings are made over.
+    const reason::Validities &watched() const { return m_watchedTrue; }
+    // Makes facts true or false, then re-closes; the facts that changed,
+    // derived ones included, sorted.
     void change(const std::vector<reason::FactId> &add,
                 const std::vector<reason::FactId> &del,
                 std::vector<reason::FactId> *added,
                 std::vector<reason::FactId> *removed);
-    void reset(std::unordered_set<reason::FactId> base);
 
 private:
+    friend class PossibleWorld;
+    void set(reason::FactId f, bool value);
+    void chain(std::vector<reason::FactId> queue, std::vector<int> &needs);
+    void closeStatics();
+    void deriveFluents();
+
     const PossibleWorld &m_possible;
-    std::unordered_set<reason::FactId> m_base;
-    reason::Validities m_state;
+    std::vector<char> m_base, m_true;
+    std::vector<reason::FactId> m_derivedOnly;              // true only by a fluent derivation
+    std::vector<std::pair<reason::FactId, bool>> m_flipped; // (fact, its value before)
+    reason::Validities m_watchedTrue;
 };
 
 } // namespace sema::monitor
