@@ -49,8 +49,17 @@ const char *usageText =
     "  export MODEL.db --pddl DIR (--context G1,G2 --goal FACT… | --task NAME)\n"
     "                                  the planning problem as PDDL: DIR/domain.pddl and\n"
     "                                  DIR/problem.pddl\n"
+    "  plan   MODEL.db (--context G1,G2 --goal FACT… | --task NAME) [--json] [--dot F] [--svg F]\n"
+    "                                  the shortest, most valid plan (docs/planner.md)\n"
+    "  validate MODEL.db PLAN.txt (--context G1,G2 | --task NAME)\n"
+    "                                  check a plan step by step; exit 1 when it fails\n"
+    "  simulate MODEL.db (--context G1,G2 --goal FACT… | --task NAME) [--seed N] [--runs K]\n"
+    "           [--inject 'STEP[@during]:FACT'] [--sense 'STEP[@during]:FACT'] [--json]\n"
+    "                                  the Monitor and a simulated agent (docs/monitor.md)\n"
+    "  test   MODEL.db [--json]        run the model's Tasks; exit 1 when any fails\n"
     "\n"
-    "Exit codes: 0 success, 1 errors in the input, 2 bad usage or a file that is not a model.\n";
+    "Exit codes: 0 success, 1 errors in the input, 2 bad usage or a file that is not a model,\n"
+    "3 no plan exists, 4 the simulated robot did not reach the goal.\n";
 
 int cmdInit(const QStringList &args)
 {
@@ -296,8 +305,10 @@ int main(int argc, char **argv)
     p.setApplicationDescription(QString::fromUtf8(usageText));
     p.addHelpOption();
     p.addVersionOption();
-    p.addPositionalArgument(QStringLiteral("command"),
-                            QStringLiteral("init, load, dump, check, stats, export"));
+    p.addPositionalArgument(
+        QStringLiteral("command"),
+        QStringLiteral("init, load, dump, check, stats, export, plan, validate, "
+                       "simulate, test"));
     p.addOption({QStringLiteral("robot"), QStringLiteral("Export the robot database to FILE."),
                  QStringLiteral("FILE")});
     p.addOption({QStringLiteral("text"), QStringLiteral("Export the text notation to FILE."),
@@ -357,15 +368,18 @@ int main(int argc, char **argv)
     }
     QStringList args = p.positionalArguments();
     if (args.isEmpty())
-        return fail(Usage, QStringLiteral("no command (expected init, load, dump, check, stats or "
-                                          "export; see --help)"));
+        return fail(Usage, QStringLiteral("no command (expected init, load, dump, check, stats, "
+                                          "export, plan, validate, simulate or test; see --help)"));
     const QString command = args.takeFirst();
     const QString lang = p.value(QStringLiteral("lang"));
     if (p.isSet(QStringLiteral("lang")) && lang != QLatin1String("ru") &&
         lang != QLatin1String("en"))
         return fail(Usage, QStringLiteral("--lang takes ru or en, not '%1'").arg(lang));
     QTranslator translator;
-    if (command == QLatin1String("check") && lang == QLatin1String("ru") &&
+    const bool translated = command == QLatin1String("check") ||
+                            command == QLatin1String("simulate") ||
+                            command == QLatin1String("test");
+    if (translated && lang == QLatin1String("ru") &&
         translator.load(QStringLiteral(":/i18n/sema_ru.qm")))
         QCoreApplication::installTranslator(&translator);
     if (command == QLatin1String("init"))
@@ -390,7 +404,7 @@ int main(int argc, char **argv)
         return cmdTest(args, p);
     return fail(Usage,
                 QStringLiteral(
-                    "unknown command '%1' (expected init, load, dump, check, stats or export; see "
-                    "--help)")
+                    "unknown command '%1' (expected init, load, dump, check, stats, export, plan, "
+                    "validate, simulate or test; see --help)")
                     .arg(command));
 }

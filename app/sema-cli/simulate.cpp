@@ -161,16 +161,6 @@ int cmdTest(const QStringList &args, const QCommandLineParser &p)
     for (const Task &task : model.tasks()) {
         const monitor::TaskResult r = monitor::runTask(world, task);
         (r.passed ? passed : failed) += 1;
-        QString what =
-            task.expect == ExpectedOutcome::NoPlan && !r.found
-                ? QStringLiteral("no plan, as expected")
-            : r.found
-                ? QStringLiteral("plan of %1 step(s), validity %2").arg(r.length).arg(r.validity)
-                : QStringLiteral("no plan");
-        if (r.simulation)
-            what += QStringLiteral(", success %1% of %2 runs")
-                        .arg(100.0 * r.simulation->successRate(), 0, 'f', 1)
-                        .arg(r.simulation->runs);
         if (json) {
             QJsonObject o{{QStringLiteral("name"), r.name},
                           {QStringLiteral("passed"), r.passed},
@@ -187,10 +177,8 @@ int cmdTest(const QStringList &args, const QCommandLineParser &p)
             }
             results.append(o);
         } else {
-            out() << (r.passed ? "PASS " : "FAIL ") << r.name << ": " << what;
-            if (!r.passed)
-                out() << " — " << r.problems.join(QStringLiteral("; "));
-            out() << '\n';
+            out() << (r.passed ? "PASS " : "FAIL ") << r.name << ": " << monitor::describe(task, r)
+                  << '\n';
         }
     }
     if (json)
@@ -199,7 +187,7 @@ int cmdTest(const QStringList &args, const QCommandLineParser &p)
                                                              {QStringLiteral("failed"), failed}})
                                        .toJson());
     else
-        out() << passed << " passed, " << failed << " failed\n";
+        out() << monitor::tally(passed, failed) << '\n';
     out().flush();
     return failed == 0 ? Ok : InputErrors;
 }

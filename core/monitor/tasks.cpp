@@ -100,4 +100,24 @@ TaskResult runTask(World &world, const Task &task, const std::atomic<bool> *canc
     return out;
 }
 
+QString describe(const Task &task, const TaskResult &r)
+{
+    QString what =
+        task.expect == ExpectedOutcome::NoPlan && !r.found ? Tr::tr("no plan, as expected")
+        : r.found ? Tr::tr("plan of %1 step(s), validity %2").arg(r.length).arg(r.validity)
+                  : Tr::tr("no plan");
+    if (r.simulation)
+        what += Tr::tr(", success %1% of %2 runs")
+                    .arg(100.0 * r.simulation->successRate(), 0, 'f', 1)
+                    .arg(r.simulation->runs);
+    if (!r.passed)
+        what += QStringLiteral(" — ") + r.problems.join(QStringLiteral("; "));
+    return what;
+}
+
+QString tally(int passed, int failed)
+{
+    return Tr::tr("%1 passed, %2 failed").arg(passed).arg(failed);
+}
+
 } // namespace sema::monitor

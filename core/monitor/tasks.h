@@ -36,4 +36,10 @@ constexpr int DefaultTaskRuns = 100;
 TaskResult
 runTask(reason::World &world, const Task &task, const std::atomic<bool> *cancel = nullptr);
 
+// What happened, in a line: "plan of 3 step(s), validity 70, success 96.0% of
+// 100 runs", or "no plan, as expected"; then why it failed, if it did.
+QString describe(const Task &task, const TaskResult &result);
+// "6 passed, 1 failed".
+QString tally(int passed, int failed);
+
 } // namespace sema::monitor
