@@ -15,6 +15,7 @@ file(GLOB sema_tr_sources CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/core/notation/*.cpp
     ${PROJECT_SOURCE_DIR}/core/notation/*.h
     ${PROJECT_SOURCE_DIR}/core/reason/*.cpp
+    ${PROJECT_SOURCE_DIR}/core/monitor/*.cpp
     ${PROJECT_SOURCE_DIR}/core/export/*.cpp
     ${PROJECT_SOURCE_DIR}/app/graphviz/*.cpp
     ${PROJECT_SOURCE_DIR}/app/sema-cli/main.cpp

@@ -205,9 +205,14 @@ QString Report::describe(const RunResult &run, const TraceEntry &e) const
                           "the agent stops")
                 .arg(fact);
         case FailureKind::Precondition:
-            return Tr::tr("UNFORESEEN SITUATION: the action cannot be done, its precondition %1 "
-                          "is false (the plan does not list it)")
-                .arg(fact);
+            return e.when == Moment::During
+                       ? Tr::tr("UNFORESEEN SITUATION: the action cannot be finished, its "
+                                "precondition %1 became false during the step (the plan does not "
+                                "watch it: it is not a control fact)")
+                             .arg(fact)
+                       : Tr::tr("UNFORESEEN SITUATION: the action cannot be done, its "
+                                "precondition %1 is false (the plan does not list it)")
+                             .arg(fact);
         case FailureKind::Goal:
             return Tr::tr("UNFORESEEN SITUATION: after the last step the goal %1 is false")
                 .arg(fact);

@@ -214,6 +214,10 @@ struct Simulator::Agent
             inject(step, Moment::During);
             if (std::optional<Failure> f = check(list, step, Moment::During, true))
                 return f;
+            // What changed during the step unwatched still stops the action.
+            for (FactId pre : s.pre)
+                if (!truth.holds(pre))
+                    return fail(step, Moment::During, pre, FailureKind::Precondition);
             std::vector<FactId> added, removed;
             truth.change(s.add, s.del, &added, &removed);
             TraceEntry &e = log(TraceEntry::Kind::Step, step, Moment::During);
