@@ -271,7 +271,28 @@ QString Report::text(const RunResult &run) const
     QString out = Tr::tr("Seed %1; context %2; goal %3\n")
                       .arg(run.seed)
                       .arg(context.join(QStringLiteral(", ")), facts(m_sim.goals()));
+    // The assumptions in one line: which came out false is what matters.
+    int drawn = 0;
+    QStringList falseOnes;
+    for (const TraceEntry &e : run.trace)
+        if (e.kind == TraceEntry::Kind::Assumption) {
+            ++drawn;
+            if (!e.holds)
+                falseOnes << QStringLiteral("%1 : %2").arg(m_printer.fact(e.fact)).arg(e.validity);
+        }
+    if (drawn > 0)
+        out += QStringLiteral("[%1] %2\n")
+                   .arg(Tr::tr("start"),
+                        falseOnes.isEmpty()
+                            ? Tr::tr("all %1 assumption(s) of the context are true in this world")
+                                  .arg(drawn)
+                            : Tr::tr("%1 of %2 assumption(s) are true in this world; false: %3")
+                                  .arg(drawn - falseOnes.size())
+                                  .arg(drawn)
+                                  .arg(falseOnes.join(QStringLiteral(", "))));
     for (const TraceEntry &e : run.trace) {
+        if (e.kind == TraceEntry::Kind::Assumption)
+            continue;
         out += QStringLiteral("[%1] %2\n").arg(place(e), describe(run, e));
         if (e.kind == TraceEntry::Kind::Plan) {
             const Plan &p = run.plans[static_cast<std::size_t>(e.plan - 1)]->plan;

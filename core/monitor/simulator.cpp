@@ -74,14 +74,20 @@ struct Simulator::Agent
     void sample()
     {
         std::vector<FactId> drawnTrue;
-        for (const auto &[f, v] : sim.m_possible->assumptions()) {
-            const bool holds = rng.chance(v);
-            if (holds)
-                drawnTrue.push_back(f);
-            TraceEntry &e = log(TraceEntry::Kind::Assumption, 0, Moment::Before);
-            e.fact = f;
-            e.validity = v;
-            e.holds = holds;
+        for (const PossibleWorld::Draw &draw : sim.m_possible->draws()) {
+            // One fact: true with probability v/100. Alternatives: exactly one
+            // of them, each with probability v/100.
+            double u = rng.uniform() * 100.0;
+            for (const auto &[f, v] : draw) {
+                const bool holds = u >= 0 && u < v;
+                u = holds ? -1 : u - v;
+                if (holds)
+                    drawnTrue.push_back(f);
+                TraceEntry &e = log(TraceEntry::Kind::Assumption, 0, Moment::Before);
+                e.fact = f;
+                e.validity = v;
+                e.holds = holds;
+            }
         }
         truth.start(drawnTrue);
     }
@@ -159,9 +165,18 @@ struct Simulator::Agent
                 verified.push_back({pf.fact, before, 100});
         }
         if (!verified.empty()) {
-            for (const BeliefChange &c : verified)
+            std::vector<BeliefChange> changes;
+            for (const BeliefChange &c : verified) {
                 belief[c.fact] = 100;
-            log(TraceEntry::Kind::Belief, step, when).beliefs = std::move(verified);
+                changes.push_back(c);
+                // Exactly one of a fact's alternatives holds: the others do not.
+                for (FactId other : sim.m_possible->alternatives(c.fact))
+                    if (const int before = validityIn(belief, other); before > 0) {
+                        belief.erase(other);
+                        changes.push_back({other, before, 0});
+                    }
+            }
+            log(TraceEntry::Kind::Belief, step, when).beliefs = std::move(changes);
         }
         return std::nullopt;
     }
@@ -248,6 +263,20 @@ struct Simulator::Agent
             belief.erase(f.fact);
             changes.push_back({f.fact, before, 0});
         }
+        // One of the alternatives still holds: the others share the belief.
+        const std::vector<FactId> others = sim.m_possible->alternatives(f.fact);
+        int rest = 0;
+        for (FactId g : others)
+            rest += validityIn(belief, g);
+        if (rest > 0)
+            for (FactId g : others)
+                if (const int before = validityIn(belief, g); before > 0) {
+                    const int now = std::min(100, (before * 100 + rest / 2) / rest);
+                    if (now != before) {
+                        belief[g] = now;
+                        changes.push_back({g, before, now});
+                    }
+                }
         TraceEntry &e = log(TraceEntry::Kind::Belief, f.step, f.when);
         e.fact = f.fact;
         if (!causes.empty()) {

@@ -3,6 +3,8 @@
 #include "reason/world.h"
 
 #include <algorithm>
+#include <map>
+#include <span>
 
 namespace sema::monitor {
 
@@ -52,13 +54,36 @@ PossibleWorld::PossibleWorld(World &world, const Validities &context)
         for (const Statement &s : r.section(Section::Precondition))
             m_watched.insert(s.predicateId);
     }
-    for (const auto &[f, v] : context)
-        if (v >= 100)
+    // Assumptions by everything but their last term: the candidates for alternatives.
+    std::map<std::pair<Id, std::vector<Id>>, Draw> byHead;
+    for (const auto &[f, v] : context) {
+        if (v >= 100) {
             m_certain.push_back(f);
-        else if (v > 0)
-            m_assumptions.emplace_back(f, v);
+        } else if (v > 0) {
+            const std::span<const Id> terms = world.facts().terms(f);
+            std::vector<Id> head(terms.begin(), terms.end());
+            if (!head.empty())
+                head.pop_back();
+            byHead[{world.facts().predicate(f), head}].emplace_back(f, v);
+        }
+    }
     std::sort(m_certain.begin(), m_certain.end());
-    std::sort(m_assumptions.begin(), m_assumptions.end());
+    for (auto &[head, facts] : byHead) {
+        std::sort(facts.begin(), facts.end());
+        int sum = 0;
+        for (const auto &[f, v] : facts)
+            sum += v;
+        if (facts.size() > 1 && sum == 100)
+            m_draws.push_back(facts);
+        else
+            for (const auto &fv : facts)
+                m_draws.push_back({fv});
+    }
+    std::sort(m_draws.begin(), m_draws.end()); // by their first fact: a fixed order
+    for (int i = 0; i < static_cast<int>(m_draws.size()); ++i)
+        if (m_draws[i].size() > 1)
+            for (const auto &[f, v] : m_draws[i])
+                m_drawOf[f] = i;
 
     for (int i = 0; i < static_cast<int>(m_g.statics.size()); ++i) {
         const GroundRule &s = m_g.statics[i];
@@ -80,6 +105,16 @@ PossibleWorld::PossibleWorld(World &world, const Validities &context)
         for (FactId p : m_g.statics[i].pre)
             if (certain.holds(p))
                 --m_needsAfterCertain[i];
+}
+
+std::vector<FactId> PossibleWorld::alternatives(FactId f) const
+{
+    std::vector<FactId> out;
+    if (const auto it = m_drawOf.find(f); it != m_drawOf.end())
+        for (const auto &[g, v] : m_draws[it->second])
+            if (g != f)
+                out.push_back(g);
+    return out;
 }
 
 bool PossibleWorld::derived(FactId f) const

@@ -50,8 +50,15 @@ public:
     const reason::Derivations &derivations() const { return *m_derived; }
     const std::vector<const Rule *> &eventRules() const { return m_events; }
     const std::vector<const Rule *> &reflexRules() const { return m_reflexes; }
-    // The context's assumptions (0 < validity < 100), in the order they are drawn.
-    const std::vector<std::pair<reason::FactId, int>> &assumptions() const { return m_assumptions; }
+    // The context's assumptions (0 < validity < 100) as the draws of a run,
+    // in order. A draw of one fact makes it true with probability v/100.
+    // Facts that differ only in their last term and whose validities add up
+    // to exactly 100 (Открыта : 70, Закрыта : 30) are alternatives: one draw
+    // makes exactly one of them true.
+    using Draw = std::vector<std::pair<reason::FactId, int>>;
+    const std::vector<Draw> &draws() const { return m_draws; }
+    // The other alternatives of f's draw; none for a fact drawn alone.
+    std::vector<reason::FactId> alternatives(reason::FactId f) const;
 
     // True in every state where what it is derived from is: a fault cannot
     // make it false by itself.
@@ -69,7 +76,8 @@ private:
     std::unique_ptr<reason::Derivations> m_derived;
     std::vector<const Rule *> m_events, m_reflexes;
     QSet<Id> m_watched; // predicates events and reflexes read
-    std::vector<std::pair<reason::FactId, int>> m_assumptions;
+    std::vector<Draw> m_draws;
+    std::unordered_map<reason::FactId, int> m_drawOf; // a fact of alternatives -> its draw
     std::vector<reason::FactId> m_certain;
     std::unordered_map<reason::FactId, std::vector<int>> m_staticReaders; // fact -> statics
     std::vector<int> m_staticNeeds; // per static binding: its distinct preconditions
