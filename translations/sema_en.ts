@@ -1743,6 +1743,262 @@
     </message>
 </context>
 <context>
+    <name>Simulation</name>
+    <message>
+        <source>false</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the Script %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the planner&apos;s plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>during</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan %1, step %2, %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>nothing changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>assumption %1 : %2 is %3 in this world</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>true</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the Monitor hands over %1: %2 step(s), validity %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no plan: %1 can never hold from what the Monitor believes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no plan from what the Monitor believes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>check %1%2: true</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>check %1%2: FALSE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>injected fault: %1 becomes false (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sensor reading: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reflex %1 fires: the robot stops, then goes on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>event %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>done %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>UNFORESEEN SITUATION: %1 is false before the step; the agent stops</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>UNFORESEEN SITUATION: control fact %1 became false during the step; the agent stops</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>UNFORESEEN SITUATION: the action cannot be finished, its precondition %1 became false during the step (the plan does not watch it: it is not a control fact)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>UNFORESEEN SITUATION: the action cannot be done, its precondition %1 is false (the plan does not list it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>UNFORESEEN SITUATION: after the last step the goal %1 is false</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the Monitor believes %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>nothing new</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (event %1 explains it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>replan %1 from what the Monitor believes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the Monitor has replanned %1 time(s), its limit: the goal is not reached</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the goal holds: %1 step(s) done, %2 replan(s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goal reached: %1 step(s), %2 replan(s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No plan: the goal cannot be reached in this context.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goal not reached: after %1 step(s) and %2 replan(s) no plan leads to it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goal not reached: the replan limit was hit after %1 step(s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed %1; context %2; goal %3
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>all %1 assumption(s) of the context are true in this world</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2 assumption(s) are true in this world; false: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 run(s), seeds %2–%3: %4 reached the goal (%5%)
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean steps %1, mean replans %2; no plan in %3, replan limit in %4; %5 ms
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelled before all runs were done.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No fact was ever found false.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Facts found false, most often first (failures, runs, of them not reached, validity in the context):
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Event «%1» has no probability: the simulation never fires it</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>Tasks</name>
+    <message>
+        <source>its goal names prop %1, which the model no longer has</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected no plan, but there is one of %1 step(s), validity %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a plan, but there is none: the goals are never reached together</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a plan, but there is none: %1 can never hold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected at most %1 step(s), the plan has %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected validity at least %1, the plan has %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected success in at least %1% of %2 runs, got %3%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected success in at least %1% of %2 runs, got %3%; most often false: %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no plan, as expected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan of %1 step(s), validity %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, success %1% of %2 runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 passed, %2 failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>Validator</name>
     <message>
         <source>step %1</source>

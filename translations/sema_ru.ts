@@ -1759,6 +1759,268 @@
     </message>
 </context>
 <context>
+    <name>Simulation</name>
+    <message>
+        <source>false</source>
+        <translation>ложно</translation>
+    </message>
+    <message>
+        <source>the Script %1</source>
+        <translation>Сценарий %1</translation>
+    </message>
+    <message>
+        <source>the planner&apos;s plan</source>
+        <translation>план Планировщика</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>до шага</translation>
+    </message>
+    <message>
+        <source>during</source>
+        <translation>во время шага</translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation>после шага</translation>
+    </message>
+    <message>
+        <source>start</source>
+        <translation>начало</translation>
+    </message>
+    <message>
+        <source>plan %1</source>
+        <translation>план %1</translation>
+    </message>
+    <message>
+        <source>plan %1, step %2, %3</source>
+        <translation>план %1, шаг %2, %3</translation>
+    </message>
+    <message>
+        <source>nothing changes</source>
+        <translation>ничего не меняется</translation>
+    </message>
+    <message>
+        <source>assumption %1 : %2 is %3 in this world</source>
+        <translation>предположение %1 : %2 в этом мире %3</translation>
+    </message>
+    <message>
+        <source>true</source>
+        <translation>истинно</translation>
+    </message>
+    <message>
+        <source>the Monitor hands over %1: %2 step(s), validity %3</source>
+        <translation>Монитор передаёт %1: шагов %2, достоверность %3</translation>
+    </message>
+    <message>
+        <source>no plan: %1 can never hold from what the Monitor believes</source>
+        <translation>плана нет: %1 не может стать истинным из того, что считает Монитор</translation>
+    </message>
+    <message>
+        <source>no plan from what the Monitor believes</source>
+        <translation>плана нет из того, что считает Монитор</translation>
+    </message>
+    <message>
+        <source>check %1%2: true</source>
+        <translation>проверка %1%2: истинно</translation>
+    </message>
+    <message>
+        <source>check %1%2: FALSE</source>
+        <translation>проверка %1%2: ЛОЖНО</translation>
+    </message>
+    <message>
+        <source>injected fault: %1 becomes false (%2)</source>
+        <translation>внесённый сбой: %1 становится ложным (%2)</translation>
+    </message>
+    <message>
+        <source>sensor reading: %1</source>
+        <translation>показание датчика: %1</translation>
+    </message>
+    <message>
+        <source>reflex %1 fires: the robot stops, then goes on</source>
+        <translation>срабатывает рефлекс %1: робот останавливается, затем продолжает</translation>
+    </message>
+    <message>
+        <source>event %1: %2</source>
+        <translation>событие %1: %2</translation>
+    </message>
+    <message>
+        <source>done %1: %2</source>
+        <translation>выполнено %1: %2</translation>
+    </message>
+    <message>
+        <source>UNFORESEEN SITUATION: %1 is false before the step; the agent stops</source>
+        <translation>НЕПРЕДУСМОТРЕННАЯ СИТУАЦИЯ: %1 ложно перед шагом; Агент останавливается</translation>
+    </message>
+    <message>
+        <source>UNFORESEEN SITUATION: control fact %1 became false during the step; the agent stops</source>
+        <translation>НЕПРЕДУСМОТРЕННАЯ СИТУАЦИЯ: Контрольный Факт %1 стал ложным во время шага; Агент останавливается</translation>
+    </message>
+    <message>
+        <source>UNFORESEEN SITUATION: the action cannot be finished, its precondition %1 became false during the step (the plan does not watch it: it is not a control fact)</source>
+        <translation>НЕПРЕДУСМОТРЕННАЯ СИТУАЦИЯ: действие не завершить, его предусловие %1 стало ложным во время шага (план его не контролирует: это не Контрольный Факт)</translation>
+    </message>
+    <message>
+        <source>UNFORESEEN SITUATION: the action cannot be done, its precondition %1 is false (the plan does not list it)</source>
+        <translation>НЕПРЕДУСМОТРЕННАЯ СИТУАЦИЯ: действие невыполнимо, его предусловие %1 ложно (в плане его нет)</translation>
+    </message>
+    <message>
+        <source>UNFORESEEN SITUATION: after the last step the goal %1 is false</source>
+        <translation>НЕПРЕДУСМОТРЕННАЯ СИТУАЦИЯ: после последнего шага цель %1 ложна</translation>
+    </message>
+    <message>
+        <source>the Monitor believes %1</source>
+        <translation>Монитор считает: %1</translation>
+    </message>
+    <message>
+        <source>nothing new</source>
+        <translation>ничего нового</translation>
+    </message>
+    <message>
+        <source> (event %1 explains it)</source>
+        <translation> (это объясняет событие %1)</translation>
+    </message>
+    <message>
+        <source>replan %1 from what the Monitor believes</source>
+        <translation>перепланирование %1 из того, что считает Монитор</translation>
+    </message>
+    <message>
+        <source>the Monitor has replanned %1 time(s), its limit: the goal is not reached</source>
+        <translation>Монитор перепланировал %1 раз(а), это предел: цель не достигнута</translation>
+    </message>
+    <message>
+        <source>the goal holds: %1 step(s) done, %2 replan(s)</source>
+        <translation>цель достигнута: выполнено шагов %1, перепланирований %2</translation>
+    </message>
+    <message>
+        <source>Goal reached: %1 step(s), %2 replan(s).</source>
+        <translation>Цель достигнута: шагов %1, перепланирований %2.</translation>
+    </message>
+    <message>
+        <source>No plan: the goal cannot be reached in this context.</source>
+        <translation>Плана нет: в этом контексте цель недостижима.</translation>
+    </message>
+    <message>
+        <source>Goal not reached: after %1 step(s) and %2 replan(s) no plan leads to it.</source>
+        <translation>Цель не достигнута: после шагов %1 и перепланирований %2 к ней не ведёт ни один план.</translation>
+    </message>
+    <message>
+        <source>Goal not reached: the replan limit was hit after %1 step(s).</source>
+        <translation>Цель не достигнута: предел перепланирований исчерпан после шагов: %1.</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Отменено.</translation>
+    </message>
+    <message>
+        <source>Seed %1; context %2; goal %3
+</source>
+        <translation>Зерно %1; контекст %2; цель %3
+</translation>
+    </message>
+    <message>
+        <source>all %1 assumption(s) of the context are true in this world</source>
+        <translation>все предположения контекста (%1) в этом мире истинны</translation>
+    </message>
+    <message>
+        <source>%1 of %2 assumption(s) are true in this world; false: %3</source>
+        <translation>в этом мире истинны %1 из %2 предположений; ложны: %3</translation>
+    </message>
+    <message>
+        <source>%1 run(s), seeds %2–%3: %4 reached the goal (%5%)
+</source>
+        <translation>прогонов %1, зёрна %2–%3: цель достигнута в %4 (%5%)
+</translation>
+    </message>
+    <message>
+        <source>mean steps %1, mean replans %2; no plan in %3, replan limit in %4; %5 ms
+</source>
+        <translation>в среднем шагов %1, перепланирований %2; плана нет в %3, предел перепланирований в %4; %5 мс
+</translation>
+    </message>
+    <message>
+        <source>Cancelled before all runs were done.
+</source>
+        <translation>Отменено до завершения всех прогонов.
+</translation>
+    </message>
+    <message>
+        <source>No fact was ever found false.
+</source>
+        <translation>Ни один факт ни разу не оказался ложным.
+</translation>
+    </message>
+    <message>
+        <source>Facts found false, most often first (failures, runs, of them not reached, validity in the context):
+</source>
+        <translation>Факты, оказавшиеся ложными, сначала самые частые (отказы, прогоны, из них цель не достигнута, достоверность в контексте):
+</translation>
+    </message>
+    <message>
+        <source>Event «%1» has no probability: the simulation never fires it</source>
+        <translation>У события «%1» нет вероятности: при имитации оно не происходит</translation>
+    </message>
+</context>
+<context>
+    <name>Tasks</name>
+    <message>
+        <source>its goal names prop %1, which the model no longer has</source>
+        <translation>её цель называет высказывание %1, которого в модели больше нет</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>отменено</translation>
+    </message>
+    <message>
+        <source>expected no plan, but there is one of %1 step(s), validity %2</source>
+        <translation>ожидалось, что плана нет, но есть план из %1 шаг(ов), достоверность %2</translation>
+    </message>
+    <message>
+        <source>expected a plan, but there is none: the goals are never reached together</source>
+        <translation>ожидался план, но его нет: цели никогда не достигаются вместе</translation>
+    </message>
+    <message>
+        <source>expected a plan, but there is none: %1 can never hold</source>
+        <translation>ожидался план, но его нет: %1 никогда не станет истинным</translation>
+    </message>
+    <message>
+        <source>expected at most %1 step(s), the plan has %2</source>
+        <translation>ожидалось не больше %1 шаг(ов), в плане %2</translation>
+    </message>
+    <message>
+        <source>expected validity at least %1, the plan has %2</source>
+        <translation>ожидалась достоверность не ниже %1, у плана %2</translation>
+    </message>
+    <message>
+        <source>expected success in at least %1% of %2 runs, got %3%</source>
+        <translation>ожидался успех не менее чем в %1% из %2 прогонов, получено %3%</translation>
+    </message>
+    <message>
+        <source>expected success in at least %1% of %2 runs, got %3%; most often false: %4</source>
+        <translation>ожидался успех не менее чем в %1% из %2 прогонов, получено %3%; чаще всего ложно: %4</translation>
+    </message>
+    <message>
+        <source>no plan, as expected</source>
+        <translation>плана нет, как и ожидалось</translation>
+    </message>
+    <message>
+        <source>plan of %1 step(s), validity %2</source>
+        <translation>план из %1 шаг(ов), достоверность %2</translation>
+    </message>
+    <message>
+        <source>no plan</source>
+        <translation>плана нет</translation>
+    </message>
+    <message>
+        <source>, success %1% of %2 runs</source>
+        <translation>, успех %1% из %2 прогонов</translation>
+    </message>
+    <message>
+        <source>%1 passed, %2 failed</source>
+        <translation>пройдено %1, не пройдено %2</translation>
+    </message>
+</context>
+<context>
     <name>Validator</name>
     <message>
         <source>step %1</source>
