@@ -186,8 +186,9 @@ private:
     struct Agent;
     std::shared_ptr<const ChosenPlan> choose(const reason::Validities &belief);
     std::shared_ptr<const ChosenPlan> scriptFor(const reason::Validities &belief);
-    reason::Validities predict(const reason::Validities &belief,
-                               const reason::PlanStep &step) const;
+    // What the Monitor expects after a step: Effect- false, Effect+ at the
+    // lowest validity of the preconditions.
+    void predict(reason::Validities &belief, const reason::PlanStep &step) const;
 
     reason::World &m_world;
     QList<Id> m_context;

@@ -241,7 +241,7 @@ struct Simulator::Agent
             e.added = std::move(added);
             e.removed = std::move(removed);
             ++r.steps;
-            belief = sim.predict(belief, s);
+            sim.predict(belief, s);
         }
         return std::nullopt;
     }
@@ -339,20 +339,18 @@ bool Simulator::derived(FactId f) const
     return m_possible->derived(f);
 }
 
-Validities Simulator::predict(const Validities &belief, const PlanStep &step) const
+void Simulator::predict(Validities &belief, const PlanStep &step) const
 {
     const Derivations &derived = m_possible->derivations();
     const Validities closed = derived.empty() ? Validities{} : derived.close(belief);
     int v = 100;
     for (FactId p : step.pre)
         v = std::min(v, validityIn(derived.empty() ? belief : closed, p));
-    Validities out = belief;
     for (FactId d : step.del)
-        out.erase(d);
+        belief.erase(d);
     if (v > 0)
         for (FactId a : step.add)
-            out[a] = v;
-    return out;
+            belief[a] = v;
 }
 
 std::shared_ptr<const ChosenPlan> Simulator::scriptFor(const Validities &belief)
@@ -414,7 +412,7 @@ std::shared_ptr<const ChosenPlan> Simulator::scriptFor(const Validities &belief)
     };
     fill(plan.precondition);
     for (PlanStep &s : plan.steps) {
-        state = predict(state, s);
+        predict(state, s);
         fill(s.facts);
     }
     plan.levels = static_cast<int>(plan.steps.size());
