@@ -74,7 +74,7 @@ def main():
           f"load average before the run {os.getloadavg()[0]:.2f}. {o.runs} runs per task "
           f"(seeds 1..{o.runs}).\n")
     head = ["task", "success", "mean steps", "mean replans", "facts found false",
-            "simulator ms", "wall s", "peak MB"]
+            "plans handed over / made", "simulator ms", "wall s", "peak MB"]
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
     for name, db, task in cases:
@@ -82,11 +82,12 @@ def main():
         code, wall, rss, out = timed([cli, "simulate", db, "--task", task, "--runs",
                                       str(o.runs), "--json"])
         if code not in (0, 4):
-            print(f"| {name} | exit {code} | | | | | {wall:.2f} | {rss:.0f} |")
+            print(f"| {name} | exit {code} | | | | | | {wall:.2f} | {rss:.0f} |")
             continue
         s = json.loads(out)
         print(f"| {name} | {100 * s['success_rate']:.1f}% | {s['mean_steps']:.2f} | "
               f"{s['mean_replans']:.2f} | {sum(f['failures'] for f in s['failures'])} | "
+              f"{s['hand_overs']} / {s['plans_made']} | "
               f"{s['time_ms']} | {wall:.2f} | {rss:.0f} |")
 
 

@@ -457,6 +457,8 @@ QJsonObject Report::json(const Statistics &s) const
                        {QStringLiteral("mean_replans"), s.meanReplans},
                        {QStringLiteral("no_plan"), s.noPlan},
                        {QStringLiteral("replan_limit"), s.replanLimit},
+                       {QStringLiteral("plans_made"), s.plansMade},
+                       {QStringLiteral("hand_overs"), s.handOvers},
                        {QStringLiteral("cancelled"), s.cancelled},
                        {QStringLiteral("failures"), failures},
                        {QStringLiteral("time_ms"), s.milliseconds}};

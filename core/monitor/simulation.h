@@ -143,6 +143,8 @@ struct Statistics
     std::uint64_t firstSeed = 1;
     double meanSteps = 0, meanReplans = 0;
     int noPlan = 0, replanLimit = 0;
+    int plansMade = 0;                  // Scripts checked or planner runs: one per new belief
+    int handOvers = 0;                  // plans handed to the agent, first ones and replans
     std::vector<FailureCount> failures; // most frequent first
     qint64 milliseconds = 0;
     bool cancelled = false;
@@ -197,6 +199,7 @@ private:
     reason::Validities m_start; // the context's state, statically closed: the first beliefs
     std::unique_ptr<PossibleWorld> m_possible;
     std::unordered_map<std::string, std::shared_ptr<const ChosenPlan>> m_plans; // by beliefs
+    int m_plansMade = 0;
     QStringList m_warnings;
 };
 

@@ -425,6 +425,7 @@ std::shared_ptr<const ChosenPlan> Simulator::choose(const Validities &belief)
     const std::string key = beliefKey(belief);
     if (const auto it = m_plans.find(key); it != m_plans.end())
         return it->second;
+    ++m_plansMade;
     std::shared_ptr<const ChosenPlan> chosen = m_options.scriptsFirst ? scriptFor(belief) : nullptr;
     if (!chosen) {
         Planner planner(m_world);
@@ -506,6 +507,7 @@ Statistics Simulator::monteCarlo(std::uint64_t firstSeed,
     Statistics s;
     s.firstSeed = firstSeed;
     std::map<FactId, FailureCount> byFact;
+    const int plansBefore = m_plansMade;
     double steps = 0, replans = 0;
     for (int i = 0; i < runs; ++i) {
         if (m_options.cancel && m_options.cancel->load()) {
@@ -523,6 +525,7 @@ Statistics Simulator::monteCarlo(std::uint64_t firstSeed,
         s.replanLimit += r.end == RunResult::End::ReplanLimit;
         steps += r.steps;
         replans += r.replans;
+        s.handOvers += static_cast<int>(r.plans.size());
         std::set<FactId> seen;
         for (const Failure &f : r.failures) {
             FailureCount &c = byFact[f.fact];
@@ -536,6 +539,7 @@ Statistics Simulator::monteCarlo(std::uint64_t firstSeed,
         if (progress)
             progress(i + 1, runs);
     }
+    s.plansMade = m_plansMade - plansBefore;
     if (s.runs > 0) {
         s.meanSteps = steps / s.runs;
         s.meanReplans = replans / s.runs;
