@@ -100,4 +100,40 @@ Result<Goal> goalFromOptions(const Model &model,
     return goal;
 }
 
+Result<GoalModel> openGoal(const QString &path, const QCommandLineParser &p, const QString &command)
+{
+    auto db = openForReading(path);
+    if (!db)
+        return Error{db.error()};
+    GoalModel out;
+    out.db = std::move(db).value();
+    out.model = std::make_unique<Model>(*out.db, userName());
+    out.world = std::make_unique<reason::World>(*out.model);
+    Result<Goal> goal = goalFromOptions(*out.model, *out.world, p, command);
+    if (!goal)
+        return Error{goal.error()};
+    out.goal = std::move(goal).value();
+    return out;
+}
+
+Result<int> intOption(const QCommandLineParser &p, const QString &name, int fallback, int least)
+{
+    if (!p.isSet(name))
+        return fallback;
+    bool ok = false;
+    const int n = p.value(name).toInt(&ok);
+    if (!ok || n < least)
+        return Error{QStringLiteral("--%1 takes a number from %2, not '%3'")
+                         .arg(name)
+                         .arg(least)
+                         .arg(p.value(name))};
+    return n;
+}
+
+notation::Language languageOf(const QCommandLineParser &p)
+{
+    return p.value(QStringLiteral("lang")) == QLatin1String("en") ? notation::Language::English
+                                                                  : notation::Language::Russian;
+}
+
 } // namespace sema::cli

@@ -4,6 +4,7 @@
 // streams they write to.
 
 #include "model/types.h"
+#include "notation/keywords.h"
 #include "reason/facts.h"
 #include "store/database.h"
 #include "util/result.h"
@@ -48,6 +49,23 @@ Result<Goal> goalFromOptions(const Model &model,
                              reason::World &world,
                              const QCommandLineParser &p,
                              const QString &command);
+
+// A model opened read-only with the reasoner's snapshot of it, and the goal
+// the options name: what plan, simulate and export --pddl start from.
+struct GoalModel
+{
+    std::unique_ptr<Database> db;
+    std::unique_ptr<Model> model;
+    std::unique_ptr<reason::World> world;
+    Goal goal;
+};
+Result<GoalModel>
+openGoal(const QString &path, const QCommandLineParser &p, const QString &command);
+
+// --NAME N: an integer of at least `least`, or fallback when absent.
+Result<int> intOption(const QCommandLineParser &p, const QString &name, int fallback, int least);
+// --lang en: English keywords; Russian otherwise.
+notation::Language languageOf(const QCommandLineParser &p);
 
 int cmdPlan(const QStringList &args, const QCommandLineParser &p);
 int cmdValidate(const QStringList &args, const QCommandLineParser &p);

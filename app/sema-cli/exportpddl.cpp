@@ -15,14 +15,11 @@ namespace sema::cli {
 
 int cmdExportPddl(const QStringList &args, const QCommandLineParser &p)
 {
-    auto db = openForReading(args[0]);
-    if (!db)
-        return fail(Usage, db.error());
-    Model model(*db.value(), userName());
-    reason::World world(model);
-    Result<Goal> goal = goalFromOptions(model, world, p, QStringLiteral("export --pddl"));
-    if (!goal)
-        return fail(Usage, goal.error());
+    Result<GoalModel> opened = openGoal(args[0], p, QStringLiteral("export --pddl"));
+    if (!opened)
+        return fail(Usage, opened.error());
+    reason::World &world = *opened->world;
+    const Goal *goal = &opened->goal;
     const pddl::Problem problem{goal->context, goal->facts, QFileInfo(args[0]).completeBaseName(),
                                 goal->name};
     const pddl::Export e = pddl::exportPddl(world, problem);

@@ -58,28 +58,20 @@ int cmdPlan(const QStringList &args, const QCommandLineParser &p)
     if (args.size() != 1)
         return fail(Usage, QStringLiteral("plan takes one model: MODEL.db --context G1,G2 --goal "
                                           "'FACT'"));
-    auto db = openForReading(args[0]);
-    if (!db)
-        return fail(Usage, db.error());
-    Model model(*db.value(), userName());
-    reason::World world(model);
-    Result<Goal> goal = goalFromOptions(model, world, p, QStringLiteral("plan"));
-    if (!goal)
-        return fail(Usage, goal.error());
+    Result<GoalModel> opened = openGoal(args[0], p, QStringLiteral("plan"));
+    if (!opened)
+        return fail(Usage, opened.error());
+    reason::World &world = *opened->world;
+    const Goal *goal = &opened->goal;
+    const Result<int> maxLevels =
+        intOption(p, QStringLiteral("max-levels"), reason::PlannerOptions{}.maxLevels, 0);
+    if (!maxLevels)
+        return fail(Usage, maxLevels.error());
     reason::PlannerOptions options;
-    if (p.isSet(QStringLiteral("max-levels"))) {
-        bool ok = false;
-        options.maxLevels = p.value(QStringLiteral("max-levels")).toInt(&ok);
-        if (!ok || options.maxLevels < 0)
-            return fail(Usage, QStringLiteral("--max-levels takes a number of steps, not '%1'")
-                                   .arg(p.value(QStringLiteral("max-levels"))));
-    }
+    options.maxLevels = *maxLevels;
     reason::Planner planner(world);
     const reason::PlanResult r = planner.plan(goal->context, goal->facts, options);
-    const notation::Language lang = p.value(QStringLiteral("lang")) == QLatin1String("en")
-                                        ? notation::Language::English
-                                        : notation::Language::Russian;
-    const reason::PlanPrinter printer(world, lang);
+    const reason::PlanPrinter printer(world, languageOf(p));
     for (const QString &w : r.warnings)
         err() << "sema-cli: warning: " << w << Qt::endl;
     const bool found = r.outcome == reason::PlanResult::Outcome::Found;

@@ -17,12 +17,6 @@ namespace sema::cli {
 
 namespace {
 
-notation::Language languageOf(const QCommandLineParser &p)
-{
-    return p.value(QStringLiteral("lang")) == QLatin1String("en") ? notation::Language::English
-                                                                  : notation::Language::Russian;
-}
-
 // --inject/--sense 'STEP[@before|@during]:FACT'.
 Result<monitor::Injection> injection(const Model &model,
                                      reason::World &world,
@@ -59,20 +53,6 @@ Result<monitor::Injection> injection(const Model &model,
     return in;
 }
 
-Result<int> count(const QCommandLineParser &p, const QString &option, int fallback, int least)
-{
-    if (!p.isSet(option))
-        return fallback;
-    bool ok = false;
-    const int n = p.value(option).toInt(&ok);
-    if (!ok || n < least)
-        return Error{QStringLiteral("--%1 takes a number from %2, not '%3'")
-                         .arg(option)
-                         .arg(least)
-                         .arg(p.value(option))};
-    return n;
-}
-
 } // namespace
 
 int cmdSimulate(const QStringList &args, const QCommandLineParser &p)
@@ -80,17 +60,15 @@ int cmdSimulate(const QStringList &args, const QCommandLineParser &p)
     if (args.size() != 1)
         return fail(Usage, QStringLiteral("simulate takes one model: MODEL.db --context G1,G2 "
                                           "--goal 'FACT'"));
-    auto db = openForReading(args[0]);
-    if (!db)
-        return fail(Usage, db.error());
-    Model model(*db.value(), userName());
-    reason::World world(model);
-    Result<Goal> goal = goalFromOptions(model, world, p, QStringLiteral("simulate"));
-    if (!goal)
-        return fail(Usage, goal.error());
-    const Result<int> runs = count(p, QStringLiteral("runs"), 1, 1);
-    const Result<int> replans = count(p, QStringLiteral("max-replans"), 5, 0);
-    const Result<int> seed = count(p, QStringLiteral("seed"), 1, 0);
+    Result<GoalModel> opened = openGoal(args[0], p, QStringLiteral("simulate"));
+    if (!opened)
+        return fail(Usage, opened.error());
+    const Model &model = *opened->model;
+    reason::World &world = *opened->world;
+    const Goal *goal = &opened->goal;
+    const Result<int> runs = intOption(p, QStringLiteral("runs"), 1, 1);
+    const Result<int> replans = intOption(p, QStringLiteral("max-replans"), 5, 0);
+    const Result<int> seed = intOption(p, QStringLiteral("seed"), 1, 0);
     for (const Result<int> *r : {&runs, &replans, &seed})
         if (!*r)
             return fail(Usage, r->error());
