@@ -191,6 +191,12 @@ void TestCli::readingCommandsNeverChangeTheFile()
              0);
     QCOMPARE(test::runCli({QStringLiteral("export"), db, QStringLiteral("--text"), path("ro.txt")}),
              0);
+    const QString task = QStringLiteral("В-кухню-утром");
+    QCOMPARE(test::runCli({QStringLiteral("plan"), db, QStringLiteral("--task"), task}), 0);
+    QCOMPARE(test::runCli({QStringLiteral("simulate"), db, QStringLiteral("--task"), task,
+                           QStringLiteral("--runs"), QStringLiteral("20")}),
+             0);
+    QCOMPARE(test::runCli({QStringLiteral("test"), db}), 0);
     QCOMPARE(test::readBytes(db), before);
 }
 
