@@ -25,6 +25,8 @@ add_dependencies(tst_checkcases sema-cli)
 sema_core_test(tst_planner)
 add_dependencies(tst_planner sema-cli sample_db)
 sema_core_test(tst_planner_brute)
+target_sources(tst_planner_brute PRIVATE core/brute_solver.h core/brute_solver.cpp
+    core/brute_generator.h core/brute_generator.cpp)
 sema_core_test(tst_pddl)
 target_sources(tst_pddl PRIVATE core/pddlreader.h core/pddlreader.cpp)
 add_dependencies(tst_pddl sema-cli sample_db)
