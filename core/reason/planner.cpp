@@ -148,6 +148,8 @@ Encoding encode(const World &world,
         for (const auto &[f, need] : w.facts)
             pre.push_back(e.fact(e.fluentIndex(f), e.levelFor(need)));
         if (!e.goalStep) {
+            // The only way: a static fact it reads below the bound rules it out.
+            e.impossible = e.impossible || w.staticMin < goalNeed;
             e.task.goal = pre;
             break;
         }
