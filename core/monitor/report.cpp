@@ -183,7 +183,7 @@ QString Report::describe(const RunResult &run, const TraceEntry &e) const
         return e.holds ? Tr::tr("check %1%2: true").arg(fact, star)
                        : Tr::tr("check %1%2: FALSE").arg(fact, star);
     case TraceEntry::Kind::Fault:
-        return Tr::tr("injected fault: %1 becomes false (%2)").arg(fact, diff({}, e.removed));
+        return Tr::tr("injected fault: %1 becomes false (%2)").arg(fact, diff(e.added, e.removed));
     case TraceEntry::Kind::Reading:
         return Tr::tr("sensor reading: %1").arg(fact);
     case TraceEntry::Kind::Reflex:

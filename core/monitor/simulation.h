@@ -35,9 +35,10 @@ struct MonitorOptions
 enum class Moment { Before, During, After };
 
 // A change forced on the world of a run. A fault makes a fact false from then
-// on, to reproduce a failure on purpose; a sensor reading (ПЕРЕД-РБ-
-// НАХОДИТСЯ_(…)) makes it true for that moment only: the reflexes it
-// triggers fire, and it is gone.
+// on, to reproduce a failure on purpose, and does what every event that could
+// make it false there would also do (the door that is not open is closed), as
+// the Monitor will explain it; a sensor reading (ПЕРЕД-РБ-НАХОДИТСЯ_(…)) makes
+// it true for that moment only: the reflexes it triggers fire, and it is gone.
 struct Injection
 {
     int step = 1; // the run's step: 1 + the number of actions done so far

@@ -40,6 +40,43 @@ std::string beliefKey(const Validities &belief)
                        sorted.size() * sizeof(sorted.front()));
 }
 
+// The events that can fire in state and make f false, and what every one of
+// them would also do (the door that is not open is closed).
+struct Explanation
+{
+    std::vector<GroundRule> causes;
+    std::vector<FactId> add, del; // common to every cause, sorted
+    int validity = 100;           // the lowest validity of their preconditions in state
+};
+
+Explanation
+explain(World &world, const std::vector<const Rule *> &events, const Validities &state, FactId f)
+{
+    Explanation out;
+    for (GroundRule &g : applicable(world, events, state))
+        if (g.probability != 0 && std::find(g.del.begin(), g.del.end(), f) != g.del.end())
+            out.causes.push_back(std::move(g));
+    if (out.causes.empty())
+        return out;
+    std::set<FactId> adds(out.causes.front().add.begin(), out.causes.front().add.end());
+    std::set<FactId> dels(out.causes.front().del.begin(), out.causes.front().del.end());
+    for (const GroundRule &c : out.causes) {
+        std::set<FactId> a, d;
+        std::set_intersection(adds.begin(), adds.end(), c.add.begin(), c.add.end(),
+                              std::inserter(a, a.end()));
+        adds = std::move(a);
+        const std::set<FactId> cd(c.del.begin(), c.del.end());
+        std::set_intersection(dels.begin(), dels.end(), cd.begin(), cd.end(),
+                              std::inserter(d, d.end()));
+        dels = std::move(d);
+        for (FactId p : c.pre)
+            out.validity = std::min(out.validity, validityIn(state, p));
+    }
+    out.add.assign(adds.begin(), adds.end());
+    out.del.assign(dels.begin(), dels.end());
+    return out;
+}
+
 } // namespace
 
 // One run: the world as it is, what the Monitor believes, and the trace.
@@ -109,13 +146,23 @@ struct Simulator::Agent
                 continue;
             used[i] = 1;
             std::vector<FactId> added, removed;
-            if (in.reading)
+            if (in.reading) {
                 readings[in.fact] = 100;
-            else
-                truth.change({}, {in.fact}, &added, &removed);
+            } else {
+                // The fault is what an event that could make the fact false
+                // now would do, as the Monitor will explain it: the door that
+                // is not open is closed, not neither.
+                const Explanation x =
+                    explain(sim.m_world, sim.m_possible->eventRules(), truth.watched(), in.fact);
+                std::vector<FactId> del = x.del;
+                if (std::find(del.begin(), del.end(), in.fact) == del.end())
+                    del.push_back(in.fact);
+                truth.change(x.add, del, &added, &removed);
+            }
             TraceEntry &e =
                 log(in.reading ? TraceEntry::Kind::Reading : TraceEntry::Kind::Fault, step, when);
             e.fact = in.fact;
+            e.added = std::move(added);
             e.removed = std::move(removed);
         }
         const std::vector<const Rule *> &reflexes = sim.m_possible->reflexRules();
@@ -252,12 +299,7 @@ struct Simulator::Agent
     void believeFailure(const Failure &f)
     {
         const Validities closed = sim.m_possible->derivations().close(belief);
-        std::vector<const GroundRule *> causes;
-        const std::vector<GroundRule> events =
-            applicable(sim.m_world, sim.m_possible->eventRules(), closed);
-        for (const GroundRule &g : events)
-            if (g.probability != 0 && std::find(g.del.begin(), g.del.end(), f.fact) != g.del.end())
-                causes.push_back(&g);
+        const Explanation x = explain(sim.m_world, sim.m_possible->eventRules(), closed, f.fact);
         std::vector<BeliefChange> changes;
         if (const int before = validityIn(belief, f.fact); before > 0) {
             belief.erase(f.fact);
@@ -279,35 +321,20 @@ struct Simulator::Agent
                 }
         TraceEntry &e = log(TraceEntry::Kind::Belief, f.step, f.when);
         e.fact = f.fact;
-        if (!causes.empty()) {
-            std::set<FactId> adds(causes.front()->add.begin(), causes.front()->add.end());
-            std::set<FactId> dels(causes.front()->del.begin(), causes.front()->del.end());
-            int v = 100;
-            for (const GroundRule *c : causes) {
-                std::set<FactId> a, d;
-                std::set_intersection(adds.begin(), adds.end(), c->add.begin(), c->add.end(),
-                                      std::inserter(a, a.end()));
-                adds = std::move(a);
-                const std::set<FactId> cd(c->del.begin(), c->del.end());
-                std::set_intersection(dels.begin(), dels.end(), cd.begin(), cd.end(),
-                                      std::inserter(d, d.end()));
-                dels = std::move(d);
-                for (FactId p : c->pre)
-                    v = std::min(v, validityIn(closed, p));
-            }
-            for (FactId d : dels)
+        if (!x.causes.empty()) {
+            for (FactId d : x.del)
                 if (const int before = validityIn(belief, d); before > 0) {
                     belief.erase(d);
                     changes.push_back({d, before, 0});
                 }
-            for (FactId a : adds)
-                if (const int before = validityIn(belief, a); before < v) {
-                    belief[a] = v;
-                    changes.push_back({a, before, v});
+            for (FactId a : x.add)
+                if (const int before = validityIn(belief, a); before < x.validity) {
+                    belief[a] = x.validity;
+                    changes.push_back({a, before, x.validity});
                 }
-            if (causes.size() == 1) {
-                e.rule = causes.front()->rule;
-                e.terms = causes.front()->binding;
+            if (x.causes.size() == 1) {
+                e.rule = x.causes.front().rule;
+                e.terms = x.causes.front().binding;
             }
         }
         e.beliefs = std::move(changes);
