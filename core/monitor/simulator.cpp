@@ -382,6 +382,12 @@ void Simulator::predict(Validities &belief, const PlanStep &step) const
 
 std::shared_ptr<const ChosenPlan> Simulator::scriptFor(const Validities &belief)
 {
+    // A goal that holds already is not achieved by a Script: any valid one
+    // would leave it holding, and the robot would drive about for nothing.
+    const Validities now = m_possible->derivations().close(belief);
+    if (std::all_of(m_goals.begin(), m_goals.end(),
+                    [&](FactId f) { return validityIn(now, f) >= Planner::GoalThreshold; }))
+        return nullptr;
     const Grounding g = ground(m_world, belief);
     std::optional<FlatPlan> best;
     PlanValidation bestCheck;
