@@ -30,6 +30,10 @@ target_sources(tst_planner_brute PRIVATE core/brute_solver.h core/brute_solver.c
 sema_core_test(tst_pddl)
 target_sources(tst_pddl PRIVATE core/pddlreader.h core/pddlreader.cpp)
 add_dependencies(tst_pddl sema-cli sample_db)
+sema_core_test(tst_monitor)
+add_dependencies(tst_monitor sema-cli sample_db)
+sema_core_test(tst_monitor_cli)
+add_dependencies(tst_monitor_cli sema-cli sample_db)
 
 if(SEMA_BUILD_GUI)
     add_subdirectory(gui)
