@@ -389,6 +389,11 @@ Grounding ground(World &world, const Validities &context, const GroundingOptions
         if (std::optional<Schema> s = schemaOf(r, out.warnings))
             schemas.push_back(std::move(*s));
     out.fluentPredicates = fluentPredicates(schemas);
+    for (const Schema &s : schemas)
+        if (s.type == RuleType::Event)
+            for (const auto *atoms : {&s.add, &s.del})
+                for (const Atom &a : *atoms)
+                    out.eventPredicates.insert(a.predicate);
 
     std::vector<const Schema *> staticLogic;
     std::vector<int> operators; // Action rules with effects, and fluent Logic rules

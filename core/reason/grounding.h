@@ -48,11 +48,15 @@ struct Grounding
     {
         return !fluentPredicates.contains(facts.predicate(f));
     }
+    // Predicates an Event rule changes: static for the planner (the robot
+    // cannot change them), but a plan must still check their facts.
+    QSet<Id> eventPredicates;
     // A certain fact nothing changes: the map, never worth checking in a plan.
     bool isMap(const FactTable &facts, FactId f) const
     {
         const auto it = initial.find(f);
-        return isStatic(facts, f) && it != initial.end() && it->second == 100;
+        return isStatic(facts, f) && !eventPredicates.contains(facts.predicate(f)) &&
+               it != initial.end() && it->second == 100;
     }
 };
 

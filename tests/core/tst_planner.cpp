@@ -142,6 +142,7 @@ private Q_SLOTS:
     void sampleTaskPlansValidate();
     void paperPlanWithControlFacts();
     void paperEventWithItsTyposThreatensNothing();
+    void factOnlyAnEventChangesIsStillChecked();
     void paperPlanAsPrintedFailsAtStep2();
     void validateSaysWhy();
     void derivedFactsAreReDerived();
@@ -282,6 +283,37 @@ void TestPlanner::paperEventWithItsTyposThreatensNothing()
     for (const PlanStep &s : r.plan.steps)
         for (const PlanFact &pf : s.facts)
             QVERIFY(!pf.control);
+}
+
+void TestPlanner::factOnlyAnEventChangesIsStillChecked()
+{
+    // The door certainly open, and no action that opens or closes doors: for
+    // the planner the door is map, but the event can still close it.
+    test::Fixture f;
+    QVERIFY(loadPaper(f));
+    QVERIFY(f.load(L("Группа: Дверь-настежь\n  _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь-Х, Открыта)\n")));
+    const QList<Id> context = groups(*f.model, {L("План-статьи"), L("Дверь-настежь")});
+    auto doorChecks = [&](World &world) {
+        Planner planner(world);
+        const PlanResult r =
+            planner.plan(context, {fact(world, *f.model, L("РБ-НАХОДИТСЯ-В_(Комната-В)"))});
+        QStringList out;
+        for (const PlanFact &pf : r.plan.precondition)
+            if (PlanPrinter(world).fact(pf.fact).contains(L("Дверь-Х, Открыта")))
+                out << (pf.control ? L("precondition*") : L("precondition"));
+        for (const PlanStep &st : r.plan.steps)
+            for (const PlanFact &pf : st.facts)
+                if (PlanPrinter(world).fact(pf.fact).contains(L("Дверь-Х, Открыта")))
+                    out << (pf.control ? L("step*") : L("step"));
+        return out;
+    };
+    {
+        World world(*f.model);
+        QCOMPARE(doorChecks(world), QStringList{}); // nothing can change it: not worth checking
+    }
+    QVERIFY(f.load(L(doorEvent)));
+    World world(*f.model);
+    QCOMPARE(doorChecks(world), (QStringList{L("precondition*"), L("step*")}));
 }
 
 void TestPlanner::paperPlanAsPrintedFailsAtStep2()
