@@ -101,6 +101,9 @@ int cmdSimulate(const QStringList &args, const QCommandLineParser &p)
     int code = Ok;
     if (*runs == 1) {
         const monitor::RunResult r = sim.run(static_cast<std::uint64_t>(*seed), injections);
+        if (json)
+            for (const monitor::Injection &in : r.unapplied)
+                err() << "sema-cli: warning: " << report.unappliedText(in) << Qt::endl;
         out() << (json ? QString::fromUtf8(QJsonDocument(report.json(r)).toJson())
                        : report.text(r));
         code = r.reached() ? Ok : r.end == monitor::RunResult::End::NoPlan ? NoPlan : NotReached;

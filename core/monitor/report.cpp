@@ -300,7 +300,21 @@ QString Report::text(const RunResult &run) const
                 out += QStringLiteral("      %1 %2\n").arg(i + 1).arg(m_printer.action(p.steps[i]));
         }
     }
-    return out + endText(run) + QLatin1Char('\n');
+    out += endText(run) + QLatin1Char('\n');
+    for (const Injection &in : run.unapplied)
+        out += unappliedText(in) + QLatin1Char('\n');
+    return out;
+}
+
+QString Report::unappliedText(const Injection &in) const
+{
+    return (in.reading ? Tr::tr("The sensor reading %1 at step %2, %3, was never made: the run "
+                                "did not get there.")
+                       : Tr::tr("The fault %1 at step %2, %3, was never injected: the run did "
+                                "not get there."))
+        .arg(m_printer.fact(in.fact))
+        .arg(in.step)
+        .arg(in.when == Moment::During ? Tr::tr("during") : Tr::tr("before"));
 }
 
 QJsonObject Report::planJson(const ChosenPlan &plan) const
@@ -345,6 +359,12 @@ QJsonObject Report::json(const RunResult &run) const
                         {QStringLiteral("when"), momentName(f.when)},
                         {QStringLiteral("fact"), m_printer.fact(f.fact)},
                         {QStringLiteral("reason"), QLatin1String(failureName(f.kind))}});
+    QJsonArray unapplied;
+    for (const Injection &in : run.unapplied)
+        unapplied.append(QJsonObject{{QStringLiteral("step"), in.step},
+                                     {QStringLiteral("when"), momentName(in.when)},
+                                     {QStringLiteral("fact"), m_printer.fact(in.fact)},
+                                     {QStringLiteral("reading"), in.reading}});
     QJsonArray trace;
     for (const TraceEntry &e : run.trace) {
         QJsonObject o{{QStringLiteral("kind"), QLatin1String(kindName(e.kind))},
@@ -406,6 +426,7 @@ QJsonObject Report::json(const RunResult &run) const
                        {QStringLiteral("replans"), run.replans},
                        {QStringLiteral("plans"), plans},
                        {QStringLiteral("failures"), failures},
+                       {QStringLiteral("unapplied"), unapplied},
                        {QStringLiteral("trace"), trace}};
 }
 

@@ -31,6 +31,7 @@ public:
     static QString momentName(Moment m); // before, during, after
     static QString endName(RunResult::End end);
     QString endText(const RunResult &run) const;
+    QString unappliedText(const Injection &injection) const;
 
 private:
     QString facts(const std::vector<reason::FactId> &list) const;

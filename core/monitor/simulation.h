@@ -124,7 +124,8 @@ struct RunResult
     int replans = 0;
     std::vector<std::shared_ptr<const ChosenPlan>> plans;
     std::vector<Failure> failures;
-    std::vector<TraceEntry> trace; // empty when the run was asked for none
+    std::vector<TraceEntry> trace;    // empty when the run was asked for none
+    std::vector<Injection> unapplied; // injections for a moment the run never reached
     bool reached() const { return end == End::Reached; }
 };
 
@@ -187,6 +188,7 @@ public:
 
 private:
     struct Agent;
+    RunResult::End drive(Agent &agent); // plans, executes and replans
     std::shared_ptr<const ChosenPlan> choose(const reason::Validities &belief);
     std::shared_ptr<const ChosenPlan> scriptFor(const reason::Validities &belief);
     // What the Monitor expects after a step: Effect- false, Effect+ at the

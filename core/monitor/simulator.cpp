@@ -496,36 +496,42 @@ RunResult Simulator::run(std::uint64_t seed, const std::vector<Injection> &injec
             Truth(*m_possible),
             m_start};
     a.sample();
+    r.end = drive(a);
+    for (std::size_t i = 0; i < injections.size(); ++i)
+        if (!a.used[i])
+            r.unapplied.push_back(injections[i]);
+    return r;
+}
+
+RunResult::End Simulator::drive(Agent &a)
+{
+    RunResult &r = a.r;
     std::shared_ptr<const ChosenPlan> plan = choose(a.belief);
     a.handOver(plan);
     if (!plan->found()) {
-        r.end = plan->outcome == PlanResult::Outcome::Cancelled ? RunResult::End::Cancelled
-                                                                : RunResult::End::NoPlan;
-        return r;
+        return plan->outcome == PlanResult::Outcome::Cancelled ? RunResult::End::Cancelled
+                                                               : RunResult::End::NoPlan;
     }
     for (;;) {
         const std::optional<Failure> failure = a.execute(plan->plan);
         if (!failure) {
             a.log(TraceEntry::Kind::Reached, static_cast<int>(plan->plan.steps.size()),
                   Moment::After);
-            r.end = RunResult::End::Reached;
-            return r;
+            return RunResult::End::Reached;
         }
         a.believeFailure(*failure);
         if (r.replans >= m_options.maxReplans) {
             a.log(TraceEntry::Kind::Limit, failure->step, failure->when);
-            r.end = RunResult::End::ReplanLimit;
-            return r;
+            return RunResult::End::ReplanLimit;
         }
         ++r.replans;
         a.log(TraceEntry::Kind::Replan, failure->step, failure->when);
         plan = choose(a.belief);
         a.handOver(plan);
         if (!plan->found()) {
-            r.end = plan->outcome == PlanResult::Outcome::Cancelled
-                        ? RunResult::End::Cancelled
-                        : RunResult::End::NoPlanAfterFailure;
-            return r;
+            return plan->outcome == PlanResult::Outcome::Cancelled
+                       ? RunResult::End::Cancelled
+                       : RunResult::End::NoPlanAfterFailure;
         }
     }
 }

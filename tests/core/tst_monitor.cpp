@@ -560,7 +560,14 @@ void TestMonitor::faultsReproduceTheirFailure()
         QCOMPARE(count(r, TraceEntry::Kind::Replan), 1);
         // The other door is still there: the Monitor gets round.
         QVERIFY2(r.end == c.end, qPrintable(Report(world, sim).text(r)));
+        QVERIFY(r.unapplied.empty());
     }
+    // A fault for a step the run never reaches is reported, not silently dropped.
+    const RunResult late = sim.run(seed, {{9, Moment::Before, d1}});
+    QVERIFY(late.reached());
+    QCOMPARE(late.unapplied.size(), std::size_t{1});
+    QCOMPARE(late.unapplied.front().step, 9);
+    QVERIFY(Report(world, sim).text(late).contains(L("was never injected")));
     // No replan allowed: the fault ends the run.
     MonitorOptions none;
     none.maxReplans = 0;
