@@ -86,6 +86,7 @@ add_library(sema_core STATIC
     monitor/truth.cpp
     monitor/simulation.h
     monitor/simulator.cpp
+    monitor/choice.cpp
     monitor/report.h
     monitor/report.cpp
     monitor/tasks.h

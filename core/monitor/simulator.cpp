@@ -25,21 +25,6 @@ class Tr
     Q_DECLARE_TR_FUNCTIONS(Simulation)
 };
 
-int validityIn(const Validities &s, FactId f)
-{
-    const auto it = s.find(f);
-    return it == s.end() ? 0 : it->second;
-}
-
-// The beliefs as a key: plans are a pure function of them.
-std::string beliefKey(const Validities &belief)
-{
-    std::vector<std::pair<FactId, int>> sorted(belief.begin(), belief.end());
-    std::sort(sorted.begin(), sorted.end());
-    return std::string(reinterpret_cast<const char *>(sorted.data()),
-                       sorted.size() * sizeof(sorted.front()));
-}
-
 // The events that can fire in state and make f false, and what every one of
 // them would also do (the door that is not open is closed).
 struct Explanation
@@ -70,7 +55,7 @@ explain(World &world, const std::vector<const Rule *> &events, const Validities 
                               std::inserter(d, d.end()));
         dels = std::move(d);
         for (FactId p : c.pre)
-            out.validity = std::min(out.validity, validityIn(state, p));
+            out.validity = std::min(out.validity, validityOf(state, p));
     }
     out.add.assign(adds.begin(), adds.end());
     out.del.assign(dels.begin(), dels.end());
@@ -207,7 +192,7 @@ struct Simulator::Agent
                 return fail(step, when, pf.fact,
                             controlOnly ? FailureKind::Control : FailureKind::Listed);
             // Seen true: a fact now, unless it is derived (then its sources are what count).
-            const int before = validityIn(belief, pf.fact);
+            const int before = validityOf(belief, pf.fact);
             if (before < 100 && !sim.derived(pf.fact))
                 verified.push_back({pf.fact, before, 100});
         }
@@ -218,7 +203,7 @@ struct Simulator::Agent
                 changes.push_back(c);
                 // Exactly one of a fact's alternatives holds: the others do not.
                 for (FactId other : sim.m_possible->alternatives(c.fact))
-                    if (const int before = validityIn(belief, other); before > 0) {
+                    if (const int before = validityOf(belief, other); before > 0) {
                         belief.erase(other);
                         changes.push_back({other, before, 0});
                     }
@@ -301,7 +286,7 @@ struct Simulator::Agent
         const Validities closed = sim.m_possible->derivations().close(belief);
         const Explanation x = explain(sim.m_world, sim.m_possible->eventRules(), closed, f.fact);
         std::vector<BeliefChange> changes;
-        if (const int before = validityIn(belief, f.fact); before > 0) {
+        if (const int before = validityOf(belief, f.fact); before > 0) {
             belief.erase(f.fact);
             changes.push_back({f.fact, before, 0});
         }
@@ -309,10 +294,10 @@ struct Simulator::Agent
         const std::vector<FactId> others = sim.m_possible->alternatives(f.fact);
         int rest = 0;
         for (FactId g : others)
-            rest += validityIn(belief, g);
+            rest += validityOf(belief, g);
         if (rest > 0)
             for (FactId g : others)
-                if (const int before = validityIn(belief, g); before > 0) {
+                if (const int before = validityOf(belief, g); before > 0) {
                     const int now = std::min(100, (before * 100 + rest / 2) / rest);
                     if (now != before) {
                         belief[g] = now;
@@ -323,12 +308,12 @@ struct Simulator::Agent
         e.fact = f.fact;
         if (!x.causes.empty()) {
             for (FactId d : x.del)
-                if (const int before = validityIn(belief, d); before > 0) {
+                if (const int before = validityOf(belief, d); before > 0) {
                     belief.erase(d);
                     changes.push_back({d, before, 0});
                 }
             for (FactId a : x.add)
-                if (const int before = validityIn(belief, a); before < x.validity) {
+                if (const int before = validityOf(belief, a); before < x.validity) {
                     belief[a] = x.validity;
                     changes.push_back({a, before, x.validity});
                 }
@@ -364,123 +349,6 @@ Simulator::~Simulator() = default;
 bool Simulator::derived(FactId f) const
 {
     return m_possible->derived(f);
-}
-
-void Simulator::predict(Validities &belief, const PlanStep &step) const
-{
-    const Derivations &derived = m_possible->derivations();
-    const Validities closed = derived.empty() ? Validities{} : derived.close(belief);
-    int v = 100;
-    for (FactId p : step.pre)
-        v = std::min(v, validityIn(derived.empty() ? belief : closed, p));
-    for (FactId d : step.del)
-        belief.erase(d);
-    if (v > 0)
-        for (FactId a : step.add)
-            belief[a] = v;
-}
-
-std::shared_ptr<const ChosenPlan> Simulator::scriptFor(const Validities &belief)
-{
-    // A goal that holds already is not achieved by a Script: any valid one
-    // would leave it holding, and the robot would drive about for nothing.
-    const Validities now = m_possible->derivations().close(belief);
-    if (std::all_of(m_goals.begin(), m_goals.end(),
-                    [&](FactId f) { return validityIn(now, f) >= Planner::GoalThreshold; }))
-        return nullptr;
-    const Grounding g = ground(m_world, belief);
-    std::optional<FlatPlan> best;
-    PlanValidation bestCheck;
-    Id bestId = 0;
-    for (const Script &s : m_world.model().scripts()) {
-        Result<FlatPlan> flat = flatten(m_world, s.id);
-        if (!flat)
-            continue; // the checker reports a script that cannot be read
-        PlanValidation v = checkPlan(m_world, g, *flat);
-        if (!v.valid || !std::all_of(m_goals.begin(), m_goals.end(), [&](FactId f) {
-                return validityIn(v.finalState, f) >= Planner::GoalThreshold;
-            }))
-            continue;
-        // The shortest, then the most valid, then the first.
-        if (best && (v.plan.steps.size() > bestCheck.plan.steps.size() ||
-                     (v.plan.steps.size() == bestCheck.plan.steps.size() &&
-                      v.plan.validity <= bestCheck.plan.validity)))
-            continue;
-        best = std::move(flat).value();
-        bestCheck = std::move(v);
-        bestId = s.id;
-    }
-    if (!best)
-        return nullptr;
-    // The Script's own lists and control facts, sub-plans' preconditions
-    // checked before the step that follows them.
-    auto chosen = std::make_shared<ChosenPlan>();
-    chosen->script = bestId;
-    Plan &plan = chosen->plan;
-    plan.steps = std::move(bestCheck.plan.steps);
-    for (PlanStep &s : plan.steps)
-        s.facts.clear();
-    std::vector<PlanFact> *list = &plan.precondition;
-    std::size_t next = 0;
-    for (const ListedFact &l : best->precondition)
-        list->push_back({l.fact, 0, l.control, -1});
-    for (const FlatStep &st : best->steps) {
-        if (st.rule != 0)
-            list = &plan.steps[next++].facts;
-        for (const ListedFact &l : st.facts) {
-            auto same = std::find_if(list->begin(), list->end(),
-                                     [&](const PlanFact &p) { return p.fact == l.fact; });
-            if (same == list->end())
-                list->push_back({l.fact, 0, l.control, -1});
-            else
-                same->control = same->control || l.control;
-        }
-    }
-    // The validity each listed fact is believed to have where it is checked.
-    Validities state = belief;
-    auto fill = [&](std::vector<PlanFact> &facts) {
-        const Validities closed = m_possible->derivations().close(state);
-        for (PlanFact &f : facts)
-            f.validity = validityIn(closed, f.fact);
-    };
-    fill(plan.precondition);
-    for (PlanStep &s : plan.steps) {
-        predict(state, s);
-        fill(s.facts);
-    }
-    plan.levels = static_cast<int>(plan.steps.size());
-    plan.validity = bestCheck.plan.validity;
-    return chosen;
-}
-
-std::shared_ptr<const ChosenPlan> Simulator::choose(const Validities &belief)
-{
-    const std::string key = beliefKey(belief);
-    if (const auto it = m_plans.find(key); it != m_plans.end())
-        return it->second;
-    ++m_plansMade;
-    std::shared_ptr<const ChosenPlan> chosen = m_options.scriptsFirst ? scriptFor(belief) : nullptr;
-    if (!chosen) {
-        Planner planner(m_world);
-        PlannerOptions o;
-        o.cancel = m_options.cancel;
-        o.maxLevels = m_options.maxLevels;
-        PlanResult r = planner.plan(belief, m_goals, o);
-        auto c = std::make_shared<ChosenPlan>();
-        c->plan = std::move(r.plan);
-        c->outcome = r.outcome;
-        c->unreachable = std::move(r.unreachable);
-        c->warnings = std::move(r.warnings);
-        chosen = std::move(c);
-    }
-    if (chosen->outcome != PlanResult::Outcome::Cancelled)
-        m_plans.emplace(key, chosen);
-    return chosen;
-}
-
-std::shared_ptr<const ChosenPlan> Simulator::firstPlan()
-{
-    return choose(m_start);
 }
 
 RunResult Simulator::run(std::uint64_t seed, const std::vector<Injection> &injections, bool trace)
@@ -585,7 +453,7 @@ Statistics Simulator::monteCarlo(std::uint64_t firstSeed,
     }
     const Validities context = m_world.context(m_context);
     for (auto &[f, c] : byFact) {
-        c.validity = validityIn(context, f);
+        c.validity = validityOf(context, f);
         s.failures.push_back(c);
     }
     std::stable_sort(

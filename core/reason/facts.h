@@ -55,4 +55,10 @@ private:
 // sees it. A fact not in it is false (closed world).
 using Validities = std::unordered_map<FactId, int>;
 
+inline int validityOf(const Validities &state, FactId f)
+{
+    const auto it = state.find(f);
+    return it == state.end() ? 0 : it->second;
+}
+
 } // namespace sema::reason
