@@ -1,9 +1,6 @@
-#include "model/model.h"
 #include "monitor/simulation.h"
 #include "monitor/truth.h"
-#include "reason/flatten.h"
 #include "reason/grounding.h"
-#include "reason/planformat.h"
 #include "reason/world.h"
 
 #include <QCoreApplication>
