@@ -72,14 +72,14 @@ struct Simulator::Agent
     bool tracing;
     Truth truth;
     Validities belief;
-    int plan = 0; // 1-based index of the plan being done
+    int plan = 0;           // 1-based index of the plan being done
+    TraceEntry discarded{}; // what log() fills when the run keeps no trace
 
     TraceEntry &log(TraceEntry::Kind kind, int step, Moment when)
     {
-        static thread_local TraceEntry sink;
         if (!tracing) {
-            sink = TraceEntry{};
-            return sink;
+            discarded = TraceEntry{};
+            return discarded;
         }
         TraceEntry &e = r.trace.emplace_back();
         e.kind = kind;
