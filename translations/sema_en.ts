@@ -1938,6 +1938,14 @@
         <source>Event «%1» has no probability: the simulation never fires it</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The sensor reading %1 at step %2, %3, was never made: the run did not get there.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The fault %1 at step %2, %3, was never injected: the run did not get there.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Tasks</name>

@@ -1960,6 +1960,14 @@
         <source>Event «%1» has no probability: the simulation never fires it</source>
         <translation>У события «%1» нет вероятности: при имитации оно не происходит</translation>
     </message>
+    <message>
+        <source>The sensor reading %1 at step %2, %3, was never made: the run did not get there.</source>
+        <translation>Показание датчика %1 на шаге %2 (%3) так и не поступило: прогон туда не дошёл.</translation>
+    </message>
+    <message>
+        <source>The fault %1 at step %2, %3, was never injected: the run did not get there.</source>
+        <translation>Сбой %1 на шаге %2 (%3) так и не был внесён: прогон туда не дошёл.</translation>
+    </message>
 </context>
 <context>
     <name>Tasks</name>
