@@ -1,7 +1,9 @@
 #include "testutil.h"
 
+#include "notation/apply.h"
 #include "notation/loader.h"
 #include "notation/parser.h"
+#include "reason/world.h"
 
 #include <QFile>
 #include <QProcess>
@@ -128,6 +130,26 @@ INSERT INTO RuleStatements VALUES (40,1,1,21,1,1,'?x',11,0,NULL,NULL),(40,1,1,21
     if (sqlite3_exec(h, sql, nullptr, nullptr, &error) != SQLITE_OK)
         qFatal("paper schema: %s", error);
     sqlite3_close(h);
+}
+
+reason::FactId fact(reason::World &world, const Model &model, const QString &text)
+{
+    Result<std::pair<Id, QList<Id>>> f = notation::resolveFact(model, text);
+    if (!f)
+        qFatal("%s: %s", qPrintable(text), qPrintable(f.error()));
+    return world.facts().intern(f->first, {f->second.cbegin(), f->second.cend()});
+}
+
+QList<Id> groups(const Model &model, const QStringList &names)
+{
+    QList<Id> out;
+    for (const QString &n : names) {
+        const std::optional<Id> g = model.groupId(n);
+        if (!g)
+            qFatal("no group %s", qPrintable(n));
+        out << *g;
+    }
+    return out;
 }
 
 } // namespace sema::test

@@ -1,12 +1,17 @@
 #pragma once
 
 #include "model/model.h"
+#include "reason/facts.h"
 #include "store/database.h"
 
 #include <QString>
 #include <QTemporaryDir>
 
 #include <memory>
+
+namespace sema::reason {
+class World;
+}
 
 namespace sema::test {
 
@@ -38,5 +43,11 @@ int runCli(const QStringList &args, QString *out = nullptr, QString *err = nullp
 // Writes a database in the paper's schema as another tool would: the paper's
 // tables and columns, no Sema extensions, no constraints, no Groups table.
 void writePaperSchemaDatabase(const QString &path);
+
+// A fact as the notation writes it, interned in the world (fatal when the
+// model has no such predicate or term: a broken test).
+reason::FactId fact(reason::World &world, const Model &model, const QString &text);
+// Groups by name, in order (fatal when one is missing).
+QList<Id> groups(const Model &model, const QStringList &names);
 
 } // namespace sema::test

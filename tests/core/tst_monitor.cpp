@@ -17,6 +17,8 @@
 
 using namespace sema;
 using namespace sema::reason;
+using test::fact;
+using test::groups;
 using namespace sema::monitor;
 
 namespace {
@@ -170,20 +172,6 @@ class TestMonitor : public QObject
     Q_OBJECT
 
 private:
-    FactId fact(World &w, const Model &m, const QString &text)
-    {
-        Result<std::pair<Id, QList<Id>>> f = notation::resolveFact(m, text);
-        if (!f)
-            qFatal("%s: %s", qPrintable(text), qPrintable(f.error()));
-        return w.facts().intern(f->first, {f->second.cbegin(), f->second.cend()});
-    }
-    QList<Id> groups(const Model &m, const QStringList &names)
-    {
-        QList<Id> out;
-        for (const QString &n : names)
-            out << *m.groupId(n);
-        return out;
-    }
     // The first seed from 1 on whose run, as it is, has no failure.
     std::uint64_t quietSeed(Simulator &sim)
     {

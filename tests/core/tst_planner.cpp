@@ -18,6 +18,8 @@
 
 using namespace sema;
 using namespace sema::reason;
+using test::fact;
+using test::groups;
 
 namespace {
 
@@ -114,20 +116,6 @@ private:
     std::unique_ptr<Database> m_sampleDb;
     std::unique_ptr<Model> m_sample;
 
-    FactId fact(World &w, const Model &m, const QString &text)
-    {
-        Result<std::pair<Id, QList<Id>>> f = notation::resolveFact(m, text);
-        if (!f)
-            qFatal("%s: %s", qPrintable(text), qPrintable(f.error()));
-        return w.facts().intern(f->first, {f->second.cbegin(), f->second.cend()});
-    }
-    QList<Id> groups(const Model &m, const QStringList &names)
-    {
-        QList<Id> out;
-        for (const QString &n : names)
-            out << *m.groupId(n);
-        return out;
-    }
     bool loadPaper(test::Fixture &f)
     {
         const Result<QString> vocabulary = notation::readTextFile(
