@@ -1946,6 +1946,10 @@
         <source>The fault %1 at step %2, %3, was never injected: the run did not get there.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>UNFORESEEN SITUATION: %1 is false at the end of the plan</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Tasks</name>

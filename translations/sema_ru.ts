@@ -1968,6 +1968,10 @@
         <source>The fault %1 at step %2, %3, was never injected: the run did not get there.</source>
         <translation>Сбой %1 на шаге %2 (%3) так и не был внесён: прогон туда не дошёл.</translation>
     </message>
+    <message>
+        <source>UNFORESEEN SITUATION: %1 is false at the end of the plan</source>
+        <translation>НЕПРЕДУСМОТРЕННАЯ СИТУАЦИЯ: в конце плана %1 ложно</translation>
+    </message>
 </context>
 <context>
     <name>Tasks</name>

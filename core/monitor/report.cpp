@@ -198,8 +198,12 @@ QString Report::describe(const RunResult &run, const TraceEntry &e) const
     case TraceEntry::Kind::Failure:
         switch (e.failure) {
         case FailureKind::Listed:
-            return Tr::tr("UNFORESEEN SITUATION: %1 is false before the step; the agent stops")
-                .arg(fact);
+            return e.when == Moment::After
+                       ? Tr::tr("UNFORESEEN SITUATION: %1 is false at the end of the plan")
+                             .arg(fact)
+                       : Tr::tr("UNFORESEEN SITUATION: %1 is false before the step; the agent "
+                                "stops")
+                             .arg(fact);
         case FailureKind::Control:
             return Tr::tr("UNFORESEEN SITUATION: control fact %1 became false during the step; "
                           "the agent stops")
