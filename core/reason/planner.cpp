@@ -387,10 +387,19 @@ void annotate(const World &world, const Grounding &g, const std::vector<FactId> 
             std::find(fromContext.begin(), fromContext.end(), f) == fromContext.end())
             fromContext.push_back(f);
     };
-    auto validityIn = [](const Validities &s, FactId f) {
-        const auto it = s.find(f);
-        return it == s.end() ? 0 : it->second;
+    // A fact is needed from the list where it first holds (0: the context's,
+    // i: after step i) to the list of the step that reads it.
+    struct Span
+    {
+        FactId fact;
+        int from, to;
     };
+    std::vector<Span> spans;
+    auto span = [&](FactId f, int reader) {
+        const auto it = producer.find(f);
+        spans.push_back({f, it == producer.end() ? 0 : it->second + 1, reader});
+    };
+    const auto validityIn = validityOf;
     int planValidity = 100;
     // The steps of one parallel level all read the state before the level
     // (as GraphPlan chose them), and a fact two of them add gets the lower
@@ -407,6 +416,7 @@ void annotate(const World &world, const Grounding &g, const std::vector<FactId> 
         for (FactId p : step.pre) {
             v = std::min(v, validityIn(levelStart, p));
             need(p);
+            span(p, i);
         }
         step.validity = v;
         planValidity = std::min(planValidity, v);
@@ -428,6 +438,7 @@ void annotate(const World &world, const Grounding &g, const std::vector<FactId> 
     }
     for (FactId f : goals) {
         need(f);
+        span(f, static_cast<int>(plan.steps.size()));
         planValidity = std::min(planValidity, validityIn(state, f));
     }
     plan.validity = planValidity;
@@ -460,6 +471,23 @@ void annotate(const World &world, const Grounding &g, const std::vector<FactId> 
     plan.precondition = list(0, fromContext);
     for (int i = 0; i < n; ++i)
         plan.steps[i].facts = list(i + 1, i + 1 < n ? plan.steps[i + 1].pre : goals);
+    // While a later step still needs a fact, every list in between watches it
+    // where an event could falsify it (the paper's door, controlled during
+    // every step up to the one that passes it), so that the agent stops at
+    // once, not only when the robot gets there.
+    for (const Span &sp : spans) {
+        if (g.isMap(facts, sp.fact))
+            continue;
+        for (int l = sp.from + 1; l < sp.to && l < n; ++l) {
+            const int t = threat(sp.fact, states[l]);
+            if (t < 0)
+                continue;
+            std::vector<PlanFact> &at = l == 0 ? plan.precondition : plan.steps[l - 1].facts;
+            if (std::none_of(at.begin(), at.end(),
+                             [&](const PlanFact &pf) { return pf.fact == sp.fact; }))
+                at.push_back({sp.fact, validityIn(states[l], sp.fact), true, t});
+        }
+    }
 }
 
 } // namespace sema::reason

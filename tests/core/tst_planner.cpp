@@ -131,6 +131,7 @@ private Q_SLOTS:
     void paperPlanWithControlFacts();
     void paperEventWithItsTyposThreatensNothing();
     void factOnlyAnEventChangesIsStillChecked();
+    void controlFactIsWatchedUntilItIsUsed();
     void paperPlanAsPrintedFailsAtStep2();
     void validateSaysWhy();
     void derivedFactsAreReDerived();
@@ -302,6 +303,34 @@ void TestPlanner::factOnlyAnEventChangesIsStillChecked()
     QVERIFY(f.load(L(doorEvent)));
     World world(*f.model);
     QCOMPARE(doorChecks(world), (QStringList{L("precondition*"), L("step*")}));
+}
+
+void TestPlanner::controlFactIsWatchedUntilItIsUsed()
+{
+    // The draught plan passes the kitchen door at step 6: a draught can shut it
+    // at any time, so every list up to the one before step 6 watches it, and
+    // none after it.
+    World world(*m_sample);
+    const Task t = *m_sample->task(*m_sample->taskId(L("Из-кабинета-на-кухню-на-сквозняке")));
+    std::vector<FactId> goals;
+    for (Id p : t.goal)
+        goals.push_back(world.propFact(p));
+    Planner planner(world);
+    const PlanResult r = planner.plan(t.context, goals);
+    QCOMPARE(r.outcome, PlanResult::Outcome::Found);
+    QCOMPARE(PlanPrinter(world).action(r.plan.steps[5]),
+             L("Движение-РБ-из_в_через_(Прихожая, Кухня, Дверь-кухни)"));
+    const FactId door = fact(world, *m_sample, L("_НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь-кухни, Открыта)"));
+    auto watched = [&](const std::vector<PlanFact> &list) {
+        return std::any_of(list.begin(), list.end(),
+                           [&](const PlanFact &pf) { return pf.fact == door && pf.control; });
+    };
+    QVERIFY(watched(r.plan.precondition));
+    for (int i = 0; i < 5; ++i)
+        QVERIFY2(watched(r.plan.steps[i].facts), qPrintable(QString::number(i + 1)));
+    for (int i = 5; i < 7; ++i)
+        QVERIFY(std::none_of(r.plan.steps[i].facts.begin(), r.plan.steps[i].facts.end(),
+                             [&](const PlanFact &pf) { return pf.fact == door; }));
 }
 
 void TestPlanner::paperPlanAsPrintedFailsAtStep2()
