@@ -1950,6 +1950,10 @@
         <source>UNFORESEEN SITUATION: %1 is false at the end of the plan</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>checks true: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Tasks</name>

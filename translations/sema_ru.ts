@@ -1972,6 +1972,10 @@
         <source>UNFORESEEN SITUATION: %1 is false at the end of the plan</source>
         <translation>НЕПРЕДУСМОТРЕННАЯ СИТУАЦИЯ: в конце плана %1 ложно</translation>
     </message>
+    <message>
+        <source>checks true: %1</source>
+        <translation>истинны при проверке: %1</translation>
+    </message>
 </context>
 <context>
     <name>Tasks</name>

@@ -294,9 +294,30 @@ QString Report::text(const RunResult &run) const
                                   .arg(drawn - falseOnes.size())
                                   .arg(drawn)
                                   .arg(falseOnes.join(QStringLiteral(", "))));
+    // The checks of one moment that hold go on one line; a false one has its own.
+    QStringList held;
+    const TraceEntry *heldAt = nullptr;
+    auto flush = [&]() {
+        if (heldAt)
+            out += QStringLiteral("[%1] %2\n")
+                       .arg(place(*heldAt),
+                            Tr::tr("checks true: %1").arg(held.join(QStringLiteral(", "))));
+        held.clear();
+        heldAt = nullptr;
+    };
     for (const TraceEntry &e : run.trace) {
         if (e.kind == TraceEntry::Kind::Assumption)
             continue;
+        const bool sameMoment = heldAt && heldAt->plan == e.plan && heldAt->step == e.step &&
+                                heldAt->when == e.when && heldAt->runStep == e.runStep;
+        if (e.kind == TraceEntry::Kind::Check && e.holds) {
+            if (!sameMoment)
+                flush();
+            heldAt = &e;
+            held << m_printer.fact(e.fact) + (e.control ? QStringLiteral("*") : QString());
+            continue;
+        }
+        flush();
         out += QStringLiteral("[%1] %2\n").arg(place(e), describe(run, e));
         if (e.kind == TraceEntry::Kind::Plan) {
             const Plan &p = run.plans[static_cast<std::size_t>(e.plan - 1)]->plan;
@@ -304,6 +325,7 @@ QString Report::text(const RunResult &run) const
                 out += QStringLiteral("      %1 %2\n").arg(i + 1).arg(m_printer.action(p.steps[i]));
         }
     }
+    flush();
     out += endText(run) + QLatin1Char('\n');
     for (const Injection &in : run.unapplied)
         out += unappliedText(in) + QLatin1Char('\n');
