@@ -66,15 +66,11 @@ Result<Goal> goalFromOptions(const Model &model,
         const Task t = *model.task(*id);
         goal.context = t.context;
         goal.name = t.name;
-        for (Id prop : t.goal) {
-            const reason::FactId f = world.propFact(prop);
-            if (f == reason::NoFact)
-                return Error{QStringLiteral("--task '%1': its goal names prop %2, which the model "
-                                            "no longer has (see sema-cli check)")
-                                 .arg(taskName)
-                                 .arg(prop)};
-            goal.facts.push_back(f);
-        }
+        Result<std::vector<reason::FactId>> facts = world.taskGoals(t);
+        if (!facts)
+            return Error{QStringLiteral("--task '%1': %2 (see sema-cli check)")
+                             .arg(taskName, facts.error())};
+        goal.facts = std::move(facts).value();
     }
     if (p.isSet(QStringLiteral("context"))) {
         Result<QList<Id>> c = contextGroups(model, p.value(QStringLiteral("context")));

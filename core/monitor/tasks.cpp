@@ -28,16 +28,12 @@ TaskResult runTask(World &world, const Task &task, const std::atomic<bool> *canc
     out.task = task.id;
     out.name = task.name;
     const PlanPrinter printer(world);
-    std::vector<FactId> goals;
-    for (Id prop : task.goal) {
-        const FactId f = world.propFact(prop);
-        if (f == NoFact) {
-            out.problems
-                << Tr::tr("its goal names prop %1, which the model no longer has").arg(prop);
-            return out;
-        }
-        goals.push_back(f);
+    Result<std::vector<FactId>> goalFacts = world.taskGoals(task);
+    if (!goalFacts) {
+        out.problems << goalFacts.error();
+        return out;
     }
+    const std::vector<FactId> &goals = *goalFacts;
     Planner planner(world);
     PlannerOptions options;
     options.cancel = cancel;

@@ -2,6 +2,8 @@
 
 #include "model/model.h"
 
+#include <QCoreApplication>
+
 #include <algorithm>
 
 namespace sema::reason {
@@ -87,6 +89,20 @@ std::optional<Id> World::factProp(FactId f) const
     if (it == m_factProp.end())
         return std::nullopt;
     return it->second;
+}
+
+Result<std::vector<FactId>> World::taskGoals(const Task &task) const
+{
+    std::vector<FactId> out;
+    for (Id prop : task.goal) {
+        const FactId f = propFact(prop);
+        if (f == NoFact)
+            return Error{QCoreApplication::translate(
+                             "Tasks", "its goal names prop %1, which the model no longer has")
+                             .arg(prop)};
+        out.push_back(f);
+    }
+    return out;
 }
 
 } // namespace sema::reason

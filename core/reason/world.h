@@ -2,6 +2,7 @@
 
 #include "model/types.h"
 #include "reason/facts.h"
+#include "util/result.h"
 
 #include <QHash>
 #include <QList>
@@ -48,6 +49,8 @@ public:
     FactId propFact(Id propId) const { return m_propFact.value(propId, NoFact); }
     // A prop stating the fact, if the model has one.
     std::optional<Id> factProp(FactId f) const;
+    // A saved task's goal facts; an error naming the prop when one is gone.
+    Result<std::vector<FactId>> taskGoals(const Task &task) const;
 
 private:
     const Model *m_model;

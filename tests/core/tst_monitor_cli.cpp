@@ -206,9 +206,7 @@ void TestMonitorCli::sensorReadingFiresReflex()
 {
     World world(*m_sample);
     const Task task = *m_sample->task(*m_sample->taskId(draught));
-    std::vector<FactId> goal;
-    for (Id p : task.goal)
-        goal.push_back(world.propFact(p));
+    const std::vector<FactId> goal = *world.taskGoals(task);
     Simulator sim(world, task.context, goal);
     const FactId ahead = fact(world, L("ПЕРЕД-РБ-НАХОДИТСЯ_(Кот-Барсик)"));
     const FactId near = fact(world, L("ДИСТАНЦИЯ-ОТ-РБ-ДО_<_(Кот-Барсик, Мин-Дист)"));

@@ -155,9 +155,7 @@ void TestPddl::everySampleTaskExportsSemasProblem()
     QVERIFY(tasks.size() >= 7);
     int planned = 0, unsolvable = 0, multiLevel = 0;
     for (const Task &task : tasks) {
-        std::vector<reason::FactId> goals;
-        for (Id prop : task.goal)
-            goals.push_back(world.propFact(prop));
+        const std::vector<reason::FactId> goals = *world.taskGoals(task);
         const pddl::Export e =
             pddl::exportPddl(world, {task.context, goals, QStringLiteral("apartment"), task.name});
         QVERIFY2(e.warnings.isEmpty(), qPrintable(e.warnings.value(0)));
@@ -201,9 +199,7 @@ void TestPddl::namesAreUniqueStableAndAscii()
     const Task morning = *model.task(*model.taskId(QStringLiteral("В-кухню-утром")));
     const Task evening = *model.task(*model.taskId(QStringLiteral("В-кабинет-вечером")));
     auto exportOf = [&](const Task &task) {
-        std::vector<reason::FactId> goals;
-        for (Id prop : task.goal)
-            goals.push_back(world.propFact(prop));
+        const std::vector<reason::FactId> goals = *world.taskGoals(task);
         return pddl::exportPddl(world, {task.context, goals, QStringLiteral("apartment"), {}});
     };
     const pddl::Export a = exportOf(morning), b = exportOf(evening);

@@ -172,9 +172,7 @@ void TestPlanner::sampleTasks()
     QFETCH(int, validity);
     World world(*m_sample);
     const Task t = *m_sample->task(*m_sample->taskId(task));
-    std::vector<FactId> goals;
-    for (Id p : t.goal)
-        goals.push_back(world.propFact(p));
+    const std::vector<FactId> goals = *world.taskGoals(t);
     Planner planner(world);
     const PlanResult r = planner.plan(t.context, goals);
     QVERIFY(r.groundActions > 0);
@@ -203,9 +201,7 @@ void TestPlanner::sampleTaskPlansValidate()
         if (t.expect == ExpectedOutcome::NoPlan)
             continue;
         World world(*m_sample);
-        std::vector<FactId> goals;
-        for (Id p : t.goal)
-            goals.push_back(world.propFact(p));
+        const std::vector<FactId> goals = *world.taskGoals(t);
         Planner planner(world);
         const PlanResult r = planner.plan(t.context, goals);
         QCOMPARE(r.outcome, PlanResult::Outcome::Found);
@@ -312,9 +308,7 @@ void TestPlanner::controlFactIsWatchedUntilItIsUsed()
     // none after it.
     World world(*m_sample);
     const Task t = *m_sample->task(*m_sample->taskId(L("Из-кабинета-на-кухню-на-сквозняке")));
-    std::vector<FactId> goals;
-    for (Id p : t.goal)
-        goals.push_back(world.propFact(p));
+    const std::vector<FactId> goals = *world.taskGoals(t);
     Planner planner(world);
     const PlanResult r = planner.plan(t.context, goals);
     QCOMPARE(r.outcome, PlanResult::Outcome::Found);

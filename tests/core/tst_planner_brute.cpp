@@ -20,6 +20,7 @@
 #include <QTest>
 
 #include <algorithm>
+#include <initializer_list>
 
 using namespace sema;
 using namespace sema::brute;
@@ -278,6 +279,26 @@ QString verdict(const Case &c, Expected e, Semantics sem = Semantics::Leveled)
     if (!out.isEmpty() && found)
         out << QStringLiteral("the planner's plan:\n") + planText(*c.model, c.result.plan);
     return out.join(QLatin1Char('\n'));
+}
+
+// A saved task of the case and what it should give.
+struct TaskCase
+{
+    const char *task;
+    Expected expected;
+};
+
+// Plans each task: empty when every one gives what is expected, else a line
+// per task that does not.
+QString verdicts(Case &c, std::initializer_list<TaskCase> tasks)
+{
+    QStringList failures;
+    for (const TaskCase &t : tasks) {
+        planTask(c, QString::fromUtf8(t.task));
+        if (const QString v = verdict(c, t.expected); !v.isEmpty())
+            failures << QString::fromUtf8(t.task) + QStringLiteral(": ") + v;
+    }
+    return failures.join(QLatin1Char('\n'));
 }
 
 // Whether a step of the planner's plan binds the term.
@@ -625,22 +646,14 @@ void TestPlannerBrute::laterGroupOverrides()
 (Контекст: Карта, Ночь, Утро, Старт)
 (Цель: РБ-В_(Кухня)))")));
     QVERIFY2(c.error.isEmpty(), qPrintable(c.error));
-    const struct
-    {
-        const char *task;
-        Expected expected;
-    } cases[] = {
-        {"Вечер-затем-утро", {true, 1, 90}}, // Утро's 90 for Дверь-кухни wins
-        {"Утро-затем-вечер", {true, 2, 60}}, // Вечер's 30: round through Гостиная
-        {"Утро-затем-ночь", {false}},        // both ways to Кухня closed
-        {"Ночь-затем-утро", {true, 1, 90}},
-    };
-    for (const auto &k : cases) {
-        planTask(c, QString::fromUtf8(k.task));
-        const QString v = verdict(c, k.expected);
-        QVERIFY2(v.isEmpty(),
-                 qPrintable(QStringLiteral("%1: %2").arg(QString::fromUtf8(k.task), v)));
-    }
+    const QString failures =
+        verdicts(c, {
+                        {"Вечер-затем-утро", {true, 1, 90}}, // Утро's 90 for Дверь-кухни wins
+                        {"Утро-затем-вечер", {true, 2, 60}}, // Вечер's 30: round through Гостиная
+                        {"Утро-затем-ночь", {false}}, // both ways to Кухня closed
+                        {"Ночь-затем-утро", {true, 1, 90}},
+                    });
+    QVERIFY2(failures.isEmpty(), qPrintable(failures));
 }
 
 // No way leads to Балкон: no plan, and the planner names the goal as one
@@ -697,21 +710,12 @@ void TestPlannerBrute::goalsAlreadyHold()
 (Контекст: Карта, Утро, Вряд-ли)
 (Цель: РБ-В_(Кухня)))")));
     QVERIFY2(c.error.isEmpty(), qPrintable(c.error));
-    const struct
-    {
-        const char *task;
-        Expected expected;
-    } cases[] = {
-        {"Уже-там", {true, 0, 100}},
-        {"Наверное-там", {true, 0, 70}},
-        {"Вряд-ли-там", {false}},
-    };
-    for (const auto &k : cases) {
-        planTask(c, QString::fromUtf8(k.task));
-        const QString v = verdict(c, k.expected);
-        QVERIFY2(v.isEmpty(),
-                 qPrintable(QStringLiteral("%1: %2").arg(QString::fromUtf8(k.task), v)));
-    }
+    const QString failures = verdicts(c, {
+                                             {"Уже-там", {true, 0, 100}},
+                                             {"Наверное-там", {true, 0, 70}},
+                                             {"Вряд-ли-там", {false}},
+                                         });
+    QVERIFY2(failures.isEmpty(), qPrintable(failures));
 }
 
 // Two actions of one parallel step, one adding a fact another reads, at a
@@ -898,26 +902,16 @@ void TestPlannerBrute::sampleTasks()
     QVERIFY(f.open(QIODevice::ReadOnly));
     Case c = loadCase(QString::fromUtf8(f.readAll()));
     QVERIFY2(c.error.isEmpty(), qPrintable(c.error));
-    const struct
-    {
-        const char *task;
-        Expected expected;
-    } tasks[] = {
-        {"В-кухню-утром", {true, 3, 70}},
-        {"В-кабинет-вечером", {true, 6, 70}},
-        {"На-балкон-нельзя", {false, 0, 0}},
-        {"Из-кабинета-на-кухню-на-сквозняке", {true, 7, 100}},
-        {"Выключить-свет-в-спальне", {true, 6, 60}},
-        {"На-зарядку-вечером", {true, 7, 70}},
-        {"К-книжному-шкафу", {true, 1, 100}},
-    };
-    QStringList failures;
-    for (const auto &t : tasks) {
-        planTask(c, QString::fromUtf8(t.task));
-        if (const QString v = verdict(c, t.expected); !v.isEmpty())
-            failures << QString::fromUtf8(t.task) + QStringLiteral(": ") + v;
-    }
-    QVERIFY2(failures.isEmpty(), qPrintable(failures.join(QLatin1Char('\n'))));
+    const QString failures = verdicts(c, {
+                                             {"В-кухню-утром", {true, 3, 70}},
+                                             {"В-кабинет-вечером", {true, 6, 70}},
+                                             {"На-балкон-нельзя", {false, 0, 0}},
+                                             {"Из-кабинета-на-кухню-на-сквозняке", {true, 7, 100}},
+                                             {"Выключить-свет-в-спальне", {true, 6, 60}},
+                                             {"На-зарядку-вечером", {true, 7, 70}},
+                                             {"К-книжному-шкафу", {true, 1, 100}},
+                                         });
+    QVERIFY2(failures.isEmpty(), qPrintable(failures));
 }
 
 QTEST_GUILESS_MAIN(TestPlannerBrute)
