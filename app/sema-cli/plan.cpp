@@ -20,7 +20,7 @@ namespace {
 int writeGraphs(const reason::World &world,
                 const reason::Grounding &g,
                 const reason::PlanResult &r,
-                const std::vector<reason::FactId> &goals,
+                const Goal &goal,
                 const QCommandLineParser &p)
 {
     const bool found = r.outcome == reason::PlanResult::Outcome::Found;
@@ -36,7 +36,7 @@ int writeGraphs(const reason::World &world,
                                                "never hold)")
                                     .arg(name));
         const DotGraph graph =
-            planGraph ? planDot(world, g, r.plan, goals)
+            planGraph ? planDot(world, g, r.plan, goal.facts, goal.context).graph
                       : planningGraphDot(world, g, *r.graph, found ? &r.plan : nullptr);
         QByteArray bytes = graph.dot;
         if (name.endsWith(QLatin1String("svg"))) {
@@ -75,7 +75,7 @@ int cmdPlan(const QStringList &args, const QCommandLineParser &p)
     for (const QString &w : r.warnings)
         err() << "sema-cli: warning: " << w << Qt::endl;
     const bool found = r.outcome == reason::PlanResult::Outcome::Found;
-    if (int failed = writeGraphs(world, planner.grounding(), r, goal->facts, p); failed != Ok)
+    if (int failed = writeGraphs(world, planner.grounding(), r, *goal, p); failed != Ok)
         return failed;
     if (p.isSet(QStringLiteral("json"))) {
         out() << QString::fromUtf8(QJsonDocument(printer.json(r)).toJson(QJsonDocument::Indented));

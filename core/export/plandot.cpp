@@ -34,62 +34,101 @@ const QByteArray header =
 
 } // namespace
 
-DotGraph
-planDot(const World &world, const Grounding &g, const Plan &plan, const std::vector<FactId> &goals)
+PlanGraph planDot(const World &world,
+                  const Grounding &g,
+                  const Plan &plan,
+                  const std::vector<FactId> &goals,
+                  const QList<Id> &context)
 {
     const PlanPrinter names(world);
-    DotGraph out;
-    QByteArray &dot = out.dot;
+    PlanGraph out;
+    QByteArray &dot = out.graph.dot;
     dot = "digraph plan {\n  rankdir=TB;\n" + header;
-    auto node = [&](const QString &id, const QByteArray &attrs) {
+    auto node = [&](const QString &id, const QByteArray &attrs, PlanNode what) {
         dot += "  " + dotString(id) + " [" + attrs + "];\n";
-        out.nodeIds << id;
+        out.graph.nodeIds << id;
+        out.nodes.insert(id, std::move(what));
     };
-    node(QStringLiteral("context"),
-         attr("label", dotLabel(Tr::tr("Context"))) +
-             ", shape=box, style=\"rounded,filled\", fillcolor=\"#e8eef8\"");
+    auto edge = [&](const QString &from, const QString &to, const QByteArray &attrs = {}) {
+        dot += "  " + dotString(from) + " -> " + dotString(to) +
+               (attrs.isEmpty() ? QByteArray() : " [" + attrs + "]") + ";\n";
+    };
     const int n = static_cast<int>(plan.steps.size());
     for (int i = 0; i < n; ++i) {
         const PlanStep &s = plan.steps[static_cast<std::size_t>(i)];
         node(QStringLiteral("step-%1").arg(i + 1),
              attr("label", dotLabel(QStringLiteral("%1: %2\n").arg(i + 1).arg(names.action(s)) +
-                                    Tr::tr("validity %1").arg(s.validity))));
+                                    Tr::tr("validity %1").arg(s.validity))) +
+                 ", style=\"rounded,filled\", fillcolor=\"#fff4d6\"",
+             {PlanNode::Kind::Step, s.rule, i + 1, NoFact, s.terms});
     }
-    node(QStringLiteral("goal"), attr("label", dotLabel(Tr::tr("Goal"))) +
-                                     ", shape=doubleoctagon, style=filled, fillcolor=\"#eaf6e8\"");
+    node(QStringLiteral("goal"),
+         attr("label", dotLabel(Tr::tr("Goal"))) +
+             ", shape=doubleoctagon, style=filled, fillcolor=\"#eaf6e8\"",
+         {PlanNode::Kind::Goal, 0, 0, NoFact, {}});
     // Steps in order, whatever the links say.
-    QString previous = QStringLiteral("context");
-    for (int i = 1; i <= n + 1; ++i) {
-        const QString next = i <= n ? QStringLiteral("step-%1").arg(i) : QStringLiteral("goal");
-        dot +=
-            "  " + dotString(previous) + " -> " + dotString(next) + " [style=invis, weight=10];\n";
-        previous = next;
-    }
+    for (int i = 1; i <= n; ++i)
+        edge(QStringLiteral("step-%1").arg(i),
+             i < n ? QStringLiteral("step-%1").arg(i + 1) : QStringLiteral("goal"),
+             "style=invis, weight=10");
+
+    // A source of facts: the context group that holds the fact (the last one,
+    // which overrides the others), or the context itself for a derived fact.
+    auto source = [&](FactId f) {
+        const std::optional<Id> group = world.supplier(context, f);
+        const QString id =
+            group ? QStringLiteral("group-%1").arg(*group) : QStringLiteral("context");
+        if (!out.nodes.contains(id)) {
+            const QString label = group ? names.names().group(*group) : Tr::tr("Context");
+            node(id,
+                 attr("label", dotLabel(label)) +
+                     ", shape=folder, style=filled, fillcolor=\"#e8eef8\"",
+                 {group ? PlanNode::Kind::Group : PlanNode::Kind::Context,
+                  group.value_or(0),
+                  0,
+                  NoFact,
+                  {}});
+            dot += "  { rank=min; " + dotString(id) + "; }\n";
+        }
+        return id;
+    };
 
     // Which step (or the context, -1) last made each fact true before step i;
-    // the control marks of the list checked just before it.
+    // the control marks of the list checked just before it. One node per
+    // fact and supplier, with an edge to every step that reads it from there.
     std::unordered_map<FactId, int> producer;
-    std::map<int, QString> threats; // event -> the first step whose link it threatens
+    std::map<int, QString> threats; // event -> the first fact node it threatens
     auto link = [&](FactId f, int consumer, const std::vector<PlanFact> &listBefore) {
         if (g.isMap(world.facts(), f))
             return;
         const auto it = producer.find(f);
-        const QString from = it == producer.end() ? QStringLiteral("context")
-                                                  : QStringLiteral("step-%1").arg(it->second + 1);
+        const QString from =
+            it == producer.end() ? source(f) : QStringLiteral("step-%1").arg(it->second + 1);
         const QString to =
             consumer < n ? QStringLiteral("step-%1").arg(consumer + 1) : QStringLiteral("goal");
         const auto listed = std::find_if(listBefore.begin(), listBefore.end(),
                                          [f](const PlanFact &p) { return p.fact == f; });
         const bool control = listed != listBefore.end() && listed->control;
-        QByteArray attrs =
-            attr("label", dotLabel(names.fact(f) + (control ? QStringLiteral("*") : QString())));
-        if (control) {
-            attrs += ", color=\"#c0392b\", fontcolor=\"#c0392b\", penwidth=2";
-            threats.emplace(listed->threat, to); // the first step it threatens
-            dot += "  " + dotString(QStringLiteral("event-%1").arg(listed->threat)) + " -> " +
-                   dotString(to) + " [style=dashed, color=\"#c0392b\", constraint=false];\n";
+        const QString factNode = QStringLiteral("fact-%1-%2").arg(from).arg(f);
+        if (!out.nodes.contains(factNode)) {
+            node(factNode,
+                 attr("label", dotLabel(names.fact(f))) +
+                     ", shape=box, style=\"filled\", fillcolor=\"#ffffff\", color=\"#8a96a8\", "
+                     "fontsize=9",
+                 {PlanNode::Kind::Fact, 0, 0, f, {}});
+            edge(from, factNode, "arrowhead=none");
         }
-        dot += "  " + dotString(from) + " -> " + dotString(to) + " [" + attrs + "];\n";
+        QByteArray attrs;
+        if (control) {
+            // The flag is the list's, per consumer: the edge carries it.
+            attrs = attr("label", dotLabel(QStringLiteral("*"))) +
+                    ", color=\"#c0392b\", fontcolor=\"#c0392b\", penwidth=2";
+            dot += "  " + dotString(factNode) + " [color=\"#c0392b\", penwidth=2];\n";
+            threats.emplace(listed->threat, factNode);
+            edge(QStringLiteral("event-%1").arg(listed->threat), factNode,
+                 "style=dashed, color=\"#c0392b\", constraint=false");
+        }
+        edge(factNode, to, attrs);
     };
     for (int i = 0; i <= n; ++i) {
         const std::vector<PlanFact> &before =
@@ -102,20 +141,18 @@ planDot(const World &world, const Grounding &g, const Plan &plan, const std::vec
             for (FactId f : plan.steps[static_cast<std::size_t>(i)].add)
                 producer[f] = i;
     }
-    for (const auto &[e, step] : threats) {
+    for (const auto &[e, factNode] : threats) {
         const GroundRule &ev = g.events[static_cast<std::size_t>(e)];
-        PlanStep as;
-        as.rule = ev.rule;
-        as.terms = ev.binding;
-        QString label = names.action(as);
+        QString label = names.action(ev.rule, ev.binding);
         if (ev.probability >= 0)
             label += QLatin1Char('\n') + Tr::tr("probability %1%").arg(ev.probability);
         node(QStringLiteral("event-%1").arg(e),
              attr("label", dotLabel(label)) +
-                 ", shape=diamond, style=filled, fillcolor=\"#fbeaea\", color=\"#c0392b\"");
-        // Beside the step it threatens, not above the whole plan.
+                 ", shape=diamond, style=filled, fillcolor=\"#fbeaea\", color=\"#c0392b\"",
+             {PlanNode::Kind::Event, ev.rule, 0, NoFact, ev.binding});
+        // Beside the fact it threatens, not above the whole plan.
         dot += "  { rank=same; " + dotString(QStringLiteral("event-%1").arg(e)) + "; " +
-               dotString(step) + "; }\n";
+               dotString(factNode) + "; }\n";
     }
     dot += "}\n";
     return out;
@@ -125,8 +162,9 @@ DotGraph planningGraphDot(const World &world,
                           const Grounding &g,
                           const SearchGraph &sg,
                           const Plan *plan,
-                          int maxPerLevel)
+                          const PlanningGraphView &view)
 {
+    const int maxPerLevel = view.maxPerLevel;
     const PlanningGraph &pg = *sg.graph;
     const StripsTask &task = pg.task();
     const PlanPrinter names(world);
@@ -211,12 +249,42 @@ DotGraph planningGraphDot(const World &world,
                dotLabel(Tr::tr("… %n more", nullptr, static_cast<int>(hidden))) + "];\n";
     };
 
+    // Per level, how many facts and actions the graph holds in all, and the
+    // level the goals first all appear at.
+    const int factCount = static_cast<int>(task.facts);
+    const int actionCount = static_cast<int>(task.actions.size());
+    auto present = [&](std::size_t l, bool actionsToo) {
+        int k = 0;
+        const int n = actionsToo ? actionCount : factCount;
+        for (int x = 0; x < n; ++x)
+            k += (actionsToo ? pg.actionLevel(x) : pg.factLevel(x)) <= static_cast<int>(l);
+        return k;
+    };
+    int goalsAppear = -1;
+    for (std::size_t l = 0; l <= T && goalsAppear < 0; ++l)
+        if (std::all_of(goals.begin(), goals.end(),
+                        [&](int f) { return pg.factLevel(f) <= static_cast<int>(l); }))
+            goalsAppear = static_cast<int>(l);
+
     DotGraph out;
     QByteArray &dot = out.dot;
     dot = "digraph planning_graph {\n  rankdir=LR;\n" + header;
     for (std::size_t l = 0; l <= T; ++l) {
+        QString label = Tr::tr("Facts, level %1: %2 of %3 shown")
+                            .arg(l)
+                            .arg(factShown[l].size())
+                            .arg(present(l, false));
+        QByteArray style;
+        if (static_cast<int>(l) == goalsAppear) {
+            label += QLatin1Char('\n') + Tr::tr("the goals first appear");
+            style = "    color=\"#2e7d32\"; penwidth=2;\n";
+        }
+        if (static_cast<int>(l) == pg.levelOff()) {
+            label += QLatin1Char('\n') + Tr::tr("the graph levels off");
+            style += "    style=dashed;\n";
+        }
         dot += "  subgraph " + dotString(QStringLiteral("cluster-f-%1").arg(l)) +
-               " {\n    label=" + dotLabel(Tr::tr("Facts, level %1").arg(l)) + ";\n";
+               " {\n    label=" + dotLabel(label) + ";\n" + style;
         for (int f : factShown[l]) {
             QByteArray attrs = attr("label", dotLabel(factLabel(f)));
             if (l == T && goals.contains(f))
@@ -231,8 +299,12 @@ DotGraph planningGraphDot(const World &world,
         dot += "  }\n";
         if (l == T)
             break;
-        dot += "  subgraph " + dotString(QStringLiteral("cluster-a-%1").arg(l)) +
-               " {\n    label=" + dotLabel(Tr::tr("Actions, level %1").arg(l)) + ";\n";
+        dot += "  subgraph " + dotString(QStringLiteral("cluster-a-%1").arg(l)) + " {\n    label=" +
+               dotLabel(Tr::tr("Actions, level %1: %2 of %3 shown")
+                            .arg(l)
+                            .arg(actionShown[l].size())
+                            .arg(present(l, true))) +
+               ";\n";
         const std::set<int> inPlan = chosenAt(l);
         for (int a : actionShown[l]) {
             QByteArray attrs = attr("label", dotLabel(actionLabel(a)));
@@ -261,6 +333,29 @@ DotGraph planningGraphDot(const World &world,
             if (factShown[l + 1].contains(f))
                 dot += "  " + dotString(factId(l, f)) + " -> " + dotString(factId(l + 1, f)) +
                        " [style=dotted, arrowhead=none, color=\"#a0a8b4\"];\n";
+    }
+    if (view.mutexes) {
+        // Pairs of drawn nodes that cannot hold (or be done) together at a level.
+        int drawn = 0;
+        auto mutexEdges = [&](const std::set<int> &shown, auto id, auto mutex) {
+            for (auto p = shown.begin(); p != shown.end(); ++p)
+                for (auto q = std::next(p); q != shown.end(); ++q)
+                    if (drawn < view.maxMutexes && mutex(*p, *q)) {
+                        ++drawn;
+                        dot += "  " + dotString(id(*p)) + " -> " + dotString(id(*q)) +
+                               " [dir=none, style=dashed, color=\"#c0392b\", constraint=false];\n";
+                    }
+        };
+        for (std::size_t l = 0; l <= T; ++l) {
+            const int level = static_cast<int>(l);
+            mutexEdges(
+                factShown[l], [&](int f) { return factId(l, f); },
+                [&](int p, int q) { return pg.factsMutex(level, p, q); });
+            if (l < T)
+                mutexEdges(
+                    actionShown[l], [&](int a) { return actionId(l, a); },
+                    [&](int a, int b) { return pg.actionsMutex(level, a, b); });
+        }
     }
     dot += "}\n";
     return out;

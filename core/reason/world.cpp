@@ -83,6 +83,21 @@ Validities World::context(const QList<Id> &groups) const
     return v;
 }
 
+std::optional<Id> World::supplier(const QList<Id> &groups, FactId f) const
+{
+    for (auto g = groups.crbegin(); g != groups.crend(); ++g) {
+        int best = -1;
+        for (const auto &[member, validity] : m_members.value(*g))
+            if (member == f)
+                best = std::max(best, validity);
+        if (best > 0)
+            return *g;
+        if (best == 0)
+            return std::nullopt;
+    }
+    return std::nullopt;
+}
+
 std::optional<Id> World::factProp(FactId f) const
 {
     const auto it = m_factProp.find(f);

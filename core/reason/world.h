@@ -45,6 +45,10 @@ public:
     // The validity of each fact in a context: groups in order, a later group
     // overriding an earlier one; a fact no group holds, or holds at 0, is false.
     Validities context(const QList<Id> &groups) const;
+    // The group of the context whose validity the fact has there: the last
+    // one holding it (later groups override earlier ones); none when no group
+    // does (a fact derived by a Logic rule) or the last says 0.
+    std::optional<Id> supplier(const QList<Id> &groups, FactId f) const;
     // The fact a live prop states.
     FactId propFact(Id propId) const { return m_propFact.value(propId, NoFact); }
     // A prop stating the fact, if the model has one.

@@ -3,6 +3,7 @@
 #include "export/plandot.h"
 #include "notation/apply.h"
 #include "notation/loader.h"
+#include "reason/graphplan.h"
 #include "reason/planformat.h"
 #include "reason/planner.h"
 #include "reason/validate.h"
@@ -446,22 +447,49 @@ void TestPlanner::planAndPlanningGraphAsDot()
     const std::vector<FactId> goals{fact(world, *f.model, L("РБ-НАХОДИТСЯ-В_(Комната-В)"))};
     const PlanResult r = planner.plan(groups(*f.model, {L("План-статьи")}), goals);
     QCOMPARE(r.outcome, PlanResult::Outcome::Found);
-    const DotGraph plan = planDot(world, planner.grounding(), r.plan, goals);
-    const QString dot = QString::fromUtf8(plan.dot);
-    QCOMPARE(plan.nodeIds,
-             (QStringList{L("context"), L("step-1"), L("step-2"), L("goal"), L("event-0")}));
-    // The door is a causal link from the context to step 2, a control one, in
-    // red, with the event that threatens it.
-    QVERIFY2(dot.contains(L("\"context\" -> \"step-2\" [label=\"_НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь-Х, "
-                            "Открыта)*\", color=\"#c0392b\"")),
+    const QList<Id> context = groups(*f.model, {L("План-статьи")});
+    const PlanGraph planGraph = planDot(world, planner.grounding(), r.plan, goals, context);
+    const QString dot = QString::fromUtf8(planGraph.graph.dot);
+    for (const char *id : {"step-1", "step-2", "goal", "event-0"})
+        QVERIFY2(planGraph.graph.nodeIds.contains(L(id)), id);
+    QCOMPARE(planGraph.graph.nodeIds.size(), planGraph.nodes.size());
+    // The door comes from the context's group through a fact node to step 2,
+    // a control link, in red, with the event that threatens it beside it.
+    const QString group = QStringLiteral("group-%1").arg(context[0]);
+    QCOMPARE(planGraph.nodes.value(group).kind, PlanNode::Kind::Group);
+    QCOMPARE(planGraph.nodes.value(L("step-2")).kind, PlanNode::Kind::Step);
+    QCOMPARE(planGraph.nodes.value(L("step-2")).id, r.plan.steps[1].rule);
+    const FactId door = fact(world, *f.model, L("_НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь-Х, Открыта)"));
+    const QString doorNode = QStringLiteral("fact-%1-%2").arg(group).arg(door);
+    QCOMPARE(planGraph.nodes.value(doorNode).kind, PlanNode::Kind::Fact);
+    QCOMPARE(planGraph.nodes.value(doorNode).fact, door);
+    QVERIFY2(dot.contains(QStringLiteral("\"%1\" -> \"%2\" [arrowhead=none]").arg(group, doorNode)),
              qPrintable(dot));
-    QVERIFY2(dot.contains(L("\"event-0\" -> \"step-2\"")), qPrintable(dot));
-    QVERIFY2(dot.contains(L("{ rank=same; \"event-0\"; \"step-2\"; }")), qPrintable(dot));
+    QVERIFY2(
+        dot.contains(
+            QStringLiteral("\"%1\" -> \"step-2\" [label=\"*\", color=\"#c0392b\"").arg(doorNode)),
+        qPrintable(dot));
+    QVERIFY2(dot.contains(QStringLiteral("\"event-0\" -> \"%1\"").arg(doorNode)), qPrintable(dot));
+    QVERIFY2(dot.contains(QStringLiteral("{ rank=same; \"event-0\"; \"%1\"; }").arg(doorNode)),
+             qPrintable(dot));
+    QCOMPARE(planGraph.nodes.value(L("event-0")).kind, PlanNode::Kind::Event);
     QVERIFY2(dot.contains(L("Дверь-закрылась(Дверь-Х)\\nprobability 5%")), qPrintable(dot));
-    QVERIFY2(dot.contains(L("\"step-1\" -> \"step-2\" [label=\"РБ-НАХОДИТСЯ-У_(Дверь-Х)\"]")),
+    // Step 1 supplies step 2 the position at the door.
+    const FactId atDoor = fact(world, *f.model, L("РБ-НАХОДИТСЯ-У_(Дверь-Х)"));
+    QVERIFY2(dot.contains(QStringLiteral("\"step-1\" -> \"fact-step-1-%1\"").arg(atDoor)),
              qPrintable(dot));
-    QVERIFY2(dot.contains(L("\"step-2\" -> \"goal\" [label=\"РБ-НАХОДИТСЯ-В_(Комната-В)\"]")),
+    QVERIFY2(dot.contains(QStringLiteral("\"fact-step-1-%1\" -> \"step-2\";").arg(atDoor)),
              qPrintable(dot));
+    const FactId inB = fact(world, *f.model, L("РБ-НАХОДИТСЯ-В_(Комната-В)"));
+    QVERIFY2(dot.contains(QStringLiteral("\"fact-step-2-%1\" -> \"goal\";").arg(inB)),
+             qPrintable(dot));
+    // Every edge joins two drawn nodes: no node Graphviz would make up.
+    static const QRegularExpression planEdge(QStringLiteral("\"([^\"]+)\" -> \"([^\"]+)\""));
+    for (auto it = planEdge.globalMatch(dot); it.hasNext();) {
+        const QRegularExpressionMatch m = it.next();
+        QVERIFY2(planGraph.nodes.contains(m.captured(1)) && planGraph.nodes.contains(m.captured(2)),
+                 qPrintable(m.captured(0)));
+    }
     // The planning graph: three fact levels, the plan's actions in bold.
     QVERIFY(r.graph);
     const DotGraph pg = planningGraphDot(world, planner.grounding(), *r.graph, &r.plan);
@@ -480,6 +508,42 @@ void TestPlanner::planAndPlanningGraphAsDot()
         QVERIFY2(pg.nodeIds.contains(m.captured(1)) && pg.nodeIds.contains(m.captured(2)),
                  qPrintable(m.captured(0)));
     }
+    // Each level counts what it holds; the goal appears at the plan's last level.
+    static const QRegularExpression level(QStringLiteral("Facts, level 2: (\\d+) of (\\d+) shown"));
+    const QRegularExpressionMatch counts = level.match(pgDot);
+    QVERIFY2(counts.hasMatch(), qPrintable(pgDot));
+    QVERIFY(counts.captured(1).toInt() <= counts.captured(2).toInt());
+    QVERIFY2(pgDot.contains(L("Facts, level 2: %1 of %2 shown\\nthe goals first appear")
+                                .arg(counts.captured(1), counts.captured(2))),
+             qPrintable(pgDot));
+    QVERIFY(!pgDot.contains(L("constraint=false")));
+    // Mutexes on demand: in room А and in room В never hold together, so
+    // there is no plan for both, and the graph shows why.
+    const std::vector<FactId> both{inB, fact(world, *f.model, L("РБ-НАХОДИТСЯ-В_(Комната-А)"))};
+    const PlanResult none = planner.plan(context, both);
+    QCOMPARE(none.outcome, PlanResult::Outcome::NoPlan);
+    QVERIFY(none.graph);
+    PlanningGraphView withMutexes;
+    withMutexes.mutexes = true;
+    const QString mutexDot = QString::fromUtf8(
+        planningGraphDot(world, planner.grounding(), *none.graph, nullptr, withMutexes).dot);
+    const int top = none.graph->graph->levelsBuilt();
+    const QString
+        a = QStringLiteral("f-%1-%2").arg(top),
+        mutexEdge = QStringLiteral(
+            "\"%1\" -> \"%2\" [dir=none, style=dashed, color=\"#c0392b\", constraint=false]");
+    const int inBx = int(std::find(none.graph->fluent.begin(), none.graph->fluent.end(), inB) -
+                         none.graph->fluent.begin()) *
+                     int(none.graph->levels.size());
+    const int inAx = int(std::find(none.graph->fluent.begin(), none.graph->fluent.end(), both[1]) -
+                         none.graph->fluent.begin()) *
+                     int(none.graph->levels.size());
+    QVERIFY2(
+        mutexDot.contains(mutexEdge.arg(a.arg(std::min(inAx, inBx)), a.arg(std::max(inAx, inBx)))),
+        qPrintable(mutexDot));
+    QVERIFY(
+        !QString::fromUtf8(planningGraphDot(world, planner.grounding(), *none.graph, nullptr).dot)
+             .contains(L("style=dashed, color=\"#c0392b\"")));
 }
 
 void TestPlanner::noPlanIsProvedWhenGoalsAreReachableOneByOne()
