@@ -80,6 +80,8 @@ add_library(sema_core STATIC
     reason/planformat.cpp
     reason/flatten.h
     reason/flatten.cpp
+    reason/stepper.h
+    reason/stepper.cpp
     reason/validate.h
     reason/validate.cpp
     monitor/truth.h

@@ -6,6 +6,7 @@
 #include "reason/graphplan.h"
 #include "reason/planformat.h"
 #include "reason/planner.h"
+#include "reason/stepper.h"
 #include "reason/validate.h"
 #include "reason/world.h"
 #include "testutil.h"
@@ -136,6 +137,7 @@ private Q_SLOTS:
     void paperPlanAsPrintedFailsAtStep2();
     void validateSaysWhy();
     void derivedFactsAreReDerived();
+    void stateStepperAppliesAndGoesBack();
     void planAndPlanningGraphAsDot();
     void noPlanIsProvedWhenGoalsAreReachableOneByOne();
     void cliContract();
@@ -435,6 +437,62 @@ void TestPlanner::derivedFactsAreReDerived()
     QCOMPARE(v->problems[0].step, 2);
     QVERIFY2(v->problems[0].message.contains(L("РБ-В_(Комната-1)")),
              qPrintable(v->problems[0].message));
+}
+
+void TestPlanner::stateStepperAppliesAndGoesBack()
+{
+    test::Fixture f;
+    QVERIFY(f.load(L(derivedRoom)));
+    World world(*f.model);
+    const QList<Id> context = groups(*f.model, {L("Мир")});
+    StateStepper stepper(world, context);
+    const PlanPrinter printer(world);
+    const FactId room1 = fact(world, *f.model, L("РБ-В_(Комната-1)"));
+    const FactId room2 = fact(world, *f.model, L("РБ-В_(Комната-2)"));
+    const FactId atP1 = fact(world, *f.model, L("РБ-НА_(П1)"));
+    // The robot's room is derived, its position is the context's.
+    QCOMPARE(validityOf(stepper.state(), room1), 100);
+    QVERIFY(stepper.derived(room1));
+    QVERIFY(!stepper.derived(atP1));
+    // What applies at П1: the derivation of its room, and the door to П2а (at
+    // the door's 90), never the door to П3.
+    QStringList actions;
+    int doorValidity = 0;
+    for (const Applicable &a : stepper.applicable()) {
+        actions << printer.action(a.rule.rule, a.rule.binding);
+        if (printer.action(a.rule.rule, a.rule.binding) == L("Через-дверь(П1, П2а, Д12)"))
+            doorValidity = a.validity;
+    }
+    QVERIFY2(actions.contains(L("Комната-робота(П1, Комната-1)")),
+             qPrintable(actions.join(L("; "))));
+    QVERIFY2(actions.contains(L("Через-дверь(П1, П2а, Д12)")), qPrintable(actions.join(L("; "))));
+    QVERIFY(!actions.contains(L("Через-дверь(П2б, П3, Д23)")));
+    QCOMPARE(doorValidity, 90);
+    // Through the door: at П2а with validity 90, in Комната-2 by derivation, no
+    // longer in Комната-1.
+    QVERIFY(stepper.apply(
+        *f.model->ruleId(L("Через-дверь")),
+        {*f.model->termId(L("П1")), *f.model->termId(L("П2а")), *f.model->termId(L("Д12"))}));
+    QCOMPARE(stepper.depth(), 1);
+    const FactId atP2a = fact(world, *f.model, L("РБ-НА_(П2а)"));
+    QCOMPARE(validityOf(stepper.state(), atP2a), 90);
+    QCOMPARE(validityOf(stepper.state(), room2), 90);
+    QVERIFY(stepper.derived(room2));
+    QVERIFY(!stepper.derived(atP2a));
+    QVERIFY(!stepper.state().contains(room1));
+    QVERIFY(std::find(stepper.removed().begin(), stepper.removed().end(), room1) !=
+            stepper.removed().end());
+    QVERIFY(std::find(stepper.added().begin(), stepper.added().end(), room2) !=
+            stepper.added().end());
+    QCOMPARE(stepper.path().size(), std::size_t(1));
+    // And back to where it started.
+    QVERIFY(stepper.back());
+    QVERIFY(!stepper.back());
+    QCOMPARE(validityOf(stepper.state(), room1), 100);
+    QVERIFY(!stepper.state().contains(atP2a));
+    // A rule that cannot be bound to the terms given changes nothing.
+    QVERIFY(!stepper.apply(*f.model->ruleId(L("Через-дверь")), {}));
+    QCOMPARE(stepper.depth(), 0);
 }
 
 void TestPlanner::planAndPlanningGraphAsDot()
