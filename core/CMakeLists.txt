@@ -84,6 +84,9 @@ add_library(sema_core STATIC
     reason/stepper.cpp
     reason/validate.h
     reason/validate.cpp
+    reason/whynot.h
+    reason/whynot.cpp
+    reason/whynot_format.cpp
     monitor/truth.h
     monitor/truth.cpp
     monitor/simulation.h
