@@ -72,5 +72,6 @@ int cmdValidate(const QStringList &args, const QCommandLineParser &p);
 int cmdExportPddl(const QStringList &args, const QCommandLineParser &p);
 int cmdSimulate(const QStringList &args, const QCommandLineParser &p);
 int cmdTest(const QStringList &args, const QCommandLineParser &p);
+int cmdWhy(const QStringList &args, const QCommandLineParser &p);
 
 } // namespace sema::cli

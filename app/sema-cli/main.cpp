@@ -57,6 +57,12 @@ const char *usageText =
     "           [--inject 'STEP[@during]:FACT'] [--sense 'STEP[@during]:FACT'] [--json]\n"
     "                                  the Monitor and a simulated agent (docs/monitor.md)\n"
     "  test   MODEL.db [--json]        run the model's Tasks; exit 1 when any fails\n"
+    "  why    MODEL.db --context G1,G2 --rule NAME [--bind 'T1,_,T3'] [--max-bindings N]\n"
+    "                                  why a rule does not apply: each binding's failing\n"
+    "                                  preconditions; exit 1 when no binding applies\n"
+    "  why    MODEL.db (--context G1,G2 --goal FACT… | --task NAME) [--json] [--lang ru]\n"
+    "                                  which goals are unreachable and why, the earliest level\n"
+    "                                  of the others; exit 1 when one is unreachable\n"
     "\n"
     "Exit codes: 0 success, 1 errors in the input, 2 bad usage or a file that is not a model,\n"
     "3 no plan exists, 4 the simulated robot did not reach the goal.\n";
@@ -308,7 +314,7 @@ int main(int argc, char **argv)
     p.addPositionalArgument(
         QStringLiteral("command"),
         QStringLiteral("init, load, dump, check, stats, export, plan, validate, "
-                       "simulate, test"));
+                       "simulate, test, why"));
     p.addOption({QStringLiteral("robot"), QStringLiteral("Export the robot database to FILE."),
                  QStringLiteral("FILE")});
     p.addOption({QStringLiteral("text"), QStringLiteral("Export the text notation to FILE."),
@@ -321,7 +327,7 @@ int main(int argc, char **argv)
                                 "(default en)."),
                  QStringLiteral("LANG")});
     p.addOption(
-        {QStringLiteral("json"), QStringLiteral("check, plan: one JSON document on stdout.")});
+        {QStringLiteral("json"), QStringLiteral("check, plan, why: one JSON document on stdout.")});
     p.addOption({QStringLiteral("context"),
                  QStringLiteral("plan, export --pddl: the groups of the context, in order (names "
                                 "or IDs)."),
@@ -352,6 +358,14 @@ int main(int argc, char **argv)
                      "N"}})
         p.addOption(
             {QString::fromLatin1(name), QString::fromLatin1(what), QString::fromLatin1(value)});
+    for (const auto &[name, what, value] :
+         {std::tuple{"rule", "why: the rule expected to apply.", "NAME"},
+          std::tuple{"bind", "why --rule: a term per parameter, '_' or '?' for a free one.",
+                     "T1,T2"},
+          std::tuple{"max-bindings", "why --rule: show at most this many bindings (default 50).",
+                     "N"}})
+        p.addOption(
+            {QString::fromLatin1(name), QString::fromLatin1(what), QString::fromLatin1(value)});
     p.addOption({QStringLiteral("no-scripts"),
                  QStringLiteral("simulate: always ask the planner, never a stored Script.")});
     p.addOption({QStringLiteral("force"),
@@ -368,8 +382,9 @@ int main(int argc, char **argv)
     }
     QStringList args = p.positionalArguments();
     if (args.isEmpty())
-        return fail(Usage, QStringLiteral("no command (expected init, load, dump, check, stats, "
-                                          "export, plan, validate, simulate or test; see --help)"));
+        return fail(Usage,
+                    QStringLiteral("no command (expected init, load, dump, check, stats, "
+                                   "export, plan, validate, simulate, test or why; see --help)"));
     const QString command = args.takeFirst();
     const QString lang = p.value(QStringLiteral("lang"));
     if (p.isSet(QStringLiteral("lang")) && lang != QLatin1String("ru") &&
@@ -378,7 +393,7 @@ int main(int argc, char **argv)
     QTranslator translator;
     const bool translated = command == QLatin1String("check") ||
                             command == QLatin1String("simulate") ||
-                            command == QLatin1String("test");
+                            command == QLatin1String("test") || command == QLatin1String("why");
     if (translated && lang == QLatin1String("ru") &&
         translator.load(QStringLiteral(":/i18n/sema_ru.qm")))
         QCoreApplication::installTranslator(&translator);
@@ -402,9 +417,11 @@ int main(int argc, char **argv)
         return cmdSimulate(args, p);
     if (command == QLatin1String("test"))
         return cmdTest(args, p);
+    if (command == QLatin1String("why"))
+        return cmdWhy(args, p);
     return fail(Usage,
                 QStringLiteral(
                     "unknown command '%1' (expected init, load, dump, check, stats, export, plan, "
-                    "validate, simulate or test; see --help)")
+                    "validate, simulate, test or why; see --help)")
                     .arg(command));
 }
