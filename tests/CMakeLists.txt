@@ -34,6 +34,8 @@ sema_core_test(tst_monitor)
 add_dependencies(tst_monitor sema-cli sample_db)
 sema_core_test(tst_monitor_cli)
 add_dependencies(tst_monitor_cli sema-cli sample_db)
+sema_core_test(tst_whynot)
+add_dependencies(tst_whynot sema-cli sample_db)
 
 if(SEMA_BUILD_GUI)
     add_subdirectory(gui)
