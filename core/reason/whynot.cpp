@@ -111,9 +111,10 @@ RuleExplanation explainRule(World &world,
     out.total = 1;
     for (qsizetype i : unpinned) {
         domains.push_back(&world.below(rule.params[i].typeTermId));
-        // Saturates: only whether it passes MaxEnumerated matters beyond that.
-        out.total = std::min<qint64>(out.total * static_cast<qint64>(domains.back()->size()),
-                                     MaxEnumerated * 1000);
+        // Saturates rather than overflows (a rule over Терм four times is 10^9 already).
+        const auto size = static_cast<qint64>(domains.back()->size());
+        constexpr qint64 most = std::numeric_limits<qint64>::max();
+        out.total = size != 0 && out.total > most / size ? most : out.total * size;
     }
     out.truncated = out.total > MaxEnumerated;
     out.considered = std::min(out.total, MaxEnumerated);
@@ -298,9 +299,15 @@ FactWhy whyFact(World &world,
 GoalExplanation
 explainGoals(World &world, const QList<Id> &context, const std::vector<FactId> &goals)
 {
+    return explainGoals(world, world.context(context), goals);
+}
+
+GoalExplanation
+explainGoals(World &world, const Validities &context, const std::vector<FactId> &goals)
+{
     GoalExplanation out;
     out.threshold = Planner::GoalThreshold;
-    const Grounding g = ground(world, world.context(context));
+    const Grounding g = ground(world, context);
     out.changing = g.fluentPredicates;
     const Derivations derived(world, g);
     const Validities start = derived.close(g.initial);

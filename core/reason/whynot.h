@@ -129,7 +129,7 @@ struct GoalVerdict
 struct GoalExplanation
 {
     int threshold = DefaultThreshold; // Planner::GoalThreshold
-    int levelOff = 0;                 // the first level of the relaxed graph that adds nothing
+    int levelOff = 0; // the relaxed graph levels off there: no later level adds or raises a fact
     std::vector<GoalVerdict> goals;
     // The unreachable goals, and then (up to a depth) the changing facts that
     // block them, each once.
@@ -148,6 +148,10 @@ struct GoalExplanation
 // unreachable, and then why.
 GoalExplanation
 explainGoals(World &world, const QList<Id> &context, const std::vector<FactId> &goals);
+// From a state rather than a context (as Planner::plan): what the Monitor
+// believes after a plan went wrong.
+GoalExplanation
+explainGoals(World &world, const Validities &state, const std::vector<FactId> &goals);
 
 // The explanations as text in the paper's notation (messages translatable,
 // context "WhyNot") and as JSON.
