@@ -397,6 +397,21 @@ void TestWhyNot::goalBelowTheGoalThreshold()
     QVERIFY(WhyPrinter(world).text(e).contains(
         L("_НАХОДИТСЯ-В-СОСТОЯНИИ_(Окно-спальни, Открыто): unreachable: it reaches at most "
           "validity 30 < 50")));
+
+    // The robot stands on positions, not on doors: the rules that would put it
+    // there take a Позиция, and say so.
+    const FactId onDoor = fact(world, *m_sample, L("РБ-НАХОДИТСЯ-НА_(Дверь-кухни)"));
+    const GoalExplanation d = explainGoals(world, morning, {onDoor});
+    const FactWhy *w = d.whyOf(onDoor);
+    QVERIFY(w && !w->noAdder);
+    QCOMPARE(w->adders, qint64(0));
+    QVERIFY(!w->blockers.empty());
+    for (const Blocker &b : w->blockers) {
+        QVERIFY(b.terms.isEmpty());
+        QCOMPARE(b.mismatches.size(), std::size_t(1));
+        QCOMPARE(b.mismatches[0].term, term(L("Дверь-кухни")));
+        QCOMPARE(b.mismatches[0].type, term(L("Позиция")));
+    }
 }
 
 void TestWhyNot::agreesWithThePlanner()
