@@ -70,6 +70,14 @@ add_library(sema_ui STATIC
     problemsdock.cpp
     tableinspector.h
     tableinspector.cpp
+    planjob.h
+    planjob.cpp
+    plansetup.h
+    plansetup.cpp
+    stateexplorer.h
+    stateexplorer.cpp
+    plandebugger.h
+    plandebugger.cpp
     mainwindow.h
     mainwindow.cpp
     mainwindow_elements.cpp

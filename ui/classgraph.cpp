@@ -401,29 +401,13 @@ void ClassGraphWidget::showHint(const QString &text)
 
 void ClassGraphWidget::exportAs(bool png)
 {
-    const QString suffix = png ? QStringLiteral("png") : QStringLiteral("svg");
-    // The term's name as the file name, without what file systems refuse.
+    // The term's name as the file name.
     QString base = !m_title.isEmpty()              ? m_title
                    : m_model && !m_terms.isEmpty() ? m_model->termName(m_terms.first())
                                                    : QString();
-    for (QChar &c : base)
-        if (c.unicode() < 0x20 || QStringLiteral("/\\:*?\"<>|").contains(c))
-            c = QLatin1Char('_');
     if (base.isEmpty())
         base = tr("classification");
-    const QString dir = m_exportDir.isEmpty() ? QDir::homePath() : m_exportDir;
-    QString path = QFileDialog::getSaveFileName(
-        this, png ? tr("Export Graph as PNG") : tr("Export Graph as SVG"),
-        QDir(dir).filePath(base + QLatin1Char('.') + suffix),
-        png ? tr("PNG images (*.png)") : tr("SVG images (*.svg)"));
-    if (path.isEmpty())
-        return;
-    if (QFileInfo(path).suffix().isEmpty())
-        path += QLatin1Char('.') + suffix;
-    m_exportDir = QFileInfo(path).absolutePath();
-    const Status written = png ? m_view->exportPng(path) : m_view->exportSvg(path);
-    if (!written)
-        QMessageBox::warning(this, tr("Export Graph"), written.error());
+    m_view->exportWithDialog(png, base);
 }
 
 } // namespace sema::ui

@@ -88,7 +88,6 @@ private:
     SvgGraphView *m_view;
     QAction *m_exportSvg;
     QAction *m_exportPng;
-    QString m_exportDir;
 };
 
 } // namespace sema::ui

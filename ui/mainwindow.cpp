@@ -6,6 +6,7 @@
 #include "fieldundo.h"
 #include "icons.h"
 #include "navigator.h"
+#include "plandebugger.h"
 #include "problemsdock.h"
 #include "settingsdialog.h"
 #include "summaryview.h"
@@ -61,7 +62,10 @@ MainWindow::MainWindow(QWidget *parent)
     , m_fieldUndo(new FieldUndo(this))
     , m_readOnlyLabel(new QLabel(this))
     , m_problemCounts(new QLabel(this))
+    , m_planDebugger(new PlanDebugger(this))
 {
+    // Its own window, over this one; it closes with it.
+    m_planDebugger->setWindowFlag(Qt::Window);
     setObjectName(QStringLiteral("mainWindow"));
     setWindowIcon(Icons::app());
     setAcceptDrops(true);
@@ -101,6 +105,8 @@ MainWindow::MainWindow(QWidget *parent)
     createActions();
     createDocks();
     createMenus();
+    // Undo and redo work from the debugger's window too (a saved plan is an edit).
+    m_planDebugger->addActions({m_undoAction, m_redoAction});
 
     connect(m_navigator, &Navigator::elementSelected, this, &MainWindow::showElement);
     connect(m_navigator, &Navigator::superclassDropped, this, &MainWindow::onSuperclassDropped);
@@ -110,6 +116,12 @@ MainWindow::MainWindow(QWidget *parent)
         openElement({ElementKind::Term, term});
     });
     connect(m_problems, &ProblemsWidget::problemActivated, this, &MainWindow::openProblem);
+    connect(m_planDebugger, &PlanDebugger::openRequested, this,
+            [this](const check::ElementRef &element) {
+                openProblem(element, {});
+                raise();
+                activateWindow();
+            });
     connect(m_problems, &ProblemsWidget::countsChanged, this, [this](int errors, int warnings) {
         m_problemCounts->setText(tr("%n error(s)", nullptr, errors) + QStringLiteral(", ") +
                                  tr("%n warning(s)", nullptr, warnings));
@@ -151,6 +163,13 @@ void MainWindow::createActions()
         if (m_document)
             m_problems->startFullCheck(m_document->path());
     });
+
+    m_planDebuggerAction = new QAction(tr("&Plan Debugger…"), this);
+    m_planDebuggerAction->setObjectName(QStringLiteral("planDebuggerAction"));
+    m_planDebuggerAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
+    m_planDebuggerAction->setStatusTip(
+        tr("Plan for a goal, see why the robot plans what it plans, and explore states"));
+    connect(m_planDebuggerAction, &QAction::triggered, this, [this] { showPlanDebugger(); });
 
     m_settingsAction = new QAction(tr("&Settings…"), this);
     m_settingsAction->setShortcut(QKeySequence::Preferences);
@@ -342,6 +361,7 @@ void MainWindow::createMenus()
 
     QMenu *model = menuBar()->addMenu(tr("&Model"));
     model->addAction(m_recheckAction);
+    model->addAction(m_planDebuggerAction);
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
     for (QDockWidget *dock : std::as_const(m_docks))

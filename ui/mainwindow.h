@@ -27,6 +27,7 @@ struct ChangeSet;
 namespace sema::ui {
 
 class ClassGraphWidget;
+class PlanDebugger;
 class ElementEditor;
 class FieldUndo;
 class Navigator;
@@ -76,6 +77,9 @@ public:
     ProblemsWidget *problems() const { return m_problems; }
     ClassGraphWidget *graph() const { return m_graph; }
     TableInspector *tables() const { return m_tables; }
+    PlanDebugger *planDebugger() const { return m_planDebugger; }
+    // Shows the plan debugger's window, raised; with a task, planning for it.
+    void showPlanDebugger(Id task = 0);
     QUndoGroup *undoGroup() const { return m_undoGroup; }
     QFrame *readOnlyBanner() const { return m_banner; }
     QStringList recentFiles() const;
@@ -159,6 +163,7 @@ private:
     QList<QDockWidget *> m_docks;
     QLabel *m_readOnlyLabel;
     QLabel *m_problemCounts;
+    PlanDebugger *m_planDebugger;
 
     QAction *m_newAction = nullptr;
     QAction *m_openAction = nullptr;
@@ -180,6 +185,7 @@ private:
     QAction *m_newGroupAction = nullptr;
     QList<QAction *> m_newInTextActions;
     QAction *m_recheckAction = nullptr;
+    QAction *m_planDebuggerAction = nullptr;
     QAction *m_settingsAction = nullptr;
     QAction *m_englishNotationAction = nullptr;
     QAction *m_clearRecentAction = nullptr;

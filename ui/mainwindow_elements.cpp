@@ -8,6 +8,7 @@
 #include "mainwindow.h"
 #include "navigator.h"
 #include "navigatorpage.h"
+#include "plandebugger.h"
 #include "problemsdock.h"
 #include "store/changeset.h"
 #include "summaryview.h"
@@ -41,6 +42,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
     m_summary->setDocument(nullptr);
     m_graph->setModel(nullptr);
     m_tables->setDatabase(nullptr);
+    m_planDebugger->setDocument(nullptr);
     if (m_document)
         m_undoGroup->removeStack(m_document->undoStack());
     m_document = std::move(document);
@@ -64,6 +66,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
         m_graph->setModel(&m_document->model());
         m_tables->setDatabase(&m_document->database());
         m_problems->startFullCheck(m_document->path());
+        m_planDebugger->setDocument(m_document.get());
     }
     const bool showBanner = m_document && m_document->isReadOnly();
     m_banner->setVisible(showBanner);
@@ -137,7 +140,17 @@ void MainWindow::refreshViews()
     else
         m_graph->refresh();
     m_tables->refresh();
+    m_planDebugger->modelChanged();
     updateTitle();
+}
+
+void MainWindow::showPlanDebugger(Id task)
+{
+    m_planDebugger->show();
+    m_planDebugger->raise();
+    m_planDebugger->activateWindow();
+    if (task)
+        m_planDebugger->planTask(task);
 }
 
 void MainWindow::updateTitle()

@@ -3,9 +3,12 @@
 #include <QAction>
 #include <QApplication>
 #include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QGraphicsScene>
 #include <QGraphicsSvgItem>
 #include <QImage>
+#include <QMessageBox>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QSaveFile>
@@ -173,6 +176,29 @@ Status SvgGraphView::exportPng(const QString &path, qreal scale) const
         m_renderer->render(&painter, QRectF(QPointF(0, 0), image.size()));
     }
     return writeAtomically(path, [&](QIODevice &file) { return image.save(&file, "PNG"); });
+}
+
+void SvgGraphView::exportWithDialog(bool png, const QString &baseName)
+{
+    const QString suffix = png ? QStringLiteral("png") : QStringLiteral("svg");
+    // The name without what file systems refuse.
+    QString base = baseName;
+    for (QChar &c : base)
+        if (c.unicode() < 0x20 || QStringLiteral("/\\:*?\"<>|").contains(c))
+            c = QLatin1Char('_');
+    const QString dir = m_exportDir.isEmpty() ? QDir::homePath() : m_exportDir;
+    QString path = QFileDialog::getSaveFileName(
+        this, png ? tr("Export Graph as PNG") : tr("Export Graph as SVG"),
+        QDir(dir).filePath(base + QLatin1Char('.') + suffix),
+        png ? tr("PNG images (*.png)") : tr("SVG images (*.svg)"));
+    if (path.isEmpty())
+        return;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QLatin1Char('.') + suffix;
+    m_exportDir = QFileInfo(path).absolutePath();
+    const Status written = png ? exportPng(path) : exportSvg(path);
+    if (!written)
+        QMessageBox::warning(this, tr("Export Graph"), written.error());
 }
 
 qreal SvgGraphView::zoom() const

@@ -44,6 +44,10 @@ public:
     Status exportSvg(const QString &path) const;
     Status exportPng(const QString &path, qreal scale = 2) const;
 
+    // Asks where to export (baseName.svg or .png, in the folder used last) and
+    // exports there; a failure is shown in a message box.
+    void exportWithDialog(bool png, const QString &baseName);
+
     qreal zoom() const;
     QAction *zoomInAction() const { return m_zoomIn; }
     QAction *zoomOutAction() const { return m_zoomOut; }
@@ -75,6 +79,7 @@ private:
     QGraphicsSvgItem *m_item = nullptr;
     QByteArray m_svg;
     QList<QPair<QString, QRectF>> m_nodes; // scene rectangles, in the SVG's order
+    QString m_exportDir;
     QPoint m_pressPos;
     bool m_fitted = true;
     QAction *m_zoomIn;

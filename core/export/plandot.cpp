@@ -45,7 +45,8 @@ PlanGraph planDot(const World &world,
     QByteArray &dot = out.graph.dot;
     dot = "digraph plan {\n  rankdir=TB;\n" + header;
     auto node = [&](const QString &id, const QByteArray &attrs, PlanNode what) {
-        dot += "  " + dotString(id) + " [" + attrs + "];\n";
+        // The id reaches the SVG's <g> element, where a view finds the node.
+        dot += "  " + dotString(id) + " [id=" + dotString(id) + ", " + attrs + "];\n";
         out.graph.nodeIds << id;
         out.nodes.insert(id, std::move(what));
     };
@@ -291,7 +292,8 @@ DotGraph planningGraphDot(const World &world,
                 attrs += ", style=\"rounded,bold,filled\", fillcolor=\"#eaf6e8\"";
             else if (planFacts[l].contains(f) && plan)
                 attrs += ", penwidth=2";
-            dot += "    " + dotString(factId(l, f)) + " [" + attrs + "];\n";
+            dot += "    " + dotString(factId(l, f)) + " [id=" + dotString(factId(l, f)) + ", " +
+                   attrs + "];\n";
             out.nodeIds << factId(l, f);
         }
         if (factHidden[l])
@@ -310,7 +312,8 @@ DotGraph planningGraphDot(const World &world,
             QByteArray attrs = attr("label", dotLabel(actionLabel(a)));
             if (inPlan.contains(a))
                 attrs += ", style=\"rounded,bold,filled\", fillcolor=\"#fff4d6\"";
-            dot += "    " + dotString(actionId(l, a)) + " [" + attrs + "];\n";
+            dot += "    " + dotString(actionId(l, a)) + " [id=" + dotString(actionId(l, a)) + ", " +
+                   attrs + "];\n";
             out.nodeIds << actionId(l, a);
         }
         if (actionHidden[l])

@@ -94,7 +94,9 @@ RuleExplanation explainRule(World &world,
     std::vector<qsizetype> unpinned;
     for (qsizetype i = 0; i < n; ++i) {
         const RuleParam &p = rule.params[i];
-        const std::optional<Id> pin = fixed.isEmpty() ? std::nullopt : fixed[i];
+        std::optional<Id> pin; // GCC 12 warns (wrongly) of an uninitialised pin with ?:
+        if (!fixed.isEmpty())
+            pin = fixed[i];
         if (p.isConstant()) {
             terms[i] = p.typeTermId;
             if (pin && *pin != p.typeTermId)

@@ -1,0 +1,311 @@
+// The plan debugger over the sample apartment, offscreen: plan a task, the
+// plan's graph and a click on it, the planning graph with mutexes, the state
+// explorer, saving the plan as a Script and undoing it, screenshots in both
+// languages.
+#include "document.h"
+#include "mainwindow.h"
+#include "plandebugger.h"
+#include "plansetup.h"
+#include "stateexplorer.h"
+#include "svggraphview.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QClipboard>
+#include <QComboBox>
+#include <QLabel>
+#include <QListWidget>
+#include <QPlainTextEdit>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTranslator>
+#include <QTreeWidget>
+#include <QUndoStack>
+
+using namespace sema;
+using namespace sema::ui;
+
+namespace {
+
+QString L(const char *s)
+{
+    return QString::fromUtf8(s);
+}
+
+} // namespace
+
+class TestPlanDebugger : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    QString m_path;
+    std::unique_ptr<MainWindow> m_window;
+
+    PlanDebugger *debugger() const { return m_window->planDebugger(); }
+    Id taskId(const char *name) const
+    {
+        return m_window->document()->model().taskId(L(name)).value_or(0);
+    }
+    bool planTask(const char *name)
+    {
+        QSignalSpy finished(debugger(), &PlanDebugger::planFinished);
+        m_window->showPlanDebugger(taskId(name));
+        return finished.wait(30000) && !debugger()->isPlanning();
+    }
+    void shoot(QWidget *w, const QString &name)
+    {
+        QApplication::processEvents();
+        const QString file = QStringLiteral(SEMA_SCREENSHOT_DIR "/") + name;
+        QVERIFY2(w->grab().save(file), qPrintable(file));
+        qInfo("screenshot: %s", qPrintable(file));
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QVERIFY(m_dir.isValid());
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, m_dir.path());
+        m_path = m_dir.filePath(L("квартира.db")); // a Cyrillic path
+        QVERIFY(QFile::copy(QStringLiteral(SEMA_SAMPLE_DB), m_path));
+        QFile::setPermissions(m_path, QFile::ReadOwner | QFile::WriteOwner);
+    }
+    void init()
+    {
+        m_window = std::make_unique<MainWindow>();
+        m_window->show();
+        QVERIFY(m_window->loadFile(m_path).ok());
+    }
+    void cleanup() { m_window.reset(); }
+
+    void planATask();
+    void planGraphOpensElements();
+    void planningGraphWithMutexes();
+    void noPlanSaysWhy();
+    void handMadeGoalAndCancel();
+    void stateExplorerSteps();
+    void saveAsScriptAndUndo();
+    void saveAsTask();
+    void screenshots();
+};
+
+void TestPlanDebugger::planATask()
+{
+    QVERIFY(planTask("В-кабинет-вечером"));
+    PlanDebugger *d = debugger();
+    QVERIFY(d->isVisible());
+    QVERIFY(d->report() && d->report()->found());
+    // The context and goal came from the task.
+    QCOMPARE(d->setup()->context().size(), 3);
+    QCOMPARE(d->setup()->goalList()->count(), 1);
+    // The plan in the paper's notation, with its control facts marked.
+    const QString text = d->planText()->toPlainText();
+    QVERIFY2(text.startsWith(L("План: В-кабинет-вечером")), qPrintable(text));
+    QVERIFY2(text.contains(L("*")), qPrintable(text));
+    QVERIFY2(text.contains(L("Открывание-двери_")), qPrintable(text));
+    const int length = d->report()->length;
+    QVERIFY(length > 0);
+    QVERIFY2(d->statusLabel()->text().contains(QString::number(d->report()->validity)),
+             qPrintable(d->statusLabel()->text()));
+    QVERIFY2(d->statusLabel()->text().contains(QStringLiteral("%1 step").arg(length)),
+             qPrintable(d->statusLabel()->text()));
+    // Copy puts the same text on the clipboard.
+    d->copyPlan();
+    QCOMPARE(QApplication::clipboard()->text(), text);
+}
+
+void TestPlanDebugger::planGraphOpensElements()
+{
+    QVERIFY(planTask("В-кабинет-вечером"));
+    PlanDebugger *d = debugger();
+    d->tabs()->setCurrentIndex(PlanDebugger::PlanGraphTab);
+    SvgGraphView *view = d->planGraphView();
+    QVERIFY(view->hasGraph());
+    // Clicking the first step opens its rule in the editor.
+    QSignalSpy opened(d, &PlanDebugger::openRequested);
+    view->fitToView();
+    QApplication::processEvents();
+    const QRectF step = view->nodeRect(QStringLiteral("step-1"));
+    QVERIFY(!step.isEmpty());
+    const QPoint at = view->mapFromScene(step.center());
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at);
+    QCOMPARE(opened.size(), 1);
+    QCOMPARE(m_window->currentElement().kind, ElementKind::Rule);
+    QCOMPARE(m_window->currentElement().id, d->report()->steps[0].rule);
+    // A group node opens the group.
+    const QString group =
+        QStringLiteral("group-%1").arg(*m_window->document()->model().groupId(L("Вечер")));
+    const QRectF g = view->nodeRect(group);
+    QVERIFY2(!g.isEmpty(), qPrintable(group));
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, view->mapFromScene(g.center()));
+    QCOMPARE(m_window->currentElement().kind, ElementKind::Group);
+}
+
+void TestPlanDebugger::planningGraphWithMutexes()
+{
+    QVERIFY(planTask("В-кабинет-вечером"));
+    PlanDebugger *d = debugger();
+    d->tabs()->setCurrentIndex(PlanDebugger::PlanningGraphTab);
+    QVERIFY(d->planningGraphView()->hasGraph());
+    const QByteArray plain = d->planningGraphView()->svg();
+    QVERIFY(plain.contains("the goals first appear"));
+    d->mutexBox()->setChecked(true);
+    QVERIFY(d->planningGraphView()->svg() != plain);
+    QVERIFY(d->planningGraphView()->svg().contains("#c0392b"));
+}
+
+void TestPlanDebugger::noPlanSaysWhy()
+{
+    QVERIFY(planTask("На-балкон-нельзя"));
+    PlanDebugger *d = debugger();
+    QVERIFY(d->report() && !d->report()->found());
+    QVERIFY2(d->statusLabel()->text().startsWith(L("No plan")),
+             qPrintable(d->statusLabel()->text()));
+    QVERIFY(!d->saveScriptAction()->isEnabled());
+    QVERIFY(!d->saveAsScript().ok());
+}
+
+void TestPlanDebugger::handMadeGoalAndCancel()
+{
+    m_window->showPlanDebugger();
+    PlanDebugger *d = debugger();
+    PlanSetup *setup = d->setup();
+    QCOMPARE(setup->goalList()->count(), 0);
+    // Nothing to plan for yet.
+    d->plan();
+    QVERIFY(!d->isPlanning());
+    QVERIFY(d->statusLabel()->text().contains(L("goal")));
+    // The draught task's context checked by hand, and its goal added.
+    const Model &m = m_window->document()->model();
+    const std::optional<Task> t = m.task(taskId("Из-кабинета-на-кухню-на-сквозняке"));
+    QVERIFY(t);
+    setup->setContext(t->context);
+    QCOMPARE(setup->context(), t->context);
+    const std::optional<Prop> goal = m.prop(t->goal[0]);
+    setup->addGoal({goal->predicateId, goal->terms});
+    setup->addGoal({goal->predicateId, goal->terms}); // once only
+    QCOMPARE(setup->goalList()->count(), 1);
+    // Plan, then cancel at once: the window says so and is ready again.
+    d->plan();
+    QVERIFY(d->isPlanning());
+    QVERIFY(d->cancelAction()->isEnabled());
+    d->cancel();
+    QVERIFY(!d->isPlanning());
+    QVERIFY(d->planAction()->isEnabled());
+    QSignalSpy finished(d, &PlanDebugger::planFinished);
+    d->planAction()->trigger();
+    QVERIFY(finished.wait(30000));
+    QVERIFY(d->report()->found());
+    // Reordering the context (Alt+Down on the first checked group) changes it.
+    setup->contextList()->setCurrentRow(0);
+    QTest::keyClick(setup->contextList(), Qt::Key_Down, Qt::AltModifier);
+    QCOMPARE(setup->context().value(1), t->context.value(0));
+    // Delete removes the selected goal.
+    setup->goalList()->setCurrentRow(0);
+    QTest::keyClick(setup->goalList(), Qt::Key_Delete);
+    QCOMPARE(setup->goals().size(), 0);
+}
+
+void TestPlanDebugger::stateExplorerSteps()
+{
+    QVERIFY(planTask("В-кабинет-вечером"));
+    PlanDebugger *d = debugger();
+    d->tabs()->setCurrentIndex(PlanDebugger::StateTab);
+    StateExplorer *x = d->stateExplorer();
+    QTRY_VERIFY(x->stateTree()->topLevelItemCount() > 0);
+    const QStringList start = x->stateTexts();
+    QVERIFY(start.contains(L("РБ-НАХОДИТСЯ-НА_(Док-станция)")) ||
+            start.join(L(";")).contains(L("Док")));
+    QVERIFY(x->applicableTree()->topLevelItemCount() > 0);
+    // The plan's first step, by hand: the state changes and the path says so.
+    QVERIFY(x->nextPlanStep());
+    QCOMPARE(x->depth(), 1);
+    QCOMPARE(x->pathList()->count(), 1);
+    QVERIFY(x->stateTexts() != start);
+    // Some row is highlighted as changed.
+    bool highlighted = false;
+    for (int i = 0; i < x->stateTree()->topLevelItemCount(); ++i)
+        highlighted |= x->stateTree()->topLevelItem(i)->background(0).style() != Qt::NoBrush;
+    QVERIFY(highlighted);
+    QVERIFY(x->back());
+    QCOMPARE(x->stateTexts(), start);
+    // Applying an applicable binding from the list (row 0 of what applies).
+    QVERIFY(x->applyRow(0));
+    QCOMPARE(x->depth(), 1);
+}
+
+void TestPlanDebugger::saveAsScriptAndUndo()
+{
+    QVERIFY(planTask("В-кабинет-вечером"));
+    PlanDebugger *d = debugger();
+    Document *doc = m_window->document();
+    const int scripts = int(doc->model().scripts().size());
+    const QString name = L("План-из-отладчика");
+    QVERIFY2(d->saveAsScript(name).ok(), "save");
+    const std::optional<Id> id = doc->model().scriptId(name);
+    QVERIFY(id);
+    const std::optional<Script> s = doc->model().script(*id);
+    QCOMPARE(int(s->steps.size()), d->report()->length);
+    QCOMPARE(int(doc->model().scripts().size()), scripts + 1);
+    // The same name again is refused, and nothing changes.
+    QVERIFY(!d->saveAsScript(name).ok());
+    QCOMPARE(int(doc->model().scripts().size()), scripts + 1);
+    // One edit: one undo takes it away.
+    QVERIFY(doc->undoStack()->canUndo());
+    doc->undoStack()->undo();
+    QVERIFY(!doc->model().scriptId(name));
+    QCOMPARE(int(doc->model().scripts().size()), scripts);
+}
+
+void TestPlanDebugger::saveAsTask()
+{
+    QVERIFY(planTask("В-кабинет-вечером"));
+    PlanDebugger *d = debugger();
+    Document *doc = m_window->document();
+    QVERIFY(d->saveAsTask(L("Задача-из-отладчика")).ok());
+    const std::optional<Id> id = doc->model().taskId(L("Задача-из-отладчика"));
+    QVERIFY(id);
+    const Task original = *doc->model().task(taskId("В-кабинет-вечером"));
+    QCOMPARE(doc->model().task(*id)->context, original.context);
+    QCOMPARE(doc->model().task(*id)->goal, original.goal);
+    // The new task is offered in the debugger's list after the edit.
+    QTRY_VERIFY(d->setup()->taskCombo()->findText(L("Задача-из-отладчика")) >= 0);
+    doc->undoStack()->undo();
+    QVERIFY(!doc->model().taskId(L("Задача-из-отладчика")));
+}
+
+void TestPlanDebugger::screenshots()
+{
+    for (const bool russian : {false, true}) {
+        QTranslator ru;
+        if (russian) {
+            if (!ru.load(QStringLiteral(SEMA_QM_DIR "/sema_ru.qm")))
+                QSKIP("sema_ru.qm is not built");
+            QApplication::installTranslator(&ru);
+            m_window = std::make_unique<MainWindow>();
+            m_window->show();
+            QVERIFY(m_window->loadFile(m_path).ok());
+        }
+        const QString lang = russian ? L("ru") : L("en");
+        QVERIFY(planTask("В-кабинет-вечером"));
+        PlanDebugger *d = debugger();
+        d->resize(1280, 800);
+        const char *names[] = {"plan", "plangraph", "planninggraph", "state"};
+        for (int tab = 0; tab < d->tabs()->count() && tab < 4; ++tab) {
+            d->tabs()->setCurrentIndex(tab);
+            shoot(d, QStringLiteral("debugger_%1_%2.png").arg(QLatin1String(names[tab]), lang));
+        }
+        if (russian)
+            QApplication::removeTranslator(&ru);
+    }
+}
+
+QTEST_MAIN(TestPlanDebugger)
+#include "tst_plandebugger.moc"

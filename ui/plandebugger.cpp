@@ -1,0 +1,533 @@
+#include "plandebugger.h"
+
+#include "document.h"
+#include "factpicker.h"
+#include "graphviz/graphviz.h"
+#include "notation/apply.h"
+#include "notationhighlighter.h"
+#include "plansetup.h"
+#include "stateexplorer.h"
+#include "svggraphview.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTabWidget>
+#include <QThread>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+namespace sema::ui {
+
+PlanDebugger::PlanDebugger(QWidget *parent)
+    : QMainWindow(parent)
+    , m_setup(new PlanSetup(this))
+    , m_tabs(new QTabWidget(this))
+    , m_status(new QLabel(this))
+    , m_warnings(new QLabel(this))
+    , m_text(new QPlainTextEdit(this))
+    , m_planGraph(new SvgGraphView(this))
+    , m_planningGraph(new SvgGraphView(this))
+    , m_mutexes(new QCheckBox(this))
+    , m_planningInfo(new QLabel(this))
+    , m_explorer(new StateExplorer(this))
+    , m_progress(new QProgressBar(this))
+{
+    setObjectName(QStringLiteral("planDebugger"));
+    setWindowIcon(QApplication::windowIcon());
+    m_tabs->setObjectName(QStringLiteral("planTabs"));
+    m_text->setObjectName(QStringLiteral("planText"));
+    m_planGraph->setObjectName(QStringLiteral("planGraph"));
+    m_planningGraph->setObjectName(QStringLiteral("planningGraph"));
+    m_text->setReadOnly(true);
+    m_text->setLineWrapMode(QPlainTextEdit::NoWrap);
+    new NotationHighlighter(m_text->document());
+    m_status->setWordWrap(true);
+    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_warnings->setWordWrap(true);
+    m_warnings->setStyleSheet(QStringLiteral("color: #9a6700"));
+    m_warnings->hide();
+    m_planningInfo->setWordWrap(true);
+    m_progress->setMaximumWidth(220);
+    m_progress->setRange(0, 0);
+    m_progress->hide();
+
+    auto *planPage = new QWidget(this);
+    auto *planLayout = new QVBoxLayout(planPage);
+    planLayout->addWidget(m_status);
+    planLayout->addWidget(m_warnings);
+    planLayout->addWidget(m_text, 1);
+    m_tabs->addTab(planPage, QString());
+    m_tabs->addTab(m_planGraph, QString());
+    auto *graphPage = new QWidget(this);
+    auto *graphLayout = new QVBoxLayout(graphPage);
+    auto *graphBar = new QHBoxLayout;
+    graphBar->addWidget(m_mutexes);
+    graphBar->addWidget(m_planningInfo, 1);
+    graphLayout->addLayout(graphBar);
+    graphLayout->addWidget(m_planningGraph, 1);
+    m_tabs->addTab(graphPage, QString());
+    m_tabs->addTab(m_explorer, QString());
+    setCentralWidget(m_tabs);
+
+    auto *setupDock = new QDockWidget(this);
+    setupDock->setObjectName(QStringLiteral("planSetupDock"));
+    setupDock->setWidget(m_setup);
+    setupDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    addDockWidget(Qt::LeftDockWidgetArea, setupDock);
+    statusBar()->addPermanentWidget(m_progress);
+
+    createActions();
+    connect(m_setup, &PlanSetup::changed, this, [this] {
+        m_explorer->setContext(m_setup->context());
+        updateActions();
+    });
+    connect(m_mutexes, &QCheckBox::toggled, this, &PlanDebugger::showPlanningGraph);
+    connect(m_planGraph, &SvgGraphView::nodeClicked, this, [this](const QString &id) {
+        if (m_report)
+            openNode(m_report->planGraph, id);
+    });
+    connect(m_planningGraph, &SvgGraphView::nodeClicked, this, [this](const QString &id) {
+        if (m_report)
+            openNode(m_mutexes->isChecked() ? m_report->planningGraphMutexes
+                                            : m_report->planningGraph,
+                     id);
+    });
+    connect(m_explorer, &StateExplorer::openRequested, this, &PlanDebugger::openRequested);
+    connect(m_tabs, &QTabWidget::currentChanged, this, &PlanDebugger::updateActions);
+    retranslate();
+    resize(1280, 800);
+    showReport();
+}
+
+PlanDebugger::~PlanDebugger()
+{
+    cancelAll(true);
+}
+
+void PlanDebugger::createActions()
+{
+    m_planAction = new QAction(this);
+    m_planAction->setObjectName(QStringLiteral("planAction"));
+    m_planAction->setShortcut(QKeySequence(Qt::Key_F5));
+    connect(m_planAction, &QAction::triggered, this, &PlanDebugger::plan);
+    m_cancelAction = new QAction(this);
+    m_cancelAction->setShortcut(QKeySequence(Qt::Key_Escape));
+    connect(m_cancelAction, &QAction::triggered, this, &PlanDebugger::cancel);
+    m_saveScript = new QAction(this);
+    m_saveScript->setShortcut(QKeySequence::Save);
+    connect(m_saveScript, &QAction::triggered, this, [this] {
+        if (Status s = saveAsScript(); !s)
+            QMessageBox::warning(this, m_saveScript->text().remove(QLatin1Char('&')), s.error());
+    });
+    m_saveTask = new QAction(this);
+    m_saveTask->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    connect(m_saveTask, &QAction::triggered, this, [this] {
+        if (Status s = saveAsTask({}); !s)
+            QMessageBox::warning(this, m_saveTask->text().remove(QLatin1Char('&')), s.error());
+    });
+    m_copyPlan = new QAction(this);
+    m_copyPlan->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
+    connect(m_copyPlan, &QAction::triggered, this, &PlanDebugger::copyPlan);
+    m_exportSvg = new QAction(this);
+    connect(m_exportSvg, &QAction::triggered, this, [this] { exportGraph(false); });
+    m_exportPng = new QAction(this);
+    connect(m_exportPng, &QAction::triggered, this, [this] { exportGraph(true); });
+
+    QToolBar *bar = addToolBar(QString());
+    bar->setObjectName(QStringLiteral("planToolBar"));
+    bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    m_planAction->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+    m_cancelAction->setIcon(style()->standardIcon(QStyle::SP_BrowserStop));
+    m_saveScript->setIcon(style()->standardIcon(QStyle::SP_DialogSaveButton));
+    for (QAction *a : {m_planAction, m_cancelAction})
+        bar->addAction(a);
+    bar->addSeparator();
+    for (QAction *a : {m_saveScript, m_saveTask, m_copyPlan})
+        bar->addAction(a);
+    bar->addSeparator();
+    for (SvgGraphView *view : {m_planGraph, m_planningGraph})
+        for (QAction *a : {view->fitAction(), view->zoomInAction(), view->zoomOutAction()})
+            addAction(a);
+    bar->addAction(m_exportSvg);
+    bar->addAction(m_exportPng);
+}
+
+void PlanDebugger::setDocument(Document *document)
+{
+    cancelAll(false);
+    m_document = document;
+    m_report.reset();
+    m_stale = false;
+    m_setup->setDocument(document);
+    m_explorer->setDocument(document);
+    m_explorer->setContext(m_setup->context());
+    showReport();
+}
+
+void PlanDebugger::modelChanged()
+{
+    if (!isVisible()) { // the choices are read again when it is shown
+        m_refreshOnShow = true;
+        m_stale = m_report.has_value();
+        return;
+    }
+    m_refreshOnShow = false;
+    m_setup->refresh();
+    m_explorer->setContext(m_setup->context());
+    if (m_report)
+        m_stale = true;
+    showReport();
+}
+
+PlanRequest PlanDebugger::request() const
+{
+    PlanRequest r;
+    r.databasePath = m_document ? m_document->path() : QString();
+    r.context = m_setup->context();
+    r.goals = m_setup->goals();
+    r.name = m_setup->planName();
+    if (m_document)
+        r.language = m_document->notationLanguage();
+    return r;
+}
+
+void PlanDebugger::plan()
+{
+    if (!m_document)
+        return;
+    if (m_setup->goals().isEmpty()) {
+        m_status->setText(tr("Add a goal first: the facts the plan must make true."));
+        return;
+    }
+    cancelAll(false);
+    const quint64 id = ++m_nextId;
+    m_current = id;
+    auto cancelFlag = std::make_shared<std::atomic_bool>(false);
+    const PlanRequest req = request();
+    // The worker posts to this window; the destructor joins it before the
+    // QObject goes, and ~QObject drops what is still queued.
+    QThread *thread = QThread::create([this, id, cancelFlag, req] {
+        PlanReport report = runPlanJob(req, cancelFlag.get(), [&](const QString &stage, int level) {
+            QMetaObject::invokeMethod(
+                this, [this, id, stage, level] { onProgress(id, stage, level); },
+                Qt::QueuedConnection);
+        });
+        QMetaObject::invokeMethod(
+            this,
+            [this, id, report = std::move(report)]() mutable { onFinished(id, std::move(report)); },
+            Qt::QueuedConnection);
+    });
+    thread->setObjectName(QStringLiteral("sema-plan-%1").arg(id));
+    m_workers.push_back({id, thread, cancelFlag});
+    m_progress->show();
+    m_status->setText(tr("Planning…"));
+    statusBar()->showMessage(tr("Planning… (Esc cancels)"));
+    updateActions();
+    thread->start();
+}
+
+void PlanDebugger::planTask(Id task)
+{
+    if (m_setup->loadTask(task))
+        plan();
+}
+
+void PlanDebugger::cancel()
+{
+    if (m_current == 0)
+        return;
+    cancelAll(false);
+    m_progress->hide();
+    statusBar()->showMessage(tr("Planning was cancelled."), 6000);
+    showReport();
+}
+
+void PlanDebugger::onProgress(quint64 id, const QString &stage, int level)
+{
+    if (id != m_current)
+        return;
+    statusBar()->showMessage(
+        stage == QLatin1String("ground")
+            ? tr("Grounding the rules…")
+            : tr("Planning: level %1 of the planning graph… (Esc cancels)").arg(level));
+}
+
+void PlanDebugger::onFinished(quint64 id, PlanReport report)
+{
+    reap(id);
+    if (id != m_current)
+        return;
+    m_current = 0;
+    m_progress->hide();
+    statusBar()->clearMessage();
+    m_report = std::move(report);
+    m_stale = false;
+    QList<std::pair<Id, QList<Id>>> steps;
+    for (const PlanReport::Step &s : m_report->steps)
+        steps.append({s.rule, s.terms});
+    m_explorer->setPlan(steps);
+    showReport();
+    Q_EMIT planFinished(m_report->found());
+}
+
+void PlanDebugger::showReport()
+{
+    const bool has = m_report.has_value();
+    if (isPlanning()) {
+        updateActions();
+        return;
+    }
+    if (!has) {
+        m_status->setText(m_document ? tr("Choose a task, or a context and a goal, then Plan (F5).")
+                                     : tr("Open a model to plan in it."));
+        m_text->clear();
+        m_warnings->hide();
+        m_planGraph->clear();
+        m_planningGraph->clear();
+        m_planningInfo->clear();
+        updateActions();
+        return;
+    }
+    const PlanReport &r = *m_report;
+    QString status = outcomeText(r);
+    if (m_stale)
+        status += QLatin1Char(' ') + tr("(the model changed since: Plan again to update)");
+    m_status->setText(status);
+    m_warnings->setVisible(!r.warnings.isEmpty());
+    m_warnings->setText(r.warnings.join(QLatin1Char('\n')));
+    m_text->setPlainText(r.text);
+    if (r.found())
+        showGraph(m_planGraph, r.planGraph);
+    else
+        m_planGraph->clear();
+    showPlanningGraph();
+    updateActions();
+}
+
+void PlanDebugger::showPlanningGraph()
+{
+    if (!m_report || m_report->planningGraph.graph.dot.isEmpty()) {
+        m_planningGraph->clear();
+        m_planningInfo->setText(m_report ? tr("No planning graph was built: a goal can never hold.")
+                                         : QString());
+        return;
+    }
+    const PlanReport &r = *m_report;
+    showGraph(m_planningGraph, m_mutexes->isChecked() ? r.planningGraphMutexes : r.planningGraph);
+    QString info = tr("%n level(s) built", nullptr, r.graphLevels);
+    info +=
+        r.levelOff >= 0 ? QStringLiteral("; ") + tr("levels off at %1").arg(r.levelOff) : QString();
+    info += QStringLiteral("; ") + tr("ground: %1 facts, %2 actions; only what leads to the goal "
+                                      "is drawn")
+                                       .arg(r.groundFacts)
+                                       .arg(r.groundActions);
+    m_planningInfo->setText(info);
+}
+
+void PlanDebugger::showGraph(SvgGraphView *view, const DrawnGraph &graph)
+{
+    Result<QByteArray> svg = renderSvg(graph.graph.dot);
+    if (!svg) {
+        view->clear();
+        m_status->setText(m_status->text() + QLatin1Char('\n') +
+                          tr("The graph could not be drawn: %1").arg(svg.error()));
+        return;
+    }
+    if (Status s = view->setSvg(*svg, graph.graph.nodeIds); !s)
+        m_status->setText(m_status->text() + QLatin1Char('\n') + s.error());
+}
+
+void PlanDebugger::openNode(const DrawnGraph &graph, const QString &nodeId)
+{
+    const GraphTarget t = graph.targets.value(nodeId);
+    if (t.element.kind != check::Kind::Model)
+        Q_EMIT openRequested(t.element);
+}
+
+void PlanDebugger::exportGraph(bool png)
+{
+    SvgGraphView *view = m_tabs->currentIndex() == PlanningGraphTab ? m_planningGraph : m_planGraph;
+    if (!view->hasGraph() || !m_report)
+        return;
+    const QString base =
+        m_report->name +
+        (view == m_planningGraph ? QStringLiteral("-") + tr("planning-graph") : QString());
+    view->exportWithDialog(png, base);
+}
+
+Status PlanDebugger::saveAsScript(const QString &name)
+{
+    if (!m_document || !m_report || !m_report->found())
+        return Error{tr("There is no plan to save: plan first.")};
+    if (m_document->isReadOnly())
+        return Error{m_document->readOnlyReason()};
+    const QString wanted = name.isEmpty() ? m_report->name : name;
+    if (m_document->model().scriptId(wanted))
+        return Error{tr("A script named “%1” exists already: choose another name.").arg(wanted)};
+    // The text is the plan as the notation prints it: its first line names it.
+    QString text = m_report->text;
+    const qsizetype colon = text.indexOf(QLatin1Char(':'));
+    const qsizetype nameAt = text.indexOf(m_report->name, colon);
+    if (colon < 0 || nameAt < 0)
+        return Error{tr("The plan's text has no name to replace.")};
+    text.replace(nameAt, m_report->name.size(), wanted);
+    Result<Edit> edit =
+        notation::applyDefinition(m_document->model(), notation::ElementType::Script, 0, text);
+    if (Status s = m_document->perform(edit); !s)
+        return s;
+    statusBar()->showMessage(tr("Saved the plan as script %1.").arg(wanted), 6000);
+    return {};
+}
+
+Status PlanDebugger::saveAsTask(const QString &name)
+{
+    if (!m_document)
+        return Error{tr("No model is open.")};
+    if (m_document->isReadOnly())
+        return Error{m_document->readOnlyReason()};
+    const QList<reason::Fact> goals = m_setup->goals();
+    if (goals.isEmpty())
+        return Error{tr("A task needs a goal: add the facts the plan must make true.")};
+    QString wanted = name;
+    if (wanted.isEmpty()) {
+        wanted = m_report ? m_report->name : tr("Task");
+        for (int k = 2; m_document->model().taskId(wanted); ++k)
+            wanted = (m_report ? m_report->name : tr("Task")) + QStringLiteral("-%1").arg(k);
+    }
+    if (m_document->model().taskId(wanted))
+        return Error{tr("A task named “%1” exists already: choose another name.").arg(wanted)};
+    Model &m = m_document->model();
+    // A goal no prop states yet needs a new prop: all in one edit, one undo step.
+    Status s = m_document->perform(
+        m.edit(Model::tr("Create task %1").arg(wanted), [&](Writer &) -> Result<Id> {
+            Task t;
+            t.name = wanted;
+            t.context = m_setup->context();
+            for (const reason::Fact &f : goals) {
+                const Result<Id> prop = FactPicker::propFor(m, f.predicate, f.terms);
+                if (!prop)
+                    return Error{prop.error()};
+                t.goal << *prop;
+            }
+            Result<Edit> created = m.createTask(t);
+            if (!created)
+                return Error{created.error()};
+            return created->id;
+        }));
+    if (s)
+        statusBar()->showMessage(tr("Saved the goal and context as task %1.").arg(wanted), 6000);
+    return s;
+}
+
+void PlanDebugger::copyPlan() const
+{
+    if (m_report && m_report->found())
+        QApplication::clipboard()->setText(m_report->text);
+}
+
+void PlanDebugger::reap(quint64 id)
+{
+    const auto it = std::find_if(m_workers.begin(), m_workers.end(),
+                                 [id](const Worker &w) { return w.id == id; });
+    if (it == m_workers.end())
+        return;
+    it->thread->wait(); // it posted its result as its last act: this is brief
+    delete it->thread;
+    m_workers.erase(it);
+}
+
+void PlanDebugger::cancelAll(bool join)
+{
+    for (const Worker &w : m_workers)
+        w.cancel->store(true);
+    m_current = 0;
+    if (!join)
+        return;
+    for (const Worker &w : m_workers) {
+        w.thread->wait();
+        delete w.thread;
+    }
+    m_workers.clear();
+}
+
+void PlanDebugger::updateActions()
+{
+    const bool found = m_report && m_report->found();
+    const bool writable = m_document && !m_document->isReadOnly();
+    m_planAction->setEnabled(m_document && !isPlanning());
+    m_cancelAction->setEnabled(isPlanning());
+    m_saveScript->setEnabled(found && writable && !m_stale);
+    m_saveTask->setEnabled(writable && !m_setup->goals().isEmpty());
+    m_copyPlan->setEnabled(found);
+    const int tab = m_tabs->currentIndex();
+    const bool graph = (tab == PlanGraphTab && m_planGraph->hasGraph()) ||
+                       (tab == PlanningGraphTab && m_planningGraph->hasGraph());
+    m_exportSvg->setEnabled(graph);
+    m_exportPng->setEnabled(graph);
+}
+
+void PlanDebugger::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+        showReport();
+    }
+    QMainWindow::changeEvent(event);
+}
+
+void PlanDebugger::closeEvent(QCloseEvent *event)
+{
+    cancel();
+    QMainWindow::closeEvent(event);
+}
+
+void PlanDebugger::showEvent(QShowEvent *event)
+{
+    QMainWindow::showEvent(event);
+    if (m_refreshOnShow)
+        modelChanged();
+}
+
+void PlanDebugger::retranslate()
+{
+    setWindowTitle(tr("Plan Debugger"));
+    if (auto *dock = findChild<QDockWidget *>(QStringLiteral("planSetupDock")))
+        dock->setWindowTitle(tr("Goal and Context"));
+    m_tabs->setTabText(PlanTab, tr("Plan"));
+    m_tabs->setTabText(PlanGraphTab, tr("Plan Graph"));
+    m_tabs->setTabText(PlanningGraphTab, tr("Planning Graph"));
+    m_tabs->setTabText(StateTab, tr("State Explorer"));
+    m_mutexes->setText(tr("Show &mutexes"));
+    m_mutexes->setToolTip(tr("Join the pairs of drawn facts (and actions) that cannot hold (or be "
+                             "done) together at a level"));
+    m_planAction->setText(tr("&Plan"));
+    m_planAction->setToolTip(tr("Plan for the goal in the context (F5)"));
+    m_cancelAction->setText(tr("&Cancel"));
+    m_cancelAction->setToolTip(tr("Stop planning (Esc)"));
+    m_saveScript->setText(tr("Save as &Script"));
+    m_saveScript->setToolTip(
+        tr("Save the plan as a Script of the model, one undoable edit (Ctrl+S)"));
+    m_saveTask->setText(tr("Save as &Task"));
+    m_saveTask->setToolTip(
+        tr("Save the goal and the context as a Task, the model's regression test (Ctrl+Shift+S)"));
+    m_copyPlan->setText(tr("&Copy Plan"));
+    m_copyPlan->setToolTip(tr("Copy the plan in the paper's notation (Ctrl+Shift+C)"));
+    m_exportSvg->setText(tr("Export S&VG…"));
+    m_exportPng->setText(tr("Export P&NG…"));
+    if (QToolBar *bar = findChild<QToolBar *>(QStringLiteral("planToolBar")))
+        bar->setWindowTitle(tr("Plan"));
+}
+
+} // namespace sema::ui
