@@ -103,7 +103,9 @@ struct TraceEntry
     FailureKind failure = FailureKind::Listed;
     Id rule = 0; // Step, Event, Reflex; Belief: the event that explains the failure
     QList<Id> terms;
-    std::vector<reason::FactId> added, removed; // what changed in the world (or the beliefs)
+    std::vector<reason::FactId> added, removed; // what changed in the world
+    // Belief: what the Monitor now believes; Step: what it predicts the step
+    // did (Effect- false, Effect+ at the preconditions' validity).
     std::vector<BeliefChange> beliefs;
 };
 
@@ -124,7 +126,12 @@ struct RunResult
     int replans = 0;
     std::vector<std::shared_ptr<const ChosenPlan>> plans;
     std::vector<Failure> failures;
-    std::vector<TraceEntry> trace;    // empty when the run was asked for none
+    std::vector<TraceEntry> trace; // empty when the run was asked for none
+    // With a trace: the facts true in the world as drawn, sorted. With the
+    // added/removed of the entries after it, the world at any point of the
+    // trace; with Simulator::contextState() and the entries' beliefs, what the
+    // Monitor believes there.
+    std::vector<reason::FactId> world;
     std::vector<Injection> unapplied; // injections for a moment the run never reached
     bool reached() const { return end == End::Reached; }
 };

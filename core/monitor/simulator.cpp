@@ -109,6 +109,8 @@ struct Simulator::Agent
             }
         }
         truth.start(drawnTrue);
+        if (tracing)
+            r.world = truth.trueFacts();
     }
 
     void handOver(const std::shared_ptr<const ChosenPlan> &chosen)
@@ -270,7 +272,19 @@ struct Simulator::Agent
             e.added = std::move(added);
             e.removed = std::move(removed);
             ++r.steps;
+            // predict changes only the step's effects: their validities
+            // before it are the whole diff the trace needs.
+            std::vector<std::pair<FactId, int>> was;
+            if (tracing)
+                for (const std::vector<FactId> *list : {&s.del, &s.add})
+                    for (FactId f : *list)
+                        if (std::none_of(was.begin(), was.end(),
+                                         [f](const auto &w) { return w.first == f; }))
+                            was.emplace_back(f, validityOf(belief, f));
             sim.predict(belief, s);
+            for (const auto &[f, before] : was)
+                if (const int now = validityOf(belief, f); now != before)
+                    e.beliefs.push_back({f, before, now});
         }
         return std::nullopt;
     }

@@ -245,6 +245,15 @@ void Truth::start(const std::vector<FactId> &trueAssumptions)
     m_flipped.clear();
 }
 
+std::vector<FactId> Truth::trueFacts() const
+{
+    std::vector<FactId> out;
+    for (FactId f = 0; f < static_cast<FactId>(m_true.size()); ++f)
+        if (m_true[f])
+            out.push_back(f);
+    return out;
+}
+
 void Truth::change(const std::vector<FactId> &add,
                    const std::vector<FactId> &del,
                    std::vector<FactId> *added,

@@ -101,6 +101,8 @@ public:
     {
         return static_cast<std::size_t>(f) < m_true.size() && m_true[f];
     }
+    // Every true fact, sorted.
+    std::vector<reason::FactId> trueFacts() const;
     // The true facts of the predicates that events and reflexes read: what
     // their bindings are made over.
     const reason::Validities &watched() const { return m_watchedTrue; }

@@ -184,6 +184,7 @@ private:
 private Q_SLOTS:
     void sameSeedSameRun();
     void monteCarloRunsAreSingleRuns();
+    void traceRebuildsWorldAndBeliefs();
     void certainWorldNeverFails();
     void eventDuringStepIsDetectedAndReplanned();
     void scriptFirst();
@@ -301,6 +302,76 @@ void TestMonitor::monteCarloRunsAreSingleRuns()
         if (!r.failures.empty())
             QCOMPARE(one.failures.front().fact, r.failures.front().fact);
     }
+}
+
+// What the plan debugger shows: the world and the Monitor's beliefs at any
+// point of a trace, rebuilt from the drawn world, the start beliefs and the
+// entries' diffs, agree with what the run saw.
+void TestMonitor::traceRebuildsWorldAndBeliefs()
+{
+    test::Fixture f;
+    QVERIFY(f.load(L(twoDoors) + L(rareClosing)));
+    const auto context = groups(*f.model, {L("Дом"), L("Неизвестно"), L("Старт")});
+    World world(*f.model);
+    const FactId goal = fact(world, *f.model, L("РБ-НА_(П-Сад)"));
+    const FactId hallPlace = fact(world, *f.model, L("_В_(П-Зал, Зал)"));
+    Simulator sim(world, context, {goal});
+    int checked = 0, stepsSeen = 0, failuresSeen = 0;
+    std::set<RunResult::End> ends;
+    for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+        QVERIFY(sim.run(seed, {}, false).world.empty()); // nothing kept without a trace
+        const RunResult r = sim.run(seed);
+        ends.insert(r.end);
+        QVERIFY(std::is_sorted(r.world.begin(), r.world.end()));
+        std::set<FactId> truth(r.world.begin(), r.world.end());
+        QVERIFY(truth.contains(hallPlace));
+        std::map<FactId, int> belief;
+        for (const auto &[fid, v] : sim.contextState())
+            belief[fid] = v;
+        for (const TraceEntry &e : r.trace) {
+            for (FactId a : e.added)
+                QVERIFY(truth.insert(a).second); // a diff adds only what was false
+            for (FactId d : e.removed)
+                QCOMPARE(truth.erase(d), std::size_t(1));
+            for (const BeliefChange &c : e.beliefs) {
+                QCOMPARE(belief.contains(c.fact) ? belief[c.fact] : 0, c.from);
+                if (c.to > 0)
+                    belief[c.fact] = c.to;
+                else
+                    belief.erase(c.fact);
+            }
+            switch (e.kind) {
+            case TraceEntry::Kind::Check:
+                QCOMPARE(truth.contains(e.fact), e.holds);
+                ++checked;
+                break;
+            case TraceEntry::Kind::Failure:
+                QVERIFY(!truth.contains(e.fact));
+                ++failuresSeen;
+                break;
+            case TraceEntry::Kind::Reached:
+                QVERIFY(truth.contains(goal));
+                break;
+            case TraceEntry::Kind::Step: {
+                // What the Monitor predicts: Effect- false, Effect+ believed.
+                const PlanStep &s =
+                    r.plans[std::size_t(e.plan - 1)]->plan.steps[std::size_t(e.step - 1)];
+                for (FactId d : s.del)
+                    if (std::find(s.add.begin(), s.add.end(), d) == s.add.end())
+                        QVERIFY(!belief.contains(d));
+                for (FactId a : s.add)
+                    QVERIFY(belief.contains(a));
+                QVERIFY(!e.beliefs.empty());
+                ++stepsSeen;
+                break;
+            }
+            default:
+                break;
+            }
+        }
+    }
+    QVERIFY(checked > 0 && stepsSeen > 0 && failuresSeen > 0);
+    QVERIFY(ends.contains(RunResult::End::Reached));
 }
 
 void TestMonitor::certainWorldNeverFails()
