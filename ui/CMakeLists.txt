@@ -70,6 +70,16 @@ add_library(sema_ui STATIC
     problemsdock.cpp
     tableinspector.h
     tableinspector.cpp
+    simulationdata.h
+    simulationdata.cpp
+    simulationmodels.h
+    simulationmodels.cpp
+    simtimeline.h
+    simtimeline.cpp
+    montecarlochart.h
+    montecarlochart.cpp
+    simulationview.h
+    simulationview.cpp
     planjob.h
     planjob.cpp
     plansetup.h
