@@ -80,6 +80,7 @@ add_library(sema_ui STATIC
     montecarlochart.cpp
     simulationview.h
     simulationview.cpp
+    simulationview_workers.cpp
     planjob.h
     planjob.cpp
     plansetup.h

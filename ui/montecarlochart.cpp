@@ -54,7 +54,7 @@ QSize MonteCarloChart::sizeHint() const
 {
     const int line = fontMetrics().height();
     const int facts = m_stats ? int(std::min<qsizetype>(m_stats->failures.size(), MaxFacts)) : 0;
-    return {520, line * 9 + facts * (line + 10) + 16};
+    return {520, line * 10 + facts * (line + 10) + 16};
 }
 
 QSize MonteCarloChart::minimumSizeHint() const
@@ -98,8 +98,12 @@ void MonteCarloChart::paintEvent(QPaintEvent *)
     p.setPen(pal.color(QPalette::Text));
     const int bigLine = QFontMetrics(big).height();
     p.drawText(QRectF(margin, y, w, bigLine), Qt::AlignLeft | Qt::AlignVCenter, headline());
-    y += bigLine + 6;
+    y += bigLine + 2;
     p.setFont(font());
+    p.setPen(pal.color(QPalette::PlaceholderText));
+    p.drawText(QRectF(margin, y, w, line), Qt::AlignLeft | Qt::AlignVCenter,
+               fm.elidedText(s.task, Qt::ElideRight, int(w)));
+    y += line + 6;
 
     // One bar for all runs: reached, not reached, no plan, replan limit.
     struct Part
@@ -198,12 +202,15 @@ void MonteCarloChart::paintEvent(QPaintEvent *)
         const qreal bw = std::max<qreal>(4, barMax * f.failures / most);
         const QRectF bar(barLeft, y + 2, bw, h - 4);
         p.setPen(Qt::NoPen);
-        p.setBrush(sim::kindColor(Kind::Failure).lighter(f.unreached > 0 ? 100 : 150));
+        // Full red when the fact cost some run the goal; pale when every run
+        // that met it still arrived.
+        const bool costly = f.unreached > 0;
+        p.setBrush(costly ? sim::kindColor(Kind::Failure) : QColor(0xf6, 0xb8, 0xb8));
         p.drawRoundedRect(bar, 3, 3);
         // The numbers inside the bar when they fit, after it otherwise.
         const qreal tw = fm.horizontalAdvance(numbers) + 12;
         if (tw <= bw) {
-            p.setPen(Qt::white);
+            p.setPen(costly ? QColor(Qt::white) : QColor(0x5a, 0x10, 0x10));
             p.drawText(bar.adjusted(6, 0, 0, 0), Qt::AlignVCenter | Qt::AlignLeft, numbers);
         } else {
             p.setPen(pal.color(QPalette::Text));

@@ -112,9 +112,10 @@ QSize SimTimeline::sizeHint() const
     return {std::max(naturalWidth(), 300), int(m.axis + lanes * m.lane + m.pad)};
 }
 
+// The markers' room: narrower, a scroll area around it scrolls.
 QSize SimTimeline::minimumSizeHint() const
 {
-    return {std::min(naturalWidth(), 300), sizeHint().height()};
+    return {naturalWidth(), sizeHint().height()};
 }
 
 void SimTimeline::layoutRun()
@@ -159,7 +160,7 @@ void SimTimeline::layoutRun()
         natural += widths.back();
     }
     const qreal room = width() - m_labelWidth - m.pad;
-    const qreal scale = natural > 0 && room > natural ? std::min(room / natural, 3.0) : 1.0;
+    const qreal scale = natural > 0 && room > natural ? std::min(room / natural, 2.0) : 1.0;
     qreal x = m_labelWidth;
     for (int i = 0; i < m_columns.size(); ++i) {
         m_columns[i].x = x;

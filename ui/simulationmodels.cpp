@@ -393,8 +393,9 @@ QVariant StateModel::data(const QModelIndex &index, int role) const
     // A derived fact the Monitor does not believe by itself: it derives it
     // from what it believes when it plans.
     const bool derives = r.belief == 0 && m_run->derived[r.fact];
-    // The Monitor is wrong when it is sure of what is not so, or of the opposite.
-    const bool mistaken = (r.world && r.belief == 0 && !derives) || (!r.world && r.belief > 0);
+    // The Monitor is wrong when it is sure of what is not so, or of the
+    // opposite; between 1 and 99 it is only unsure.
+    const bool mistaken = (r.world && r.belief == 0 && !derives) || (!r.world && r.belief == 100);
     switch (role) {
     case Qt::DisplayRole:
         switch (index.column()) {
@@ -423,8 +424,8 @@ QVariant StateModel::data(const QModelIndex &index, int role) const
                                           "believes when it plans.");
         else if (mistaken)
             tip += QLatin1Char('\n') +
-                   (r.world ? tr("The Monitor does not believe it, but it holds in the world.")
-                            : tr("The Monitor believes it, but it does not hold in the world."));
+                   (r.world ? tr("The Monitor believes it false, but it holds in the world.")
+                            : tr("The Monitor is sure of it, but it does not hold in the world."));
         else if (r.belief > 0 && r.belief < 100)
             tip += QLatin1Char('\n') +
                    tr("The Monitor is not sure of it (validity %1).").arg(r.belief);

@@ -25,7 +25,6 @@
 #include <QSplitter>
 #include <QStyle>
 #include <QTabWidget>
-#include <QThread>
 #include <QToolBar>
 #include <QTreeView>
 #include <QVBoxLayout>
@@ -141,10 +140,12 @@ SimulationView::SimulationView(QWidget *parent)
     options->addWidget(m_maxReplans);
     options->addSpacing(8);
     options->addWidget(m_scriptsFirst);
-    options->addSpacing(12);
-    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    options->addWidget(m_status, 1);
+    options->addStretch(1);
     layout->addLayout(options);
+    // On a line of its own, wrapped: a long status must not widen the view.
+    m_status->setWordWrap(true);
+    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(m_status);
 
     m_message->setWordWrap(true);
     m_message->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -185,6 +186,7 @@ SimulationView::SimulationView(QWidget *parent)
     stateLayout->setSpacing(4);
     auto *stateBar = new QHBoxLayout;
     m_stateFilterEdit->setClearButtonEnabled(true);
+    m_differences->setObjectName(QStringLiteral("differences"));
     stateBar->addWidget(m_stateFilterEdit, 1);
     stateBar->addWidget(m_differences);
     stateLayout->addLayout(stateBar);
@@ -196,6 +198,8 @@ SimulationView::SimulationView(QWidget *parent)
     m_stateView->setUniformRowHeights(true);
     m_stateView->setAlternatingRowColors(true);
     m_stateView->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    // A fact's terms tell it from its neighbours: cut the predicate's middle first.
+    m_stateView->setTextElideMode(Qt::ElideMiddle);
     // Unsorted by default: the model puts what changed now first. A click on
     // a header sorts; a third click goes back.
     m_stateView->setSortingEnabled(true);
@@ -269,22 +273,18 @@ void SimulationView::setRequest(const QString &databasePath,
     m_request.databasePath = databasePath;
     m_request.context = context;
     m_request.goals = goals;
-    m_run.reset();
-    m_cursor = -1;
-    m_trace->setRun(nullptr);
-    m_timeline->setRun(nullptr);
-    m_state->clear();
-    m_chart->setStats(std::nullopt);
-    m_message->hide();
-    resizeTimeline();
-    updateActions();
-    updateStatus();
+    dropShown();
 }
 
 void SimulationView::clear()
 {
     cancelAll(true);
     m_request = {};
+    dropShown();
+}
+
+void SimulationView::dropShown()
+{
     m_run.reset();
     m_cursor = -1;
     m_trace->setRun(nullptr);
@@ -309,177 +309,6 @@ sim::Request SimulationView::request() const
     r.scriptsFirst = m_scriptsFirst->isChecked();
     r.language = m_language;
     return r;
-}
-
-// --- workers ---
-
-quint64 SimulationView::startWorker(const QString &name,
-                                    std::function<void(quint64, std::atomic_bool &)> work)
-{
-    const quint64 id = ++m_nextId;
-    auto cancel = std::make_shared<std::atomic_bool>(false);
-    // The destructor joins the thread before the QObject goes; ~QObject drops
-    // what it posted and was not delivered.
-    QThread *thread = QThread::create([id, cancel, work = std::move(work)] { work(id, *cancel); });
-    thread->setObjectName(QStringLiteral("sema-%1-%2").arg(name).arg(id));
-    m_workers.push_back({id, thread, cancel});
-    thread->start(QThread::LowPriority);
-    return id;
-}
-
-void SimulationView::launchRun(const sim::Request &rq, quint64 seed, int keepCursor)
-{
-    if (m_runJob != 0)
-        cancel(m_runJob);
-    m_runRequest = rq;
-    m_runJob = startWorker(
-        QStringLiteral("run"), [this, rq, seed, keepCursor](quint64 id, std::atomic_bool &stop) {
-            auto result = std::make_shared<Result<sim::Run>>(sim::simulate(rq, seed, &stop));
-            QMetaObject::invokeMethod(
-                this, [this, id, result, keepCursor] { onRunFinished(id, *result, keepCursor); },
-                Qt::QueuedConnection);
-        });
-    updateActions();
-    updateStatus();
-}
-
-void SimulationView::run()
-{
-    if (!hasRequest())
-        return;
-    launchRun(request(), quint64(m_seed->value()), -2);
-}
-
-void SimulationView::onRunFinished(quint64 id, Result<sim::Run> &result, int keepCursor)
-{
-    reap(id);
-    if (id != m_runJob) // cancelled or superseded meanwhile
-        return;
-    m_runJob = 0;
-    if (!result) {
-        showMessage(tr("The simulation could not run: %1").arg(result.error()), true);
-        updateActions();
-        updateStatus();
-        Q_EMIT runFinished(false);
-        return;
-    }
-    m_run = std::make_shared<const sim::Run>(std::move(result).value());
-    if (m_run->warnings.isEmpty())
-        m_message->hide();
-    else
-        showMessage(m_run->warnings.join(QLatin1Char('\n')), false);
-    m_cursor = -2; // setCursor below always refreshes
-    m_trace->setRun(m_run);
-    m_traceView->resizeColumnToContents(sim::TraceModel::PlaceColumn);
-    m_timeline->setRun(m_run);
-    resizeTimeline();
-    // A new run is shown from its start: the world drawn (its first moment).
-    const int start = m_run->entries.isEmpty() ? -1 : sim::momentEnd(*m_run, 0);
-    setCursor(keepCursor >= -1 ? std::min(keepCursor, int(m_run->entries.size()) - 1) : start);
-    m_tabs->setCurrentIndex(0);
-    updateActions();
-    Q_EMIT runFinished(true);
-}
-
-void SimulationView::startMonteCarlo()
-{
-    if (!hasRequest())
-        return;
-    if (m_monteCarloJob != 0)
-        cancel(m_monteCarloJob);
-    const sim::Request rq = request();
-    const auto first = quint64(m_seed->value());
-    const int runs = m_runs->value();
-    m_monteCarloJob = startWorker(
-        QStringLiteral("montecarlo"), [this, rq, first, runs](quint64 id, std::atomic_bool &stop) {
-            int lastPercent = -1;
-            auto result = std::make_shared<Result<sim::Stats>>(
-                sim::monteCarlo(rq, first, runs, &stop, [&](int done, int total) {
-                    const int percent = done * 100 / std::max(total, 1);
-                    if (percent == lastPercent) // one event per percent, not per run
-                        return;
-                    lastPercent = percent;
-                    QMetaObject::invokeMethod(
-                        this, [this, id, done, total] { onMonteCarloProgress(id, done, total); },
-                        Qt::QueuedConnection);
-                }));
-            QMetaObject::invokeMethod(
-                this, [this, id, result] { onMonteCarloFinished(id, *result); },
-                Qt::QueuedConnection);
-        });
-    m_progress->setValue(0);
-    m_tabs->setCurrentIndex(1);
-    updateActions();
-}
-
-void SimulationView::onMonteCarloProgress(quint64 id, int done, int runs)
-{
-    if (id == m_monteCarloJob)
-        m_progress->setValue(done * 100 / std::max(runs, 1));
-}
-
-void SimulationView::onMonteCarloFinished(quint64 id, Result<sim::Stats> &result)
-{
-    reap(id);
-    if (id != m_monteCarloJob)
-        return;
-    m_monteCarloJob = 0;
-    if (!result) {
-        showMessage(tr("The Monte Carlo could not run: %1").arg(result.error()), true);
-    } else {
-        // A cancelled one shows what it did: its runs are as good as any.
-        m_chart->setStats(std::move(result).value());
-        if (!m_chart->stats()->warnings.isEmpty())
-            showMessage(m_chart->stats()->warnings.join(QLatin1Char('\n')), false);
-    }
-    updateActions();
-    Q_EMIT monteCarloFinished(result.ok());
-}
-
-void SimulationView::cancelMonteCarlo()
-{
-    // The worker stops before its next run and posts what it did.
-    for (const Worker &w : m_workers)
-        if (w.id == m_monteCarloJob)
-            w.cancel->store(true);
-}
-
-void SimulationView::reap(quint64 id)
-{
-    const auto it = std::find_if(m_workers.begin(), m_workers.end(),
-                                 [id](const Worker &w) { return w.id == id; });
-    if (it == m_workers.end()) // already joined by cancelAll(true)
-        return;
-    it->thread->wait(); // it posted its result as its last act: this is brief
-    delete it->thread;
-    m_workers.erase(it);
-}
-
-void SimulationView::cancel(quint64 id)
-{
-    for (const Worker &w : m_workers)
-        if (w.id == id)
-            w.cancel->store(true);
-    if (id == m_runJob)
-        m_runJob = 0;
-    if (id == m_monteCarloJob)
-        m_monteCarloJob = 0;
-}
-
-void SimulationView::cancelAll(bool join)
-{
-    for (const Worker &w : m_workers)
-        w.cancel->store(true);
-    m_runJob = 0;
-    m_monteCarloJob = 0;
-    if (join) {
-        for (const Worker &w : m_workers) {
-            w.thread->wait();
-            delete w.thread;
-        }
-        m_workers.clear();
-    }
-    updateActions();
 }
 
 // --- the cursor ---

@@ -127,6 +127,9 @@ private:
     };
 
     sim::Request request() const;
+    void dropShown(); // the run and statistics shown are for another task
+    // keepCursor: where to put the cursor in the new run; FromStart: the run's start.
+    static constexpr int FromStart = -2;
     void launchRun(const sim::Request &request, quint64 seed, int keepCursor);
     void onRunFinished(quint64 id, Result<sim::Run> &result, int keepCursor);
     void onMonteCarloProgress(quint64 id, int done, int runs);

@@ -16,6 +16,8 @@
 #include <QAbstractItemModelTester>
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
+#include <QClipboard>
 #include <QFile>
 #include <QJsonDocument>
 #include <QLabel>
@@ -66,6 +68,7 @@ private Q_SLOTS:
     void stepAndContinue();
     void statePanelFollowsTheCursor();
     void selectingMovesTheCursor();
+    void assumptionsAndDoubts();
     void exportTrace();
     void monteCarloAgreesWithTheCore();
     void cancelMonteCarlo();
@@ -75,13 +78,39 @@ private Q_SLOTS:
 private:
     // The view with the task's request, after Run with the seed has finished.
     std::unique_ptr<SimulationView> ranView(int seed);
+    std::unique_ptr<SimulationView>
+    ranView(const QList<Id> &context, const QList<reason::Fact> &goals, int seed);
     void shoot(SimulationView &view, const QString &name);
+    void read(const char *task, QList<Id> &context, QList<reason::Fact> &goals);
 
     QTemporaryDir m_dir;
     QString m_path;
     QList<Id> m_context;
     QList<reason::Fact> m_goals;
+    QList<Id> m_morningContext;
+    QList<reason::Fact> m_morningGoals;
 };
+
+// A task's context and goal as the plan panel passes them: groups, and the
+// goal props' facts.
+void TestSimulation::read(const char *name, QList<Id> &context, QList<reason::Fact> &goals)
+{
+    auto db = Database::open(m_path, Database::Mode::ReadOnly);
+    QVERIFY2(db, qPrintable(db.error()));
+    const Model model(*db.value());
+    const std::optional<Id> id = model.taskId(L(name));
+    QVERIFY(id);
+    const std::optional<Task> task = model.task(*id);
+    QVERIFY(task);
+    context = task->context;
+    goals.clear();
+    for (Id prop : task->goal) {
+        const std::optional<Prop> p = model.prop(prop);
+        QVERIFY(p);
+        goals.append({p->predicateId, p->terms});
+    }
+    QVERIFY(!context.isEmpty() && !goals.isEmpty());
+}
 
 void TestSimulation::initTestCase()
 {
@@ -89,23 +118,17 @@ void TestSimulation::initTestCase()
     m_path = m_dir.filePath(QStringLiteral("apartment.db"));
     QVERIFY(QFile::copy(QStringLiteral(SEMA_SAMPLE_DB), m_path));
     QFile::setPermissions(m_path, QFile::ReadOwner | QFile::WriteOwner);
-    auto db = Database::open(m_path, Database::Mode::ReadOnly);
-    QVERIFY2(db, qPrintable(db.error()));
-    const Model model(*db.value());
-    const std::optional<Id> id = model.taskId(L(TaskName));
-    QVERIFY(id);
-    const std::optional<Task> task = model.task(*id);
-    QVERIFY(task);
-    m_context = task->context;
-    for (Id prop : task->goal) {
-        const std::optional<Prop> p = model.prop(prop);
-        QVERIFY(p);
-        m_goals.append({p->predicateId, p->terms});
-    }
-    QVERIFY(!m_context.isEmpty() && !m_goals.isEmpty());
+    read(TaskName, m_context, m_goals);
+    read("В-кухню-утром", m_morningContext, m_morningGoals);
 }
 
 std::unique_ptr<SimulationView> TestSimulation::ranView(int seed)
+{
+    return ranView(m_context, m_goals, seed);
+}
+
+std::unique_ptr<SimulationView>
+TestSimulation::ranView(const QList<Id> &context, const QList<reason::Fact> &goals, int seed)
 {
     auto view = std::make_unique<SimulationView>();
     view->resize(1200, 760);
@@ -114,7 +137,7 @@ std::unique_ptr<SimulationView> TestSimulation::ranView(int seed)
     [&] {
         QVERIFY(QTest::qWaitForWindowActive(view.get()));
     }();
-    view->setRequest(m_path, m_context, m_goals);
+    view->setRequest(m_path, context, goals);
     view->seedSpin()->setValue(seed);
     view->runAction()->trigger();
     [&] {
@@ -268,6 +291,49 @@ void TestSimulation::selectingMovesTheCursor()
     QVERIFY(view->statusLabel()->text().contains(run.entries[target].place));
 }
 
+// A morning: the doors are assumptions. Seed 2 draws the kitchen door
+// closed; the Monitor believes it open at 70 until the agent looks.
+void TestSimulation::assumptionsAndDoubts()
+{
+    const auto view = ranView(m_morningContext, m_morningGoals, 2);
+    const sim::Run &run = *view->currentRun();
+    // The first moment is the draw, one entry per assumption.
+    QCOMPARE(run.entries.front().kind, Kind::Assumption);
+    QCOMPARE(view->cursor(), sim::momentEnd(run, 0));
+    QCOMPARE(run.entries[view->cursor() + 1].kind, Kind::Plan);
+    const char *kitchen = "_НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь-кухни, Открыта)";
+    const sim::StateModel *state = view->stateModel();
+    int r = state->rowOf(L(kitchen));
+    QVERIFY(r >= 0);
+    QCOMPARE(state->index(r, 0).data(sim::StateModel::WorldRole).toBool(), false);
+    QCOMPARE(state->index(r, 0).data(sim::StateModel::BeliefRole).toInt(), 70);
+    QCOMPARE(state->index(r, sim::StateModel::MonitorColumn).data().toString(), L("70"));
+    // "Only changes and doubts" keeps it and drops what the Monitor is sure of.
+    const QAbstractItemModel *shown = view->stateView()->model();
+    const int all = shown->rowCount();
+    view->findChild<QCheckBox *>(QStringLiteral("differences"))->setChecked(true);
+    QVERIFY(shown->rowCount() < all);
+    QVERIFY(
+        shown->match(shown->index(0, 0), Qt::DisplayRole, L(kitchen), 1, Qt::MatchExactly).size() ==
+        1);
+    for (int i = 0; i < shown->rowCount(); ++i)
+        QVERIFY(shown->index(i, 0).data(sim::StateModel::DifferenceRole).toBool());
+
+    // The agent finds the door closed before step 1 and the Monitor replans.
+    view->continueRun();
+    const sim::Entry &failure = run.entries[view->cursor()];
+    QCOMPARE(failure.kind, Kind::Failure);
+    QCOMPARE(failure.when, monitor::Moment::Before);
+    QCOMPARE(failure.step, 1);
+    QCOMPARE(run.factTexts[failure.fact], L(kitchen));
+    view->setCursor(find(run, Kind::Replan));
+    r = state->rowOf(L(kitchen));
+    QVERIFY(r < 0 || state->index(r, 0).data(sim::StateModel::BeliefRole).toInt() == 0);
+    QCOMPARE(view->timeline()->laneCount(), 2);
+    QVERIFY(run.reached());
+    shoot(*view, QStringLiteral("simulation_assumptions.png"));
+}
+
 void TestSimulation::exportTrace()
 {
     const auto view = ranView(6);
@@ -288,7 +354,11 @@ void TestSimulation::exportTrace()
         goals.push_back(world.facts().intern(g));
     monitor::Simulator simulator(world, m_context, goals);
     const monitor::Report report(world, simulator);
-    QCOMPARE(doc.object(), report.json(simulator.run(6)));
+    const monitor::RunResult core = simulator.run(6);
+    QCOMPARE(doc.object(), report.json(core));
+    // Copy Trace: the text report, as `sema-cli simulate` prints it.
+    view->copyAction()->trigger();
+    QCOMPARE(QGuiApplication::clipboard()->text(), report.text(core));
     QCOMPARE(doc.object().value(L("seed")).toInt(), 6);
     QVERIFY(!view->exportTrace(m_dir.filePath(QStringLiteral("no/such/dir/trace.json"))).ok());
 }
@@ -383,10 +453,27 @@ void TestSimulation::screenshots()
         shoot(*view, QStringLiteral("simulation_run%1.png").arg(suffix));
         view->runToEnd();
         shoot(*view, QStringLiteral("simulation_end%1.png").arg(suffix));
+        // As narrow as a docked panel: the timeline scrolls instead of squeezing.
+        view->resize(760, 560);
+        QApplication::processEvents();
+        QVERIFY(view->timeline()->width() >= view->timeline()->minimumSizeHint().width());
+        shoot(*view, QStringLiteral("simulation_narrow%1.png").arg(suffix));
+        view->resize(1200, 760);
         view->runsSpin()->setValue(100);
         view->startMonteCarlo();
         QTRY_VERIFY_WITH_TIMEOUT(!view->isMonteCarloRunning(), RunTimeoutMs);
         shoot(*view, QStringLiteral("simulation_montecarlo%1.png").arg(suffix));
+        // Turning the bedroom light off at night: some runs find no plan.
+        QList<Id> context;
+        QList<reason::Fact> goals;
+        read("Выключить-свет-в-спальне", context, goals);
+        view->setRequest(m_path, context, goals);
+        view->seedSpin()->setValue(1);
+        view->startMonteCarlo();
+        QTRY_VERIFY_WITH_TIMEOUT(!view->isMonteCarloRunning(), RunTimeoutMs);
+        QVERIFY(view->chart()->stats()->noPlan > 0);
+        QVERIFY(view->chart()->stats()->reached > 0);
+        shoot(*view, QStringLiteral("simulation_montecarlo_light%1.png").arg(suffix));
     };
     take(QString());
     QTranslator ru;
