@@ -37,7 +37,6 @@ struct Metrics
 SimTimeline::SimTimeline(QWidget *parent)
     : QWidget(parent)
 {
-    setMouseTracking(false);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     setBackgroundRole(QPalette::Base);
     setAutoFillBackground(true);

@@ -390,9 +390,9 @@ void SimulationView::exportTraceAs()
 {
     if (!m_run)
         return;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Trace"),
-                                                      tr("trace-seed-%1.json").arg(m_run->seed),
-                                                      tr("JSON files (*.json);;All files (*)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export Trace"), QStringLiteral("trace-seed-%1.json").arg(m_run->seed),
+        tr("JSON files (*.json);;All files (*)"));
     if (path.isEmpty())
         return;
     if (const Status s = exportTrace(path); !s)
