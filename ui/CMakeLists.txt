@@ -87,6 +87,8 @@ add_library(sema_ui STATIC
     plansetup.cpp
     stateexplorer.h
     stateexplorer.cpp
+    whynotview.h
+    whynotview.cpp
     plandebugger.h
     plandebugger.cpp
     mainwindow.h

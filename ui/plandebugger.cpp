@@ -6,8 +6,10 @@
 #include "notation/apply.h"
 #include "notationhighlighter.h"
 #include "plansetup.h"
+#include "simulationview.h"
 #include "stateexplorer.h"
 #include "svggraphview.h"
+#include "whynotview.h"
 
 #include <QAction>
 #include <QApplication>
@@ -42,6 +44,8 @@ PlanDebugger::PlanDebugger(QWidget *parent)
     , m_mutexes(new QCheckBox(this))
     , m_planningInfo(new QLabel(this))
     , m_explorer(new StateExplorer(this))
+    , m_whyNot(new WhyNotView(this))
+    , m_simulation(new SimulationView(this))
     , m_progress(new QProgressBar(this))
 {
     setObjectName(QStringLiteral("planDebugger"));
@@ -78,7 +82,9 @@ PlanDebugger::PlanDebugger(QWidget *parent)
     graphLayout->addLayout(graphBar);
     graphLayout->addWidget(m_planningGraph, 1);
     m_tabs->addTab(graphPage, QString());
+    m_tabs->addTab(m_whyNot, QString());
     m_tabs->addTab(m_explorer, QString());
+    m_tabs->addTab(m_simulation, QString());
     setCentralWidget(m_tabs);
 
     auto *setupDock = new QDockWidget(this);
@@ -89,10 +95,7 @@ PlanDebugger::PlanDebugger(QWidget *parent)
     statusBar()->addPermanentWidget(m_progress);
 
     createActions();
-    connect(m_setup, &PlanSetup::changed, this, [this] {
-        m_explorer->setContext(m_setup->context());
-        updateActions();
-    });
+    connect(m_setup, &PlanSetup::changed, this, &PlanDebugger::setupChanged);
     connect(m_mutexes, &QCheckBox::toggled, this, &PlanDebugger::showPlanningGraph);
     connect(m_planGraph, &SvgGraphView::nodeClicked, this, [this](const QString &id) {
         if (m_report)
@@ -105,6 +108,7 @@ PlanDebugger::PlanDebugger(QWidget *parent)
                      id);
     });
     connect(m_explorer, &StateExplorer::openRequested, this, &PlanDebugger::openRequested);
+    connect(m_whyNot, &WhyNotView::openRequested, this, &PlanDebugger::openRequested);
     connect(m_tabs, &QTabWidget::currentChanged, this, &PlanDebugger::updateActions);
     retranslate();
     resize(1280, 800);
@@ -172,8 +176,23 @@ void PlanDebugger::setDocument(Document *document)
     m_stale = false;
     m_setup->setDocument(document);
     m_explorer->setDocument(document);
-    m_explorer->setContext(m_setup->context());
+    m_whyNot->setDocument(document);
+    if (!document)
+        m_simulation->clear();
+    else
+        m_simulation->setNotationLanguage(document->notationLanguage());
+    setupChanged();
     showReport();
+}
+
+// The views that work on the goal and context follow the setup.
+void PlanDebugger::setupChanged()
+{
+    m_explorer->setContext(m_setup->context());
+    m_whyNot->setContext(m_setup->context(), m_setup->goals());
+    if (m_document && !m_setup->goals().isEmpty())
+        m_simulation->setRequest(m_document->path(), m_setup->context(), m_setup->goals());
+    updateActions();
 }
 
 void PlanDebugger::modelChanged()
@@ -185,6 +204,7 @@ void PlanDebugger::modelChanged()
     }
     m_refreshOnShow = false;
     m_setup->refresh();
+    m_whyNot->refresh();
     m_explorer->setContext(m_setup->context());
     if (m_report)
         m_stale = true;
@@ -278,6 +298,10 @@ void PlanDebugger::onFinished(quint64 id, PlanReport report)
     for (const PlanReport::Step &s : m_report->steps)
         steps.append({s.rule, s.terms});
     m_explorer->setPlan(steps);
+    // No plan: the Why Not? tab says which goal facts cannot hold, and why.
+    if (!m_report->found() && m_report->error.isEmpty() &&
+        m_report->outcome != reason::PlanResult::Outcome::Cancelled)
+        m_whyNot->explainGoals();
     showReport();
     Q_EMIT planFinished(m_report->found());
 }
@@ -302,6 +326,8 @@ void PlanDebugger::showReport()
     }
     const PlanReport &r = *m_report;
     QString status = outcomeText(r);
+    if (!r.found() && r.error.isEmpty() && r.outcome != reason::PlanResult::Outcome::Cancelled)
+        status += QLatin1Char(' ') + tr("The Why Not? tab says why.");
     if (m_stale)
         status += QLatin1Char(' ') + tr("(the model changed since: Plan again to update)");
     m_status->setText(status);
@@ -508,7 +534,9 @@ void PlanDebugger::retranslate()
     m_tabs->setTabText(PlanTab, tr("Plan"));
     m_tabs->setTabText(PlanGraphTab, tr("Plan Graph"));
     m_tabs->setTabText(PlanningGraphTab, tr("Planning Graph"));
+    m_tabs->setTabText(WhyNotTab, tr("Why Not?"));
     m_tabs->setTabText(StateTab, tr("State Explorer"));
+    m_tabs->setTabText(SimulationTab, tr("Simulation"));
     m_mutexes->setText(tr("Show &mutexes"));
     m_mutexes->setToolTip(tr("Join the pairs of drawn facts (and actions) that cannot hold (or be "
                              "done) together at a level"));

@@ -23,7 +23,9 @@ namespace sema::ui {
 
 class Document;
 class PlanSetup;
+class SimulationView;
 class StateExplorer;
+class WhyNotView;
 class SvgGraphView;
 
 // The plan debugger: what the robot plans for a goal in a context and why.
@@ -47,7 +49,7 @@ public:
     // After an edit: the choices are read again; the plan shown is marked out of date.
     void modelChanged();
 
-    enum Tab { PlanTab, PlanGraphTab, PlanningGraphTab, StateTab };
+    enum Tab { PlanTab, PlanGraphTab, PlanningGraphTab, WhyNotTab, StateTab, SimulationTab };
 
     // Plans for the setup's goal; the result arrives with planFinished.
     void plan();
@@ -72,6 +74,8 @@ public:
     SvgGraphView *planningGraphView() const { return m_planningGraph; }
     QCheckBox *mutexBox() const { return m_mutexes; }
     StateExplorer *stateExplorer() const { return m_explorer; }
+    WhyNotView *whyNot() const { return m_whyNot; }
+    SimulationView *simulation() const { return m_simulation; }
     QAction *planAction() const { return m_planAction; }
     QAction *cancelAction() const { return m_cancelAction; }
     QAction *saveScriptAction() const { return m_saveScript; }
@@ -107,6 +111,7 @@ private:
     void updateActions();
     void retranslate();
     PlanRequest request() const;
+    void setupChanged();
 
     Document *m_document = nullptr;
     PlanSetup *m_setup;
@@ -119,6 +124,8 @@ private:
     QCheckBox *m_mutexes;
     QLabel *m_planningInfo;
     StateExplorer *m_explorer;
+    WhyNotView *m_whyNot;
+    SimulationView *m_simulation;
     QProgressBar *m_progress;
     QAction *m_planAction, *m_cancelAction, *m_saveScript, *m_saveTask, *m_copyPlan;
     QAction *m_exportSvg, *m_exportPng;

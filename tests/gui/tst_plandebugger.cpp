@@ -6,8 +6,11 @@
 #include "mainwindow.h"
 #include "plandebugger.h"
 #include "plansetup.h"
+#include "simulationdata.h"
+#include "simulationview.h"
 #include "stateexplorer.h"
 #include "svggraphview.h"
+#include "whynotview.h"
 
 #include <QAction>
 #include <QApplication>
@@ -19,6 +22,7 @@
 #include <QPlainTextEdit>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -89,6 +93,8 @@ private Q_SLOTS:
     void planGraphOpensElements();
     void planningGraphWithMutexes();
     void noPlanSaysWhy();
+    void whyNotForABlockedDoor();
+    void simulateToAReplan();
     void handMadeGoalAndCancel();
     void stateExplorerSteps();
     void saveAsScriptAndUndo();
@@ -170,6 +176,65 @@ void TestPlanDebugger::noPlanSaysWhy()
              qPrintable(d->statusLabel()->text()));
     QVERIFY(!d->saveScriptAction()->isEnabled());
     QVERIFY(!d->saveAsScript().ok());
+    // The Why Not? tab was filled at once: the goal can never hold, and why.
+    const QStringList lines = d->whyNot()->resultLines();
+    QVERIFY2(!lines.isEmpty() && lines[0].contains(L("unreachable")),
+             qPrintable(lines.join(L("\n"))));
+    QVERIFY2(lines.join(L("\n")).contains(L("Дверь-балконная")), qPrintable(lines.join(L("\n"))));
+}
+
+void TestPlanDebugger::whyNotForABlockedDoor()
+{
+    // In the evening the study's door is open only as an assumption of 30:
+    // passing it needs 50.
+    QVERIFY(planTask("В-кабинет-вечером"));
+    PlanDebugger *d = debugger();
+    d->tabs()->setCurrentIndex(PlanDebugger::WhyNotTab);
+    const Model &m = m_window->document()->model();
+    const Id rule = *m.ruleId(L("Движение-РБ-из_в_через_"));
+    const Id door = *m.termId(L("Дверь-кабинета"));
+    const std::optional<Rule> r = m.rule(rule);
+    QList<Id> pins(r->params.size(), 0);
+    pins.back() = door; // ?z, the door
+    QVERIFY(d->whyNot()->explainRule(rule, pins));
+    const QString lines = d->whyNot()->resultLines().join(L("\n"));
+    QVERIFY2(lines.contains(L("below the threshold: _НАХОДИТСЯ-В-СОСТОЯНИИ_(Дверь-кабинета, "
+                              "Открыта) has validity 30 < threshold 50")),
+             qPrintable(lines));
+    QVERIFY2(d->whyNot()->summaryLabel()->text().contains(L("none")),
+             qPrintable(d->whyNot()->summaryLabel()->text()));
+    // A window pinned as the door does not fit the parameter's type.
+    pins.back() = *m.termId(L("Окно-спальни"));
+    QVERIFY(d->whyNot()->explainRule(rule, pins));
+    QVERIFY2(d->whyNot()->resultLines().join(L("\n")).contains(L("type mismatch")),
+             qPrintable(d->whyNot()->resultLines().join(L("\n"))));
+    // Double-clicking a verdict opens the fact's prop (in its group).
+    QTreeWidget *tree = d->whyNot()->resultTree();
+    QTreeWidgetItem *first = tree->topLevelItem(0);
+    QVERIFY(first);
+    QSignalSpy opened(d, &PlanDebugger::openRequested);
+    Q_EMIT tree->itemActivated(first, 0);
+    QCOMPARE(opened.size(), 1);
+    QCOMPARE(m_window->currentElement().kind, ElementKind::Rule);
+}
+
+void TestPlanDebugger::simulateToAReplan()
+{
+    QVERIFY(planTask("Из-кабинета-на-кухню-на-сквозняке"));
+    PlanDebugger *d = debugger();
+    d->tabs()->setCurrentIndex(PlanDebugger::SimulationTab);
+    SimulationView *sim = d->simulation();
+    QVERIFY(sim->hasRequest());
+    sim->seedSpin()->setValue(6);
+    QSignalSpy finished(sim, &SimulationView::runFinished);
+    sim->runAction()->trigger();
+    QVERIFY(finished.wait(30000));
+    sim->runToEnd();
+    const sim::Run *run = sim->currentRun();
+    QVERIFY(run);
+    QVERIFY(run->reached());
+    QCOMPARE(run->replans, 1);
+    QCOMPARE(run->plans.size(), 2);
 }
 
 void TestPlanDebugger::handMadeGoalAndCancel()
@@ -297,8 +362,13 @@ void TestPlanDebugger::screenshots()
         QVERIFY(planTask("В-кабинет-вечером"));
         PlanDebugger *d = debugger();
         d->resize(1280, 800);
-        const char *names[] = {"plan", "plangraph", "planninggraph", "state"};
-        for (int tab = 0; tab < d->tabs()->count() && tab < 4; ++tab) {
+        const Model &m = m_window->document()->model();
+        const Id rule = *m.ruleId(L("Движение-РБ-из_в_через_"));
+        QList<Id> pins(m.rule(rule)->params.size(), 0);
+        pins.back() = *m.termId(L("Дверь-кабинета"));
+        QVERIFY(d->whyNot()->explainRule(rule, pins));
+        const char *names[] = {"plan", "plangraph", "planninggraph", "whynot", "state"};
+        for (int tab = 0; tab < 5; ++tab) {
             d->tabs()->setCurrentIndex(tab);
             shoot(d, QStringLiteral("debugger_%1_%2.png").arg(QLatin1String(names[tab]), lang));
         }
