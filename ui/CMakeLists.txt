@@ -66,6 +66,8 @@ add_library(sema_ui STATIC
     classgraph.cpp
     problemsmodel.h
     problemsmodel.cpp
+    workerthreads.h
+    workerthreads.cpp
     problemsdock.h
     problemsdock.cpp
     tableinspector.h

@@ -15,12 +15,9 @@
 #include <QPushButton>
 #include <QSortFilterProxyModel>
 #include <QStyle>
-#include <QThread>
 #include <QToolButton>
 #include <QTreeView>
 #include <QVBoxLayout>
-
-#include <algorithm>
 
 namespace sema::ui {
 
@@ -200,44 +197,40 @@ void ProblemsWidget::startFullCheck(const QString &databasePath)
 
 void ProblemsWidget::launch()
 {
-    const quint64 id = ++m_nextId;
-    m_current = id;
-    auto cancel = std::make_shared<std::atomic_bool>(false);
     const QString path = m_path;
     // The worker posts to this widget; the destructor joins it before the
-    // QObject goes, and ~QObject drops what is still queued.
-    QThread *thread = QThread::create([this, id, cancel, path] {
-        auto result = std::make_shared<Result<check::Checker>>(Error{});
-        {
-            // Made, used and destroyed on this thread, which its connection belongs to.
-            Result<std::unique_ptr<Database>> db = Database::open(path, Database::Mode::ReadOnly);
-            if (!db) {
-                *result = Error{db.error()};
-            } else {
-                int last = -1;
-                *result = check::Checker::run(*db.value(), [&](int percent) {
-                    if (cancel->load())
-                        return false;
-                    if (percent != last) { // one event per percent, not per call
-                        last = percent;
-                        QMetaObject::invokeMethod(
-                            this, [this, id, percent] { onProgress(id, percent); },
-                            Qt::QueuedConnection);
-                    }
-                    return true;
-                });
+    // QObject goes (WorkerThreads).
+    m_current = m_workers.start(
+        QStringLiteral("sema-check"), [this, path](quint64 id, const std::atomic_bool &cancel) {
+            auto result = std::make_shared<Result<check::Checker>>(Error{});
+            {
+                // Made, used and destroyed on this thread, which its connection belongs to.
+                Result<std::unique_ptr<Database>> db =
+                    Database::open(path, Database::Mode::ReadOnly);
+                if (!db) {
+                    *result = Error{db.error()};
+                } else {
+                    int last = -1;
+                    *result = check::Checker::run(*db.value(), [&](int percent) {
+                        if (cancel.load())
+                            return false;
+                        if (percent != last) { // one event per percent, not per call
+                            last = percent;
+                            QMetaObject::invokeMethod(
+                                this, [this, id, percent] { onProgress(id, percent); },
+                                Qt::QueuedConnection);
+                        }
+                        return true;
+                    });
+                }
             }
-        }
-        const bool cancelled = cancel->load();
-        QMetaObject::invokeMethod(
-            this, [this, id, result, cancelled] { onFinished(id, *result, cancelled); },
-            Qt::QueuedConnection);
-    });
-    thread->setObjectName(QStringLiteral("sema-check-%1").arg(id));
-    m_workers.push_back({id, thread, cancel});
+            const bool cancelled = cancel.load();
+            QMetaObject::invokeMethod(
+                this, [this, id, result, cancelled] { onFinished(id, *result, cancelled); },
+                Qt::QueuedConnection);
+        });
     m_progress->setValue(0);
     setChecking(true);
-    thread->start(QThread::LowPriority);
 }
 
 void ProblemsWidget::onProgress(quint64 id, int percent)
@@ -267,28 +260,15 @@ void ProblemsWidget::onFinished(quint64 id, Result<check::Checker> &result, bool
 
 void ProblemsWidget::reap(quint64 id)
 {
-    const auto it = std::find_if(m_workers.begin(), m_workers.end(),
-                                 [id](const Worker &w) { return w.id == id; });
-    if (it == m_workers.end()) // already joined by cancelAll(true)
-        return;
-    it->thread->wait(); // it posted its result as its last act: this is brief
-    delete it->thread;
-    m_workers.erase(it);
+    m_workers.reap(id);
 }
 
 void ProblemsWidget::cancelAll(bool join)
 {
-    for (const Worker &w : m_workers)
-        w.cancel->store(true);
+    // The cancelled ones that are not joined stop at their next progress call and reap themselves.
+    m_workers.cancelAll(join);
     m_current = 0;
     setChecking(false);
-    if (!join) // the cancelled ones stop at their next progress call and reap themselves
-        return;
-    for (const Worker &w : m_workers) {
-        w.thread->wait();
-        delete w.thread;
-    }
-    m_workers.clear();
 }
 
 void ProblemsWidget::cancelFullCheck()

@@ -1,13 +1,10 @@
 #pragma once
 
 #include "check/diagnostic.h"
+#include "workerthreads.h"
 
 #include <QString>
 #include <QWidget>
-
-#include <atomic>
-#include <memory>
-#include <vector>
 
 class QComboBox;
 class QEvent;
@@ -17,7 +14,6 @@ class QModelIndex;
 class QProgressBar;
 class QPushButton;
 class QSortFilterProxyModel;
-class QThread;
 class QToolButton;
 class QTreeView;
 
@@ -64,7 +60,7 @@ public:
     void cancelFullCheck();
     bool isChecking() const { return m_current != 0; }
     // Worker threads not yet joined: a cancelled run is joined when it stops.
-    int workerCount() const { return int(m_workers.size()); }
+    int workerCount() const { return m_workers.count(); }
 
     ProblemsModel *model() const { return m_model; }
     QSortFilterProxyModel *proxy() const;
@@ -87,13 +83,6 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
-    struct Worker
-    {
-        quint64 id = 0;
-        QThread *thread = nullptr;
-        std::shared_ptr<std::atomic_bool> cancel;
-    };
-
     void launch();
     void onProgress(quint64 id, int percent);
     void onFinished(quint64 id, Result<check::Checker> &result, bool cancelled);
@@ -117,8 +106,7 @@ private:
     QTreeView *m_view;
 
     QString m_path;
-    std::vector<Worker> m_workers; // running, or finished and not yet reaped
-    quint64 m_nextId = 0;
+    WorkerThreads m_workers;
     quint64 m_current = 0; // the run whose result will be shown; 0: none
     int m_shownCounts[2] = {-1, -1};
 };
