@@ -70,6 +70,8 @@ add_library(sema_ui STATIC
     workerthreads.cpp
     problemsdock.h
     problemsdock.cpp
+    tasksdock.h
+    tasksdock.cpp
     tableinspector.h
     tableinspector.cpp
     simulationdata.h

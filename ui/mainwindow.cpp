@@ -11,6 +11,7 @@
 #include "settingsdialog.h"
 #include "summaryview.h"
 #include "tableinspector.h"
+#include "tasksdock.h"
 
 #include <QAction>
 #include <QApplication>
@@ -39,8 +40,9 @@ const QString GeometryKey = QStringLiteral("mainWindow/geometry");
 const QString StateKey = QStringLiteral("mainWindow/state");
 const QString EnglishNotationKey = QStringLiteral("notation/english");
 
-// Version 2: the editor's docks (Problems, Graph, Tables, Undo History).
-constexpr int StateVersion = 2;
+// Version 2: the editor's docks (Problems, Graph, Tables, Undo History);
+// 3: the Tasks dock, tabified with Problems, which an older layout does not place.
+constexpr int StateVersion = 3;
 
 } // namespace
 
@@ -55,6 +57,7 @@ MainWindow::MainWindow(QWidget *parent)
     , m_summary(new SummaryView(m_central))
     , m_editor(new ElementEditor(m_central))
     , m_problems(new ProblemsWidget(this))
+    , m_tasks(new TasksWidget(this))
     , m_graph(new ClassGraphWidget(this))
     , m_tables(new TableInspector(this))
     , m_undoGroup(new QUndoGroup(this))
@@ -62,6 +65,7 @@ MainWindow::MainWindow(QWidget *parent)
     , m_fieldUndo(new FieldUndo(this))
     , m_readOnlyLabel(new QLabel(this))
     , m_problemCounts(new QLabel(this))
+    , m_taskCounts(new QLabel(this))
     , m_planDebugger(new PlanDebugger(this))
 {
     // Its own window, over this one; it closes with it.
@@ -100,6 +104,8 @@ MainWindow::MainWindow(QWidget *parent)
     m_readOnlyLabel->hide();
     m_problemCounts->setContentsMargins(6, 0, 6, 0);
     statusBar()->addPermanentWidget(m_problemCounts);
+    m_taskCounts->setContentsMargins(6, 0, 6, 0);
+    statusBar()->addPermanentWidget(m_taskCounts);
     statusBar()->addPermanentWidget(m_readOnlyLabel);
 
     createActions();
@@ -125,6 +131,13 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_problems, &ProblemsWidget::countsChanged, this, [this](int errors, int warnings) {
         m_problemCounts->setText(tr("%n error(s)", nullptr, errors) + QStringLiteral(", ") +
                                  tr("%n warning(s)", nullptr, warnings));
+    });
+    // For now the task's form; a failing task will open in the plan panel.
+    connect(m_tasks, &TasksWidget::taskActivated, this, [this](Id task) {
+        openElement({ElementKind::Task, task});
+    });
+    connect(m_tasks, &TasksWidget::countsChanged, this, [this](int, int failed) {
+        m_taskCounts->setText(failed ? tr("%n task(s) failing", nullptr, failed) : QString());
     });
     connect(m_bannerButton, &QPushButton::clicked, this, &MainWindow::showSaveAsSemaDialog);
     connect(m_undoGroup, &QUndoGroup::cleanChanged, this, [this] { updateTitle(); });
@@ -312,7 +325,10 @@ void MainWindow::createDocks()
                                     Qt::BottomDockWidgetArea);
     QDockWidget *tables =
         addDock(m_tables, tr("Tables"), QStringLiteral("tablesDock"), Qt::BottomDockWidgetArea);
+    QDockWidget *tasks =
+        addDock(m_tasks, tr("Tasks"), QStringLiteral("tasksDock"), Qt::BottomDockWidgetArea);
     tabifyDockWidget(problems, tables);
+    tabifyDockWidget(problems, tasks);
     problems->raise();
     QDockWidget *graph =
         addDock(m_graph, tr("Graph"), QStringLiteral("graphDock"), Qt::RightDockWidgetArea);
@@ -361,6 +377,7 @@ void MainWindow::createMenus()
 
     QMenu *model = menuBar()->addMenu(tr("&Model"));
     model->addAction(m_recheckAction);
+    model->addAction(m_tasks->runAction());
     model->addAction(m_planDebuggerAction);
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
@@ -417,7 +434,7 @@ void MainWindow::readSettings()
         resize(1280, 800);
     if (!restoreState(settings.value(StateKey).toByteArray(), StateVersion)) {
         resizeDocks({m_navigatorDock}, {320}, Qt::Horizontal);
-        resizeDocks({m_docks.at(3)}, {360}, Qt::Horizontal);
+        resizeDocks({findChild<QDockWidget *>(QStringLiteral("graphDock"))}, {360}, Qt::Horizontal);
         resizeDocks({m_docks.at(1)}, {200}, Qt::Vertical);
     }
     m_englishNotationAction->setChecked(settings.value(EnglishNotationKey, false).toBool());

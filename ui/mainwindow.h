@@ -34,9 +34,10 @@ class Navigator;
 class ProblemsWidget;
 class SummaryView;
 class TableInspector;
+class TasksWidget;
 
 // The editor's main window: the navigator on the left, the selected element's
-// editor in the middle, the Problems and Tables docks at the bottom, the
+// editor in the middle, the Problems, Tables and Tasks docks at the bottom, the
 // Graph and Undo History docks on the right. Every edit is committed to the
 // file as it is made and can be undone; window layout, recent files and
 // preferences persist in QSettings.
@@ -75,6 +76,7 @@ public:
     SummaryView *summaryView() const { return m_summary; }
     ElementEditor *editor() const { return m_editor; }
     ProblemsWidget *problems() const { return m_problems; }
+    TasksWidget *tasks() const { return m_tasks; }
     ClassGraphWidget *graph() const { return m_graph; }
     TableInspector *tables() const { return m_tables; }
     PlanDebugger *planDebugger() const { return m_planDebugger; }
@@ -155,6 +157,7 @@ private:
     SummaryView *m_summary;
     ElementEditor *m_editor;
     ProblemsWidget *m_problems;
+    TasksWidget *m_tasks;
     ClassGraphWidget *m_graph;
     TableInspector *m_tables;
     QUndoGroup *m_undoGroup;
@@ -163,6 +166,7 @@ private:
     QList<QDockWidget *> m_docks;
     QLabel *m_readOnlyLabel;
     QLabel *m_problemCounts;
+    QLabel *m_taskCounts;
     PlanDebugger *m_planDebugger;
 
     QAction *m_newAction = nullptr;

@@ -13,6 +13,7 @@
 #include "store/changeset.h"
 #include "summaryview.h"
 #include "tableinspector.h"
+#include "tasksdock.h"
 
 #include <QAction>
 #include <QLabel>
@@ -37,6 +38,7 @@ constexpr int MaxHistory = 100; // elements to go back to
 void MainWindow::setDocument(std::unique_ptr<Document> document)
 {
     m_problems->clear();
+    m_tasks->setDocument(nullptr);
     m_navigator->setDocument(nullptr);
     m_editor->setDocument(nullptr);
     m_summary->setDocument(nullptr);
@@ -66,6 +68,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
         m_graph->setModel(&m_document->model());
         m_tables->setDatabase(&m_document->database());
         m_problems->startFullCheck(m_document->path());
+        m_tasks->setDocument(m_document.get());
         m_planDebugger->setDocument(m_document.get());
     }
     const bool showBanner = m_document && m_document->isReadOnly();
@@ -75,6 +78,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
         m_bannerButton->setVisible(m_document->isPaperSchema());
     }
     m_problemCounts->clear();
+    m_taskCounts->clear();
     updateTitle();
     updateActions();
 }

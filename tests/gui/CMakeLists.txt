@@ -44,6 +44,9 @@ sema_gui_test(tst_ruleform SOURCES tst_ruleform.h tst_ruleform.cpp tst_ruleform_
 sema_gui_test(tst_forms SOURCES tst_forms.h tst_forms.cpp tst_forms_script.cpp tst_forms_group.cpp)
 # What an edit makes the views read again, on the sample apartment.
 sema_gui_test(tst_refresh SOURCES tst_refresh.cpp)
+# The Tasks dock: the model's Tasks re-run on a worker thread after every edit, and
+# the dock in the main window, with screenshots in English and Russian.
+sema_gui_test(tst_tasksdock SOURCES tst_tasksdock.cpp TRANSLATIONS)
 # The plan debugger's Simulation view: a run stepped through, the state panel, the timeline,
 # Monte Carlo on a worker thread, the export, and screenshots in both languages.
 sema_gui_test(tst_simulation SOURCES tst_simulation.cpp TRANSLATIONS)
