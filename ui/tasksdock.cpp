@@ -126,14 +126,8 @@ TasksWidget::TasksWidget(QWidget *parent)
     connect(m_autoRun, &QCheckBox::toggled, this, [this](bool on) {
         QSettings().setValue(AutoRunKey, on);
         // Turned on with results out of date: bring them up to date, as an edit would.
-        if (on && m_document && m_current == 0 && !m_debounce.isActive()) {
-            for (int r = 0; r < m_model->rowCount(); ++r)
-                if (m_model->item(r)->data(StaleRole).toBool() ||
-                    m_model->item(r)->data(StateRole).toInt() == int(State::NotRun)) {
-                    m_debounce.start();
-                    break;
-                }
-        }
+        if (on && m_document && m_current == 0 && !m_debounce.isActive() && isOutOfDate())
+            m_debounce.start();
     });
     bar->addWidget(m_autoRun);
     bar->addStretch(1);
@@ -427,6 +421,16 @@ void TasksWidget::showState(int row)
         m_model->item(row, ResultColumn)->setText(tr("not run yet"));
 }
 
+bool TasksWidget::isOutOfDate() const
+{
+    for (int r = 0; r < m_model->rowCount(); ++r) {
+        const QStandardItem *item = m_model->item(r);
+        if (item->data(StaleRole).toBool() || item->data(StateRole).toInt() == int(State::NotRun))
+            return true;
+    }
+    return false;
+}
+
 int TasksWidget::rowOf(Id task) const
 {
     for (int r = 0; r < m_model->rowCount(); ++r)
@@ -438,15 +442,10 @@ int TasksWidget::rowOf(Id task) const
 void TasksWidget::updateSummary()
 {
     int counts[2] = {0, 0};
-    bool stale = false, notRun = false;
     for (int r = 0; r < m_model->rowCount(); ++r) {
-        const QStandardItem *item = m_model->item(r);
-        const auto state = State(item->data(StateRole).toInt());
-        if (state == State::NotRun)
-            notRun = true;
-        else
+        const auto state = State(m_model->item(r)->data(StateRole).toInt());
+        if (state != State::NotRun)
             ++counts[state == State::Failed ? 1 : 0];
-        stale = stale || item->data(StaleRole).toBool();
     }
     QString text;
     if (!m_document)
@@ -460,8 +459,8 @@ void TasksWidget::updateSummary()
     else
         text = monitor::tally(counts[0], counts[1]);
     // Out of date and nothing on the way to replace it: say so.
-    if ((stale || notRun) && m_current == 0 && !m_debounce.isActive() && !text.isEmpty() &&
-        m_error.isEmpty() && m_model->rowCount() > 0 && counts[0] + counts[1] > 0)
+    if (m_error.isEmpty() && counts[0] + counts[1] > 0 && m_current == 0 &&
+        !m_debounce.isActive() && isOutOfDate())
         text += QStringLiteral(" · ") +
                 tr("out of date: Run Tasks (%1)")
                     .arg(m_runAction->shortcut().toString(QKeySequence::NativeText));

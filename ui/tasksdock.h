@@ -84,6 +84,8 @@ public:
     QStandardItemModel *model() const { return m_model; }
     QLabel *summaryLabel() const { return m_summary; }
     QProgressBar *progressBar() const { return m_progress; }
+    // Some result is from before an edit, or some task has none.
+    bool isOutOfDate() const;
     // The row of a task; -1 when it is not listed.
     int rowOf(Id task) const;
 
