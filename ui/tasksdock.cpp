@@ -88,12 +88,6 @@ QIcon markIcon(Mark mark, bool grey)
     return icon;
 }
 
-QString timeText(qint64 ms)
-{
-    return ms < 1000 ? TasksWidget::tr("%1 ms").arg(ms)
-                     : TasksWidget::tr("%1 s").arg(ms / 1000.0, 0, 'f', 1);
-}
-
 } // namespace
 
 TasksWidget::TasksWidget(QWidget *parent)
@@ -429,6 +423,11 @@ bool TasksWidget::isOutOfDate() const
             return true;
     }
     return false;
+}
+
+QString TasksWidget::timeText(qint64 ms)
+{
+    return ms < 1000 ? tr("%1 ms").arg(ms) : tr("%1 s").arg(ms / 1000.0, 0, 'f', 1);
 }
 
 int TasksWidget::rowOf(Id task) const

@@ -20,10 +20,6 @@ class QStandardItemModel;
 class QToolButton;
 class QTreeView;
 
-namespace sema {
-struct ChangeSet;
-}
-
 namespace sema::ui {
 
 class Document;
@@ -128,6 +124,7 @@ private:
     void setRow(int row, const Listed &task);
     void showState(int row);
     void updateSummary();
+    static QString timeText(qint64 ms);
     void retranslate();
     void activate(const QModelIndex &index);
 
