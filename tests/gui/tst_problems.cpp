@@ -7,6 +7,7 @@
 #include "problemsdock.h"
 #include "problemsmodel.h"
 #include "store/database.h"
+#include "threads.h"
 
 #include <QAbstractItemModelTester>
 #include <QApplication>
@@ -54,17 +55,9 @@ QStringList column(const QAbstractItemModel *m, int col, int role = Qt::DisplayR
     return out;
 }
 
-// Threads of this process whose name says they are a Problems check (Linux).
 int checkThreads()
 {
-    int n = 0;
-    const QDir tasks(QStringLiteral("/proc/self/task"));
-    for (const QString &t : tasks.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
-        QFile comm(tasks.filePath(t + QStringLiteral("/comm")));
-        if (comm.open(QIODevice::ReadOnly) && comm.readAll().startsWith("sema-check"))
-            ++n;
-    }
-    return n;
+    return sematest::threadsNamed("sema-check");
 }
 
 } // namespace

@@ -10,12 +10,12 @@
 #include "reason/world.h"
 #include "store/database.h"
 #include "tasksdock.h"
+#include "threads.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
 #include <QDeadlineTimer>
-#include <QDir>
 #include <QDockWidget>
 #include <QFile>
 #include <QLabel>
@@ -78,17 +78,9 @@ QList<Expected> runOnCore(const QString &path)
     return out;
 }
 
-// Threads of this process whose name says they run the Tasks (Linux).
 int taskThreads()
 {
-    int n = 0;
-    const QDir threads(QStringLiteral("/proc/self/task"));
-    for (const QString &t : threads.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
-        QFile comm(threads.filePath(t + QStringLiteral("/comm")));
-        if (comm.open(QIODevice::ReadOnly) && comm.readAll().startsWith("sema-tasks"))
-            ++n;
-    }
-    return n;
+    return sematest::threadsNamed("sema-tasks");
 }
 
 } // namespace
