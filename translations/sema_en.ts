@@ -1723,11 +1723,53 @@
         </translation>
     </message>
     <message>
-        <source>Facts, level %1</source>
+        <source>Facts, level %1: %2 of %3 shown</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Actions, level %1</source>
+        <source>the goals first appear</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the graph levels off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Actions, level %1: %2 of %3 shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>PlanPanel</name>
+    <message>
+        <source>The model could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n step(s) in %1 parallel step(s), validity %2</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> · %1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning was cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No plan within the level limit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No plan: %1 can never hold in this context.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No plan: each goal can be reached, but never all together (the graph levels off at level %1).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1956,6 +1998,17 @@
     </message>
 </context>
 <context>
+    <name>SimulationView</name>
+    <message>
+        <source>The model could not be opened: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goal %1 in the context %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>Tasks</name>
     <message>
         <source>its goal names prop %1, which the model no longer has</source>
@@ -2090,6 +2143,133 @@
     </message>
 </context>
 <context>
+    <name>WhyNot</name>
+    <message numerus="yes">
+        <source>%1 takes %n parameter(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n term(s) given</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 cannot be read (see sema-cli check)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>holds: %1, validity %2 (threshold %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>missing: %1 never holds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>missing: %1 does not hold (no validity in this state)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below the threshold: %1 reaches at most validity %2 &lt; threshold %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below the threshold: %1 has validity %2 &lt; threshold %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>type mismatch: parameter %1 of %2 is the constant %3, not %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>type mismatch: %1 does not fit parameter %2 of %3 (expected a term below %4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (threshold %2): applies in %3 of %4 binding(s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only the first %1 bindings were judged one by one; the number that apply is exact.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The %1 most promising (fewest failing preconditions first):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: applies, its Effect+ facts get validity %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: does not apply, %n failure(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>derives %1: validity %2 in this state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>derives %1: false in this state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(explained above)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no Action or Logic rule adds it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n binding(s) of the rules that add it, none with validity %1; the most promising:</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>applies, but gives it validity %1 &lt; %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>missing: %1: no group of the context holds it, and no action changes it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below the threshold: %1 has validity %2 &lt; threshold %3, and no action changes it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goal threshold %1; the relaxed planning graph levels off at level %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: holds already, validity %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: reachable at level %2 of the relaxed planning graph, validity %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unreachable: it reaches at most validity %2 &lt; %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unreachable: it never holds</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>The editor of the RB-2 robot&apos;s semantic model.</source>
@@ -2140,26 +2320,6 @@
     </message>
     <message>
         <source>classification</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export Graph as PNG</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export Graph as SVG</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>PNG images (*.png)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>SVG images (*.svg)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export Graph</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2922,6 +3082,80 @@
         <source>Export Anyway</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;Plan Debugger…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan for a goal, see why the robot plans what it plans, and explore states</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n task(s) failing</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::MonteCarloChart</name>
+    <message>
+        <source>Success rate %1% (%2 of %3 runs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monte Carlo: run the plan from many seeds to see how often it reaches the goal, and which facts make it fail</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reached</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not reached</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>replan limit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean steps %1, mean replans %2; seeds %3–%4; %5 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(cancelled after %1 of %2 runs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No fact was ever found false.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Facts that most often caused a failure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 failure(s) in %2 run(s), %3 not reached; validity %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>false</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>… and %1 more (Copy Report has them all)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::Navigator</name>
@@ -3080,6 +3314,227 @@
             <numerusform>%1 has %n fact: too many to show as text. Edit them in the table above; File ▸ Export ▸ Text Notation writes them all.</numerusform>
             <numerusform>%1 has %n facts: too many to show as text. Edit them in the table above; File ▸ Export ▸ Text Notation writes them all.</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::PlanDebugger</name>
+    <message>
+        <source>Add a goal first: the facts the plan must make true.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning… (Esc cancels)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning was cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grounding the rules…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning: level %1 of the planning graph… (Esc cancels)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a task, or a context and a goal, then Plan (F5).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a model to plan in it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Why Not? tab says why.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(the model changed since: Plan again to update)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No planning graph was built: a goal can never hold.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n level(s) built</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>levels off at %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ground: %1 facts, %2 actions; only what leads to the goal is drawn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The graph could not be drawn: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>planning-graph</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no plan to save: plan first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A script named “%1” exists already: choose another name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The plan&apos;s text has no name to replace.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved the plan as script %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No model is open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A task needs a goal: add the facts the plan must make true.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Task</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A task named “%1” exists already: choose another name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved the goal and context as task %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan Debugger</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goal and Context</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan Graph</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning Graph</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Why Not?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>State Explorer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show &amp;mutexes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Join the pairs of drawn facts (and actions) that cannot hold (or be done) together at a level</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan for the goal in the context (F5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop planning (Esc)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save as &amp;Script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the plan as a Script of the model, one undoable edit (Ctrl+S)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save as &amp;Task</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the goal and the context as a Task, the model&apos;s regression test (Ctrl+Shift+S)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Copy Plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy the plan in the paper&apos;s notation (Ctrl+Shift+C)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export S&amp;VG…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export P&amp;NG…</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::PlanSetup</name>
+    <message>
+        <source>(none: choose by hand)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Task:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Context: check the groups, drag them (or Alt+Up, Alt+Down) into order; later groups override earlier ones</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Goal:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the selected goal fact (Delete)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add Goal</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3845,6 +4300,341 @@
     </message>
 </context>
 <context>
+    <name>sema::ui::SimTimeline</name>
+    <message>
+        <source>Step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run a simulation to see it along time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::SimulationView</name>
+    <message>
+        <source>There is no run to export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Trace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>JSON files (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a goal to simulate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulating…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run simulates the plan from the seed; then step through it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed %1 · %2 (%3 of %4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulate the whole run from the seed, then show it from its start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the next moment of the run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Go on to the next event, reflex, fault, failure, replan or the end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run to End</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the whole run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Restart</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Back to the start of the run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Trace…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the run&apos;s trace as JSON</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy Trace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy the run&apos;s trace as text</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Seed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The seed decides which assumptions hold and which events fire: the same seed gives the same run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max &amp;replans:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How often the Monitor may replan before it gives up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scripts &amp;first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Look for a Script of the model whose steps reach the goal before asking the planner</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Filter facts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only changes and doubts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show only the facts changed at this moment and those the Monitor is unsure or wrong about</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monte Carlo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R&amp;uns:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How many runs, with the seeds from the seed on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run Monte Carlo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulate the plan from many seeds: how often it reaches the goal, and which facts make it fail</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulating… %p%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy Report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copy the Monte Carlo&apos;s report as text</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The simulation could not run: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Monte Carlo could not run: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::StateExplorer</name>
+    <message>
+        <source>Logic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Event</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a model and choose a context to explore its states.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>derived</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>made false</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>probability %1%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n fact(s) hold, %1 of them derived; %2 binding(s) apply.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Hidden: %1 fact(s) (the map, or the filter), %2 binding(s) that change nothing.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>After %n step(s) applied by hand: what they changed is highlighted.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Fact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Validity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Binding</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Applicable bindings (double-click or Enter applies one)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Applied so far</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Apply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Apply the selected binding: step the state forward</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo the last binding applied here (Alt+Backspace)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Next Plan Step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Apply the plan&apos;s next step (F11)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Reset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start again from the context&apos;s state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Filter facts and bindings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the &amp;map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Also show the certain facts that nothing changes (walls, doors&apos; places, classification)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show bindings that change &amp;nothing</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>sema::ui::StatementList</name>
     <message>
         <source>Remove the selected statement (Del)</source>
@@ -4080,6 +4870,26 @@
         <source>Not enough memory for a %1×%2 image</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Export Graph as PNG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Graph as SVG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SVG images (*.svg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Graph</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::TableInspector</name>
@@ -4282,6 +5092,73 @@
     </message>
 </context>
 <context>
+    <name>sema::ui::TasksWidget</name>
+    <message>
+        <source>running %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not run yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The tasks could not be run: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The model has no tasks.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not run yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>out of date: Run Tasks (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Run Tasks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run Tasks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run the model&apos;s tasks again, in the background (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run every task of the model again, in the background</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run automatically after every edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Task</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>sema::ui::TermForm</name>
     <message>
         <source>What the term means (up to 255 characters)</source>
@@ -4388,6 +5265,162 @@
     </message>
     <message>
         <source>Term</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::WhyNotView</name>
+    <message>
+        <source>any %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (constant):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no rule “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no term “%1”.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 applies here in %2 of %3 binding(s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 applies in none of its %3 binding(s) here.%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Threshold %1. The most promising bindings first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only the first %1 bindings were judged.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: applies, validity %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n failure(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Add a goal in the panel on the left first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every goal fact can be reached in this context.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Some goal facts can never hold in this context:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Rule:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The rule you expected to apply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Why Not?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Judge each binding&apos;s preconditions in the context&apos;s state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Why No &amp;Plan?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Which goal facts can never hold in the context, and the earliest level of the others</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pin parameters to the terms you expected (leave a field empty for any term of its type). Double-click a line to open its rule or fact.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::sim::StateModel</name>
+    <message>
+        <source>true</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>false</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>derived</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Became true at this moment.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Became false at this moment.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A derived fact: the Monitor derives it from what it believes when it plans.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Monitor believes it false, but it holds in the world.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Monitor is sure of it, but it does not hold in the world.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Monitor is not sure of it (validity %1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Whether the fact holds in the simulated world</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The validity the Monitor believes the fact at</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>World</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monitor</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::sim::TraceModel</name>
+    <message>
+        <source>Where</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What happens</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

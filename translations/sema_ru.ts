@@ -1739,12 +1739,55 @@
         </translation>
     </message>
     <message>
-        <source>Facts, level %1</source>
-        <translation>Факты, уровень %1</translation>
+        <source>Facts, level %1: %2 of %3 shown</source>
+        <translation>Факты, уровень %1: показано %2 из %3</translation>
     </message>
     <message>
-        <source>Actions, level %1</source>
-        <translation>Действия, уровень %1</translation>
+        <source>the goals first appear</source>
+        <translation>впервые появляются цели</translation>
+    </message>
+    <message>
+        <source>the graph levels off</source>
+        <translation>граф стабилизируется</translation>
+    </message>
+    <message>
+        <source>Actions, level %1: %2 of %3 shown</source>
+        <translation>Действия, уровень %1: показано %2 из %3</translation>
+    </message>
+</context>
+<context>
+    <name>PlanPanel</name>
+    <message>
+        <source>The model could not be read: %1</source>
+        <translation>Не удалось прочитать модель: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n step(s) in %1 parallel step(s), validity %2</source>
+        <translation>
+            <numerusform>%n шаг, параллельных шагов: %1, достоверность %2</numerusform>
+            <numerusform>%n шага, параллельных шагов: %1, достоверность %2</numerusform>
+            <numerusform>%n шагов, параллельных шагов: %1, достоверность %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> · %1 ms</source>
+        <translation> · %1 мс</translation>
+    </message>
+    <message>
+        <source>Planning was cancelled.</source>
+        <translation>Планирование отменено.</translation>
+    </message>
+    <message>
+        <source>No plan within the level limit.</source>
+        <translation>В пределах допустимого числа уровней план не найден.</translation>
+    </message>
+    <message>
+        <source>No plan: %1 can never hold in this context.</source>
+        <translation>Плана нет: %1 в этом контексте никогда не станет истинным.</translation>
+    </message>
+    <message>
+        <source>No plan: each goal can be reached, but never all together (the graph levels off at level %1).</source>
+        <translation>Плана нет: каждая цель достижима, но все вместе — никогда (граф стабилизируется на уровне %1).</translation>
     </message>
 </context>
 <context>
@@ -1978,6 +2021,17 @@
     </message>
 </context>
 <context>
+    <name>SimulationView</name>
+    <message>
+        <source>The model could not be opened: %1</source>
+        <translation>Не удалось открыть модель: %1</translation>
+    </message>
+    <message>
+        <source>Goal %1 in the context %2</source>
+        <translation>Цель %1 в контексте %2</translation>
+    </message>
+</context>
+<context>
     <name>Tasks</name>
     <message>
         <source>its goal names prop %1, which the model no longer has</source>
@@ -2112,6 +2166,137 @@
     </message>
 </context>
 <context>
+    <name>WhyNot</name>
+    <message numerus="yes">
+        <source>%1 takes %n parameter(s)</source>
+        <translation>
+            <numerusform>%1 принимает %n параметр</numerusform>
+            <numerusform>%1 принимает %n параметра</numerusform>
+            <numerusform>%1 принимает %n параметров</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n term(s) given</source>
+        <translation>
+            <numerusform>, задан %n терм</numerusform>
+            <numerusform>, задано %n терма</numerusform>
+            <numerusform>, задано %n термов</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 cannot be read (see sema-cli check)</source>
+        <translation>%1 не читается (см. sema-cli check)</translation>
+    </message>
+    <message>
+        <source>holds: %1, validity %2 (threshold %3)</source>
+        <translation>выполнено: %1, достоверность %2 (порог %3)</translation>
+    </message>
+    <message>
+        <source>missing: %1 never holds</source>
+        <translation>отсутствует: %1 никогда не бывает истинным</translation>
+    </message>
+    <message>
+        <source>missing: %1 does not hold (no validity in this state)</source>
+        <translation>отсутствует: %1 ложно (в этом состоянии у него нет достоверности)</translation>
+    </message>
+    <message>
+        <source>below the threshold: %1 reaches at most validity %2 &lt; threshold %3</source>
+        <translation>ниже порога: у %1 достоверность не более %2 &lt; порог %3</translation>
+    </message>
+    <message>
+        <source>below the threshold: %1 has validity %2 &lt; threshold %3</source>
+        <translation>ниже порога: у %1 достоверность %2 &lt; порог %3</translation>
+    </message>
+    <message>
+        <source>type mismatch: parameter %1 of %2 is the constant %3, not %4</source>
+        <translation>несоответствие типов: параметр %1 правила %2 — константа %3, а не %4</translation>
+    </message>
+    <message>
+        <source>type mismatch: %1 does not fit parameter %2 of %3 (expected a term below %4)</source>
+        <translation>несоответствие типов: %1 не подходит к параметру %2 правила %3 (ожидается терм ниже %4)</translation>
+    </message>
+    <message>
+        <source>%1 (threshold %2): applies in %3 of %4 binding(s)</source>
+        <translation>%1 (порог %2): применяется при %3 из %4 означиваний</translation>
+    </message>
+    <message>
+        <source>Only the first %1 bindings were judged one by one; the number that apply is exact.</source>
+        <translation>По отдельности оценены только первые %1 означиваний; число применимых указано точно.</translation>
+    </message>
+    <message>
+        <source>The %1 most promising (fewest failing preconditions first):</source>
+        <translation>Самые перспективные (%1; сначала те, где меньше невыполненных предусловий):</translation>
+    </message>
+    <message>
+        <source>%1: applies, its Effect+ facts get validity %2</source>
+        <translation>%1: применяется, факты его Эффекта+ получают достоверность %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: does not apply, %n failure(s)</source>
+        <translation>
+            <numerusform>%1: не применяется, %n невыполненное условие</numerusform>
+            <numerusform>%1: не применяется, %n невыполненных условия</numerusform>
+            <numerusform>%1: не применяется, %n невыполненных условий</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>derives %1: validity %2 in this state</source>
+        <translation>выводит %1: в этом состоянии достоверность %2</translation>
+    </message>
+    <message>
+        <source>derives %1: false in this state</source>
+        <translation>выводит %1: в этом состоянии ложно</translation>
+    </message>
+    <message>
+        <source>(explained above)</source>
+        <translation>(объяснено выше)</translation>
+    </message>
+    <message>
+        <source>no Action or Logic rule adds it</source>
+        <translation>его не добавляет ни одно правило типа Действие или Логика</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n binding(s) of the rules that add it, none with validity %1; the most promising:</source>
+        <translation>
+            <numerusform>%n означивание правил, которые его добавляют, ни одного с достоверностью %1; самые перспективные:</numerusform>
+            <numerusform>%n означивания правил, которые его добавляют, ни одного с достоверностью %1; самые перспективные:</numerusform>
+            <numerusform>%n означиваний правил, которые его добавляют, ни одного с достоверностью %1; самые перспективные:</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>applies, but gives it validity %1 &lt; %2</source>
+        <translation>применяется, но даёт ему достоверность %1 &lt; %2</translation>
+    </message>
+    <message>
+        <source>missing: %1: no group of the context holds it, and no action changes it</source>
+        <translation>отсутствует: %1: его нет ни в одной группе контекста, и ни одно действие его не меняет</translation>
+    </message>
+    <message>
+        <source>below the threshold: %1 has validity %2 &lt; threshold %3, and no action changes it</source>
+        <translation>ниже порога: у %1 достоверность %2 &lt; порог %3, и ни одно действие его не меняет</translation>
+    </message>
+    <message>
+        <source>Goal threshold %1; the relaxed planning graph levels off at level %2.</source>
+        <translation>Порог цели %1; ослабленный граф планирования стабилизируется на уровне %2.</translation>
+    </message>
+    <message>
+        <source>%1: holds already, validity %2</source>
+        <translation>%1: уже истинно, достоверность %2</translation>
+    </message>
+    <message>
+        <source>%1: reachable at level %2 of the relaxed planning graph, validity %3</source>
+        <translation>%1: достижимо на уровне %2 ослабленного графа планирования, достоверность %3</translation>
+    </message>
+    <message>
+        <source>%1: unreachable: it reaches at most validity %2 &lt; %3</source>
+        <translation>%1: недостижимо: достоверность не более %2 &lt; %3</translation>
+    </message>
+    <message>
+        <source>%1: unreachable: it never holds</source>
+        <translation>%1: недостижимо: никогда не бывает истинным</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>The editor of the RB-2 robot&apos;s semantic model.</source>
@@ -2165,26 +2350,6 @@
     <message>
         <source>classification</source>
         <translation>классификация</translation>
-    </message>
-    <message>
-        <source>Export Graph as PNG</source>
-        <translation>Экспорт графа в PNG</translation>
-    </message>
-    <message>
-        <source>Export Graph as SVG</source>
-        <translation>Экспорт графа в SVG</translation>
-    </message>
-    <message>
-        <source>PNG images (*.png)</source>
-        <translation>Изображения PNG (*.png)</translation>
-    </message>
-    <message>
-        <source>SVG images (*.svg)</source>
-        <translation>Изображения SVG (*.svg)</translation>
-    </message>
-    <message>
-        <source>Export Graph</source>
-        <translation>Экспорт графа</translation>
     </message>
     <message>
         <source>Select a term, a predicate or a rule to see its place in the classification</source>
@@ -2954,6 +3119,81 @@
         <source>Export Anyway</source>
         <translation>Всё равно экспортировать</translation>
     </message>
+    <message>
+        <source>&amp;Plan Debugger…</source>
+        <translation>&amp;Отладчик планов…</translation>
+    </message>
+    <message>
+        <source>Plan for a goal, see why the robot plans what it plans, and explore states</source>
+        <translation>Построить план для цели, понять, почему робот планирует именно так, и исследовать состояния</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n task(s) failing</source>
+        <translation>
+            <numerusform>%n задача не выполняется</numerusform>
+            <numerusform>%n задачи не выполняются</numerusform>
+            <numerusform>%n задач не выполняются</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation>Задачи</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::MonteCarloChart</name>
+    <message>
+        <source>Success rate %1% (%2 of %3 runs)</source>
+        <translation>Доля успехов %1% (%2 из %3 прогонов)</translation>
+    </message>
+    <message>
+        <source>Monte Carlo: run the plan from many seeds to see how often it reaches the goal, and which facts make it fail</source>
+        <translation>Монте-Карло: прогнать план со многими зёрнами, чтобы увидеть, как часто он достигает цели и какие факты приводят к отказу</translation>
+    </message>
+    <message>
+        <source>reached</source>
+        <translation>цель достигнута</translation>
+    </message>
+    <message>
+        <source>not reached</source>
+        <translation>цель не достигнута</translation>
+    </message>
+    <message>
+        <source>no plan</source>
+        <translation>плана нет</translation>
+    </message>
+    <message>
+        <source>replan limit</source>
+        <translation>предел перепланирований</translation>
+    </message>
+    <message>
+        <source>Mean steps %1, mean replans %2; seeds %3–%4; %5 ms</source>
+        <translation>В среднем шагов %1, перепланирований %2; зёрна %3–%4; %5 мс</translation>
+    </message>
+    <message>
+        <source>(cancelled after %1 of %2 runs)</source>
+        <translation>(отменено после %1 из %2 прогонов)</translation>
+    </message>
+    <message>
+        <source>No fact was ever found false.</source>
+        <translation>Ни один факт ни разу не оказался ложным.</translation>
+    </message>
+    <message>
+        <source>Facts that most often caused a failure</source>
+        <translation>Факты, чаще всего приводившие к отказу</translation>
+    </message>
+    <message>
+        <source>%1 failure(s) in %2 run(s), %3 not reached; validity %4</source>
+        <translation>отказов: %1, прогонов: %2, цель не достигнута: %3; достоверность %4</translation>
+    </message>
+    <message>
+        <source>false</source>
+        <translation>ложно</translation>
+    </message>
+    <message>
+        <source>… and %1 more (Copy Report has them all)</source>
+        <translation>… и ещё %1 (полный список — в «Копировать отчёт»)</translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::Navigator</name>
@@ -3115,6 +3355,228 @@
             <numerusform>В группе %1 %n факта: слишком много, чтобы показать текстом. Правьте их в таблице выше; Файл ▸ Экспорт ▸ Текст в нотации записывает их все.</numerusform>
             <numerusform>В группе %1 %n фактов: слишком много, чтобы показать текстом. Правьте их в таблице выше; Файл ▸ Экспорт ▸ Текст в нотации записывает их все.</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::PlanDebugger</name>
+    <message>
+        <source>Add a goal first: the facts the plan must make true.</source>
+        <translation>Сначала добавьте цель — факты, которые план должен сделать истинными.</translation>
+    </message>
+    <message>
+        <source>Planning…</source>
+        <translation>Планирование…</translation>
+    </message>
+    <message>
+        <source>Planning… (Esc cancels)</source>
+        <translation>Планирование… (Esc — отмена)</translation>
+    </message>
+    <message>
+        <source>Planning was cancelled.</source>
+        <translation>Планирование отменено.</translation>
+    </message>
+    <message>
+        <source>Grounding the rules…</source>
+        <translation>Означивание правил…</translation>
+    </message>
+    <message>
+        <source>Planning: level %1 of the planning graph… (Esc cancels)</source>
+        <translation>Планирование: уровень %1 графа планирования… (Esc — отмена)</translation>
+    </message>
+    <message>
+        <source>Choose a task, or a context and a goal, then Plan (F5).</source>
+        <translation>Выберите задачу или контекст и цель, затем нажмите «Планировать» (F5).</translation>
+    </message>
+    <message>
+        <source>Open a model to plan in it.</source>
+        <translation>Откройте модель, чтобы планировать в ней.</translation>
+    </message>
+    <message>
+        <source>The Why Not? tab says why.</source>
+        <translation>Причину покажет вкладка «Почему нет?».</translation>
+    </message>
+    <message>
+        <source>(the model changed since: Plan again to update)</source>
+        <translation>(модель с тех пор изменилась: запустите планирование снова, чтобы обновить)</translation>
+    </message>
+    <message>
+        <source>No planning graph was built: a goal can never hold.</source>
+        <translation>Граф планирования не построен: одна из целей никогда не станет истинной.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n level(s) built</source>
+        <translation>
+            <numerusform>построен %n уровень</numerusform>
+            <numerusform>построено %n уровня</numerusform>
+            <numerusform>построено %n уровней</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>levels off at %1</source>
+        <translation>стабилизация на уровне %1</translation>
+    </message>
+    <message>
+        <source>ground: %1 facts, %2 actions; only what leads to the goal is drawn</source>
+        <translation>после означивания: фактов %1, действий %2; показано только то, что ведёт к цели</translation>
+    </message>
+    <message>
+        <source>The graph could not be drawn: %1</source>
+        <translation>Не удалось построить граф: %1</translation>
+    </message>
+    <message>
+        <source>planning-graph</source>
+        <translation>граф-планирования</translation>
+    </message>
+    <message>
+        <source>There is no plan to save: plan first.</source>
+        <translation>Нет плана для сохранения: сначала выполните планирование.</translation>
+    </message>
+    <message>
+        <source>A script named “%1” exists already: choose another name.</source>
+        <translation>Сценарий с именем «%1» уже есть: выберите другое имя.</translation>
+    </message>
+    <message>
+        <source>The plan&apos;s text has no name to replace.</source>
+        <translation>В тексте плана нет имени, которое можно заменить.</translation>
+    </message>
+    <message>
+        <source>Saved the plan as script %1.</source>
+        <translation>План сохранён как сценарий %1.</translation>
+    </message>
+    <message>
+        <source>No model is open.</source>
+        <translation>Модель не открыта.</translation>
+    </message>
+    <message>
+        <source>A task needs a goal: add the facts the plan must make true.</source>
+        <translation>Задаче нужна цель: добавьте факты, которые план должен сделать истинными.</translation>
+    </message>
+    <message>
+        <source>Task</source>
+        <translation>Задача</translation>
+    </message>
+    <message>
+        <source>A task named “%1” exists already: choose another name.</source>
+        <translation>Задача с именем «%1» уже есть: выберите другое имя.</translation>
+    </message>
+    <message>
+        <source>Saved the goal and context as task %1.</source>
+        <translation>Цель и контекст сохранены как задача %1.</translation>
+    </message>
+    <message>
+        <source>Plan Debugger</source>
+        <translation>Отладчик планов</translation>
+    </message>
+    <message>
+        <source>Goal and Context</source>
+        <translation>Цель и контекст</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>План</translation>
+    </message>
+    <message>
+        <source>Plan Graph</source>
+        <translation>Граф плана</translation>
+    </message>
+    <message>
+        <source>Planning Graph</source>
+        <translation>Граф планирования</translation>
+    </message>
+    <message>
+        <source>Why Not?</source>
+        <translation>Почему нет?</translation>
+    </message>
+    <message>
+        <source>State Explorer</source>
+        <translation>Исследование состояний</translation>
+    </message>
+    <message>
+        <source>Simulation</source>
+        <translation>Симуляция</translation>
+    </message>
+    <message>
+        <source>Show &amp;mutexes</source>
+        <translation>Показывать &amp;мьютексы</translation>
+    </message>
+    <message>
+        <source>Join the pairs of drawn facts (and actions) that cannot hold (or be done) together at a level</source>
+        <translation>Соединить пары показанных фактов (и действий), которые не могут быть истинны (или выполняться) одновременно на одном уровне</translation>
+    </message>
+    <message>
+        <source>&amp;Plan</source>
+        <translation>&amp;Планировать</translation>
+    </message>
+    <message>
+        <source>Plan for the goal in the context (F5)</source>
+        <translation>Построить план для цели в контексте (F5)</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Отмена</translation>
+    </message>
+    <message>
+        <source>Stop planning (Esc)</source>
+        <translation>Остановить планирование (Esc)</translation>
+    </message>
+    <message>
+        <source>Save as &amp;Script</source>
+        <translation>Сохранить как &amp;сценарий</translation>
+    </message>
+    <message>
+        <source>Save the plan as a Script of the model, one undoable edit (Ctrl+S)</source>
+        <translation>Сохранить план как сценарий модели одним изменением, которое можно отменить (Ctrl+S)</translation>
+    </message>
+    <message>
+        <source>Save as &amp;Task</source>
+        <translation>Сохранить как &amp;задачу</translation>
+    </message>
+    <message>
+        <source>Save the goal and the context as a Task, the model&apos;s regression test (Ctrl+Shift+S)</source>
+        <translation>Сохранить цель и контекст как задачу — регрессионный тест модели (Ctrl+Shift+S)</translation>
+    </message>
+    <message>
+        <source>&amp;Copy Plan</source>
+        <translation>&amp;Копировать план</translation>
+    </message>
+    <message>
+        <source>Copy the plan in the paper&apos;s notation (Ctrl+Shift+C)</source>
+        <translation>Скопировать план в нотации статьи (Ctrl+Shift+C)</translation>
+    </message>
+    <message>
+        <source>Export S&amp;VG…</source>
+        <translation>&amp;Экспорт SVG…</translation>
+    </message>
+    <message>
+        <source>Export P&amp;NG…</source>
+        <translation>Экспо&amp;рт PNG…</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::PlanSetup</name>
+    <message>
+        <source>(none: choose by hand)</source>
+        <translation>(нет: выбрать вручную)</translation>
+    </message>
+    <message>
+        <source>&amp;Task:</source>
+        <translation>&amp;Задача:</translation>
+    </message>
+    <message>
+        <source>&amp;Context: check the groups, drag them (or Alt+Up, Alt+Down) into order; later groups override earlier ones</source>
+        <translation>&amp;Контекст: отметьте группы и расставьте их по порядку перетаскиванием (или Alt+Up, Alt+Down); следующие группы переопределяют предыдущие</translation>
+    </message>
+    <message>
+        <source>&amp;Goal:</source>
+        <translation>&amp;Цель:</translation>
+    </message>
+    <message>
+        <source>Remove the selected goal fact (Delete)</source>
+        <translation>Удалить выбранный факт цели (Delete)</translation>
+    </message>
+    <message>
+        <source>Add Goal</source>
+        <translation>Добавить цель</translation>
     </message>
 </context>
 <context>
@@ -3885,6 +4347,343 @@
     </message>
 </context>
 <context>
+    <name>sema::ui::SimTimeline</name>
+    <message>
+        <source>Step</source>
+        <translation>Шаг</translation>
+    </message>
+    <message>
+        <source>Plan %1</source>
+        <translation>План %1</translation>
+    </message>
+    <message>
+        <source>Run a simulation to see it along time</source>
+        <translation>Запустите симуляцию, чтобы увидеть её на шкале времени</translation>
+    </message>
+    <message>
+        <source>start</source>
+        <translation>начало</translation>
+    </message>
+    <message>
+        <source>Plan %1: %2</source>
+        <translation>План %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::SimulationView</name>
+    <message>
+        <source>There is no run to export</source>
+        <translation>Нет прогона для экспорта</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>Не удалось записать %1: %2</translation>
+    </message>
+    <message>
+        <source>Export Trace</source>
+        <translation>Экспорт трассы</translation>
+    </message>
+    <message>
+        <source>JSON files (*.json);;All files (*)</source>
+        <translation>Файлы JSON (*.json);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>Choose a goal to simulate.</source>
+        <translation>Выберите цель для симуляции.</translation>
+    </message>
+    <message>
+        <source>Simulating…</source>
+        <translation>Симуляция…</translation>
+    </message>
+    <message>
+        <source>Run simulates the plan from the seed; then step through it.</source>
+        <translation>«Запустить» выполняет симуляцию плана с заданным зерном; затем пройдите прогон по шагам.</translation>
+    </message>
+    <message>
+        <source>start</source>
+        <translation>начало</translation>
+    </message>
+    <message>
+        <source>Seed %1 · %2 (%3 of %4)</source>
+        <translation>Зерно %1 · %2 (%3 из %4)</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Запустить</translation>
+    </message>
+    <message>
+        <source>Simulate the whole run from the seed, then show it from its start</source>
+        <translation>Смоделировать весь прогон с заданным зерном и показать его с начала</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Шаг</translation>
+    </message>
+    <message>
+        <source>Show the next moment of the run</source>
+        <translation>Показать следующий момент прогона</translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation>Продолжить</translation>
+    </message>
+    <message>
+        <source>Go on to the next event, reflex, fault, failure, replan or the end</source>
+        <translation>Перейти к следующему событию, рефлексу, сбою, отказу, перепланированию или к концу</translation>
+    </message>
+    <message>
+        <source>Run to End</source>
+        <translation>До конца</translation>
+    </message>
+    <message>
+        <source>Show the whole run</source>
+        <translation>Показать весь прогон</translation>
+    </message>
+    <message>
+        <source>Restart</source>
+        <translation>В начало</translation>
+    </message>
+    <message>
+        <source>Back to the start of the run</source>
+        <translation>Вернуться к началу прогона</translation>
+    </message>
+    <message>
+        <source>Export Trace…</source>
+        <translation>Экспорт трассы…</translation>
+    </message>
+    <message>
+        <source>Save the run&apos;s trace as JSON</source>
+        <translation>Сохранить трассу прогона в JSON</translation>
+    </message>
+    <message>
+        <source>Copy Trace</source>
+        <translation>Копировать трассу</translation>
+    </message>
+    <message>
+        <source>Copy the run&apos;s trace as text</source>
+        <translation>Скопировать трассу прогона как текст</translation>
+    </message>
+    <message>
+        <source>&amp;Seed:</source>
+        <translation>&amp;Зерно:</translation>
+    </message>
+    <message>
+        <source>The seed decides which assumptions hold and which events fire: the same seed gives the same run</source>
+        <translation>Зерно определяет, какие предположения истинны и какие события происходят: одно и то же зерно даёт один и тот же прогон</translation>
+    </message>
+    <message>
+        <source>Max &amp;replans:</source>
+        <translation>Макс. &amp;перепланирований:</translation>
+    </message>
+    <message>
+        <source>How often the Monitor may replan before it gives up</source>
+        <translation>Сколько раз Монитор может перепланировать, прежде чем сдаться</translation>
+    </message>
+    <message>
+        <source>Scripts &amp;first</source>
+        <translation>Сначала &amp;сценарии</translation>
+    </message>
+    <message>
+        <source>Look for a Script of the model whose steps reach the goal before asking the planner</source>
+        <translation>Искать сценарий модели, шаги которого достигают цели, прежде чем обращаться к Планировщику</translation>
+    </message>
+    <message>
+        <source>Filter facts</source>
+        <translation>Фильтр фактов</translation>
+    </message>
+    <message>
+        <source>Only changes and doubts</source>
+        <translation>Только изменения и сомнения</translation>
+    </message>
+    <message>
+        <source>Show only the facts changed at this moment and those the Monitor is unsure or wrong about</source>
+        <translation>Показывать только факты, изменившиеся в этот момент, и те, в которых Монитор не уверен или ошибается</translation>
+    </message>
+    <message>
+        <source>Monte Carlo</source>
+        <translation>Монте-Карло</translation>
+    </message>
+    <message>
+        <source>R&amp;uns:</source>
+        <translation>Про&amp;гонов:</translation>
+    </message>
+    <message>
+        <source>How many runs, with the seeds from the seed on</source>
+        <translation>Сколько прогонов; зёрна идут подряд, начиная с заданного</translation>
+    </message>
+    <message>
+        <source>Run Monte Carlo</source>
+        <translation>Запустить Монте-Карло</translation>
+    </message>
+    <message>
+        <source>Simulate the plan from many seeds: how often it reaches the goal, and which facts make it fail</source>
+        <translation>Смоделировать план со многими зёрнами: как часто он достигает цели и какие факты приводят к отказу</translation>
+    </message>
+    <message>
+        <source>Simulating… %p%</source>
+        <translation>Симуляция… %p%</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Отмена</translation>
+    </message>
+    <message>
+        <source>Copy Report</source>
+        <translation>Копировать отчёт</translation>
+    </message>
+    <message>
+        <source>Copy the Monte Carlo&apos;s report as text</source>
+        <translation>Скопировать отчёт Монте-Карло как текст</translation>
+    </message>
+    <message>
+        <source>The simulation could not run: %1</source>
+        <translation>Не удалось выполнить симуляцию: %1</translation>
+    </message>
+    <message>
+        <source>The Monte Carlo could not run: %1</source>
+        <translation>Не удалось выполнить Монте-Карло: %1</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::StateExplorer</name>
+    <message>
+        <source>Logic</source>
+        <translation>Логика</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Действие</translation>
+    </message>
+    <message>
+        <source>Event</source>
+        <translation>Событие</translation>
+    </message>
+    <message>
+        <source>Open a model and choose a context to explore its states.</source>
+        <translation>Откройте модель и выберите контекст, чтобы исследовать его состояния.</translation>
+    </message>
+    <message>
+        <source>derived</source>
+        <translation>выведен</translation>
+    </message>
+    <message>
+        <source>made false</source>
+        <translation>стал ложным</translation>
+    </message>
+    <message>
+        <source>no change</source>
+        <translation>ничего не меняет</translation>
+    </message>
+    <message>
+        <source>probability %1%</source>
+        <translation>вероятность %1%</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n fact(s) hold, %1 of them derived; %2 binding(s) apply.</source>
+        <translation>
+            <numerusform>Истинен %n факт, из них выведенных: %1; применимых означиваний: %2.</numerusform>
+            <numerusform>Истинны %n факта, из них выведенных: %1; применимых означиваний: %2.</numerusform>
+            <numerusform>Истинно %n фактов, из них выведенных: %1; применимых означиваний: %2.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Hidden: %1 fact(s) (the map, or the filter), %2 binding(s) that change nothing.</source>
+        <translation>Скрыто фактов: %1 (карта или фильтр); означиваний, которые ничего не меняют: %2.</translation>
+    </message>
+    <message numerus="yes">
+        <source>After %n step(s) applied by hand: what they changed is highlighted.</source>
+        <translation>
+            <numerusform>После %n шага, применённого вручную: изменения выделены.</numerusform>
+            <numerusform>После %n шагов, применённых вручную: изменения выделены.</numerusform>
+            <numerusform>После %n шагов, применённых вручную: изменения выделены.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Fact</source>
+        <translation>Факт</translation>
+    </message>
+    <message>
+        <source>Validity</source>
+        <translation>Достоверность</translation>
+    </message>
+    <message>
+        <source>How</source>
+        <translation>Как</translation>
+    </message>
+    <message>
+        <source>Binding</source>
+        <translation>Означивание</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>Примечание</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Состояние</translation>
+    </message>
+    <message>
+        <source>Applicable bindings (double-click or Enter applies one)</source>
+        <translation>Применимые означивания (двойной щелчок или Enter применяет)</translation>
+    </message>
+    <message>
+        <source>Applied so far</source>
+        <translation>Уже применено</translation>
+    </message>
+    <message>
+        <source>&amp;Apply</source>
+        <translation>&amp;Применить</translation>
+    </message>
+    <message>
+        <source>Apply the selected binding: step the state forward</source>
+        <translation>Применить выбранное означивание: продвинуть состояние на шаг</translation>
+    </message>
+    <message>
+        <source>&amp;Back</source>
+        <translation>&amp;Назад</translation>
+    </message>
+    <message>
+        <source>Undo the last binding applied here (Alt+Backspace)</source>
+        <translation>Отменить последнее применённое здесь означивание (Alt+Backspace)</translation>
+    </message>
+    <message>
+        <source>&amp;Next Plan Step</source>
+        <translation>&amp;Следующий шаг плана</translation>
+    </message>
+    <message>
+        <source>Apply the plan&apos;s next step (F11)</source>
+        <translation>Применить следующий шаг плана (F11)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset</source>
+        <translation>Сбр&amp;осить</translation>
+    </message>
+    <message>
+        <source>Start again from the context&apos;s state</source>
+        <translation>Начать заново с состояния контекста</translation>
+    </message>
+    <message>
+        <source>Filter facts and bindings</source>
+        <translation>Фильтр фактов и означиваний</translation>
+    </message>
+    <message>
+        <source>Show the &amp;map</source>
+        <translation>Показывать &amp;карту</translation>
+    </message>
+    <message>
+        <source>Also show the certain facts that nothing changes (walls, doors&apos; places, classification)</source>
+        <translation>Показывать также несомненные факты, которые ничто не меняет (стены, расположение дверей, классификация)</translation>
+    </message>
+    <message>
+        <source>Show bindings that change &amp;nothing</source>
+        <translation>Показывать означивания, которые ничего не &amp;меняют</translation>
+    </message>
+</context>
+<context>
     <name>sema::ui::StatementList</name>
     <message>
         <source>Remove the selected statement (Del)</source>
@@ -4120,6 +4919,26 @@
         <source>Not enough memory for a %1×%2 image</source>
         <translation>Недостаточно памяти для изображения %1×%2</translation>
     </message>
+    <message>
+        <source>Export Graph as PNG</source>
+        <translation>Экспорт графа в PNG</translation>
+    </message>
+    <message>
+        <source>Export Graph as SVG</source>
+        <translation>Экспорт графа в SVG</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Изображения PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>SVG images (*.svg)</source>
+        <translation>Изображения SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>Export Graph</source>
+        <translation>Экспорт графа</translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::TableInspector</name>
@@ -4325,6 +5144,73 @@
     </message>
 </context>
 <context>
+    <name>sema::ui::TasksWidget</name>
+    <message>
+        <source>running %1 of %2</source>
+        <translation>выполняется %1 из %2</translation>
+    </message>
+    <message>
+        <source>not run yet</source>
+        <translation>ещё не запускалась</translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 мс</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 с</translation>
+    </message>
+    <message>
+        <source>The tasks could not be run: %1</source>
+        <translation>Задачи не удалось выполнить: %1</translation>
+    </message>
+    <message>
+        <source>The model has no tasks.</source>
+        <translation>В модели нет задач.</translation>
+    </message>
+    <message>
+        <source>Not run yet</source>
+        <translation>Ещё не запускались</translation>
+    </message>
+    <message>
+        <source>out of date: Run Tasks (%1)</source>
+        <translation>устарело: выполните задачи (%1)</translation>
+    </message>
+    <message>
+        <source>&amp;Run Tasks</source>
+        <translation>&amp;Выполнить задачи</translation>
+    </message>
+    <message>
+        <source>Run Tasks</source>
+        <translation>Выполнить задачи</translation>
+    </message>
+    <message>
+        <source>Run the model&apos;s tasks again, in the background (%1)</source>
+        <translation>Заново выполнить задачи модели в фоновом режиме (%1)</translation>
+    </message>
+    <message>
+        <source>Run every task of the model again, in the background</source>
+        <translation>Заново выполнить все задачи модели в фоновом режиме</translation>
+    </message>
+    <message>
+        <source>Run automatically after every edit</source>
+        <translation>Выполнять автоматически после каждого изменения</translation>
+    </message>
+    <message>
+        <source>Task</source>
+        <translation>Задача</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Результат</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Время</translation>
+    </message>
+</context>
+<context>
     <name>sema::ui::TermForm</name>
     <message>
         <source>What the term means (up to 255 characters)</source>
@@ -4435,6 +5321,163 @@
     <message>
         <source>Term</source>
         <translation>Терм</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::WhyNotView</name>
+    <message>
+        <source>any %1</source>
+        <translation>любой терм типа %1</translation>
+    </message>
+    <message>
+        <source>%1 (constant):</source>
+        <translation>%1 (константа):</translation>
+    </message>
+    <message>
+        <source>There is no rule “%1”.</source>
+        <translation>Нет правила «%1».</translation>
+    </message>
+    <message>
+        <source>There is no term “%1”.</source>
+        <translation>Нет терма «%1».</translation>
+    </message>
+    <message>
+        <source>%1 applies here in %2 of %3 binding(s).</source>
+        <translation>%1 применяется здесь при %2 из %3 означиваний.</translation>
+    </message>
+    <message>
+        <source>%1 applies in none of its %3 binding(s) here.%2</source>
+        <translation>%1 здесь не применяется ни при одном из своих означиваний (всего %3).%2</translation>
+    </message>
+    <message>
+        <source>Threshold %1. The most promising bindings first.</source>
+        <translation>Порог %1. Сначала самые перспективные означивания.</translation>
+    </message>
+    <message>
+        <source>Only the first %1 bindings were judged.</source>
+        <translation>Оценены только первые %1 означиваний.</translation>
+    </message>
+    <message>
+        <source>%1: applies, validity %2</source>
+        <translation>%1: применяется, достоверность %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n failure(s)</source>
+        <translation>
+            <numerusform>%1: %n невыполненное условие</numerusform>
+            <numerusform>%1: %n невыполненных условия</numerusform>
+            <numerusform>%1: %n невыполненных условий</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Add a goal in the panel on the left first.</source>
+        <translation>Сначала добавьте цель на панели слева.</translation>
+    </message>
+    <message>
+        <source>Every goal fact can be reached in this context.</source>
+        <translation>В этом контексте достижим каждый факт цели.</translation>
+    </message>
+    <message>
+        <source>Some goal facts can never hold in this context:</source>
+        <translation>Некоторые факты цели в этом контексте никогда не станут истинными:</translation>
+    </message>
+    <message>
+        <source>&amp;Rule:</source>
+        <translation>&amp;Правило:</translation>
+    </message>
+    <message>
+        <source>The rule you expected to apply</source>
+        <translation>Правило, которое, как вы ожидали, должно примениться</translation>
+    </message>
+    <message>
+        <source>&amp;Why Not?</source>
+        <translation>Почему &amp;нет?</translation>
+    </message>
+    <message>
+        <source>Judge each binding&apos;s preconditions in the context&apos;s state</source>
+        <translation>Проверить предусловия каждого означивания в состоянии контекста</translation>
+    </message>
+    <message>
+        <source>Why No &amp;Plan?</source>
+        <translation>Почему нет п&amp;лана?</translation>
+    </message>
+    <message>
+        <source>Which goal facts can never hold in the context, and the earliest level of the others</source>
+        <translation>Какие факты цели в контексте никогда не станут истинными и на каком самом раннем уровне достижимы остальные</translation>
+    </message>
+    <message>
+        <source>Pin parameters to the terms you expected (leave a field empty for any term of its type). Double-click a line to open its rule or fact.</source>
+        <translation>Закрепите параметры за ожидаемыми термами (пустое поле — любой терм его типа). Двойной щелчок по строке открывает её правило или факт.</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::sim::StateModel</name>
+    <message>
+        <source>true</source>
+        <translation>истинно</translation>
+    </message>
+    <message>
+        <source>false</source>
+        <translation>ложно</translation>
+    </message>
+    <message>
+        <source>derived</source>
+        <translation>выведен</translation>
+    </message>
+    <message>
+        <source>Became true at this moment.</source>
+        <translation>Стал истинным в этот момент.</translation>
+    </message>
+    <message>
+        <source>Became false at this moment.</source>
+        <translation>Стал ложным в этот момент.</translation>
+    </message>
+    <message>
+        <source>A derived fact: the Monitor derives it from what it believes when it plans.</source>
+        <translation>Выводимый факт: Монитор выводит его из того, что считает, когда планирует.</translation>
+    </message>
+    <message>
+        <source>The Monitor believes it false, but it holds in the world.</source>
+        <translation>Монитор считает его ложным, но в мире он истинен.</translation>
+    </message>
+    <message>
+        <source>The Monitor is sure of it, but it does not hold in the world.</source>
+        <translation>Монитор в нём уверен, но в мире он ложен.</translation>
+    </message>
+    <message>
+        <source>The Monitor is not sure of it (validity %1).</source>
+        <translation>Монитор в нём не уверен (достоверность %1).</translation>
+    </message>
+    <message>
+        <source>Whether the fact holds in the simulated world</source>
+        <translation>Истинен ли факт в моделируемом мире</translation>
+    </message>
+    <message>
+        <source>The validity the Monitor believes the fact at</source>
+        <translation>Достоверность, с которой Монитор считает факт истинным</translation>
+    </message>
+    <message>
+        <source>Fact</source>
+        <translation>Факт</translation>
+    </message>
+    <message>
+        <source>World</source>
+        <translation>Мир</translation>
+    </message>
+    <message>
+        <source>Monitor</source>
+        <translation>Монитор</translation>
+    </message>
+</context>
+<context>
+    <name>sema::ui::sim::TraceModel</name>
+    <message>
+        <source>Where</source>
+        <translation>Где</translation>
+    </message>
+    <message>
+        <source>What happens</source>
+        <translation>Что происходит</translation>
     </message>
 </context>
 </TS>

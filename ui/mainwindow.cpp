@@ -25,6 +25,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStackedWidget>
+#include <QStandardItemModel>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
@@ -133,8 +134,12 @@ MainWindow::MainWindow(QWidget *parent)
                                  tr("%n warning(s)", nullptr, warnings));
     });
     // For now the task's form; a failing task will open in the plan panel.
+    // A task opens in the editor; a failing one also in the plan debugger, planned.
     connect(m_tasks, &TasksWidget::taskActivated, this, [this](Id task) {
         openElement({ElementKind::Task, task});
+        const QModelIndex index = m_tasks->model()->index(m_tasks->rowOf(task), 0);
+        if (index.data(TasksWidget::StateRole).toInt() == int(TasksWidget::State::Failed))
+            showPlanDebugger(task);
     });
     connect(m_tasks, &TasksWidget::countsChanged, this, [this](int, int failed) {
         m_taskCounts->setText(failed ? tr("%n task(s) failing", nullptr, failed) : QString());

@@ -7,6 +7,8 @@
 #include "mainwindow.h"
 #include "model/model.h"
 #include "monitor/tasks.h"
+#include "plandebugger.h"
+#include "plansetup.h"
 #include "reason/world.h"
 #include "store/database.h"
 #include "tasksdock.h"
@@ -469,6 +471,10 @@ void TestTasksDock::mainWindowDock()
     Q_EMIT w.tasks()->view()->activated(
         w.tasks()->model()->index(w.tasks()->rowOf(task), TasksWidget::TaskColumn));
     QCOMPARE(w.currentElement(), (ElementRef{ElementKind::Task, task}));
+    // A failing task also opens in the plan debugger, planning for it.
+    QVERIFY(w.planDebugger()->isVisible());
+    QCOMPARE(w.planDebugger()->setup()->task(), task);
+    QTRY_VERIFY_WITH_TIMEOUT(w.planDebugger()->report().has_value(), RunTimeoutMs);
     w.closeFile();
     QCOMPARE(w.tasks()->model()->rowCount(), 0);
     QVERIFY(!failing());
