@@ -24,10 +24,27 @@ check::ElementRef rule(Id id)
     return {check::Kind::Rule, id, 0};
 }
 
+} // namespace
+
+check::ElementRef
+factElement(const reason::World &world, const QList<Id> &context, reason::FactId f)
+{
+    const std::optional<Id> prop = world.factProp(f);
+    if (!prop)
+        return {check::Kind::Predicate, world.facts().predicate(f), 0};
+    if (const std::optional<Id> group = world.supplier(context, f))
+        return {check::Kind::Group, *group, *prop};
+    return {check::Kind::Prop, *prop, 0};
+}
+
+namespace {
+
 // What each node of the plan's graph opens: a step or an event its rule, a
-// group itself, a fact the prop that states it (else its predicate).
-DrawnGraph
-planTargets(const reason::World &world, const reason::PlanPrinter &printer, PlanGraph graph)
+// group itself, a fact its prop in the group that supplies it (factElement).
+DrawnGraph planTargets(const reason::World &world,
+                       const QList<Id> &context,
+                       const reason::PlanPrinter &printer,
+                       PlanGraph graph)
 {
     DrawnGraph out;
     for (auto it = graph.nodes.cbegin(); it != graph.nodes.cend(); ++it) {
@@ -45,10 +62,7 @@ planTargets(const reason::World &world, const reason::PlanPrinter &printer, Plan
             t.text = printer.names().group(n.id);
             break;
         case PlanNode::Kind::Fact:
-            if (const std::optional<Id> prop = world.factProp(n.fact))
-                t.element = {check::Kind::Prop, *prop, 0};
-            else
-                t.element = {check::Kind::Predicate, world.facts().predicate(n.fact), 0};
+            t.element = factElement(world, context, n.fact);
             t.text = printer.fact(n.fact);
             for (Id term : world.facts().terms(n.fact))
                 t.terms << term;
@@ -65,6 +79,7 @@ planTargets(const reason::World &world, const reason::PlanPrinter &printer, Plan
 
 // The planning graph's nodes open their rule (actions) or prop (facts).
 DrawnGraph planningTargets(const reason::World &world,
+                           const QList<Id> &context,
                            const reason::Grounding &g,
                            const reason::SearchGraph &sg,
                            const reason::PlanPrinter &printer,
@@ -89,10 +104,7 @@ DrawnGraph planningTargets(const reason::World &world,
             const reason::FactId f = sg.fact(x);
             if (f == reason::NoFact)
                 continue;
-            if (const std::optional<Id> prop = world.factProp(f))
-                t.element = {check::Kind::Prop, *prop, 0};
-            else
-                t.element = {check::Kind::Predicate, world.facts().predicate(f), 0};
+            t.element = factElement(world, context, f);
             t.text = printer.fact(f);
         }
         out.targets.insert(id, t);
@@ -148,18 +160,19 @@ PlanReport runPlanJob(const PlanRequest &request,
         report.validity = r.plan.validity;
         for (const reason::PlanStep &s : r.plan.steps)
             report.steps.push_back({s.rule, s.terms, printer.action(s), s.validity});
-        report.planGraph = planTargets(
-            world, printer, planDot(world, planner.grounding(), r.plan, goals, request.context));
+        report.planGraph =
+            planTargets(world, request.context, printer,
+                        planDot(world, planner.grounding(), r.plan, goals, request.context));
     }
     if (r.graph) {
         const reason::Plan *plan = found ? &r.plan : nullptr;
         PlanningGraphView view;
         report.planningGraph =
-            planningTargets(world, planner.grounding(), *r.graph, printer,
+            planningTargets(world, request.context, planner.grounding(), *r.graph, printer,
                             planningGraphDot(world, planner.grounding(), *r.graph, plan, view));
         view.mutexes = true;
         report.planningGraphMutexes =
-            planningTargets(world, planner.grounding(), *r.graph, printer,
+            planningTargets(world, request.context, planner.grounding(), *r.graph, printer,
                             planningGraphDot(world, planner.grounding(), *r.graph, plan, view));
     }
     return report;

@@ -17,6 +17,13 @@
 #include <atomic>
 #include <functional>
 
+// Carried in item data (the Why Not? tab's facts).
+Q_DECLARE_METATYPE(sema::check::ElementRef)
+
+namespace sema::reason {
+class World;
+}
+
 namespace sema::ui {
 
 // What the plan panel asks the planner: a goal in a context, in model terms
@@ -76,6 +83,11 @@ struct PlanReport
     DrawnGraph planningGraphMutexes; // the same with mutex pairs
     bool found() const { return outcome == reason::PlanResult::Outcome::Found; }
 };
+
+// What opening a fact of a plan shows: its prop in the group of the context
+// that gives it its validity (else the prop wherever it is, else its predicate).
+check::ElementRef
+factElement(const reason::World &world, const QList<Id> &context, reason::FactId f);
 
 // Plans on the calling thread, through a read-only connection of its own;
 // progress(stage, level) as the planner reports it.

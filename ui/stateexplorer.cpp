@@ -2,6 +2,7 @@
 
 #include "document.h"
 #include "icons.h"
+#include "planjob.h"
 #include "reason/planformat.h"
 #include "reason/stepper.h"
 #include "reason/world.h"
@@ -130,6 +131,11 @@ StateExplorer::StateExplorer(QWidget *parent)
     connect(m_back, &QPushButton::clicked, this, &StateExplorer::back);
     connect(m_next, &QPushButton::clicked, this, &StateExplorer::nextPlanStep);
     connect(m_reset, &QPushButton::clicked, this, &StateExplorer::reset);
+    connect(m_state, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem *item) {
+        if (m_world && item->data(0, IndexRole).isValid())
+            Q_EMIT openRequested(
+                factElement(*m_world, m_context, item->data(0, IndexRole).value<reason::FactId>()));
+    });
     connect(m_path, &QListWidget::itemActivated, this, [this](QListWidgetItem *item) {
         Q_EMIT openRequested({check::Kind::Rule, item->data(IndexRole).toLongLong(), 0});
     });
@@ -273,6 +279,7 @@ void StateExplorer::display()
     for (const auto &[text, f] : facts) {
         auto *item = new QTreeWidgetItem(m_state);
         item->setText(0, text);
+        item->setData(0, IndexRole, f);
         item->setText(1, QString::number(reason::validityOf(state, f)));
         item->setTextAlignment(1, Qt::AlignRight | Qt::AlignVCenter);
         if (m_stepper->derived(f)) {
@@ -405,7 +412,7 @@ void StateExplorer::retranslate()
 {
     m_state->setHeaderLabels({tr("Fact"), tr("Validity"), tr("How")});
     m_applicable->setHeaderLabels({tr("Binding"), tr("Validity"), tr("Note")});
-    m_stateLabel->setText(tr("State"));
+    m_stateLabel->setText(tr("State (double-click a fact to open it)"));
     m_applicableLabel->setText(tr("Applicable bindings (double-click or Enter applies one)"));
     m_pathLabel->setText(tr("Applied so far"));
     m_apply->setText(tr("&Apply"));

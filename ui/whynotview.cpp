@@ -4,6 +4,7 @@
 #include "icons.h"
 #include "namechooser.h"
 #include "notation/printer.h"
+#include "planjob.h"
 #include "reason/whynot.h"
 #include "reason/world.h"
 
@@ -23,7 +24,7 @@ namespace sema::ui {
 namespace {
 
 constexpr int RuleRole = Qt::UserRole;
-constexpr int PropRole = Qt::UserRole + 1;
+constexpr int FactRole = Qt::UserRole + 1; // the check::ElementRef to open
 const QColor holdsColor(0x2e, 0x7d, 0x32);
 const QColor missingColor(0xc0, 0x39, 0x2b);
 const QColor belowColor(0x9a, 0x67, 0x00);
@@ -86,8 +87,8 @@ WhyNotView::WhyNotView(QWidget *parent)
     connect(m_explain, &QPushButton::clicked, this, &WhyNotView::explainChosen);
     connect(m_explainGoals, &QPushButton::clicked, this, &WhyNotView::explainGoals);
     connect(m_result, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem *item) {
-        if (const Id prop = item->data(0, PropRole).toLongLong())
-            Q_EMIT openRequested({check::Kind::Prop, prop, 0});
+        if (const QVariant fact = item->data(0, FactRole); fact.isValid())
+            Q_EMIT openRequested(fact.value<check::ElementRef>());
         else if (const Id rule = item->data(0, RuleRole).toLongLong())
             Q_EMIT openRequested({check::Kind::Rule, rule, 0});
     });
@@ -237,8 +238,7 @@ void WhyNotView::explainChosen()
             auto *child = new QTreeWidgetItem(item);
             child->setText(0, printer.verdict(v));
             child->setForeground(0, colorOf(v.kind));
-            if (const std::optional<Id> prop = world.factProp(v.fact))
-                child->setData(0, PropRole, *prop);
+            child->setData(0, FactRole, QVariant::fromValue(factElement(world, m_context, v.fact)));
         }
         item->setExpanded(m_result->topLevelItemCount() <= 3);
     }

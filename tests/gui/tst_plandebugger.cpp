@@ -99,6 +99,7 @@ private Q_SLOTS:
     void stateExplorerSteps();
     void saveAsScriptAndUndo();
     void saveAsTask();
+    void aNewUsersStory();
     void screenshots();
 };
 
@@ -346,6 +347,74 @@ void TestPlanDebugger::saveAsTask()
     QVERIFY(!doc->model().taskId(L("Задача-из-отладчика")));
 }
 
+// The story: why will the robot not pass the study's door in the
+// evening? Fix it, plan again, watch a run in which a door closes, save the plan.
+void TestPlanDebugger::aNewUsersStory()
+{
+    QVERIFY(planTask("В-кабинет-вечером"));
+    PlanDebugger *d = debugger();
+    Document *doc = m_window->document();
+    const Model &m = doc->model();
+    // The plan opens the door first: 6 steps.
+    QCOMPARE(d->report()->length, 6);
+    QVERIFY(d->planText()->toPlainText().contains(L("Открывание-двери_(Дверь-кабинета)")));
+    // Why not pass it as it is? Its being open is an assumption of 30, below 50.
+    const Id pass = *m.ruleId(L("Движение-РБ-из_в_через_"));
+    const Id door = *m.termId(L("Дверь-кабинета"));
+    QList<Id> pins{*m.termId(L("Коридор")), *m.termId(L("Кабинет")), door};
+    QVERIFY(d->whyNot()->explainRule(pass, pins));
+    QVERIFY2(d->whyNot()->resultLines().join(L("\n")).contains(L("validity 30 < threshold 50")),
+             qPrintable(d->whyNot()->resultLines().join(L("\n"))));
+    // Double-clicking that verdict opens the evening's group, where the 30 is.
+    QTreeWidget *tree = d->whyNot()->resultTree();
+    QTreeWidgetItem *below = nullptr;
+    for (int c = 0; c < tree->topLevelItem(0)->childCount(); ++c)
+        if (tree->topLevelItem(0)->child(c)->text(0).contains(L("30 < threshold 50")))
+            below = tree->topLevelItem(0)->child(c);
+    QVERIFY(below);
+    Q_EMIT tree->itemActivated(below, 0);
+    QCOMPARE(m_window->currentElement(), (ElementRef{ElementKind::Group, *m.groupId(L("Вечер"))}));
+    // The fix: in the evening that door is mostly left open (80), one undoable edit.
+    const Id evening = *m.groupId(L("Вечер"));
+    const Id open =
+        *m.findProp(*m.predicateId(L("_НАХОДИТСЯ-В-СОСТОЯНИИ_")), {door, *m.termId(L("Открыта"))});
+    const Id closed =
+        *m.findProp(*m.predicateId(L("_НАХОДИТСЯ-В-СОСТОЯНИИ_")), {door, *m.termId(L("Закрыта"))});
+    QVERIFY(doc->perform(doc->model().setValidity(evening, open, 80)).ok());
+    QVERIFY(doc->perform(doc->model().setValidity(evening, closed, 20)).ok());
+    QTRY_VERIFY(d->statusLabel()->text().contains(L("model changed")));
+    QVERIFY(!d->saveScriptAction()->isEnabled()); // a stale plan is not saved
+    // Plan again: straight through the door, 5 steps, validity 80.
+    QSignalSpy finished(d, &PlanDebugger::planFinished);
+    d->planAction()->trigger();
+    QVERIFY(finished.wait(30000));
+    QCOMPARE(d->report()->length, 5);
+    QCOMPARE(d->report()->validity, 80);
+    QVERIFY(!d->planText()->toPlainText().contains(L("Открывание-двери_")));
+    // A simulated run in which the door turns out closed: the Monitor replans
+    // (opens it) and still gets there.
+    SimulationView *sim = d->simulation();
+    bool replanned = false;
+    for (int seed = 1; seed <= 40 && !replanned; ++seed) {
+        sim->seedSpin()->setValue(seed);
+        QSignalSpy ran(sim, &SimulationView::runFinished);
+        sim->run();
+        QVERIFY(ran.wait(30000));
+        replanned = sim->currentRun()->replans > 0;
+    }
+    QVERIFY(replanned);
+    sim->runToEnd();
+    QVERIFY(sim->currentRun()->reached());
+    // Save the new plan as a Script: one edit, undoable.
+    QVERIFY(d->saveScriptAction()->isEnabled());
+    QVERIFY(d->saveAsScript(L("В-кабинет-вечером-напрямую")).ok());
+    const std::optional<Id> script = m.scriptId(L("В-кабинет-вечером-напрямую"));
+    QVERIFY(script);
+    QCOMPARE(int(m.script(*script)->steps.size()), 5);
+    doc->undoStack()->undo();
+    QVERIFY(!m.scriptId(L("В-кабинет-вечером-напрямую")));
+}
+
 void TestPlanDebugger::screenshots()
 {
     for (const bool russian : {false, true}) {
@@ -372,6 +441,14 @@ void TestPlanDebugger::screenshots()
             d->tabs()->setCurrentIndex(tab);
             shoot(d, QStringLiteral("debugger_%1_%2.png").arg(QLatin1String(names[tab]), lang));
         }
+        QVERIFY(planTask("Из-кабинета-на-кухню-на-сквозняке"));
+        d->tabs()->setCurrentIndex(PlanDebugger::SimulationTab);
+        d->simulation()->seedSpin()->setValue(6);
+        QSignalSpy ran(d->simulation(), &SimulationView::runFinished);
+        d->simulation()->run();
+        QVERIFY(ran.wait(30000));
+        d->simulation()->runToEnd();
+        shoot(d, QStringLiteral("debugger_simulation_%1.png").arg(lang));
         if (russian)
             QApplication::removeTranslator(&ru);
     }
