@@ -23,6 +23,7 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProgressBar>
+#include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
 #include <QTabWidget>
@@ -112,12 +113,25 @@ PlanDebugger::PlanDebugger(QWidget *parent)
     connect(m_tabs, &QTabWidget::currentChanged, this, &PlanDebugger::updateActions);
     retranslate();
     resize(1280, 800);
+    // Where the user left the window and its panel.
+    const QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("planDebugger/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("planDebugger/state")).toByteArray());
     showReport();
 }
 
 PlanDebugger::~PlanDebugger()
 {
+    if (isVisible()) // Sema quits with the window open
+        saveLayout();
     cancelAll(true);
+}
+
+void PlanDebugger::saveLayout() const
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("planDebugger/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("planDebugger/state"), saveState());
 }
 
 void PlanDebugger::createActions()
@@ -516,6 +530,7 @@ void PlanDebugger::changeEvent(QEvent *event)
 void PlanDebugger::closeEvent(QCloseEvent *event)
 {
     cancel();
+    saveLayout();
     QMainWindow::closeEvent(event);
 }
 

@@ -99,6 +99,7 @@ private:
         std::shared_ptr<std::atomic_bool> cancel;
     };
     void createActions();
+    void saveLayout() const;
     void onProgress(quint64 id, const QString &stage, int level);
     void onFinished(quint64 id, PlanReport report);
     void showReport();
