@@ -27,7 +27,6 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QTabWidget>
-#include <QThread>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -124,7 +123,7 @@ PlanDebugger::~PlanDebugger()
 {
     if (isVisible()) // Sema quits with the window open
         saveLayout();
-    cancelAll(true);
+    m_workers.cancelAll(true);
 }
 
 void PlanDebugger::saveLayout() const
@@ -184,7 +183,8 @@ void PlanDebugger::createActions()
 
 void PlanDebugger::setDocument(Document *document)
 {
-    cancelAll(false);
+    m_workers.cancelAll(false);
+    m_current = 0;
     m_document = document;
     m_report.reset();
     m_stale = false;
@@ -245,31 +245,28 @@ void PlanDebugger::plan()
         m_status->setText(tr("Add a goal first: the facts the plan must make true."));
         return;
     }
-    cancelAll(false);
-    const quint64 id = ++m_nextId;
-    m_current = id;
-    auto cancelFlag = std::make_shared<std::atomic_bool>(false);
+    m_workers.cancelAll(false);
     const PlanRequest req = request();
-    // The worker posts to this window; the destructor joins it before the
+    // The worker posts to this window; WorkerThreads joins it before the
     // QObject goes, and ~QObject drops what is still queued.
-    QThread *thread = QThread::create([this, id, cancelFlag, req] {
-        PlanReport report = runPlanJob(req, cancelFlag.get(), [&](const QString &stage, int level) {
+    m_current = m_workers.start(
+        QStringLiteral("sema-plan"), [this, req](quint64 id, const std::atomic_bool &cancel) {
+            PlanReport report = runPlanJob(req, &cancel, [&](const QString &stage, int level) {
+                QMetaObject::invokeMethod(
+                    this, [this, id, stage, level] { onProgress(id, stage, level); },
+                    Qt::QueuedConnection);
+            });
             QMetaObject::invokeMethod(
-                this, [this, id, stage, level] { onProgress(id, stage, level); },
+                this,
+                [this, id, report = std::move(report)]() mutable {
+                    onFinished(id, std::move(report));
+                },
                 Qt::QueuedConnection);
         });
-        QMetaObject::invokeMethod(
-            this,
-            [this, id, report = std::move(report)]() mutable { onFinished(id, std::move(report)); },
-            Qt::QueuedConnection);
-    });
-    thread->setObjectName(QStringLiteral("sema-plan-%1").arg(id));
-    m_workers.push_back({id, thread, cancelFlag});
     m_progress->show();
     m_status->setText(tr("Planning…"));
     statusBar()->showMessage(tr("Planning… (Esc cancels)"));
     updateActions();
-    thread->start();
 }
 
 void PlanDebugger::planTask(Id task)
@@ -282,7 +279,8 @@ void PlanDebugger::cancel()
 {
     if (m_current == 0)
         return;
-    cancelAll(false);
+    m_workers.cancelAll(false);
+    m_current = 0;
     m_progress->hide();
     statusBar()->showMessage(tr("Planning was cancelled."), 6000);
     showReport();
@@ -300,7 +298,7 @@ void PlanDebugger::onProgress(quint64 id, const QString &stage, int level)
 
 void PlanDebugger::onFinished(quint64 id, PlanReport report)
 {
-    reap(id);
+    m_workers.reap(id);
     if (id != m_current)
         return;
     m_current = 0;
@@ -475,31 +473,6 @@ void PlanDebugger::copyPlan() const
 {
     if (m_report && m_report->found())
         QApplication::clipboard()->setText(m_report->text);
-}
-
-void PlanDebugger::reap(quint64 id)
-{
-    const auto it = std::find_if(m_workers.begin(), m_workers.end(),
-                                 [id](const Worker &w) { return w.id == id; });
-    if (it == m_workers.end())
-        return;
-    it->thread->wait(); // it posted its result as its last act: this is brief
-    delete it->thread;
-    m_workers.erase(it);
-}
-
-void PlanDebugger::cancelAll(bool join)
-{
-    for (const Worker &w : m_workers)
-        w.cancel->store(true);
-    m_current = 0;
-    if (!join)
-        return;
-    for (const Worker &w : m_workers) {
-        w.thread->wait();
-        delete w.thread;
-    }
-    m_workers.clear();
 }
 
 void PlanDebugger::updateActions()

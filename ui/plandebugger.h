@@ -3,6 +3,7 @@
 #include "check/diagnostic.h"
 #include "planjob.h"
 #include "util/result.h"
+#include "workerthreads.h"
 
 #include <QMainWindow>
 
@@ -17,7 +18,6 @@ class QLabel;
 class QPlainTextEdit;
 class QProgressBar;
 class QTabWidget;
-class QThread;
 
 namespace sema::ui {
 
@@ -92,12 +92,6 @@ protected:
     void showEvent(QShowEvent *event) override;
 
 private:
-    struct Worker
-    {
-        quint64 id = 0;
-        QThread *thread = nullptr;
-        std::shared_ptr<std::atomic_bool> cancel;
-    };
     void createActions();
     void saveLayout() const;
     void onProgress(quint64 id, const QString &stage, int level);
@@ -107,8 +101,6 @@ private:
     void showGraph(SvgGraphView *view, const DrawnGraph &graph);
     void openNode(const DrawnGraph &graph, const QString &nodeId);
     void exportGraph(bool png);
-    void reap(quint64 id);
-    void cancelAll(bool join);
     void updateActions();
     void retranslate();
     PlanRequest request() const;
@@ -134,8 +126,8 @@ private:
     std::optional<PlanReport> m_report;
     bool m_stale = false;         // the model changed since the plan shown was made
     bool m_refreshOnShow = false; // … while the window was hidden
-    quint64 m_nextId = 0, m_current = 0;
-    std::vector<Worker> m_workers;
+    quint64 m_current = 0;        // the planning run whose result is wanted
+    WorkerThreads m_workers;      // last: its destructor joins them before the rest goes
 };
 
 } // namespace sema::ui

@@ -27,6 +27,7 @@ class QTreeView;
 
 // The header, not a forward declaration of the template (see problemsdock.h).
 #include "util/result.h"
+#include "workerthreads.h"
 
 namespace sema::ui {
 
@@ -84,7 +85,7 @@ public:
     // --- for the plan panel and the tests ---
     bool isRunning() const { return m_runJob != 0; }
     bool isMonteCarloRunning() const { return m_monteCarloJob != 0; }
-    int workerCount() const { return int(m_workers.size()); }
+    int workerCount() const { return m_workers.count(); }
     const sim::Run *currentRun() const { return m_run.get(); }
     int cursor() const { return m_cursor; }
     QAction *runAction() const { return m_runAction; }
@@ -119,13 +120,6 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
-    struct Worker
-    {
-        quint64 id = 0;
-        QThread *thread = nullptr;
-        std::shared_ptr<std::atomic_bool> cancel;
-    };
-
     sim::Request request() const;
     void dropShown(); // the run and statistics shown are for another task
     // keepCursor: where to put the cursor in the new run; FromStart: the run's start.
@@ -134,8 +128,6 @@ private:
     void onRunFinished(quint64 id, Result<sim::Run> &result, int keepCursor);
     void onMonteCarloProgress(quint64 id, int done, int runs);
     void onMonteCarloFinished(quint64 id, Result<sim::Stats> &result);
-    quint64 startWorker(const QString &name, std::function<void(quint64, std::atomic_bool &)> work);
-    void reap(quint64 id);
     void cancel(quint64 id);
     void cancelAll(bool join);
     void copyTrace();
@@ -187,10 +179,9 @@ private:
     QPushButton *m_copyReport;
     MonteCarloChart *m_chart;
 
-    std::vector<Worker> m_workers; // running, or finished and not yet reaped
-    quint64 m_nextId = 0;
     quint64 m_runJob = 0;        // the run whose result will be shown; 0: none
     quint64 m_monteCarloJob = 0; // the Monte Carlo whose result will be shown; 0: none
+    WorkerThreads m_workers;     // last: its destructor joins them before the rest goes
 };
 
 } // namespace sema::ui

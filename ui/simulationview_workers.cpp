@@ -9,34 +9,20 @@
 #include <QProgressBar>
 #include <QSpinBox>
 #include <QTabWidget>
-#include <QThread>
 #include <QTreeView>
 
 #include <algorithm>
 
 namespace sema::ui {
 
-quint64 SimulationView::startWorker(const QString &name,
-                                    std::function<void(quint64, std::atomic_bool &)> work)
-{
-    const quint64 id = ++m_nextId;
-    auto cancel = std::make_shared<std::atomic_bool>(false);
-    // The destructor joins the thread before the QObject goes; ~QObject drops
-    // what it posted and was not delivered.
-    QThread *thread = QThread::create([id, cancel, work = std::move(work)] { work(id, *cancel); });
-    thread->setObjectName(QStringLiteral("sema-%1-%2").arg(name).arg(id));
-    m_workers.push_back({id, thread, cancel});
-    thread->start(QThread::LowPriority);
-    return id;
-}
-
 void SimulationView::launchRun(const sim::Request &rq, quint64 seed, int keepCursor)
 {
     if (m_runJob != 0)
         cancel(m_runJob);
     m_runRequest = rq;
-    m_runJob = startWorker(
-        QStringLiteral("run"), [this, rq, seed, keepCursor](quint64 id, std::atomic_bool &stop) {
+    m_runJob = m_workers.start(
+        QStringLiteral("sema-run"),
+        [this, rq, seed, keepCursor](quint64 id, const std::atomic_bool &stop) {
             auto result = std::make_shared<Result<sim::Run>>(sim::simulate(rq, seed, &stop));
             QMetaObject::invokeMethod(
                 this, [this, id, result, keepCursor] { onRunFinished(id, *result, keepCursor); },
@@ -55,7 +41,7 @@ void SimulationView::run()
 
 void SimulationView::onRunFinished(quint64 id, Result<sim::Run> &result, int keepCursor)
 {
-    reap(id);
+    m_workers.reap(id);
     if (id != m_runJob) // cancelled or superseded meanwhile
         return;
     m_runJob = 0;
@@ -94,8 +80,9 @@ void SimulationView::startMonteCarlo()
     const sim::Request rq = request();
     const auto first = quint64(m_seed->value());
     const int runs = m_runs->value();
-    m_monteCarloJob = startWorker(
-        QStringLiteral("montecarlo"), [this, rq, first, runs](quint64 id, std::atomic_bool &stop) {
+    m_monteCarloJob = m_workers.start(
+        QStringLiteral("sema-montecarlo"),
+        [this, rq, first, runs](quint64 id, const std::atomic_bool &stop) {
             int lastPercent = -1;
             auto result = std::make_shared<Result<sim::Stats>>(
                 sim::monteCarlo(rq, first, runs, &stop, [&](int done, int total) {
@@ -124,7 +111,7 @@ void SimulationView::onMonteCarloProgress(quint64 id, int done, int runs)
 
 void SimulationView::onMonteCarloFinished(quint64 id, Result<sim::Stats> &result)
 {
-    reap(id);
+    m_workers.reap(id);
     if (id != m_monteCarloJob)
         return;
     m_monteCarloJob = 0;
@@ -143,27 +130,12 @@ void SimulationView::onMonteCarloFinished(quint64 id, Result<sim::Stats> &result
 void SimulationView::cancelMonteCarlo()
 {
     // The worker stops before its next run and posts what it did.
-    for (const Worker &w : m_workers)
-        if (w.id == m_monteCarloJob)
-            w.cancel->store(true);
-}
-
-void SimulationView::reap(quint64 id)
-{
-    const auto it = std::find_if(m_workers.begin(), m_workers.end(),
-                                 [id](const Worker &w) { return w.id == id; });
-    if (it == m_workers.end()) // already joined by cancelAll(true)
-        return;
-    it->thread->wait(); // it posted its result as its last act: this is brief
-    delete it->thread;
-    m_workers.erase(it);
+    m_workers.cancel(m_monteCarloJob);
 }
 
 void SimulationView::cancel(quint64 id)
 {
-    for (const Worker &w : m_workers)
-        if (w.id == id)
-            w.cancel->store(true);
+    m_workers.cancel(id);
     if (id == m_runJob)
         m_runJob = 0;
     if (id == m_monteCarloJob)
@@ -172,17 +144,9 @@ void SimulationView::cancel(quint64 id)
 
 void SimulationView::cancelAll(bool join)
 {
-    for (const Worker &w : m_workers)
-        w.cancel->store(true);
+    m_workers.cancelAll(join);
     m_runJob = 0;
     m_monteCarloJob = 0;
-    if (join) {
-        for (const Worker &w : m_workers) {
-            w.thread->wait();
-            delete w.thread;
-        }
-        m_workers.clear();
-    }
     updateActions();
 }
 

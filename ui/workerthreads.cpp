@@ -33,6 +33,13 @@ void WorkerThreads::reap(quint64 id)
     m_workers.erase(it);
 }
 
+void WorkerThreads::cancel(quint64 id)
+{
+    for (const Worker &w : m_workers)
+        if (w.id == id)
+            w.cancel->store(true);
+}
+
 int WorkerThreads::cancelAll(bool join)
 {
     int cancelled = 0;

@@ -35,6 +35,9 @@ public:
     // Joins a run that has posted its result (brief: that was its last act);
     // a run already joined is nothing.
     void reap(quint64 id);
+    // Sets one run's cancel flag; it stops at its next check and is reaped
+    // when its result arrives.
+    void cancel(quint64 id);
     // Sets every run's cancel flag; with join, also waits for each and forgets
     // it. The cancelled runs that are not joined stop at their next check of the
     // flag and are reaped when their result arrives. Returns how many runs were
