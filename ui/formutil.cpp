@@ -38,6 +38,17 @@ QLabel *caption(QWidget *parent, const QString &text)
     return label;
 }
 
+void showMessage(QLabel *label, const QString &text, bool error)
+{
+    label->setText(text);
+    QPalette palette = label->palette();
+    if (error)
+        palette.setColor(QPalette::WindowText, QColor(0xb0, 0x20, 0x20));
+    label->setPalette(palette);
+    label->setForegroundRole(error ? QPalette::WindowText : QPalette::PlaceholderText);
+    label->show();
+}
+
 void ensureVisible(QWidget *widget)
 {
     for (QWidget *p = widget ? widget->parentWidget() : nullptr; p; p = p->parentWidget())

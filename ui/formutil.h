@@ -26,6 +26,8 @@ QFont monoFont();
 QToolButton *toolButton(QWidget *parent, const QString &text, const QString &toolTip);
 // A grey caption in a smaller font, for the notes under a section.
 QLabel *caption(QWidget *parent, const QString &text = {});
+// Shows text in a dock's message line: red for an error, grey otherwise.
+void showMessage(QLabel *label, const QString &text, bool error);
 // Scrolls the scroll area the widget is in (the editor's) so that it is visible.
 void ensureVisible(QWidget *widget);
 

@@ -1,6 +1,7 @@
 #include "problemsdock.h"
 
 #include "check/checker.h"
+#include "formutil.h"
 #include "problemsmodel.h"
 #include "store/database.h"
 
@@ -312,13 +313,7 @@ void ProblemsWidget::setChecking(bool checking)
 
 void ProblemsWidget::showMessage(const QString &text, bool error)
 {
-    m_message->setText(text);
-    QPalette palette = this->palette();
-    if (error)
-        palette.setColor(QPalette::WindowText, QColor(0xb0, 0x20, 0x20));
-    m_message->setPalette(palette);
-    m_message->setForegroundRole(error ? QPalette::WindowText : QPalette::PlaceholderText);
-    m_message->show();
+    form::showMessage(m_message, text, error);
 }
 
 void ProblemsWidget::updateCounts()

@@ -1,5 +1,6 @@
 #include "simulationview.h"
 
+#include "formutil.h"
 #include "montecarlochart.h"
 #include "simtimeline.h"
 #include "simulationmodels.h"
@@ -458,13 +459,7 @@ void SimulationView::updateStatus()
 
 void SimulationView::showMessage(const QString &text, bool error)
 {
-    m_message->setText(text);
-    QPalette palette = this->palette();
-    if (error)
-        palette.setColor(QPalette::WindowText, QColor(0xb0, 0x20, 0x20));
-    m_message->setPalette(palette);
-    m_message->setForegroundRole(error ? QPalette::WindowText : QPalette::PlaceholderText);
-    m_message->show();
+    form::showMessage(m_message, text, error);
 }
 
 void SimulationView::resizeTimeline()
