@@ -78,11 +78,14 @@ private Q_SLOTS:
         QVERIFY(m_dir.isValid());
         QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, m_dir.path());
         m_path = m_dir.filePath(L("квартира.db")); // a Cyrillic path
-        QVERIFY(QFile::copy(QStringLiteral(SEMA_SAMPLE_DB), m_path));
-        QFile::setPermissions(m_path, QFile::ReadOwner | QFile::WriteOwner);
     }
     void init()
     {
+        // Each test on the sample as shipped: no test sees another's edits.
+        for (const char *suffix : {"", "-wal", "-shm"})
+            QFile::remove(m_path + QLatin1String(suffix));
+        QVERIFY(QFile::copy(QStringLiteral(SEMA_SAMPLE_DB), m_path));
+        QFile::setPermissions(m_path, QFile::ReadOwner | QFile::WriteOwner);
         m_window = std::make_unique<MainWindow>();
         m_window->show();
         QVERIFY(m_window->loadFile(m_path).ok());
