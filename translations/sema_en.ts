@@ -3509,6 +3509,18 @@
         <source>Export P&amp;NG…</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Open %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Why Not? for %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open term %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::PlanSetup</name>
@@ -4574,10 +4586,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>State</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Applicable bindings (double-click or Enter applies one)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -4631,6 +4639,10 @@
     </message>
     <message>
         <source>Show bindings that change &amp;nothing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>State (double-click a fact to open it)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -3551,6 +3551,18 @@
         <source>Export P&amp;NG…</source>
         <translation>Экспо&amp;рт PNG…</translation>
     </message>
+    <message>
+        <source>Open %1</source>
+        <translation>Открыть %1</translation>
+    </message>
+    <message>
+        <source>Why Not? for %1</source>
+        <translation>Почему нет? для %1</translation>
+    </message>
+    <message>
+        <source>Open term %1</source>
+        <translation>Открыть терм %1</translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::PlanSetup</name>
@@ -4623,10 +4635,6 @@
         <translation>Примечание</translation>
     </message>
     <message>
-        <source>State</source>
-        <translation>Состояние</translation>
-    </message>
-    <message>
         <source>Applicable bindings (double-click or Enter applies one)</source>
         <translation>Применимые означивания (двойной щелчок или Enter применяет)</translation>
     </message>
@@ -4681,6 +4689,10 @@
     <message>
         <source>Show bindings that change &amp;nothing</source>
         <translation>Показывать означивания, которые ничего не &amp;меняют</translation>
+    </message>
+    <message>
+        <source>State (double-click a fact to open it)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

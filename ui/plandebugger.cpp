@@ -107,6 +107,15 @@ PlanDebugger::PlanDebugger(QWidget *parent)
                                             : m_report->planningGraph,
                      id);
     });
+    for (SvgGraphView *view : {m_planGraph, m_planningGraph}) {
+        view->setContextMenuPolicy(Qt::CustomContextMenu);
+        connect(view, &QWidget::customContextMenuRequested, this, [this, view](const QPoint &pos) {
+            if (QMenu *menu = nodeMenu(view->nodeAt(pos), view == m_planningGraph, this)) {
+                menu->setAttribute(Qt::WA_DeleteOnClose);
+                menu->popup(view->viewport()->mapToGlobal(pos));
+            }
+        });
+    }
     connect(m_explorer, &StateExplorer::openRequested, this, &PlanDebugger::openRequested);
     connect(m_whyNot, &WhyNotView::openRequested, this, &PlanDebugger::openRequested);
     connect(m_tabs, &QTabWidget::currentChanged, this, &PlanDebugger::updateActions);
@@ -392,6 +401,35 @@ void PlanDebugger::openNode(const DrawnGraph &graph, const QString &nodeId)
     const GraphTarget t = graph.targets.value(nodeId);
     if (t.element.kind != check::Kind::Model)
         Q_EMIT openRequested(t.element);
+}
+
+QMenu *PlanDebugger::nodeMenu(const QString &nodeId, bool planning, QWidget *parent)
+{
+    if (!m_report || nodeId.isEmpty())
+        return nullptr;
+    const DrawnGraph &graph = !planning                ? m_report->planGraph
+                              : m_mutexes->isChecked() ? m_report->planningGraphMutexes
+                                                       : m_report->planningGraph;
+    const auto it = graph.targets.constFind(nodeId);
+    if (it == graph.targets.cend() || it->element.kind == check::Kind::Model)
+        return nullptr;
+    const GraphTarget t = *it;
+    auto *menu = new QMenu(parent);
+    menu->addAction(tr("Open %1").arg(t.text),
+                    [this, element = t.element] { Q_EMIT openRequested(element); });
+    if (t.element.kind == check::Kind::Rule)
+        menu->addAction(tr("Why Not? for %1").arg(t.text), [this, t] {
+            m_tabs->setCurrentIndex(WhyNotTab);
+            m_whyNot->explainRule(t.element.id, t.terms);
+        });
+    if (!t.terms.isEmpty() && m_document) {
+        menu->addSeparator();
+        for (Id term : t.terms)
+            menu->addAction(tr("Open term %1").arg(m_document->termName(term)), [this, term] {
+                Q_EMIT openRequested({check::Kind::Term, term, 0});
+            });
+    }
+    return menu;
 }
 
 void PlanDebugger::exportGraph(bool png)

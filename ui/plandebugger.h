@@ -15,6 +15,7 @@
 class QAction;
 class QCheckBox;
 class QLabel;
+class QMenu;
 class QPlainTextEdit;
 class QProgressBar;
 class QTabWidget;
@@ -64,6 +65,10 @@ public:
     // The setup as a new Task named name: a goal that no prop states creates it.
     Status saveAsTask(const QString &name);
     void copyPlan() const;
+    // What a right-click on a node of the plan graph (planning: the planning
+    // graph) offers: open its element, each of its terms, and for a step or an
+    // action "Why not?" on its binding. Null for no node.
+    QMenu *nodeMenu(const QString &nodeId, bool planning, QWidget *parent);
 
     PlanSetup *setup() const { return m_setup; }
     QTabWidget *tabs() const { return m_tabs; }

@@ -19,6 +19,7 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QListWidget>
+#include <QMenu>
 #include <QPlainTextEdit>
 #include <QSettings>
 #include <QSignalSpy>
@@ -156,6 +157,19 @@ void TestPlanDebugger::planGraphOpensElements()
     QVERIFY2(!g.isEmpty(), qPrintable(group));
     QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, view->mapFromScene(g.center()));
     QCOMPARE(m_window->currentElement().kind, ElementKind::Group);
+    // A step's menu opens its terms and asks "Why not?" of its binding.
+    std::unique_ptr<QMenu> menu(d->nodeMenu(QStringLiteral("step-1"), false, d));
+    QVERIFY(menu);
+    QStringList texts;
+    for (QAction *a : menu->actions())
+        texts << a->text();
+    const QString first = m_window->document()->termName(d->report()->steps[0].terms[0]);
+    QVERIFY2(texts.contains(L("Open term ") + first), qPrintable(texts.join(L("; "))));
+    menu->actions()[1]->trigger(); // Why Not? for the step
+    QCOMPARE(d->tabs()->currentIndex(), int(PlanDebugger::WhyNotTab));
+    QVERIFY2(d->whyNot()->resultLines().value(0).contains(L("applies")),
+             qPrintable(d->whyNot()->resultLines().join(L("\n"))));
+    QVERIFY(!d->nodeMenu(QStringLiteral("goal"), false, d));
 }
 
 void TestPlanDebugger::planningGraphWithMutexes()
