@@ -4692,7 +4692,7 @@
     </message>
     <message>
         <source>State (double-click a fact to open it)</source>
-        <translation type="unfinished"></translation>
+        <translation>Состояние (двойной щелчок по факту открывает его)</translation>
     </message>
 </context>
 <context>
