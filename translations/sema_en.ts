@@ -4638,11 +4638,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Show bindings that change &amp;nothing</source>
+        <source>State (double-click a fact to open it)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>State (double-click a fact to open it)</source>
+        <source>Show bindings that change no&amp;thing</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -4687,12 +4687,12 @@
         <translation>Показывать также несомненные факты, которые ничто не меняет (стены, расположение дверей, классификация)</translation>
     </message>
     <message>
-        <source>Show bindings that change &amp;nothing</source>
-        <translation>Показывать означивания, которые ничего не &amp;меняют</translation>
-    </message>
-    <message>
         <source>State (double-click a fact to open it)</source>
         <translation>Состояние (двойной щелчок по факту открывает его)</translation>
+    </message>
+    <message>
+        <source>Show bindings that change no&amp;thing</source>
+        <translation>Показывать означивания, которые ничего не &amp;меняют</translation>
     </message>
 </context>
 <context>

@@ -144,7 +144,8 @@ void MainWindow::refreshViews()
     else
         m_graph->refresh();
     m_tables->refresh();
-    m_planDebugger->modelChanged();
+    m_planDebugger->modelChanged(
+        bool(changed & ~Document::Parts(Document::Part::Scripts | Document::Part::Tasks)));
     updateTitle();
 }
 

@@ -183,9 +183,6 @@ void PlanDebugger::createActions()
     for (QAction *a : {m_saveScript, m_saveTask, m_copyPlan})
         bar->addAction(a);
     bar->addSeparator();
-    for (SvgGraphView *view : {m_planGraph, m_planningGraph})
-        for (QAction *a : {view->fitAction(), view->zoomInAction(), view->zoomOutAction()})
-            addAction(a);
     bar->addAction(m_exportSvg);
     bar->addAction(m_exportPng);
 }
@@ -215,22 +212,26 @@ void PlanDebugger::setupChanged()
     m_whyNot->setContext(m_setup->context(), m_setup->goals());
     if (m_document && !m_setup->goals().isEmpty())
         m_simulation->setRequest(m_document->path(), m_setup->context(), m_setup->goals());
+    else
+        m_simulation->clear();
     updateActions();
 }
 
-void PlanDebugger::modelChanged()
+void PlanDebugger::modelChanged(bool planningInputs)
 {
+    // A plan does not depend on the Scripts and Tasks (saving one is an edit).
+    if (planningInputs) {
+        m_stale = m_report.has_value();
+        m_changedWhilePlanning = isPlanning();
+    }
     if (!isVisible()) { // the choices are read again when it is shown
         m_refreshOnShow = true;
-        m_stale = m_report.has_value();
         return;
     }
     m_refreshOnShow = false;
     m_setup->refresh();
     m_whyNot->refresh();
-    m_explorer->setContext(m_setup->context());
-    if (m_report)
-        m_stale = true;
+    setupChanged(); // a group or a goal's term may be gone
     showReport();
 }
 
@@ -256,6 +257,8 @@ void PlanDebugger::plan()
     }
     m_workers.cancelAll(false);
     const PlanRequest req = request();
+    m_planned = req;
+    m_changedWhilePlanning = false;
     // The worker posts to this window; WorkerThreads joins it before the
     // QObject goes, and ~QObject drops what is still queued.
     m_current = m_workers.start(
@@ -314,7 +317,8 @@ void PlanDebugger::onFinished(quint64 id, PlanReport report)
     m_progress->hide();
     statusBar()->clearMessage();
     m_report = std::move(report);
-    m_stale = false;
+    m_reportRequest = m_planned;
+    m_stale = m_changedWhilePlanning; // the worker read the model as it was when planning began
     QList<std::pair<Id, QList<Id>>> steps;
     for (const PlanReport::Step &s : m_report->steps)
         steps.append({s.rule, s.terms});
@@ -322,7 +326,7 @@ void PlanDebugger::onFinished(quint64 id, PlanReport report)
     // No plan: the Why Not? tab says which goal facts cannot hold, and why.
     if (!m_report->found() && m_report->error.isEmpty() &&
         m_report->outcome != reason::PlanResult::Outcome::Cancelled)
-        m_whyNot->explainGoals();
+        m_whyNot->explainGoals(m_reportRequest.context, m_reportRequest.goals);
     showReport();
     Q_EMIT planFinished(m_report->found());
 }
@@ -478,9 +482,12 @@ Status PlanDebugger::saveAsTask(const QString &name)
         return Error{tr("A task needs a goal: add the facts the plan must make true.")};
     QString wanted = name;
     if (wanted.isEmpty()) {
-        wanted = m_report ? m_report->name : tr("Task");
+        // The plan's name, when the plan is for this goal.
+        const QString base =
+            m_report && m_reportRequest.goals == goals ? m_report->name : tr("Task");
+        wanted = base;
         for (int k = 2; m_document->model().taskId(wanted); ++k)
-            wanted = (m_report ? m_report->name : tr("Task")) + QStringLiteral("-%1").arg(k);
+            wanted = base + QStringLiteral("-%1").arg(k);
     }
     if (m_document->model().taskId(wanted))
         return Error{tr("A task named “%1” exists already: choose another name.").arg(wanted)};
@@ -541,6 +548,7 @@ void PlanDebugger::changeEvent(QEvent *event)
 void PlanDebugger::closeEvent(QCloseEvent *event)
 {
     cancel();
+    m_simulation->cancelMonteCarlo();
     saveLayout();
     QMainWindow::closeEvent(event);
 }
@@ -549,7 +557,7 @@ void PlanDebugger::showEvent(QShowEvent *event)
 {
     QMainWindow::showEvent(event);
     if (m_refreshOnShow)
-        modelChanged();
+        modelChanged(false); // staleness was noted when the edit was made
 }
 
 void PlanDebugger::retranslate()

@@ -47,8 +47,9 @@ public:
     ~PlanDebugger() override;
 
     void setDocument(Document *document);
-    // After an edit: the choices are read again; the plan shown is marked out of date.
-    void modelChanged();
+    // After an edit: the choices are read again; with planningInputs (an edit
+    // of anything but Scripts and Tasks) the plan shown is marked out of date.
+    void modelChanged(bool planningInputs = true);
 
     enum Tab { PlanTab, PlanGraphTab, PlanningGraphTab, WhyNotTab, StateTab, SimulationTab };
 
@@ -131,8 +132,11 @@ private:
     std::optional<PlanReport> m_report;
     bool m_stale = false;         // the model changed since the plan shown was made
     bool m_refreshOnShow = false; // … while the window was hidden
-    quint64 m_current = 0;        // the planning run whose result is wanted
-    WorkerThreads m_workers;      // last: its destructor joins them before the rest goes
+    bool m_changedWhilePlanning = false;
+    PlanRequest m_planned;       // what the run in progress plans for
+    PlanRequest m_reportRequest; // what the report shown was planned for
+    quint64 m_current = 0;       // the planning run whose result is wanted
+    WorkerThreads m_workers;     // last: its destructor joins them before the rest goes
 };
 
 } // namespace sema::ui

@@ -121,6 +121,8 @@ void PlanSetup::fillTasks()
         m_tasks->addItem(Icons::task(), t.name, t.id);
         m_tasks->setItemData(m_tasks->count() - 1, t.desc, Qt::ToolTipRole);
     }
+    if (m_tasks->findData(m_task) < 0) // deleted, or its creation undone
+        m_task = 0;
     m_tasks->setCurrentIndex(std::max(0, m_tasks->findData(m_task)));
 }
 
@@ -232,7 +234,9 @@ bool PlanSetup::loadTask(Id task)
 
 QString PlanSetup::planName() const
 {
-    return m_task ? m_tasks->currentText() : QString();
+    const std::optional<Task> t =
+        m_task && m_document ? m_document->model().task(m_task) : std::nullopt;
+    return t ? t->name : QString();
 }
 
 void PlanSetup::moveCurrentGroup(int delta)

@@ -77,8 +77,6 @@ StateExplorer::StateExplorer(QWidget *parent)
         tree->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
     }
     m_summary->setWordWrap(true);
-    m_back->setShortcut(QKeySequence(Qt::ALT | Qt::Key_Backspace));
-    m_next->setShortcut(QKeySequence(Qt::Key_F11));
 
     auto *left = new QWidget(this);
     auto *leftLayout = new QVBoxLayout(left);
@@ -155,6 +153,8 @@ void StateExplorer::setDocument(const Document *document)
 
 void StateExplorer::setContext(const QList<Id> &context)
 {
+    if (context != m_context)
+        m_plan.clear(); // the plan was for another context
     m_context = context;
     rebuild();
 }
@@ -218,13 +218,25 @@ bool StateExplorer::nextPlanStep()
 {
     if (!m_stepper)
         return false;
-    const int done = m_stepper->depth();
-    if (done >= m_plan.size())
+    if (!onPlan())
         return false;
+    const int done = m_stepper->depth();
     const auto &[rule, terms] = m_plan[done];
     if (!m_stepper->apply(rule, terms))
         return false;
     display();
+    return true;
+}
+
+bool StateExplorer::onPlan() const
+{
+    if (!m_stepper || m_stepper->depth() >= m_plan.size())
+        return false;
+    const std::vector<reason::GroundRule> path = m_stepper->path();
+    for (std::size_t i = 0; i < path.size(); ++i)
+        if (path[i].rule != m_plan[qsizetype(i)].first ||
+            path[i].binding != m_plan[qsizetype(i)].second)
+            return false;
     return true;
 }
 
@@ -244,7 +256,7 @@ void StateExplorer::display()
     const bool ready = m_stepper != nullptr;
     m_apply->setEnabled(false);
     m_back->setEnabled(ready && m_stepper->depth() > 0);
-    m_next->setEnabled(ready && m_stepper->depth() < m_plan.size());
+    m_next->setEnabled(onPlan());
     m_reset->setEnabled(ready);
     if (!ready) {
         m_summary->setText(tr("Open a model and choose a context to explore its states."));
@@ -423,11 +435,14 @@ void StateExplorer::retranslate()
     m_next->setToolTip(tr("Apply the plan's next step (F11)"));
     m_reset->setText(tr("&Reset"));
     m_reset->setToolTip(tr("Start again from the context's state"));
+    // After setText, which sets the mnemonic as the shortcut.
+    m_back->setShortcut(QKeySequence(Qt::ALT | Qt::Key_Backspace));
+    m_next->setShortcut(QKeySequence(Qt::Key_F11));
     m_filter->setPlaceholderText(tr("Filter facts and bindings"));
     m_showMap->setText(tr("Show the &map"));
     m_showMap->setToolTip(tr("Also show the certain facts that nothing changes (walls, doors' "
                              "places, classification)"));
-    m_showUnchanged->setText(tr("Show bindings that change &nothing"));
+    m_showUnchanged->setText(tr("Show bindings that change no&thing"));
 }
 
 } // namespace sema::ui

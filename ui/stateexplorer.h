@@ -49,6 +49,8 @@ public:
     bool applyRow(int row);
     bool back();
     bool nextPlanStep();
+    // Whether the bindings applied so far are the plan's first steps, and one is left.
+    bool onPlan() const;
     void reset();
 
     QTreeWidget *stateTree() const { return m_state; }

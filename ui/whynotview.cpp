@@ -85,7 +85,7 @@ WhyNotView::WhyNotView(QWidget *parent)
         explainChosen();
     });
     connect(m_explain, &QPushButton::clicked, this, &WhyNotView::explainChosen);
-    connect(m_explainGoals, &QPushButton::clicked, this, &WhyNotView::explainGoals);
+    connect(m_explainGoals, &QPushButton::clicked, this, [this] { explainGoals(); });
     connect(m_result, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem *item) {
         if (const QVariant fact = item->data(0, FactRole); fact.isValid())
             Q_EMIT openRequested(fact.value<check::ElementRef>());
@@ -129,9 +129,12 @@ void WhyNotView::refresh()
 // One term chooser per parameter of the chosen rule; a constant's is fixed.
 void WhyNotView::showParameters()
 {
+    // The pins stay only for the rule they were made for.
     QList<Id> kept;
-    for (NameChooser *pin : std::as_const(m_pins))
-        kept << pin->key().toLongLong();
+    if (m_pinnedRule == m_rule->key().toLongLong())
+        for (NameChooser *pin : std::as_const(m_pins))
+            kept << pin->key().toLongLong();
+    m_pinnedRule = m_rule->key().toLongLong();
     while (m_pinLayout->rowCount() > 0)
         m_pinLayout->removeRow(0);
     m_pins.clear();
@@ -246,17 +249,22 @@ void WhyNotView::explainChosen()
 
 void WhyNotView::explainGoals()
 {
+    explainGoals(m_context, m_goals);
+}
+
+void WhyNotView::explainGoals(const QList<Id> &context, const QList<reason::Fact> &goalFacts)
+{
     m_result->clear();
-    if (!m_document || m_goals.isEmpty()) {
+    if (!m_document || goalFacts.isEmpty()) {
         m_summary->setText(tr("Add a goal in the panel on the left first."));
         return;
     }
     QApplication::setOverrideCursor(Qt::WaitCursor);
     reason::World world(m_document->model());
     std::vector<reason::FactId> goals;
-    for (const reason::Fact &f : m_goals)
+    for (const reason::Fact &f : goalFacts)
         goals.push_back(world.facts().intern(f));
-    const reason::GoalExplanation e = reason::explainGoals(world, m_context, goals);
+    const reason::GoalExplanation e = reason::explainGoals(world, context, goals);
     const QStringList lines = reason::WhyPrinter(world, m_document->notationLanguage())
                                   .text(e)
                                   .split(QLatin1Char('\n'), Qt::SkipEmptyParts);

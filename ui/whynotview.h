@@ -38,8 +38,9 @@ public:
 
     // Chooses the rule and pins its parameters (0: free), then explains.
     bool explainRule(Id rule, const QList<Id> &pins = {});
-    // Explains why the goal has (or has no) plan.
+    // Explains why the goal has (or has no) plan: the setup's, or the one given.
     void explainGoals();
+    void explainGoals(const QList<Id> &context, const QList<reason::Fact> &goals);
 
     NameChooser *ruleChooser() const { return m_rule; }
     QList<NameChooser *> pinChoosers() const { return m_pins; }
@@ -66,6 +67,7 @@ private:
     QWidget *m_pinBox;
     QFormLayout *m_pinLayout;
     QList<NameChooser *> m_pins;
+    Id m_pinnedRule = 0; // the rule m_pins are for
     QPushButton *m_explain, *m_explainGoals;
     QLabel *m_ruleLabel, *m_hint, *m_summary;
     QTreeWidget *m_result;

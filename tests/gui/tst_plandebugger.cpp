@@ -96,6 +96,7 @@ private Q_SLOTS:
     void planATask();
     void planGraphOpensElements();
     void planningGraphWithMutexes();
+    void editsWhilePlanningMakeThePlanStale();
     void noPlanSaysWhy();
     void whyNotForABlockedDoor();
     void simulateToAReplan();
@@ -139,6 +140,11 @@ void TestPlanDebugger::planGraphOpensElements()
     d->tabs()->setCurrentIndex(PlanDebugger::PlanGraphTab);
     SvgGraphView *view = d->planGraphView();
     QVERIFY(view->hasGraph());
+    // Ctrl+= zooms the graph that has the focus (each view has its own keys).
+    view->setFocus();
+    const qreal fitted = view->zoom();
+    QTest::keyClick(view, Qt::Key_Equal, Qt::ControlModifier);
+    QVERIFY(view->zoom() > fitted);
     // Clicking the first step opens its rule in the editor.
     QSignalSpy opened(d, &PlanDebugger::openRequested);
     view->fitToView();
@@ -183,6 +189,37 @@ void TestPlanDebugger::planningGraphWithMutexes()
     d->mutexBox()->setChecked(true);
     QVERIFY(d->planningGraphView()->svg() != plain);
     QVERIFY(d->planningGraphView()->svg().contains("#c0392b"));
+}
+
+void TestPlanDebugger::editsWhilePlanningMakeThePlanStale()
+{
+    QVERIFY(planTask("В-кабинет-вечером"));
+    PlanDebugger *d = debugger();
+    Document *doc = m_window->document();
+    // An edit made while it plans: the plan that comes is of the model before it.
+    QSignalSpy finished(d, &PlanDebugger::planFinished);
+    d->plan();
+    const Model &m = doc->model();
+    const Id door = *m.termId(L("Дверь-кабинета"));
+    const Id open =
+        *m.findProp(*m.predicateId(L("_НАХОДИТСЯ-В-СОСТОЯНИИ_")), {door, *m.termId(L("Открыта"))});
+    QVERIFY(doc->perform(doc->model().setValidity(*m.groupId(L("Вечер")), open, 40)).ok());
+    QVERIFY(finished.wait(30000));
+    QTRY_VERIFY(d->statusLabel()->text().contains(L("model changed")));
+    QVERIFY(!d->saveScriptAction()->isEnabled());
+    // Saving a Script is an edit, but not one that makes the plan stale.
+    QVERIFY(finished.size() == 1);
+    d->plan();
+    QVERIFY(finished.wait(30000));
+    QVERIFY(d->saveAsScript(L("План-1")).ok());
+    QApplication::processEvents();
+    QTRY_VERIFY(d->setup()->taskCombo()->count() > 0);
+    QVERIFY(!d->statusLabel()->text().contains(L("model changed")));
+    QVERIFY(d->saveScriptAction()->isEnabled());
+    // The task deleted: the plan is no longer named after it.
+    QVERIFY(doc->perform(doc->model().deleteTask(taskId("В-кабинет-вечером"))).ok());
+    QTRY_COMPARE(d->setup()->task(), Id(0));
+    QVERIFY(d->setup()->planName().isEmpty());
 }
 
 void TestPlanDebugger::noPlanSaysWhy()
@@ -307,9 +344,10 @@ void TestPlanDebugger::stateExplorerSteps()
     QVERIFY(start.contains(L("РБ-НАХОДИТСЯ-НА_(Док-станция)")) ||
             start.join(L(";")).contains(L("Док")));
     QVERIFY(x->applicableTree()->topLevelItemCount() > 0);
-    // The plan's first step, by hand: the state changes and the path says so.
-    QVERIFY(x->nextPlanStep());
-    QCOMPARE(x->depth(), 1);
+    // The plan's first step, by hand (F11): the state changes and the path says so.
+    x->stateTree()->setFocus();
+    QTest::keyClick(x->stateTree(), Qt::Key_F11);
+    QTRY_COMPARE(x->depth(), 1); // a button's shortcut clicks it animated, a moment later
     QCOMPARE(x->pathList()->count(), 1);
     QVERIFY(x->stateTexts() != start);
     // Some row is highlighted as changed.
@@ -317,8 +355,10 @@ void TestPlanDebugger::stateExplorerSteps()
     for (int i = 0; i < x->stateTree()->topLevelItemCount(); ++i)
         highlighted |= x->stateTree()->topLevelItem(i)->background(0).style() != Qt::NoBrush;
     QVERIFY(highlighted);
-    QVERIFY(x->back());
+    QTest::keyClick(x->stateTree(), Qt::Key_Backspace, Qt::AltModifier);
+    QTRY_COMPARE(x->depth(), 0);
     QCOMPARE(x->stateTexts(), start);
+    QVERIFY(!x->back());
     // Applying an applicable binding from the list (row 0 of what applies).
     QVERIFY(x->applyRow(0));
     QCOMPARE(x->depth(), 1);
