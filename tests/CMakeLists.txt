@@ -36,6 +36,9 @@ sema_core_test(tst_monitor_cli)
 add_dependencies(tst_monitor_cli sema-cli sample_db)
 sema_core_test(tst_whynot)
 add_dependencies(tst_whynot sema-cli sample_db)
+# Hostile and broken model files: read without harm, refused with one message.
+sema_core_test(tst_hostile)
+add_dependencies(tst_hostile sema-cli sample_db)
 
 if(SEMA_BUILD_GUI)
     add_subdirectory(gui)

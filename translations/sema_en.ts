@@ -2345,6 +2345,10 @@
         <source>the paper&apos;s robot schema (from another tool, or an older Sema)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>This file holds triggers or views that Sema does not make (%1). They would run on every edit, so it is open read-only.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::ElementEditor</name>

@@ -2374,6 +2374,10 @@
         <source>the paper&apos;s robot schema (from another tool, or an older Sema)</source>
         <translation>схема робота из статьи (файл другой программы или старой версии Sema)</translation>
     </message>
+    <message>
+        <source>This file holds triggers or views that Sema does not make (%1). They would run on every edit, so it is open read-only.</source>
+        <translation>В файле есть триггеры или представления, которых Sema не создаёт (%1). Они срабатывали бы при каждом изменении, поэтому файл открыт только для чтения.</translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::ElementEditor</name>

@@ -86,6 +86,10 @@ Result<std::unique_ptr<Document>> Document::open(const QString &path)
     if ((*db)->flavour() != Database::Flavour::Sema) {
         reason = tr("This database is in the paper's schema, written by another tool. Sema shows "
                     "it as it is; save it as a Sema model to edit it.");
+    } else if (!(*db)->plantedObjects().isEmpty()) {
+        reason = tr("This file holds triggers or views that Sema does not make (%1). They "
+                    "would run on every edit, so it is open read-only.")
+                     .arg((*db)->plantedObjects().join(QStringLiteral(", ")));
     } else if (!QFileInfo(path).isWritable() ||
                !QFileInfo(QFileInfo(path).absolutePath()).isWritable()) {
         reason = tr("You may not write to this file (or to its folder, where SQLite keeps its "

@@ -357,8 +357,14 @@ void closeStatic(World &world,
             joiner.join(*s, binding, matched, [&](const Schema &sc, const std::vector<Id> &b) {
                 GroundRule g = groundRule(world.facts(), sc, b);
                 int v = 100;
-                for (FactId p : g.pre)
-                    v = std::min(v, state.at(p));
+                for (FactId p : g.pre) {
+                    // A rule the file states badly (a statement of the wrong arity)
+                    // binds to a fact that was never matched: it does not apply.
+                    const auto it = state.find(p);
+                    if (it == state.end())
+                        return;
+                    v = std::min(v, it->second);
+                }
                 for (FactId h : g.add)
                     derived.emplace_back(h, v);
                 if (keep) {

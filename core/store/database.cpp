@@ -208,6 +208,19 @@ Status Database::readSchema()
             cols << info.value(1).toString();
         m_columns.insert(name, cols);
     }
+    m_planted.clear();
+    QSqlQuery planted(sql());
+    if (!planted.exec(QStringLiteral("SELECT name, type FROM sqlite_master WHERE type IN "
+                                     "('trigger', 'view') ORDER BY name")))
+        return sqlError(m_path, planted.lastError());
+    while (planted.next())
+        m_planted << QStringLiteral("%1 (%2)").arg(planted.value(0).toString(),
+                                                   planted.value(1).toString());
+    if (!m_planted.isEmpty() && m_mode == Mode::ReadWrite)
+        return Error{QStringLiteral("%1: holds triggers or views that Sema does not make (%2); "
+                                    "they would run on every edit, so the file can only be "
+                                    "opened read-only")
+                         .arg(m_path, m_planted.join(QStringLiteral(", ")))};
     if (!m_columns.contains(QStringLiteral("Terms")))
         return Error{QStringLiteral("%1: an SQLite database, but not a Sema model or RB-2 robot "
                                     "database (it has no Terms table)")

@@ -48,6 +48,10 @@ public:
     Flavour flavour() const { return m_flavour; }
     bool isReadOnly() const { return m_mode == Mode::ReadOnly; }
 
+    // Triggers and views in the file, which Sema never makes: "name (trigger)".
+    // A trigger would run on Sema's own edits, so such a file opens read-only.
+    const QStringList &plantedObjects() const { return m_planted; }
+
     bool hasTable(const QString &table) const { return m_columns.contains(table); }
     bool hasColumn(const QString &table, const QString &column) const;
     // SQL condition selecting live rows of a table, for tables without a
@@ -113,6 +117,7 @@ private:
     Mode m_mode;
     Flavour m_flavour = Flavour::Sema;
     QHash<QString, QStringList> m_columns; // table -> columns, as in the file
+    QStringList m_planted;
     bool m_inTransaction = false;
 };
 

@@ -68,6 +68,7 @@ private Q_SLOTS:
     void groupShowsPropsTable();
     void notAModelIsAnError();
     void opensPaperSchemaFile();
+    void plantedTriggerOpensReadOnly();
     void dropOpensModel();
     void robotExportAsksAboutErrors();
     void settingsPersist();

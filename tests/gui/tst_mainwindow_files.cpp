@@ -15,6 +15,7 @@
 #include <QAbstractItemModelTester>
 #include <QAction>
 #include <QApplication>
+#include <QFile>
 #include <QFileDialog>
 #include <QFrame>
 #include <QLineEdit>
@@ -142,6 +143,29 @@ void TestMainWindow::opensPaperSchemaFile()
     QVERIFY(!m_window->document()->isReadOnly());
     QVERIFY(!m_window->readOnlyBanner()->isVisible());
     QVERIFY(m_window->document()->model().termId(L("Сам-по-себе")));
+}
+
+void TestMainWindow::plantedTriggerOpensReadOnly()
+{
+    // A trigger in a file from elsewhere would run on Sema's first edit: the
+    // file opens read-only, and the banner says why.
+    const QString path = m_dir.filePath(QStringLiteral("planted.db"));
+    QVERIFY(QFile::copy(m_modelPath, path));
+    QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner);
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), path);
+        db.setDatabaseName(path);
+        QVERIFY(db.open());
+        QVERIFY(QSqlQuery(db).exec(QStringLiteral(
+            "CREATE TRIGGER wipe AFTER INSERT ON Terms BEGIN DELETE FROM Props; END")));
+        db.close();
+    }
+    QSqlDatabase::removeDatabase(path);
+    QVERIFY(m_window->loadFile(path).ok());
+    QVERIFY(m_window->document()->isReadOnly());
+    QVERIFY(m_window->readOnlyBanner()->isVisible());
+    QVERIFY2(m_window->document()->readOnlyReason().contains(L("wipe (trigger)")),
+             qPrintable(m_window->document()->readOnlyReason()));
 }
 
 void TestMainWindow::dropOpensModel()
