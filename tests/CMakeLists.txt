@@ -39,6 +39,9 @@ add_dependencies(tst_whynot sema-cli sample_db)
 # Hostile and broken model files: read without harm, refused with one message.
 sema_core_test(tst_hostile)
 add_dependencies(tst_hostile sema-cli sample_db)
+# Names that are SQL, quotes, markup: stored, printed, loaded and exported exactly.
+sema_core_test(tst_injection)
+add_dependencies(tst_injection sema-cli)
 
 if(SEMA_BUILD_GUI)
     add_subdirectory(gui)
