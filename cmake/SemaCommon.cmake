@@ -13,3 +13,17 @@ target_compile_definitions(sema_common INTERFACE
     QT_USE_QSTRINGBUILDER
     QT_NO_KEYWORDS
     QT_DISABLE_DEPRECATED_UP_TO=0x060400)
+
+# SEMA_SANITIZE: AddressSanitizer and UndefinedBehaviorSanitizer on every target
+# (scripts/sanitize); an UB report stops the test that hit it.
+if(SEMA_SANITIZE)
+    set(sema_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
+        -fno-omit-frame-pointer)
+    target_compile_options(sema_common INTERFACE ${sema_sanitizers})
+    target_link_options(sema_common INTERFACE ${sema_sanitizers})
+endif()
+# SEMA_FUZZ: the core instrumented for libFuzzer (clang), and the targets of
+# tests/fuzz (scripts/fuzz).
+if(SEMA_FUZZ)
+    target_compile_options(sema_common INTERFACE -fsanitize=fuzzer-no-link)
+endif()

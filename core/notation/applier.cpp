@@ -261,9 +261,10 @@ Id Applier::applyGroup()
             step(g.name.pos, [&] { return m_write->removeFromGroup(id, mb.propId); });
     }
     for (Id p : std::as_const(order)) {
-        const auto [v, pos] = listed.value(p);
+        const auto listedAt = listed.value(p);
+        const int v = listedAt.first; // a name, not a binding: clang 14 captures no bindings
         if (current.value(p, -1) != v)
-            step(pos, [&] { return m_write->setValidity(id, p, v); });
+            step(listedAt.second, [&] { return m_write->setValidity(id, p, v); });
     }
     return id;
 }
