@@ -1,10 +1,9 @@
 // One fact as the command line and the plan panel take it
 // (`РБ-НАХОДИТСЯ-НА_(Позиция-Кухня)`), resolved against the sample apartment.
+#include "fuzzing.h"
 #include "model/model.h"
 #include "notation/apply.h"
 #include "store/database.h"
-
-#include <QCoreApplication>
 
 #include <cstddef>
 #include <cstdint>
@@ -13,10 +12,7 @@ using namespace sema;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-    static int argc = 1;
-    static char name[] = "fuzz_fact";
-    static char *argv[] = {name, nullptr};
-    static QCoreApplication app(argc, argv);
+    fuzz::ensureApplication("fuzz_fact");
     static std::unique_ptr<Database> db = [] {
         Result<std::unique_ptr<Database>> d =
             Database::open(QStringLiteral(SEMA_SAMPLE_DB), Database::Mode::ReadOnly);

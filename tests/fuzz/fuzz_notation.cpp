@@ -1,10 +1,10 @@
 // The notation parser on arbitrary bytes, then the loader into an empty model
 // when it parses: every input gets a result or one error, never a crash.
+#include "fuzzing.h"
 #include "notation/loader.h"
 #include "notation/parser.h"
 #include "store/database.h"
 
-#include <QCoreApplication>
 #include <QTemporaryDir>
 
 #include <cstddef>
@@ -14,10 +14,7 @@ using namespace sema;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-    static int argc = 1;
-    static char name[] = "fuzz_notation";
-    static char *argv[] = {name, nullptr};
-    static QCoreApplication app(argc, argv); // QtSql wants one
+    fuzz::ensureApplication("fuzz_notation");
     static QTemporaryDir dir;
     static std::unique_ptr<Database> db = [] {
         Result<std::unique_ptr<Database>> d =

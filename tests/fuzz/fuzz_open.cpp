@@ -2,10 +2,10 @@
 // reads a model (each kind of element, the full check). A refusal is fine; a
 // crash, a hang or a sanitizer report is not.
 #include "check/checker.h"
+#include "fuzzing.h"
 #include "model/model.h"
 #include "store/database.h"
 
-#include <QCoreApplication>
 #include <QFile>
 #include <QTemporaryDir>
 
@@ -16,10 +16,7 @@ using namespace sema;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-    static int argc = 1;
-    static char name[] = "fuzz_open";
-    static char *argv[] = {name, nullptr};
-    static QCoreApplication app(argc, argv);
+    fuzz::ensureApplication("fuzz_open");
     static QTemporaryDir dir;
     static int n = 0;
     const QString path = dir.filePath(QStringLiteral("in-%1.db").arg(++n));
