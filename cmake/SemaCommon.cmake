@@ -17,8 +17,10 @@ target_compile_definitions(sema_common INTERFACE
 # SEMA_SANITIZE: AddressSanitizer and UndefinedBehaviorSanitizer on every target
 # (scripts/sanitize); an UB report stops the test that hit it.
 if(SEMA_SANITIZE)
-    set(sema_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
-        -fno-omit-frame-pointer)
+    # nonnull-attribute is off: Qt 6.4's QList comparison (qarraydataops.h) passes
+    # memcmp a null pointer for empty lists, in the headers compiled into our code.
+    set(sema_sanitizers -fsanitize=address,undefined -fno-sanitize=nonnull-attribute
+        -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
     target_compile_options(sema_common INTERFACE ${sema_sanitizers})
     target_link_options(sema_common INTERFACE ${sema_sanitizers})
 endif()
