@@ -42,6 +42,9 @@ add_dependencies(tst_hostile sema-cli sample_db)
 # Names that are SQL, quotes, markup: stored, printed, loaded and exported exactly.
 sema_core_test(tst_injection)
 add_dependencies(tst_injection sema-cli)
+# Two programs on one file; SIGKILL in the middle of a load and of a bulk edit.
+sema_core_test(tst_concurrency)
+add_dependencies(tst_concurrency sema-cli)
 
 if(SEMA_BUILD_GUI)
     add_subdirectory(gui)

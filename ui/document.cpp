@@ -63,6 +63,7 @@ Document::Document(std::unique_ptr<Database> db, QString readOnlyReason)
     , m_model(std::make_unique<Model>(*m_db))
     , m_readOnlyReason(std::move(readOnlyReason))
     , m_undo(new QUndoStack(this))
+    , m_dataVersion(m_db->dataVersion())
 {}
 
 Document::~Document()
@@ -112,6 +113,17 @@ Status Document::perform(const Result<Edit> &edit)
     m_undo->push(new EditCommand(*this, *edit));
     notify(edit->changes, true);
     return {};
+}
+
+bool Document::checkExternalChanges()
+{
+    const qint64 version = m_db->dataVersion();
+    if (version == m_dataVersion)
+        return false;
+    m_dataVersion = version;
+    invalidate(Part::Everything);
+    Q_EMIT externallyChanged();
+    return true;
 }
 
 void Document::notify(const ChangeSet &changes, bool forward)

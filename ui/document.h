@@ -86,6 +86,11 @@ public:
     Parts partsOf(const ChangeSet &changes) const;
 
     QUndoStack *undoStack() const { return m_undo; }
+    // Whether another program (sema-cli, a second editor) has committed to the
+    // file since the last look, by SQLite's data_version: if so every cache is
+    // dropped and externallyChanged() sent. The undo stack stays: an undo whose
+    // rows were changed since is refused by the core (Writer::revert).
+    bool checkExternalChanges();
     // Records an edit the model has made and committed: on the undo stack, the
     // caches dropped, changed() sent. A failed edit changes nothing and returns
     // its error; an edit that changed nothing is not recorded.
@@ -147,6 +152,8 @@ Q_SIGNALS:
     void changed(const sema::ChangeSet &changes, bool forward);
     // An undo or redo the database refused (another program holds the file, …).
     void editFailed(const QString &message);
+    // Another program changed the file (checkExternalChanges): anything may differ.
+    void externallyChanged();
 
 private:
     friend class EditCommand;
@@ -166,6 +173,7 @@ private:
     notation::Language m_language = notation::Language::Russian;
     QString m_readOnlyReason;
     QUndoStack *m_undo;
+    qint64 m_dataVersion = 0;
 
     mutable std::optional<QHash<Id, QString>> m_termNames;
     mutable std::optional<QList<Id>> m_termsByName;

@@ -123,7 +123,9 @@ void ElementForm::showNameAndDesc(const QString &name, const QString &desc)
     const bool readOnly = !m_document || m_document->isReadOnly();
     for (auto [field, text] : {std::pair{m_name, name}, std::pair{m_desc, desc}}) {
         field->setReadOnly(readOnly);
-        if (field->text() != text)
+        // Text being typed is the user's until Enter or leaving the field, even
+        // when another program changed the element meanwhile.
+        if (field->text() != text && !(field->hasFocus() && field->isModified()))
             field->setText(text);
     }
 }

@@ -9,6 +9,7 @@
 #include "plandebugger.h"
 #include "problemsdock.h"
 #include "settingsdialog.h"
+#include "store/database.h"
 #include "summaryview.h"
 #include "tableinspector.h"
 #include "tasksdock.h"
@@ -29,6 +30,8 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
+#include <QThread>
+#include <QTimer>
 #include <QUndoGroup>
 #include <QUndoView>
 #include <QVBoxLayout>
@@ -146,6 +149,24 @@ MainWindow::MainWindow(QWidget *parent)
     });
     connect(m_bannerButton, &QPushButton::clicked, this, &MainWindow::showSaveAsSemaDialog);
     connect(m_undoGroup, &QUndoGroup::cleanChanged, this, [this] { updateTitle(); });
+    // Another program writing the same file (sema-cli, a second editor): noticed
+    // within a second, by SQLite's data_version, which only another connection's
+    // commit changes. PRAGMA data_version reads no page: cheap enough to ask often.
+    // An edit that has to wait for another program's write blocks this thread for
+    // up to Database::BusyTimeoutMs: say so before it does.
+    Database::setWaitNotice([this](const QString &path) {
+        if (QThread::currentThread() != thread())
+            return;
+        statusBar()->showMessage(
+            tr("Waiting: %1 is being written by another program…").arg(path), StatusMessageMs);
+        statusBar()->repaint();
+    });
+    m_externalCheck = new QTimer(this);
+    m_externalCheck->setInterval(ExternalCheckMs);
+    connect(m_externalCheck, &QTimer::timeout, this, [this] {
+        if (m_document && !m_document->database().inTransaction())
+            m_document->checkExternalChanges();
+    });
 
     readSettings();
     updateTitle();
@@ -157,6 +178,7 @@ MainWindow::~MainWindow()
 {
     // The views refer to the document: detach them before it goes.
     setDocument(nullptr);
+    Database::setWaitNotice({});
 }
 
 // ---------------------------------------------------------------- actions

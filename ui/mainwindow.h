@@ -17,6 +17,7 @@ class QMenu;
 class QMimeData;
 class QPushButton;
 class QStackedWidget;
+class QTimer;
 class QUndoGroup;
 class QUndoView;
 
@@ -108,6 +109,7 @@ protected:
 
 private:
     static constexpr int StatusMessageMs = 6000; // how long a status message stays
+    static constexpr int ExternalCheckMs = 1000; // how often to look for other programs' edits
     void createActions();
     void createFileActions();
     void createEditActions();
@@ -137,6 +139,8 @@ private:
     void setDocument(std::unique_ptr<Document> document);
     void showElement(const ElementRef &element);
     void onDocumentChanged(const ChangeSet &changes, bool forward);
+    void onExternalChange();
+    void scheduleRefresh();
     void refreshViews();
     void followInNavigator();
     void onSuperclassDropped(Id child, Id oldParent, Id parent, bool move);
@@ -199,6 +203,7 @@ private:
     ElementRef m_pendingElement;
     bool m_showingElement = false;
     bool m_refreshPending = false;
+    QTimer *m_externalCheck = nullptr;
     Document::Parts m_changedParts; // since the last refresh
     QList<ElementRef> m_history;
     qsizetype m_historyPos = -1;

@@ -59,6 +59,8 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
         m_undoGroup->addStack(m_document->undoStack());
         m_undoGroup->setActiveStack(m_document->undoStack());
         connect(m_document.get(), &Document::changed, this, &MainWindow::onDocumentChanged);
+        connect(m_document.get(), &Document::externallyChanged, this,
+                &MainWindow::onExternalChange);
         connect(m_document.get(), &Document::editFailed, this, [this](const QString &message) {
             showError(tr("Cannot Undo or Redo"), tr("The model file refused the change."), message);
         });
@@ -79,6 +81,10 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
     }
     m_problemCounts->clear();
     m_taskCounts->clear();
+    if (m_document)
+        m_externalCheck->start();
+    else
+        m_externalCheck->stop();
     updateTitle();
     updateActions();
 }
@@ -114,6 +120,22 @@ void MainWindow::onDocumentChanged(const ChangeSet &changes, bool forward)
     m_problems->applyEdit(changes, forward);
     m_fieldUndo->typingRecorded();
     m_changedParts |= m_document->partsOf(changes);
+    scheduleRefresh();
+}
+
+void MainWindow::onExternalChange()
+{
+    // The incremental check follows this window's own edits only: check it all again.
+    m_problems->startFullCheck(m_document->path());
+    m_changedParts |= Document::Part::Everything;
+    scheduleRefresh();
+    statusBar()->showMessage(tr("Another program changed the model; the views show it as it "
+                                "is now. Text you had not applied is kept."),
+                             StatusMessageMs);
+}
+
+void MainWindow::scheduleRefresh()
+{
     // The views read the model again once the edit (and any others queued) is done:
     // never from inside the widget that made the edit.
     if (m_refreshPending)

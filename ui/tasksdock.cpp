@@ -181,6 +181,7 @@ void TasksWidget::setDocument(Document *document)
     m_progress->hide();
     if (document) {
         connect(document, &Document::changed, this, &TasksWidget::onEdited);
+        connect(document, &Document::externallyChanged, this, &TasksWidget::onEdited);
         connect(document, &QObject::destroyed, this, [this] { setDocument(nullptr); });
         // The list at once, from the GUI thread's connection; the results follow.
         QList<Listed> tasks;

@@ -306,6 +306,12 @@ int main(int argc, char **argv)
     QCoreApplication::setApplicationVersion(QStringLiteral(SEMA_VERSION));
     out().setEncoding(QStringConverter::Utf8);
     err().setEncoding(QStringConverter::Utf8);
+    Database::setWaitNotice([](const QString &path) {
+        err() << "sema-cli: waiting: " << path
+              << " is being written by another program (up to "
+              << Database::BusyTimeoutMs / 1000 << " s)\n";
+        err().flush();
+    });
 
     QCommandLineParser p;
     p.setApplicationDescription(QString::fromUtf8(usageText));

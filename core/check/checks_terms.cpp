@@ -118,13 +118,11 @@ void checkTerm(const Mirror &m, Id id, Sink &out)
         if (root && id != *root && m.parents.value(id).isEmpty())
             out.add(CheckId::TermOutsideHierarchy, {Part::Whole},
                     {ref(Arg::Term, *root), text(t.name)});
-        QList<Id> same = m.sameVolume(id);
-        if (!same.isEmpty()) {
-            const qsizetype total = same.size();
-            same.resize(std::min<qsizetype>(same.size(), 10)); // the message names a few
+        qsizetype total = 0;
+        const QList<Id> same = m.sameVolume(id, 10, &total); // the message names a few
+        if (!same.isEmpty())
             out.add(CheckId::TermSameVolume, {Part::Whole},
-                    {list(Arg::Terms, same), number(total)});
-        }
+                    {list(Arg::Terms, same, total)});
     }
     // TermTypes: exactly the ancestors by classification, never the term itself.
     QList<Id> stored = m.termTypes.value(id);

@@ -101,9 +101,10 @@ inline Arg ref(Arg::Type type, Id id)
 {
     return {type, id, {}, {}};
 }
-inline Arg list(Arg::Type type, const QList<Id> &ids)
+// A list that names the first few of total: rendered "…, and N more".
+inline Arg list(Arg::Type type, const QList<Id> &ids, qint64 total = 0)
 {
-    return {type, 0, {}, ids};
+    return {type, total, {}, ids};
 }
 
 // The checks, in the order of docs/checks.md.

@@ -180,17 +180,51 @@ QSet<Id> Mirror::below(const QSet<Id> &from) const
     return seen;
 }
 
-QList<Id> Mirror::sameVolume(Id term) const
+QList<Id> Mirror::sameVolume(Id term, qsizetype few, qsizetype *total) const
 {
     QList<Id> out;
+    *total = 0;
     const Volume v = m_volume.value(term);
     if (v.size == 0 || !isLiveTerm(term))
         return out;
-    for (Id other : m_termsByVolume.value(v.key()))
-        if (other != term && isLiveTerm(other) && m_volume.value(other) == v)
+    const auto group = m_sameVolume.constFind(v.key());
+    if (group == m_sameVolume.cend())
+        return out;
+    // A 64-bit key shared by two different volumes is not expected in any one
+    // model; the names listed are still checked for exact equality.
+    *total = group->size() - 1;
+    for (Id other : *group) {
+        if (out.size() == few)
+            break;
+        if (other != term && m_volume.value(other) == v)
             out << other;
-    std::sort(out.begin(), out.end());
+    }
     return out;
+}
+
+void Mirror::groupVolumes(const QSet<quint64> *keys)
+{
+    const auto group = [this](quint64 key) {
+        QList<Id> live;
+        for (Id id : m_termsByVolume.value(key))
+            if (isLiveTerm(id))
+                live << id;
+        if (live.size() < 2) {
+            m_sameVolume.remove(key);
+            return;
+        }
+        std::sort(live.begin(), live.end());
+        m_sameVolume.insert(key, live);
+    };
+    if (keys) {
+        for (quint64 key : *keys)
+            group(key);
+        return;
+    }
+    m_sameVolume.clear();
+    for (auto it = m_termsByVolume.cbegin(); it != m_termsByVolume.cend(); ++it)
+        if (it->size() > 1)
+            group(it.key());
 }
 
 // A volume is kept as two sums of independent hashes of its items and their
@@ -451,6 +485,7 @@ void Mirror::indexTheRest()
     for (auto it = m_volume.cbegin(); it != m_volume.cend(); ++it)
         if (it->size > 0)
             m_termsByVolume[it->key()].append(it.key());
+    groupVolumes(nullptr);
 }
 
 void Mirror::rebuildIndexes()

@@ -321,7 +321,9 @@ public:
     QSet<Id> below(const QSet<Id> &terms) const;
 
     // Volume: the multiset of (predicate, slot pattern) the term takes part in.
-    QList<Id> sameVolume(Id term) const; // other live terms with exactly the same volume
+    // The other live terms with exactly the same volume: the few with the lowest
+    // IDs, and how many there are in all. Constant time, however many share it.
+    QList<Id> sameVolume(Id term, qsizetype few, qsizetype *total) const;
     // The terms, live or not, whose volume hashes like the term's.
     QList<Id> volumeBucket(Id term) const
     {
@@ -337,6 +339,8 @@ private:
         friend bool operator==(const Volume &, const Volume &) = default;
     };
     void addRow(const Columns &columns, const RowView &row, bool insert, Touched *touched);
+    // Makes m_sameVolume again for these volume keys (all of them when null).
+    void groupVolumes(const QSet<quint64> *keys);
     void index(Touched *touched, bool add);
     void indexProp(Id id, bool add, Touched *touched);
     void indexPropKey(Id id, bool add, Touched *touched);
@@ -355,6 +359,10 @@ private:
 
     bool m_bulk = false; // rebuilding: volumes are bucketed at the end
     QHash<Id, Volume> m_volume;
+    // Per volume key shared by two or more live terms, those terms sorted: what
+    // sameVolume reads, made once per change instead of once per term asked (a
+    // thousand equal terms would otherwise cost a million steps).
+    QHash<quint64, QList<Id>> m_sameVolume;
     QHash<quint64, QList<Id>> m_termsByVolume;
     // Node-based, so a reference to one entry survives the insertion of others.
     mutable std::unordered_map<Id, QList<Id>> m_ancestors;

@@ -469,6 +469,12 @@ Touched Mirror::apply(const ChangeSet &changes, bool forward)
     for (auto it = wasLive.cbegin(); it != wasLive.cend(); ++it)
         if (it.value() != isLiveTerm(it.key()))
             t.termLiveness.insert(it.key());
+    // A group left by a term is the group of the peers it leaves behind.
+    QSet<quint64> volumeKeys;
+    for (const QSet<Id> *ids : {&t.terms, &t.volumeChanged, &t.volumePeers})
+        for (Id id : *ids)
+            volumeKeys.insert(m_volume.value(id).key());
+    groupVolumes(&volumeKeys);
     t.below = below(t.below) + below0;
     for (Id id : t.below)
         m_ancestors.erase(id);

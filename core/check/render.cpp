@@ -159,6 +159,8 @@ QString Checker::render(const Arg &a) const
     case Arg::Path:
         for (Id id : a.ids)
             parts << termText(id);
+        if (a.n > a.ids.size())
+            parts << tr("and %n more", nullptr, int(a.n - a.ids.size()));
         return joined(parts, a.type == Arg::Path ? QStringLiteral(" → ") : QStringLiteral(", "));
     case Arg::Predicate: {
         auto p = m.predicates.constFind(a.n);

@@ -66,7 +66,7 @@ Status Model::undo(const Edit &e)
         return s;
     if (Status s = m_db.begin(); !s)
         return s;
-    if (Status s = Writer::revert(m_db, e.changes); !s) {
+    if (Status s = Writer::revert(m_db, e.changes, e.description); !s) {
         m_db.rollback();
         return s;
     }
@@ -79,7 +79,7 @@ Status Model::redo(const Edit &e)
         return s;
     if (Status s = m_db.begin(); !s)
         return s;
-    if (Status s = Writer::reapply(m_db, e.changes); !s) {
+    if (Status s = Writer::reapply(m_db, e.changes, e.description); !s) {
         m_db.rollback();
         return s;
     }

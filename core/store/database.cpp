@@ -70,13 +70,41 @@ Status Database::connect()
     if (!db.isValid())
         return Error{QStringLiteral("the Qt SQLite driver (QSQLITE) is not available")};
     db.setDatabaseName(nativePath(m_path));
-    QString options = QStringLiteral("QSQLITE_BUSY_TIMEOUT=5000");
+    QString options = QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(BusyTimeoutMs);
     if (m_mode == Mode::ReadOnly)
         options += QStringLiteral(";QSQLITE_OPEN_READONLY");
     db.setConnectOptions(options);
     if (!db.open())
         return sqlError(m_path, db.lastError());
     return configure();
+}
+
+namespace {
+
+std::function<void(const QString &)> &waitNotice()
+{
+    static std::function<void(const QString &)> notice;
+    return notice;
+}
+
+// SQLite's busy timeout, plus one notice when a wait begins: a writer that has to
+// wait for another program says so instead of hanging silently.
+int waitWhileBusy(void *database, int attempt)
+{
+    constexpr int StepMs = 20;
+    if (attempt == 0 && waitNotice())
+        waitNotice()(static_cast<const Database *>(database)->path());
+    if (attempt * StepMs >= Database::BusyTimeoutMs)
+        return 0;
+    sqlite3_sleep(StepMs);
+    return 1;
+}
+
+} // namespace
+
+void Database::setWaitNotice(std::function<void(const QString &path)> notice)
+{
+    waitNotice() = std::move(notice);
 }
 
 Status Database::configure()
@@ -87,6 +115,7 @@ Status Database::configure()
         // with more than plain SQL rights.
         sqlite3_db_config(h, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr);
         sqlite3_db_config(h, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, nullptr);
+        sqlite3_busy_handler(h, waitWhileBusy, this);
     }
     if (Status s = exec(QString::fromLatin1(CacheSizePragma)); !s)
         return s;

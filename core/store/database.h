@@ -26,6 +26,14 @@ public:
     // another tool, read as it is and never modified unless upgraded.
     enum class Flavour { Sema, Paper };
 
+    // How long an edit waits for another program's write to finish before it is
+    // refused as "in use by another program".
+    static constexpr int BusyTimeoutMs = 5000;
+    // Called (on the waiting connection's thread) when a statement starts to wait
+    // for another program's lock: sema-cli says so on stderr, the editor in its
+    // status bar. Set once, before connections are opened.
+    static void setWaitNotice(std::function<void(const QString &path)> notice);
+
     ~Database();
     Database(const Database &) = delete;
     Database &operator=(const Database &) = delete;

@@ -6,6 +6,8 @@
 #include <QDateTime>
 #include <QSqlError>
 
+#include <algorithm>
+
 namespace sema {
 
 namespace {
@@ -222,9 +224,86 @@ Status Writer::remove(const QString &tableName, const QVariantList &key)
 
 namespace {
 
-Status
-applyRow(Database &db, const schema::Table &t, const QVariantList &from, const QVariantList &to)
+// Two values of one column, one as recorded in an edit and one as read back:
+// SQLite hands back integers as qlonglong whatever the edit bound, and an empty
+// text may have been bound as NULL (a null QString binds as NULL).
+bool sameValue(const QVariant &a, const QVariant &b)
 {
+    const auto empty = [](const QVariant &v) {
+        return v.isNull() || (v.typeId() == QMetaType::QString && v.toString().isEmpty());
+    };
+    if (empty(a) || empty(b))
+        return empty(a) == empty(b);
+    const auto numeric = [](const QVariant &v) {
+        switch (v.typeId()) {
+        case QMetaType::Bool:
+        case QMetaType::Int:
+        case QMetaType::UInt:
+        case QMetaType::LongLong:
+        case QMetaType::ULongLong:
+        case QMetaType::Double:
+            return true;
+        default:
+            return false;
+        }
+    };
+    if (numeric(a) && numeric(b))
+        return a.toDouble() == b.toDouble();
+    return a.toString() == b.toString();
+}
+
+bool sameRow(const QVariantList &a, const QVariantList &b)
+{
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), sameValue);
+}
+
+// An undo or redo rewrites rows as they were recorded; if another program has
+// changed one of them since, doing so would silently throw its change away.
+Status requireUnchanged(Database &db,
+                        const schema::Table &t,
+                        const QVariantList &expected,
+                        const QVariantList &key,
+                        const QString &action)
+{
+    QStringList cols;
+    for (const QString &c : t.columns)
+        cols << quoted(c);
+    QSqlQuery q(db.sql());
+    q.prepare(QStringLiteral("SELECT %1 FROM %2 WHERE %3")
+                  .arg(cols.join(QLatin1Char(',')), t.name, keyCondition(t)));
+    if (Status s = run(q, key, db); !s)
+        return s;
+    QVariantList current;
+    if (q.next())
+        for (int i = 0; i < t.columns.size(); ++i)
+            current << q.value(i);
+    if (sameRow(current, expected))
+        return {};
+    QStringList keyText;
+    for (const QVariant &k : key)
+        keyText << k.toString();
+    const QString row = QStringLiteral("%1 %2").arg(t.name, keyText.join(QLatin1Char('/')));
+    QString state = QStringLiteral("changed");
+    if (current.isEmpty())
+        state = QStringLiteral("removed");
+    else if (expected.isEmpty())
+        state = QStringLiteral("added");
+    else if (const int at = int(t.columns.indexOf(QStringLiteral("RecUser"))); at >= 0)
+        state = QStringLiteral("changed by %1 at %2")
+                    .arg(current[at].toString(),
+                         current[t.columns.indexOf(QStringLiteral("RecDate"))].toString());
+    return Error{QStringLiteral("%1: cannot %2: row %3 was %4 since; nothing was changed")
+                     .arg(db.path(), action, row, state)};
+}
+
+Status applyRow(Database &db,
+                const schema::Table &t,
+                const QVariantList &from,
+                const QVariantList &to,
+                const QString &action)
+{
+    if (Status s = requireUnchanged(db, t, from, keyOf(t, from.isEmpty() ? to : from), action); !s)
+        return s;
     QSqlQuery q(db.sql());
     if (from.isEmpty()) {
         q.prepare(insertSql(t));
@@ -240,18 +319,20 @@ applyRow(Database &db, const schema::Table &t, const QVariantList &from, const Q
 
 } // namespace
 
-Status Writer::revert(Database &db, const ChangeSet &changes)
+Status Writer::revert(Database &db, const ChangeSet &changes, const QString &description)
 {
+    const QString action = QStringLiteral("undo \u201c%1\u201d").arg(description);
     for (auto it = changes.rows.crbegin(); it != changes.rows.crend(); ++it)
-        if (Status s = applyRow(db, *it->table, it->after, it->before); !s)
+        if (Status s = applyRow(db, *it->table, it->after, it->before, action); !s)
             return s;
     return {};
 }
 
-Status Writer::reapply(Database &db, const ChangeSet &changes)
+Status Writer::reapply(Database &db, const ChangeSet &changes, const QString &description)
 {
+    const QString action = QStringLiteral("redo \u201c%1\u201d").arg(description);
     for (const RowChange &c : changes.rows)
-        if (Status s = applyRow(db, *c.table, c.before, c.after); !s)
+        if (Status s = applyRow(db, *c.table, c.before, c.after, action); !s)
             return s;
     return {};
 }

@@ -40,9 +40,11 @@ public:
     const QString &now() const { return m_now; }
     const QString &user() const { return m_user; }
 
-    // Undo and redo of a recorded edit, inside the caller's transaction.
-    static Status revert(Database &db, const ChangeSet &changes);
-    static Status reapply(Database &db, const ChangeSet &changes);
+    // Undo and redo of a recorded edit, inside the caller's transaction. Each row
+    // must still be as the edit left it (undo) or found it (redo): one that another
+    // program has changed since is refused, naming the row, who and when.
+    static Status revert(Database &db, const ChangeSet &changes, const QString &description);
+    static Status reapply(Database &db, const ChangeSet &changes, const QString &description);
 
 private:
     QSqlQuery &prepared(const QString &key, const std::function<QString()> &sql);

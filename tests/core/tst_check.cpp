@@ -74,6 +74,7 @@ private Q_SLOTS:
     void fullCheckReportsProgressAndCancels();
     void incrementalAgreesWithFull_data();
     void incrementalAgreesWithFull();
+    void manyTermsSharingOneVolume();
 };
 
 void TestCheck::sampleChecksClean()
@@ -533,6 +534,47 @@ void TestCheck::incrementalAgreesWithFull()
     }
     QVERIFY2(applied > 60, qPrintable(QString::number(applied)));
     QVERIFY(c.count(Severity::Error) > 0); // the raw writes did break things
+}
+
+
+// Terms entered before any of their props all share one volume: each is warned
+// about, naming a few of the others and the count, and an edit that sets one
+// apart is checked incrementally without asking every term about every other
+// (that was a million steps per thousand terms).
+void TestCheck::manyTermsSharingOneVolume()
+{
+    constexpr int Count = 3000;
+    test::Fixture f;
+    QString text = L("Термы:\n  Вещь это Терм\n  Красный это Терм\n");
+    for (int i = 1; i <= Count; ++i)
+        text += L("  Вещь-%1 это Вещь\n").arg(i);
+    QVERIFY(f.load(text));
+    Checker c = checked(*f.db);
+    int sameVolume = 0;
+    for (const Diagnostic &d : c.diagnostics())
+        if (d.check == CheckId::TermSameVolume)
+            ++sameVolume;
+    QCOMPARE(sameVolume, Count);
+    const Id first = f.model->termId(L("Вещь-1")).value();
+    QString message;
+    for (const Diagnostic &d : c.diagnostics())
+        if (d.check == CheckId::TermSameVolume && d.element.id == first)
+            message = c.message(d);
+    QVERIFY2(message.contains(L("«Вещь-2»")) && message.contains(L("and %1 more").arg(Count - 11)),
+             qPrintable(message));
+
+    // Вещь-7 becomes a Красный thing too: its volume is its own now.
+    const Id seventh = f.model->termId(L("Вещь-7")).value();
+    const Result<Edit> e =
+        f.model->addSuperclass(seventh, f.model->termId(L("Красный")).value());
+    QVERIFY2(e, qPrintable(e.error()));
+    c.update(e->changes);
+    QCOMPARE(c.diagnostics(), checked(*f.db).diagnostics());
+    sameVolume = 0;
+    for (const Diagnostic &d : c.diagnostics())
+        if (d.check == CheckId::TermSameVolume)
+            ++sameVolume;
+    QCOMPARE(sameVolume, Count - 1);
 }
 
 QTEST_GUILESS_MAIN(TestCheck)
