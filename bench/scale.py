@@ -37,7 +37,7 @@ TIMEOUT = 1800.0  # s per child process: the 1M-row load takes about 20 s on a b
 
 
 class Failed(Exception):
-    pass
+    """A step that did not give a result: the table shows "failed", the run goes on."""
 
 
 def log(msg):
@@ -116,19 +116,16 @@ def number(cell):
     try:
         return float(cell)
     except ValueError:
-        raise Failed(f"not a number: {cell!r}")
+        raise Failed(f"not a number: {cell!r}") from None
 
 
 class Scale:
     def __init__(self, o):
         self.o = o
-        b = o.build
-        self.gen = os.path.join(b, "bench", "sema-gen")
-        self.bench = os.path.join(b, "bench", "sema-bench")
-        self.check = os.path.join(b, "bench", "sema-bench-check")
-        self.gui = os.path.join(b, "bench", "sema-bench-gui")
-        self.genplan = os.path.join(b, "bench", "sema-gen-planning")
-        self.cli = os.path.join(b, "app", "sema-cli", "sema-cli")
+        self.gen, self.bench, self.check, self.gui, self.genplan = (
+            os.path.join(o.build, "bench", name) for name in
+            ("sema-gen", "sema-bench", "sema-bench-check", "sema-bench-gui", "sema-gen-planning"))
+        self.cli = os.path.join(o.build, "app", "sema-cli", "sema-cli")
         self.results = {}  # op -> {n: dict(ms, cpu, mb, detail) or dict(error)}
         self.labels = {}  # op -> label, in the order first measured
         self.guienv = dict(os.environ, QT_QPA_PLATFORM="offscreen", LC_ALL="C.UTF-8")
@@ -265,7 +262,8 @@ class Scale:
             # n: the terms (rooms, positions, doors, the cup, the manipulator and the types).
             n = sum(1 for line in terms.splitlines() if line.strip())
         except (Failed, OSError, IndexError) as e:
-            log(f"cannot generate the planning instance of {rooms} rooms: {e}")
+            # Without the instance its n is unknown: the row is keyed by the rooms instead.
+            self.record("plan", rooms, lambda: raise_(Failed(f"{rooms} rooms: {e}")))
             return
 
         def pick(out, wall):
@@ -327,9 +325,7 @@ GUI_STEPS = {"gui-open": ("**open: loadFile → navigator painted", 1),
 
 
 def fmt_ms(v):
-    if v is None:
-        return "–"
-    return f"{v:,.0f}" if v >= 100 else f"{v:.3g}"
+    return "–" if v is None else f"{v:,.0f}" if v >= 100 else f"{v:.3g}"
 
 
 def exponent(a, b, na, nb):
@@ -339,15 +335,12 @@ def exponent(a, b, na, nb):
 
 
 def verdict(exps):
-    exps = [e for e in exps if e is not None]
-    if not exps:
+    """By the largest exponent: n log n from 10k to 1M is an exponent of 1.04-1.08."""
+    worst = max((e for e in exps if e is not None), default=None)
+    if worst is None:
         return "–"
-    worst = max(exps)
-    if worst < 0.5:
-        return "sublinear"
-    if worst <= 1.15:
-        return "≈ n or n log n"
-    return "faster than n log n — see note"
+    return ("sublinear" if worst < 0.5 else "≈ n or n log n" if worst <= 1.15
+            else "faster than n log n — see note")
 
 
 def size_name(n):
@@ -390,20 +383,12 @@ def print_table(s, sizes):
             row += [verdict(exps)]
             print("| " + " | ".join(row) + " |")
         print()
-    failures = [(s.labels[op], n, r["error"]) for op, res in s.results.items()
-                for n, r in res.items() if "error" in r]
-    if failures:
-        print("Failed steps:\n")
-        for label, n, err in failures:
-            print(f"- {label}, n = {n:,}: {err}")
-        print()
-    details = [(s.labels[op], n, r["detail"]) for op, res in s.results.items()
-               for n, r in sorted(res.items()) if r.get("detail")]
-    if details:
-        print("<details><summary>Details</summary>\n")
-        for label, n, d in details:
-            print(f"- {label}, n = {n:,}: {d}")
-        print("\n</details>\n")
+    for key, head, tail in (("error", "Failed steps:\n", ""),
+                            ("detail", "<details><summary>Details</summary>\n", "\n</details>")):
+        lines = [f"- {s.labels[op]}, n = {n:,}: {r[key]}" for op, res in s.results.items()
+                 for n, r in sorted(res.items()) if r.get(key)]
+        if lines:
+            print("\n".join([head, *lines, tail]) + "\n")
 
 
 COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
@@ -431,8 +416,7 @@ def svg_plot(s, path):
     if not series:
         log("nothing to plot")
         return
-    xs = [n for _, pts in series for n, _ in pts]
-    ys = [t for _, pts in series for _, t in pts]
+    xs, ys = [n for _, p in series for n, _ in p], [t for _, p in series for _, t in p]
     x0, x1 = math.floor(math.log10(min(xs))), math.ceil(math.log10(max(xs)))
     y0, y1 = math.floor(math.log10(min(ys))), math.ceil(math.log10(max(ys)))
     x1, y1 = max(x1, x0 + 1), max(y1, y0 + 1)
@@ -442,18 +426,17 @@ def svg_plot(s, path):
     e = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H + 30}" '
          f'font-family="sans-serif" font-size="12">',
          f'<rect width="{W}" height="{H + 30}" fill="white"/>']
+    line = lambda x1, y1, x2, y2, style: (f'<line x1="{x1:.1f}" y1="{y1:.1f}" x2="{x2:.1f}" '
+                                          f'y2="{y2:.1f}" {style}/>')
+    grey = lambda m: f'stroke="{"#ccc" if m == 1 else "#eee"}"'  # decades darker than 2 and 5
     for d in range(x0, x1 + 1):
-        for m in (1, 2, 5) if d < x1 else (1,):
-            x = X(m * 10 ** d)
-            e.append(f'<line x1="{x:.1f}" y1="{top}" x2="{x:.1f}" y2="{top + ph}" '
-                     f'stroke="{"#ccc" if m == 1 else "#eee"}"/>')
+        e += [line(X(m * 10 ** d), top, X(m * 10 ** d), top + ph, grey(m))
+              for m in ((1, 2, 5) if d < x1 else (1,))]
         e.append(f'<text x="{X(10 ** d):.1f}" y="{top + ph + 16}" text-anchor="middle">'
                  f'{size_name(10 ** d) if d >= 3 else 10 ** d}</text>')
     for d in range(y0, y1 + 1):
-        for m in (1, 2, 5) if d < y1 else (1,):
-            y = Y(m * 10 ** d)
-            e.append(f'<line x1="{left}" y1="{y:.1f}" x2="{left + pw}" y2="{y:.1f}" '
-                     f'stroke="{"#ccc" if m == 1 else "#eee"}"/>')
+        e += [line(left, Y(m * 10 ** d), left + pw, Y(m * 10 ** d), grey(m))
+              for m in ((1, 2, 5) if d < y1 else (1,))]
         label = f"{10.0 ** d:g}" if d < 0 else f"{10 ** d:,}"
         e.append(f'<text x="{left - 6}" y="{Y(10 ** d) + 4:.1f}" text-anchor="end">{label}</text>')
     e.append(f'<rect x="{left}" y="{top}" width="{pw}" height="{ph}" fill="none" stroke="#333"/>')
@@ -462,28 +445,23 @@ def svg_plot(s, path):
     e.append(f'<text transform="translate(16,{top + ph / 2}) rotate(-90)" '
              f'text-anchor="middle">wall time, ms</text>')
     # Slope 1 through the geometric mean of the points, clipped to the plot.
-    gx = sum(math.log10(v) for v in xs) / len(xs)
-    gy = sum(math.log10(v) for v in ys) / len(ys)
-    c = gy - gx
-    a = max(x0, y0 - c)
-    b = min(x1, y1 - c)
+    c = (sum(map(math.log10, ys)) / len(ys)) - (sum(map(math.log10, xs)) / len(xs))
+    a, b = max(x0, y0 - c), min(x1, y1 - c)
+    dashed = 'stroke="#000" stroke-dasharray="6,4"'
     if a < b:
-        e.append(f'<line x1="{X(10 ** a):.1f}" y1="{Y(10 ** (a + c)):.1f}" x2="{X(10 ** b):.1f}" '
-                 f'y2="{Y(10 ** (b + c)):.1f}" stroke="#000" stroke-dasharray="6,4"/>')
+        e.append(line(X(10 ** a), Y(10 ** (a + c)), X(10 ** b), Y(10 ** (b + c)), dashed))
     for i, (label, pts) in enumerate(series):
         col = COLORS[i % len(COLORS)]
         coords = " ".join(f"{X(n):.1f},{Y(t):.1f}" for n, t in pts)
         e.append(f'<polyline points="{coords}" fill="none" stroke="{col}" stroke-width="2"/>')
         e += [marker(i, X(n), Y(t), col) for n, t in pts]
         ly = top + 10 + i * 20
-        e.append(f'<line x1="{left + pw + 20}" y1="{ly}" x2="{left + pw + 44}" y2="{ly}" '
-                 f'stroke="{col}" stroke-width="2"/>')
-        e.append(marker(i, left + pw + 32, ly, col))
-        e.append(f'<text x="{left + pw + 50}" y="{ly + 4}">{esc(label)}</text>')
+        e += [line(left + pw + 20, ly, left + pw + 44, ly, f'stroke="{col}" stroke-width="2"'),
+              marker(i, left + pw + 32, ly, col),
+              f'<text x="{left + pw + 50}" y="{ly + 4}">{esc(label)}</text>']
     ly = top + 10 + len(series) * 20
-    e.append(f'<line x1="{left + pw + 20}" y1="{ly}" x2="{left + pw + 44}" y2="{ly}" '
-             f'stroke="#000" stroke-dasharray="6,4"/>')
-    e.append(f'<text x="{left + pw + 50}" y="{ly + 4}">slope 1 (time ∝ n)</text>')
+    e += [line(left + pw + 20, ly, left + pw + 44, ly, dashed),
+          f'<text x="{left + pw + 50}" y="{ly + 4}">slope 1 (time ∝ n)</text>']
     e.append("</svg>")
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     with open(path, "w", encoding="utf-8") as f:
@@ -540,9 +518,8 @@ def main():
         o.work = temp = tempfile.mkdtemp(prefix="sema-scale-")
     os.makedirs(o.work, exist_ok=True)
     s = Scale(o)
-    missing = [p for p in (s.gen, s.bench, s.check, s.gui, s.genplan, s.cli)
-               if not os.access(p, os.X_OK)]
-    if missing:
+    if missing := [p for p in (s.gen, s.bench, s.check, s.gui, s.genplan, s.cli)
+                   if not os.access(p, os.X_OK)]:
         log("not built (those steps will fail): " + ", ".join(missing))
 
     print(f"Machine: {machine()} before the run.\n")
