@@ -417,6 +417,9 @@ void Bench::stageOpen()
         QObject::connect(problems, &ProblemsWidget::fullCheckFinished, &context,
                          [&](bool) { shownAt = beat.now(); });
         beat.start();
+        // A small model's check can finish before the connection above: then it is shown.
+        if (!problems->isChecking() && problems->model()->checker())
+            shownAt = beat.now();
         const bool checked = waitUntil([&] {
             return !problems->isChecking() && problems->model()->checker() && shownAt >= 0;
         });
