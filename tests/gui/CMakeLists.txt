@@ -26,7 +26,10 @@ endfunction()
 
 # The window: the navigator's trees, the filter, files, settings, screenshots.
 sema_gui_test(tst_mainwindow SOURCES tst_mainwindow.h tst_mainwindow.cpp tst_mainwindow_files.cpp
-    TRANSLATIONS)
+    tst_mainwindow_shared.cpp TRANSLATIONS)
+# Another program writing the same model: sema-cli, to load into it.
+target_compile_definitions(tst_mainwindow PRIVATE SEMA_CLI="$<TARGET_FILE:sema-cli>")
+add_dependencies(tst_mainwindow sema-cli)
 # The editor's flows: edits through the forms, the tree and the text pane, undo, problems.
 sema_gui_test(tst_editor SOURCES tst_editor.h tst_editor.cpp tst_editor_text.cpp tst_editor_docks.cpp
     TRANSLATIONS)

@@ -1,7 +1,8 @@
 // The main window test, in two files: the navigator's trees, the filter, the
 // details, English notation and the screenshots in tst_mainwindow.cpp; opening,
 // dropping and exporting files, a file that is not a model, a paper-schema
-// file and the settings that persist in tst_mainwindow_files.cpp.
+// file and the settings that persist in tst_mainwindow_files.cpp; another program
+// writing the same model in tst_mainwindow_shared.cpp.
 #pragma once
 
 #include "elementref.h"
@@ -69,6 +70,9 @@ private Q_SLOTS:
     void notAModelIsAnError();
     void opensPaperSchemaFile();
     void plantedTriggerOpensReadOnly();
+    void anotherProgramsEditIsShown();
+    void anotherProgramsEditKeepsTypedNotation();
+    void undoOfAnotherProgramsChangeIsRefused();
     void dropOpensModel();
     void robotExportAsksAboutErrors();
     void settingsPersist();

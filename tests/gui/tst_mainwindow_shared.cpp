@@ -1,0 +1,140 @@
+// The main window on a model another program writes at the same time
+// (issue 8, item 3): sema-cli or a second editor commits, the window notices
+// within a second (SQLite's data_version), shows the file as it is now and keeps
+// what the user was typing; an undo that would throw the other program's change
+// away is refused and says whose change it was.
+#include "document.h"
+#include "elementeditor.h"
+#include "navigatorpage.h"
+#include "notationpane.h"
+#include "store/database.h"
+#include "tst_mainwindow.h"
+#include "typing.h"
+
+#include <QApplication>
+#include <QFile>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QProcess>
+#include <QSortFilterProxyModel>
+#include <QStatusBar>
+#include <QTimer>
+#include <QUndoStack>
+
+using namespace sema;
+using namespace sema::ui;
+using namespace mainwindowtest;
+
+namespace {
+
+// A copy of the sample of this test's own: the other program writes to it.
+QString sharedCopy(const QTemporaryDir &dir, const QString &sample)
+{
+    const QString path = dir.filePath(L("общая-модель.db"));
+    QFile::remove(path);
+    if (!QFile::copy(sample, path))
+        qFatal("cannot copy the sample");
+    QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner);
+    return path;
+}
+
+} // namespace
+
+void TestMainWindow::anotherProgramsEditIsShown()
+{
+    const QString path = sharedCopy(m_dir, m_modelPath);
+    QVERIFY(m_window->loadFile(path).ok());
+    m_window->openElement({ElementKind::Term, m_window->document()->model().termId(L("Стол")).value()});
+    auto *name = m_window->editor()->findChild<QLineEdit *>(QStringLiteral("termName"));
+    QVERIFY(name);
+    QTRY_COMPARE(name->text(), L("Стол"));
+    // The user is renaming Стол, not yet applied, when sema-cli loads a new term.
+    name->setFocus();
+    name->selectAll();
+    sematest::typeText(name, L("Стол-обеденный"));
+
+    const QString text = m_dir.filePath(L("ещё.txt"));
+    QFile f(text);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(L("Термы:\n  Полка-книжная это Мебель \"Полка в кабинете\"\n").toUtf8());
+    f.close();
+    QProcess cli;
+    cli.start(QStringLiteral(SEMA_CLI), {QStringLiteral("load"), path, text});
+    QVERIFY(cli.waitForFinished(30000));
+    QCOMPARE(cli.exitCode(), 0);
+
+    // Within a second or so the navigator has it, and the status bar says why.
+    QTRY_VERIFY_WITH_TIMEOUT(
+        names(m_window->navigator()->page(Navigator::Terms)->proxy(), true)
+            .contains(L("Полка-книжная")),
+        5000);
+    QVERIFY2(m_window->statusBar()->currentMessage().contains(L("Another program")),
+             qPrintable(m_window->statusBar()->currentMessage()));
+    QVERIFY(m_window->document()->termNames().values().contains(L("Полка-книжная")));
+    // What the user typed is still there, and Enter applies it.
+    QCOMPARE(name->text(), L("Стол-обеденный"));
+    QTest::keyClick(name, Qt::Key_Return);
+    QTRY_VERIFY(m_window->document()->model().termId(L("Стол-обеденный")).has_value());
+}
+
+void TestMainWindow::anotherProgramsEditKeepsTypedNotation()
+{
+    const QString path = sharedCopy(m_dir, m_modelPath);
+    QVERIFY(m_window->loadFile(path).ok());
+    m_window->openElement({ElementKind::Term, m_window->document()->model().termId(L("Стул")).value()});
+    NotationPane *pane = m_window->editor()->notationPane();
+    QTRY_VERIFY(pane->editor()->toPlainText().contains(L("Стул")));
+    pane->editor()->moveCursor(QTextCursor::End);
+    sematest::typeText(pane->editor(), L(" # черновик"));
+    const QString typed = pane->editor()->toPlainText();
+
+    // Another editor changes the same term's description.
+    auto other = Database::open(path, Database::Mode::ReadWrite);
+    QVERIFY2(other, qPrintable(other.error()));
+    Model otherModel(**other, L("Мария"));
+    const Id stul = otherModel.termId(L("Стул")).value();
+    QVERIFY(otherModel.describeTerm(stul, L("Стул на кухне")));
+
+    QTRY_COMPARE_WITH_TIMEOUT(m_window->document()->model().term(stul)->desc, L("Стул на кухне"),
+                              5000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        m_window->statusBar()->currentMessage().contains(L("Another program")), 5000);
+    QCOMPARE(pane->editor()->toPlainText(), typed);
+    QVERIFY2(pane->statusText().contains(L("changed elsewhere")), qPrintable(pane->statusText()));
+}
+
+void TestMainWindow::undoOfAnotherProgramsChangeIsRefused()
+{
+    const QString path = sharedCopy(m_dir, m_modelPath);
+    QVERIFY(m_window->loadFile(path).ok());
+    Document *doc = m_window->document();
+    const Id stol = doc->model().termId(L("Стол")).value();
+    QVERIFY(doc->perform(doc->model().renameTerm(stol, L("Стол-переименованный"))));
+    QCOMPARE(doc->undoStack()->count(), 1);
+
+    auto other = Database::open(path, Database::Mode::ReadWrite);
+    QVERIFY(other);
+    Model otherModel(**other, L("Мария"));
+    QVERIFY(otherModel.renameTerm(stol, L("Стол-кухонный")));
+    QTRY_COMPARE_WITH_TIMEOUT(doc->termName(stol), L("Стол-кухонный"), 5000);
+
+    QString shown;
+    QTimer closer;
+    closer.setInterval(20);
+    connect(&closer, &QTimer::timeout, this, [&] {
+        auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+        if (!box)
+            return;
+        shown = box->text() + QLatin1Char('\n') + box->informativeText();
+        box->accept();
+        closer.stop();
+    });
+    closer.start();
+    doc->undoStack()->undo();
+    QTRY_VERIFY(!shown.isEmpty());
+    QVERIFY2(shown.contains(L("Мария")) && shown.contains(L("cannot undo")), qPrintable(shown));
+    // Мария's name stands; the refused step has left the stack.
+    QCOMPARE(doc->model().term(stol)->name, L("Стол-кухонный"));
+    QCOMPARE(doc->undoStack()->count(), 0);
+}
