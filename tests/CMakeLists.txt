@@ -42,6 +42,9 @@ add_dependencies(tst_hostile sema-cli sample_db)
 # Names that are SQL, quotes, markup: stored, printed, loaded and exported exactly.
 sema_core_test(tst_injection)
 add_dependencies(tst_injection sema-cli)
+# A classification 2,000 deep, 100,000 children, 20-parameter rules, a file one may not write.
+sema_core_test(tst_extremes)
+add_dependencies(tst_extremes sema-cli sample_db)
 # Two programs on one file; SIGKILL in the middle of a load and of a bulk edit.
 sema_core_test(tst_concurrency)
 add_dependencies(tst_concurrency sema-cli)

@@ -144,6 +144,7 @@ PlanReport runPlanJob(const PlanRequest &request,
     report.warnings = r.warnings;
     report.json = printer.json(r);
     report.goalsConflict = r.goalsConflict;
+    report.groundingStopped = r.groundingStopped;
     report.graphLevels = r.graphLevels;
     report.levelOff = r.levelOff;
     report.groundFacts = r.groundFacts;
@@ -195,6 +196,8 @@ QString outcomeText(const PlanReport &report)
     case PlanResult::Outcome::NoPlan:
         break;
     }
+    if (report.groundingStopped)
+        return Tr::tr("No plan: %1").arg(report.warnings.join(QLatin1Char(' ')));
     if (!report.unreachable.isEmpty())
         return Tr::tr("No plan: %1 can never hold in this context.")
             .arg(report.unreachable.join(QStringLiteral(", ")));

@@ -75,6 +75,7 @@ struct PlanReport
     QList<Step> steps;
     QStringList unreachable; // goal facts no state can reach, as text
     bool goalsConflict = false;
+    bool groundingStopped = false;
     int graphLevels = 0, levelOff = -1;
     qsizetype groundFacts = 0, groundActions = 0;
     qint64 milliseconds = 0;

@@ -121,7 +121,7 @@ ProblemsWidget::ProblemsWidget(QWidget *parent)
         button->setIcon(style->standardIcon(icon));
         button->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
         connect(button, &QToolButton::toggled, this,
-                [this, severity](bool shown) { m_proxy->setShown(severity, shown); });
+                [this, shows = severity](bool shown) { m_proxy->setShown(shows, shown); });
         bar->addWidget(button);
     }
     bar->addSpacing(8);

@@ -102,6 +102,9 @@ int cmdPlan(const QStringList &args, const QCommandLineParser &p)
     case reason::PlanResult::Outcome::NoPlan:
         break;
     }
+    if (r.groundingStopped)
+        return fail(NoPlan, QStringLiteral("no plan: the grounding stopped before it was complete "
+                                           "(see the warning), so no search was made"));
     if (!r.unreachable.empty()) {
         QStringList names;
         for (reason::FactId f : r.unreachable)

@@ -134,6 +134,10 @@ public:
     using Accept = std::function<bool(const Schema &, FactId)>;
     using Emit = std::function<void(const Schema &, const std::vector<Id> &)>;
 
+    // Ends every join under way and any later one: the grounding gave up.
+    void stop() const { m_stopped = true; }
+    bool stopped() const { return m_stopped; }
+
     Joiner(const World &world, const FactIndex &index, Accept accept)
         : m_world(world)
         , m_index(index)
@@ -185,6 +189,8 @@ public:
               std::vector<char> &matched,
               const Emit &emit) const
     {
+        if (m_stopped)
+            return;
         // The unmatched atom with the fewest candidates.
         int best = -1;
         const std::vector<FactId> *candidates = nullptr;
@@ -232,6 +238,8 @@ private:
             if (binding[v] != 0)
                 continue;
             for (Id t : m_world.below(s.varType[v])) {
+                if (m_stopped)
+                    break;
                 binding[v] = t;
                 completeFree(s, binding, v + 1, emit);
             }
@@ -244,6 +252,7 @@ private:
     const World &m_world;
     const FactIndex &m_index;
     Accept m_accept;
+    mutable bool m_stopped = false;
 };
 
 std::vector<FactId>
@@ -449,7 +458,24 @@ Grounding ground(World &world, const Validities &context, const GroundingOptions
     Joiner joiner(world, index, accept);
     QSet<QByteArray> seen;
     std::vector<GroundRule> found;
+    // A rule whose parameters no precondition ties together (twenty parameters
+    // over three terms each: 3^20 bindings) would fill the memory: past the
+    // limit the grounding stops, says which rule, and the planner finds no plan.
+    qsizetype bindings = 0;
     auto emit = [&](const Schema &s, const std::vector<Id> &binding) {
+        if (++bindings % 4096 == 0 && cancelled(options))
+            joiner.stop();
+        if (bindings > options.maxBindings && !joiner.stopped()) {
+            out.warnings << Tr::tr("grounding stopped: more than %1 bindings, the last from rule "
+                                   "%2 (a rule whose parameters its preconditions do not tie "
+                                   "to facts ranges over every term of their types)")
+                                .arg(options.maxBindings)
+                                .arg(s.rule->name);
+            out.overflowed = true;
+            joiner.stop();
+        }
+        if (joiner.stopped())
+            return;
         const auto schemaIndex = static_cast<int>(&s - schemas.data());
         if (const QByteArray key = bindingKey(schemaIndex, binding); !seen.contains(key)) {
             seen.insert(key);

@@ -43,6 +43,7 @@ struct Grounding
     std::vector<char> reachable;         // per FactId: can hold in some state
     qsizetype reachableFacts = 0;
     QStringList warnings; // rules the grounding could not read (a checker error names them)
+    bool overflowed = false; // stopped at GroundingOptions::maxBindings: incomplete
 
     bool isStatic(const FactTable &facts, FactId f) const
     {
@@ -66,6 +67,8 @@ struct GroundingOptions
     // Keep the static Logic bindings that applied, for a simulated world that
     // re-closes a sample of the context's facts under them.
     bool keepStatics = false;
+    // Bindings examined in all before the grounding gives up (Grounding::overflowed).
+    qsizetype maxBindings = 1'000'000;
 };
 
 // Grounds the world's rules from the context's facts. Static Logic rules are

@@ -308,6 +308,11 @@ PlanResult Planner::plan(const Validities &state,
     };
     if (options.cancel && options.cancel->load())
         return finish(PlanResult::Outcome::Cancelled);
+    // A search over an incomplete grounding would be slow and its "no plan" wrong.
+    if (g.overflowed) {
+        r.groundingStopped = true;
+        return finish(PlanResult::Outcome::NoPlan);
+    }
     for (FactId f : goals)
         if (static_cast<std::size_t>(f) >= g.reachable.size() || !g.reachable[f])
             r.unreachable.push_back(f);

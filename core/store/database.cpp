@@ -5,6 +5,7 @@
 #include <QDateTime>
 #include <QFile>
 #include <QFileInfo>
+#include <QUrl>
 #include <QScopeGuard>
 #include <QSqlDriver>
 #include <QSqlError>
@@ -69,10 +70,23 @@ Status Database::connect()
     QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), m_connection);
     if (!db.isValid())
         return Error{QStringLiteral("the Qt SQLite driver (QSQLITE) is not available")};
-    db.setDatabaseName(nativePath(m_path));
     QString options = QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(BusyTimeoutMs);
     if (m_mode == Mode::ReadOnly)
         options += QStringLiteral(";QSQLITE_OPEN_READONLY");
+    // A WAL model in a folder the user may not write can only be read without its
+    // -shm file as an immutable file (SQLite then takes no locks): the one way
+    // to read a model someone shared read-only.
+    const QFileInfo info(m_path);
+    const QFileInfo shm(m_path + QStringLiteral("-shm"));
+    if (m_mode == Mode::ReadOnly && !QFileInfo(info.absolutePath()).isWritable() &&
+        !(shm.exists() && shm.isWritable())) {
+        QUrl url = QUrl::fromLocalFile(info.absoluteFilePath());
+        url.setQuery(QStringLiteral("immutable=1"));
+        db.setDatabaseName(url.toString(QUrl::FullyEncoded));
+        options += QStringLiteral(";QSQLITE_OPEN_URI");
+    } else {
+        db.setDatabaseName(nativePath(m_path));
+    }
     db.setConnectOptions(options);
     if (!db.open())
         return sqlError(m_path, db.lastError());
