@@ -617,6 +617,13 @@
         <source>the check was cancelled</source>
         <translation type="unfinished"></translation>
     </message>
+    <message numerus="yes">
+        <source>and %n more</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ElementText</name>
@@ -1772,6 +1779,10 @@
         <source>No plan: each goal can be reached, but never all together (the graph levels off at level %1).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>No plan: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Planner</name>
@@ -1781,6 +1792,10 @@
     </message>
     <message>
         <source>A derived fact has more than %1 derivations; the planner uses the first %1 of them, and may miss a plan that needs another</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>grounding stopped: more than %1 bindings, the last from rule %2 (a rule whose parameters its preconditions do not tie to facts ranges over every term of their types)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2064,6 +2079,10 @@
     </message>
     <message>
         <source>%1 passed, %2 failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a plan, but %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3103,6 +3122,14 @@
     </message>
     <message>
         <source>Tasks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Waiting: %1 is being written by another program…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Another program changed the model; the views show it as it is now. Text you had not applied is kept.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -619,6 +619,14 @@
         <source>the check was cancelled</source>
         <translation>проверка отменена</translation>
     </message>
+    <message numerus="yes">
+        <source>and %n more</source>
+        <translation>
+            <numerusform>и ещё %n</numerusform>
+            <numerusform>и ещё %n</numerusform>
+            <numerusform>и ещё %n</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ElementText</name>
@@ -1789,6 +1797,10 @@
         <source>No plan: each goal can be reached, but never all together (the graph levels off at level %1).</source>
         <translation>Плана нет: каждая цель достижима, но все вместе — никогда (граф стабилизируется на уровне %1).</translation>
     </message>
+    <message>
+        <source>No plan: %1</source>
+        <translation>Плана нет: %1</translation>
+    </message>
 </context>
 <context>
     <name>Planner</name>
@@ -1799,6 +1811,10 @@
     <message>
         <source>A derived fact has more than %1 derivations; the planner uses the first %1 of them, and may miss a plan that needs another</source>
         <translation>У выводимого Факта больше %1 выводов; Планировщик использует первые %1 из них и может не найти план, которому нужен другой</translation>
+    </message>
+    <message>
+        <source>grounding stopped: more than %1 bindings, the last from rule %2 (a rule whose parameters its preconditions do not tie to facts ranges over every term of their types)</source>
+        <translation>конкретизация остановлена: больше %1 привязок, последняя — из Правила %2 (Правило, чьи Параметры Предусловия не связывают с Фактами, перебирает все Термы их типов)</translation>
     </message>
 </context>
 <context>
@@ -2088,6 +2104,10 @@
     <message>
         <source>%1 passed, %2 failed</source>
         <translation>пройдено %1, не пройдено %2</translation>
+    </message>
+    <message>
+        <source>expected a plan, but %1</source>
+        <translation>ожидался план, но %1</translation>
     </message>
 </context>
 <context>
@@ -3142,6 +3162,14 @@
     <message>
         <source>Tasks</source>
         <translation>Задачи</translation>
+    </message>
+    <message>
+        <source>Waiting: %1 is being written by another program…</source>
+        <translation>Ожидание: %1 сейчас записывает другая программа…</translation>
+    </message>
+    <message>
+        <source>Another program changed the model; the views show it as it is now. Text you had not applied is kept.</source>
+        <translation>Другая программа изменила модель; все виды показывают её такой, какая она сейчас. Не применённый вами текст сохранён.</translation>
     </message>
 </context>
 <context>
