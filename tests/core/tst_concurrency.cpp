@@ -14,6 +14,8 @@
 #include <QTest>
 
 #include <cstdio>
+#include <memory>
+#include <optional>
 
 using namespace sema;
 
@@ -60,6 +62,39 @@ QString integrity(const QString &path)
     return q.value(0).toString();
 }
 
+// A second program with the same file open for editing, as user.
+struct OtherProgram
+{
+    std::unique_ptr<Database> db;
+    std::unique_ptr<Model> model;
+    OtherProgram(const QString &path, const QString &user)
+    {
+        auto opened = Database::open(path, Database::Mode::ReadWrite);
+        if (!opened)
+            qFatal("%s", qPrintable(opened.error()));
+        db = std::move(opened).value();
+        model = std::make_unique<Model>(*db, user);
+    }
+};
+
+// A model with one term, Шкаф, renamed once by this program: the edit to undo.
+struct RenamedOnce
+{
+    test::Fixture f;
+    Id shkaf = 0;
+    std::optional<Edit> edit;
+    RenamedOnce()
+    {
+        if (!f.load(L("Термы:\n  Шкаф это Терм\n")))
+            qFatal("cannot load");
+        shkaf = *f.model->termId(L("Шкаф"));
+        Result<Edit> e = f.model->renameTerm(shkaf, L("Шкаф-Платяной"));
+        if (!e)
+            qFatal("%s", qPrintable(e.error()));
+        edit = std::move(e).value();
+    }
+};
+
 // The child's side of killedBulkEdit: one edit renaming every Вещь-N.
 int renameEverythingInOneEdit(const QString &path)
 {
@@ -101,17 +136,13 @@ private:
 
 void TestConcurrency::undoRefusedWhenAnotherProgramChangedTheRow()
 {
-    test::Fixture f;
-    QVERIFY(f.load(L("Термы:\n  Шкаф это Терм\n")));
-    const Id shkaf = f.model->termId(L("Шкаф")).value();
-    const Result<Edit> mine = f.model->renameTerm(shkaf, L("Шкаф-Платяной"));
-    QVERIFY(mine);
-
+    RenamedOnce r;
+    test::Fixture &f = r.f;
+    const Id shkaf = r.shkaf;
+    const std::optional<Edit> &mine = r.edit;
     // A second program renames the same term after this one did.
-    auto otherDb = Database::open(f.path, Database::Mode::ReadWrite);
-    QVERIFY2(otherDb, qPrintable(otherDb.error()));
-    Model other(**otherDb, L("Иван"));
-    QVERIFY(other.renameTerm(shkaf, L("Шкаф-Книжный")));
+    OtherProgram other(f.path, L("Иван"));
+    QVERIFY(other.model->renameTerm(shkaf, L("Шкаф-Книжный")));
 
     const QString before = test::snapshot(*f.db);
     const Status undone = f.model->undo(*mine);
@@ -128,17 +159,12 @@ void TestConcurrency::undoRefusedWhenAnotherProgramChangedTheRow()
 
 void TestConcurrency::redoRefusedWhenAnotherProgramChangedTheRow()
 {
-    test::Fixture f;
-    QVERIFY(f.load(L("Термы:\n  Шкаф это Терм\n")));
-    const Id shkaf = f.model->termId(L("Шкаф")).value();
-    const Result<Edit> mine = f.model->renameTerm(shkaf, L("Шкаф-Платяной"));
-    QVERIFY(mine);
+    RenamedOnce r;
+    test::Fixture &f = r.f;
+    const std::optional<Edit> &mine = r.edit;
     QVERIFY(f.model->undo(*mine));
-
-    auto otherDb = Database::open(f.path, Database::Mode::ReadWrite);
-    QVERIFY(otherDb);
-    Model other(**otherDb, L("Иван"));
-    QVERIFY(other.deleteTerm(shkaf));
+    OtherProgram other(f.path, L("Иван"));
+    QVERIFY(other.model->deleteTerm(r.shkaf));
 
     const QString before = test::snapshot(*f.db);
     const Status redone = f.model->redo(*mine);
@@ -155,23 +181,17 @@ void TestConcurrency::undoOfUntouchedRowsStillWorks()
     QVERIFY(f.load(L("Термы:\n  Шкаф это Терм\n  Стол это Терм\n")));
     const Id shkaf = f.model->termId(L("Шкаф")).value();
     const Id stol = f.model->termId(L("Стол")).value();
-    const QString start = test::snapshot(*f.db);
     const Result<Edit> mine = f.model->renameTerm(shkaf, L("Шкаф-Платяной"));
     QVERIFY(mine);
-    const QString renamed = test::snapshot(*f.db);
 
-    auto otherDb = Database::open(f.path, Database::Mode::ReadWrite);
-    QVERIFY(otherDb);
-    Model other(**otherDb, L("Иван"));
-    QVERIFY(other.describeTerm(stol, L("рабочий")));
+    OtherProgram other(f.path, L("Иван"));
+    QVERIFY(other.model->describeTerm(stol, L("рабочий")));
 
     QVERIFY(f.model->undo(*mine));
     QCOMPARE(f.model->term(shkaf)->name, L("Шкаф"));
     QCOMPARE(f.model->term(stol)->desc, L("рабочий"));
     QVERIFY(f.model->redo(*mine));
     QCOMPARE(f.model->term(shkaf)->name, L("Шкаф-Платяной"));
-    Q_UNUSED(start);
-    Q_UNUSED(renamed);
 }
 
 void TestConcurrency::waitingWriterSaysSo()

@@ -11,8 +11,11 @@
 #include "navigator.h"
 
 #include <QAbstractItemModel>
+#include <QApplication>
+#include <QMessageBox>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include <functional>
 #include <memory>
@@ -48,6 +51,31 @@ inline QStringList names(QAbstractItemModel *m, bool fetch = false)
     out.removeAll(QString());
     return out;
 }
+
+// Accepts the next message box the window shows, keeping its text and its
+// informative text, as a user who reads it and clicks OK.
+class MessageBoxReader final
+{
+public:
+    MessageBoxReader()
+    {
+        m_timer.setInterval(20);
+        QObject::connect(&m_timer, &QTimer::timeout, &m_timer, [this] {
+            auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+            if (!box)
+                return;
+            m_shown = box->text() + QLatin1Char('\n') + box->informativeText();
+            box->accept();
+            m_timer.stop();
+        });
+        m_timer.start();
+    }
+    const QString &shown() const { return m_shown; }
+
+private:
+    QTimer m_timer;
+    QString m_shown;
+};
 
 } // namespace mainwindowtest
 

@@ -55,20 +55,10 @@ void TestMainWindow::notAModelIsAnError()
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write("Термы:\n  Шкаф\n");
     }
-    QString shown;
-    QTimer closer;
-    closer.setInterval(20);
-    connect(&closer, &QTimer::timeout, this, [&] {
-        auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
-        if (!box)
-            return;
-        shown = box->text() + QLatin1Char('\n') + box->informativeText();
-        box->accept();
-        closer.stop();
-    });
-    closer.start();
+    const MessageBoxReader reader;
     QVERIFY(!m_window->openFile(bogus));
-    QVERIFY2(shown.contains(QStringLiteral("not an SQLite database")), qPrintable(shown));
+    QVERIFY2(reader.shown().contains(QStringLiteral("not an SQLite database")),
+             qPrintable(reader.shown()));
     // The model that was open stays open.
     QVERIFY(m_window->document());
     QCOMPARE(m_window->document()->path(), m_modelPath);

@@ -119,21 +119,11 @@ void TestMainWindow::undoOfAnotherProgramsChangeIsRefused()
     QVERIFY(otherModel.renameTerm(stol, L("Стол-кухонный")));
     QTRY_COMPARE_WITH_TIMEOUT(doc->termName(stol), L("Стол-кухонный"), 5000);
 
-    QString shown;
-    QTimer closer;
-    closer.setInterval(20);
-    connect(&closer, &QTimer::timeout, this, [&] {
-        auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
-        if (!box)
-            return;
-        shown = box->text() + QLatin1Char('\n') + box->informativeText();
-        box->accept();
-        closer.stop();
-    });
-    closer.start();
+    const MessageBoxReader reader;
     doc->undoStack()->undo();
-    QTRY_VERIFY(!shown.isEmpty());
-    QVERIFY2(shown.contains(L("Мария")) && shown.contains(L("cannot undo")), qPrintable(shown));
+    QTRY_VERIFY(!reader.shown().isEmpty());
+    QVERIFY2(reader.shown().contains(L("Мария")) && reader.shown().contains(L("cannot undo")),
+             qPrintable(reader.shown()));
     // Мария's name stands; the refused step has left the stack.
     QCOMPARE(doc->model().term(stol)->name, L("Стол-кухонный"));
     QCOMPARE(doc->undoStack()->count(), 0);
