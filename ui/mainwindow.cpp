@@ -29,9 +29,9 @@
 #include <QStandardItemModel>
 #include <QStatusBar>
 #include <QStyle>
-#include <QToolBar>
 #include <QThread>
 #include <QTimer>
+#include <QToolBar>
 #include <QUndoGroup>
 #include <QUndoView>
 #include <QVBoxLayout>
@@ -157,8 +157,8 @@ MainWindow::MainWindow(QWidget *parent)
     Database::setWaitNotice([this](const QString &path) {
         if (QThread::currentThread() != thread())
             return;
-        statusBar()->showMessage(
-            tr("Waiting: %1 is being written by another program…").arg(path), StatusMessageMs);
+        statusBar()->showMessage(tr("Waiting: %1 is being written by another program…").arg(path),
+                                 StatusMessageMs);
         statusBar()->repaint();
     });
     m_externalCheck = new QTimer(this);

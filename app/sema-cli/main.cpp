@@ -307,8 +307,7 @@ int main(int argc, char **argv)
     out().setEncoding(QStringConverter::Utf8);
     err().setEncoding(QStringConverter::Utf8);
     Database::setWaitNotice([](const QString &path) {
-        err() << "sema-cli: waiting: " << path
-              << " is being written by another program (up to "
+        err() << "sema-cli: waiting: " << path << " is being written by another program (up to "
               << Database::BusyTimeoutMs / 1000 << " s)\n";
         err().flush();
     });

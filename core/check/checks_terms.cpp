@@ -121,8 +121,7 @@ void checkTerm(const Mirror &m, Id id, Sink &out)
         qsizetype total = 0;
         const QList<Id> same = m.sameVolume(id, 10, &total); // the message names a few
         if (!same.isEmpty())
-            out.add(CheckId::TermSameVolume, {Part::Whole},
-                    {list(Arg::Terms, same, total)});
+            out.add(CheckId::TermSameVolume, {Part::Whole}, {list(Arg::Terms, same, total)});
     }
     // TermTypes: exactly the ancestors by classification, never the term itself.
     QList<Id> stored = m.termTypes.value(id);

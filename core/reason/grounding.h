@@ -42,7 +42,7 @@ struct Grounding
     std::vector<GroundRule> statics;     // with keepStatics: the static Logic bindings that applied
     std::vector<char> reachable;         // per FactId: can hold in some state
     qsizetype reachableFacts = 0;
-    QStringList warnings; // rules the grounding could not read (a checker error names them)
+    QStringList warnings;    // rules the grounding could not read (a checker error names them)
     bool overflowed = false; // stopped at GroundingOptions::maxBindings: incomplete
 
     bool isStatic(const FactTable &facts, FactId f) const

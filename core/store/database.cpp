@@ -5,11 +5,11 @@
 #include <QDateTime>
 #include <QFile>
 #include <QFileInfo>
-#include <QUrl>
 #include <QScopeGuard>
 #include <QSqlDriver>
 #include <QSqlError>
 #include <QSqlQuery>
+#include <QUrl>
 #include <QVariant>
 
 #include <atomic>

@@ -536,7 +536,6 @@ void TestCheck::incrementalAgreesWithFull()
     QVERIFY(c.count(Severity::Error) > 0); // the raw writes did break things
 }
 
-
 // Terms entered before any of their props all share one volume: each is warned
 // about, naming a few of the others and the count, and an edit that sets one
 // apart is checked incrementally without asking every term about every other
@@ -565,8 +564,7 @@ void TestCheck::manyTermsSharingOneVolume()
 
     // Вещь-7 becomes a Красный thing too: its volume is its own now.
     const Id seventh = f.model->termId(L("Вещь-7")).value();
-    const Result<Edit> e =
-        f.model->addSuperclass(seventh, f.model->termId(L("Красный")).value());
+    const Result<Edit> e = f.model->addSuperclass(seventh, f.model->termId(L("Красный")).value());
     QVERIFY2(e, qPrintable(e.error()));
     c.update(e->changes);
     QCOMPARE(c.diagnostics(), checked(*f.db).diagnostics());

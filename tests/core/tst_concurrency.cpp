@@ -210,8 +210,9 @@ void TestConcurrency::waitingWriterSaysSo()
     cli.start(QStringLiteral(SEMA_CLI), {QStringLiteral("load"), f.path, text});
     QVERIFY(cli.waitForStarted());
     QString said;
-    QTRY_VERIFY_WITH_TIMEOUT((said += QString::fromUtf8(cli.readAllStandardError())).contains(L("waiting")),
-                             Database::BusyTimeoutMs - 1000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        (said += QString::fromUtf8(cli.readAllStandardError())).contains(L("waiting")),
+        Database::BusyTimeoutMs - 1000);
     QCOMPARE(cli.state(), QProcess::Running);
     QVERIFY(f.db->commit());
     QVERIFY(cli.waitForFinished(30000));
@@ -242,8 +243,10 @@ void TestConcurrency::checkConsistent(const QString &path, int expectedThings, c
     QString out, err;
     QCOMPARE(test::runCli({QStringLiteral("check"), path}, &out, &err), 0);
     const int things = countNames(path, like);
-    QVERIFY2(things == 0 || things == expectedThings,
-             qPrintable(QStringLiteral("%1 of %2 rows: a half-done write").arg(things).arg(expectedThings)));
+    QVERIFY2(
+        things == 0 || things == expectedThings,
+        qPrintable(
+            QStringLiteral("%1 of %2 rows: a half-done write").arg(things).arg(expectedThings)));
 }
 
 void TestConcurrency::killedLoadIsAllOrNothing()

@@ -176,10 +176,9 @@ void TestExtremes::fileTheUserMayNotWrite()
     // Root may write any file, so as root the commands run as nobody. The folder
     // is the user's own, open to read: SQLite cannot put a -shm file in it.
     QTemporaryDir dir;
-    QVERIFY(QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner |
-                                                  QFile::ExeOwner | QFile::ReadOther |
-                                                  QFile::ExeOther | QFile::ReadGroup |
-                                                  QFile::ExeGroup));
+    QVERIFY(QFile::setPermissions(
+        dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner | QFile::ReadOther |
+                        QFile::ExeOther | QFile::ReadGroup | QFile::ExeGroup));
     const QString cli = dir.filePath(QStringLiteral("sema-cli"));
     QVERIFY(QFile::copy(QStringLiteral(SEMA_CLI), cli));
     const QString model = dir.filePath(L("чужая-модель.db"));
@@ -200,8 +199,8 @@ void TestExtremes::fileTheUserMayNotWrite()
         QProcess p;
         if (geteuid() == 0)
             p.start(QStringLiteral("runuser"),
-                    QStringList{QStringLiteral("-u"), QStringLiteral("nobody"), QStringLiteral("--"),
-                                cli} +
+                    QStringList{QStringLiteral("-u"), QStringLiteral("nobody"),
+                                QStringLiteral("--"), cli} +
                         args);
         else
             p.start(cli, args);

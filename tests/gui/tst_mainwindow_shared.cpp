@@ -45,7 +45,8 @@ void TestMainWindow::anotherProgramsEditIsShown()
 {
     const QString path = sharedCopy(m_dir, m_modelPath);
     QVERIFY(m_window->loadFile(path).ok());
-    m_window->openElement({ElementKind::Term, m_window->document()->model().termId(L("Стол")).value()});
+    m_window->openElement(
+        {ElementKind::Term, m_window->document()->model().termId(L("Стол")).value()});
     auto *name = m_window->editor()->findChild<QLineEdit *>(QStringLiteral("termName"));
     QVERIFY(name);
     QTRY_COMPARE(name->text(), L("Стол"));
@@ -65,10 +66,9 @@ void TestMainWindow::anotherProgramsEditIsShown()
     QCOMPARE(cli.exitCode(), 0);
 
     // Within a second or so the navigator has it, and the status bar says why.
-    QTRY_VERIFY_WITH_TIMEOUT(
-        names(m_window->navigator()->page(Navigator::Terms)->proxy(), true)
-            .contains(L("Полка-книжная")),
-        5000);
+    QTRY_VERIFY_WITH_TIMEOUT(names(m_window->navigator()->page(Navigator::Terms)->proxy(), true)
+                                 .contains(L("Полка-книжная")),
+                             5000);
     QVERIFY2(m_window->statusBar()->currentMessage().contains(L("Another program")),
              qPrintable(m_window->statusBar()->currentMessage()));
     QVERIFY(m_window->document()->termNames().values().contains(L("Полка-книжная")));
@@ -82,7 +82,8 @@ void TestMainWindow::anotherProgramsEditKeepsTypedNotation()
 {
     const QString path = sharedCopy(m_dir, m_modelPath);
     QVERIFY(m_window->loadFile(path).ok());
-    m_window->openElement({ElementKind::Term, m_window->document()->model().termId(L("Стул")).value()});
+    m_window->openElement(
+        {ElementKind::Term, m_window->document()->model().termId(L("Стул")).value()});
     NotationPane *pane = m_window->editor()->notationPane();
     QTRY_VERIFY(pane->editor()->toPlainText().contains(L("Стул")));
     pane->editor()->moveCursor(QTextCursor::End);
@@ -98,8 +99,8 @@ void TestMainWindow::anotherProgramsEditKeepsTypedNotation()
 
     QTRY_COMPARE_WITH_TIMEOUT(m_window->document()->model().term(stul)->desc, L("Стул на кухне"),
                               5000);
-    QTRY_VERIFY_WITH_TIMEOUT(
-        m_window->statusBar()->currentMessage().contains(L("Another program")), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(m_window->statusBar()->currentMessage().contains(L("Another program")),
+                             5000);
     QCOMPARE(pane->editor()->toPlainText(), typed);
     QVERIFY2(pane->statusText().contains(L("changed elsewhere")), qPrintable(pane->statusText()));
 }
