@@ -72,6 +72,7 @@ void TestMainWindow::anotherProgramsEditIsShown()
     QVERIFY2(m_window->statusBar()->currentMessage().contains(L("Another program")),
              qPrintable(m_window->statusBar()->currentMessage()));
     QVERIFY(m_window->document()->termNames().values().contains(L("Полка-книжная")));
+    m_window->grab().save(QStringLiteral(SEMA_SCREENSHOT_DIR "/shared_edit.png"));
     // What the user typed is still there, and Enter applies it.
     QCOMPARE(name->text(), L("Стол-обеденный"));
     QTest::keyClick(name, Qt::Key_Return);
