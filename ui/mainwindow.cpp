@@ -164,8 +164,16 @@ MainWindow::MainWindow(QWidget *parent)
     m_externalCheck = new QTimer(this);
     m_externalCheck->setInterval(ExternalCheckMs);
     connect(m_externalCheck, &QTimer::timeout, this, [this] {
-        if (m_document && !m_document->database().inTransaction())
+        // Not under a dialog or a menu: the views must not change beneath code
+        // that is waiting for the user; the next tick after it closes looks.
+        if (m_document && !m_document->database().inTransaction() &&
+            !QApplication::activeModalWidget() && !QApplication::activePopupWidget())
             m_document->checkExternalChanges();
+    });
+    connect(m_problems, &ProblemsWidget::fullCheckFinished, this, [this](bool ok) {
+        // A cancelled or failed check is not started again by itself.
+        if (std::exchange(m_recheckWhenDone, false) && ok && m_document)
+            m_problems->startFullCheck(m_document->path());
     });
 
     readSettings();

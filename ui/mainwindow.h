@@ -204,6 +204,7 @@ private:
     bool m_showingElement = false;
     bool m_refreshPending = false;
     QTimer *m_externalCheck = nullptr;
+    bool m_recheckWhenDone = false; // another program wrote while the full check ran
     Document::Parts m_changedParts; // since the last refresh
     QList<ElementRef> m_history;
     qsizetype m_historyPos = -1;

@@ -81,6 +81,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
     }
     m_problemCounts->clear();
     m_taskCounts->clear();
+    m_recheckWhenDone = false;
     if (m_document)
         m_externalCheck->start();
     else
@@ -125,8 +126,13 @@ void MainWindow::onDocumentChanged(const ChangeSet &changes, bool forward)
 
 void MainWindow::onExternalChange()
 {
-    // The incremental check follows this window's own edits only: check it all again.
-    m_problems->startFullCheck(m_document->path());
+    // The incremental check follows this window's own edits only: check it all
+    // again; after the one running, if any (it may have read the file before the
+    // change), rather than restarting it at each of a busy program's commits.
+    if (m_problems->isChecking())
+        m_recheckWhenDone = true;
+    else
+        m_problems->startFullCheck(m_document->path());
     m_changedParts |= Document::Part::Everything;
     scheduleRefresh();
     statusBar()->showMessage(tr("Another program changed the model; the views show it as it "

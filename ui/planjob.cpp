@@ -197,7 +197,7 @@ QString outcomeText(const PlanReport &report)
         break;
     }
     if (report.groundingStopped)
-        return Tr::tr("No plan: %1").arg(report.warnings.join(QLatin1Char(' ')));
+        return Tr::tr("No plan: %1").arg(report.warnings.last()); // the grounding's, last
     if (!report.unreachable.isEmpty())
         return Tr::tr("No plan: %1 can never hold in this context.")
             .arg(report.unreachable.join(QStringLiteral(", ")));

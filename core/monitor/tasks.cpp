@@ -54,14 +54,13 @@ TaskResult runTask(World &world, const Task &task, const std::atomic<bool> *canc
         QStringList unreachable;
         for (FactId f : r.unreachable)
             unreachable << printer.fact(f);
-        out.problems
-            << (r.groundingStopped
-                    ? Tr::tr("expected a plan, but %1").arg(r.warnings.join(QLatin1Char(' ')))
-                : unreachable.isEmpty()
-                    ? Tr::tr("expected a plan, but there is none: the goals are never "
-                             "reached together")
-                    : Tr::tr("expected a plan, but there is none: %1 can never hold")
-                          .arg(unreachable.join(QStringLiteral(", "))));
+        out.problems << (r.groundingStopped
+                             ? Tr::tr("expected a plan, but %1").arg(r.warnings.last())
+                         : unreachable.isEmpty()
+                             ? Tr::tr("expected a plan, but there is none: the goals are never "
+                                      "reached together")
+                             : Tr::tr("expected a plan, but there is none: %1 can never hold")
+                                   .arg(unreachable.join(QStringLiteral(", "))));
     } else {
         if (task.maxSteps && out.length > *task.maxSteps)
             out.problems << Tr::tr("expected at most %1 step(s), the plan has %2")

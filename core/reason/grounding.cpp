@@ -341,15 +341,50 @@ bool isFluentLogic(const Schema &s, const QSet<Id> &fluent)
     return false;
 }
 
+// The bindings one grounding may examine in all, and its cancel flag, checked
+// as each binding is made: a rule whose parameters its preconditions do not tie
+// to facts ranges over every term of their types (twenty parameters over three
+// terms each: 3^20 bindings), and one such join would fill the memory.
+struct Budget
+{
+    const GroundingOptions &options;
+    qsizetype used = 0;
+    QString exhaustedBy; // the rule being bound when the bindings ran out
+    bool stopped = false;
+
+    // False once the joins must stop.
+    bool spend(const Schema &s)
+    {
+        if (++used % 4096 == 0 && cancelled(options))
+            stopped = true;
+        if (used > options.maxBindings && !stopped) {
+            exhaustedBy = s.rule->name;
+            stopped = true;
+        }
+        return !stopped;
+    }
+    void report(Grounding &out) const
+    {
+        if (exhaustedBy.isEmpty())
+            return;
+        out.overflowed = true;
+        out.warnings << Tr::tr("grounding stopped: more than %1 bindings, the last from rule "
+                               "%2 (a rule whose parameters its preconditions do not tie "
+                               "to facts ranges over every term of their types)")
+                            .arg(options.maxBindings)
+                            .arg(exhaustedBy);
+    }
+};
+
 // The static Logic rules to a fixpoint over the context's facts.
 void closeStatic(World &world,
                  const std::vector<const Schema *> &rules,
                  Validities &state,
-                 const GroundingOptions &options,
+                 Budget &budget,
                  std::vector<GroundRule> *keep)
 {
     QSet<QByteArray> kept;
-    for (bool changed = !rules.empty(); changed && !cancelled(options);) {
+    for (bool changed = !rules.empty(); changed && !budget.stopped && !cancelled(budget.options);) {
         changed = false;
         FactIndex index(world.facts());
         for (const auto &[f, v] : state)
@@ -364,6 +399,10 @@ void closeStatic(World &world,
             std::vector<Id> binding(s->varType.size(), 0);
             std::vector<char> matched(s->pre.size(), 0);
             joiner.join(*s, binding, matched, [&](const Schema &sc, const std::vector<Id> &b) {
+                if (!budget.spend(sc)) {
+                    joiner.stop();
+                    return;
+                }
                 GroundRule g = groundRule(world.facts(), sc, b);
                 int v = 100;
                 for (FactId p : g.pre) {
@@ -425,7 +464,8 @@ Grounding ground(World &world, const Validities &context, const GroundingOptions
     }
 
     out.initial = context;
-    closeStatic(world, staticLogic, out.initial, options,
+    Budget budget{options};
+    closeStatic(world, staticLogic, out.initial, budget,
                 options.keepStatics ? &out.statics : nullptr);
 
     // Relaxed reachability, driven by each fact as it becomes reachable.
@@ -458,24 +498,11 @@ Grounding ground(World &world, const Validities &context, const GroundingOptions
     Joiner joiner(world, index, accept);
     QSet<QByteArray> seen;
     std::vector<GroundRule> found;
-    // A rule whose parameters no precondition ties together (twenty parameters
-    // over three terms each: 3^20 bindings) would fill the memory: past the
-    // limit the grounding stops, says which rule, and the planner finds no plan.
-    qsizetype bindings = 0;
     auto emit = [&](const Schema &s, const std::vector<Id> &binding) {
-        if (++bindings % 4096 == 0 && cancelled(options))
+        if (!budget.spend(s)) {
             joiner.stop();
-        if (bindings > options.maxBindings && !joiner.stopped()) {
-            out.warnings << Tr::tr("grounding stopped: more than %1 bindings, the last from rule "
-                                   "%2 (a rule whose parameters its preconditions do not tie "
-                                   "to facts ranges over every term of their types)")
-                                .arg(options.maxBindings)
-                                .arg(s.rule->name);
-            out.overflowed = true;
-            joiner.stop();
-        }
-        if (joiner.stopped())
             return;
+        }
         const auto schemaIndex = static_cast<int>(&s - schemas.data());
         if (const QByteArray key = bindingKey(schemaIndex, binding); !seen.contains(key)) {
             seen.insert(key);
@@ -504,7 +531,7 @@ Grounding ground(World &world, const Validities &context, const GroundingOptions
         }
     }
     collect();
-    while (!queue.empty() && !cancelled(options)) {
+    while (!queue.empty() && !budget.stopped && !cancelled(options)) {
         const FactId f = queue.front();
         queue.pop_front();
         const auto it = triggers.find(facts.predicate(f));
@@ -534,6 +561,7 @@ Grounding ground(World &world, const Validities &context, const GroundingOptions
     for (GroundRule &g : found)
         out.events.push_back(std::move(g));
     out.reachable.resize(static_cast<std::size_t>(facts.size()), 0);
+    budget.report(out);
     return out;
 }
 

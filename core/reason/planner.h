@@ -85,7 +85,7 @@ struct PlanResult
     Plan plan;
     std::vector<FactId> unreachable; // goal facts no state can reach
     bool goalsConflict = false;      // each goal reachable, never all together
-    bool groundingStopped = false;   // too many bindings: no search was made (see warnings)
+    bool groundingStopped = false;   // too many bindings: no search; the last warning says why
     qsizetype groundFacts = 0, groundActions = 0, groundEvents = 0, groundDerivations = 0;
     int graphLevels = 0, levelOff = -1;
     int searches = 0; // GraphPlan runs: the shortest length, then the validity bounds tried

@@ -34,7 +34,10 @@ validatePlan(World &world, const QList<Id> &context, const QString &text, const 
     Result<FlatPlan> flat = flatten(world, doc->scripts.first(), fileName);
     if (!flat)
         return Error{flat.error()};
-    return checkPlan(world, ground(world, world.context(context)), *flat);
+    const Grounding g = ground(world, world.context(context));
+    if (g.overflowed) // a plan judged against part of the bindings could be wrongly refused
+        return Error{g.warnings.last()};
+    return checkPlan(world, g, *flat);
 }
 
 } // namespace sema::reason

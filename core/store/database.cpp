@@ -13,6 +13,7 @@
 #include <QVariant>
 
 #include <atomic>
+#include <mutex>
 #include <sqlite3.h>
 
 namespace sema {
@@ -74,12 +75,20 @@ Status Database::connect()
     if (m_mode == Mode::ReadOnly)
         options += QStringLiteral(";QSQLITE_OPEN_READONLY");
     // A WAL model in a folder the user may not write can only be read without its
-    // -shm file as an immutable file (SQLite then takes no locks): the one way
-    // to read a model someone shared read-only.
+    // -shm file as an immutable file (SQLite then takes no locks and reads no
+    // -wal): the one way to read a model someone shared read-only, and right only
+    // while no -wal holds changes the file itself does not have yet.
     const QFileInfo info(m_path);
     const QFileInfo shm(m_path + QStringLiteral("-shm"));
+    const QFileInfo wal(m_path + QStringLiteral("-wal"));
     if (m_mode == Mode::ReadOnly && !QFileInfo(info.absolutePath()).isWritable() &&
         !(shm.exists() && shm.isWritable())) {
+        if (wal.exists() && wal.size() > 0)
+            return Error{QStringLiteral("%1: cannot be read here: its last changes are still in "
+                                        "%2, and SQLite would need to write %3 in a folder you "
+                                        "may not write; ask its owner to close it, or copy the "
+                                        "three files to a folder of your own")
+                             .arg(m_path, wal.fileName(), shm.fileName())};
         QUrl url = QUrl::fromLocalFile(info.absoluteFilePath());
         url.setQuery(QStringLiteral("immutable=1"));
         db.setDatabaseName(url.toString(QUrl::FullyEncoded));
@@ -95,19 +104,25 @@ Status Database::connect()
 
 namespace {
 
-std::function<void(const QString &)> &waitNotice()
-{
-    static std::function<void(const QString &)> notice;
-    return notice;
-}
+// Set by the GUI thread, read by any connection's thread while it waits.
+std::mutex waitNoticeMutex;
+std::function<void(const QString &)> waitNotice;
 
-// SQLite's busy timeout, plus one notice when a wait begins: a writer that has to
-// wait for another program says so instead of hanging silently.
+// SQLite's busy timeout, plus one notice when a wait has lasted 100 ms: a
+// writer that has to wait for another program says so instead of hanging
+// silently (and a wait of a few milliseconds, common under contention, says nothing).
 int waitWhileBusy(void *database, int attempt)
 {
     constexpr int StepMs = 20;
-    if (attempt == 0 && waitNotice())
-        waitNotice()(static_cast<const Database *>(database)->path());
+    if (attempt == 100 / StepMs) {
+        std::function<void(const QString &)> notice;
+        {
+            const std::lock_guard lock(waitNoticeMutex);
+            notice = waitNotice;
+        }
+        if (notice)
+            notice(static_cast<const Database *>(database)->path());
+    }
     if (attempt * StepMs >= Database::BusyTimeoutMs)
         return 0;
     sqlite3_sleep(StepMs);
@@ -118,7 +133,8 @@ int waitWhileBusy(void *database, int attempt)
 
 void Database::setWaitNotice(std::function<void(const QString &path)> notice)
 {
-    waitNotice() = std::move(notice);
+    const std::lock_guard lock(waitNoticeMutex);
+    waitNotice = std::move(notice);
 }
 
 Status Database::configure()

@@ -247,8 +247,21 @@ bool sameValue(const QVariant &a, const QVariant &b)
             return false;
         }
     };
+    const auto integral = [](const QVariant &v) {
+        return v.typeId() != QMetaType::Double;
+    };
     if (numeric(a) && numeric(b))
-        return a.toDouble() == b.toDouble();
+        return integral(a) && integral(b) ? a.toLongLong() == b.toLongLong()
+                                          : a.toDouble() == b.toDouble();
+    // A number bound into a text column, or text into a numeric one, comes back
+    // converted by the column's affinity: "5.0" may read as 5.
+    if (numeric(a) != numeric(b)) {
+        const QVariant &number = numeric(a) ? a : b;
+        bool isNumber = false;
+        const double text = (numeric(a) ? b : a).toString().toDouble(&isNumber);
+        if (isNumber)
+            return text == number.toDouble();
+    }
     return a.toString() == b.toString();
 }
 

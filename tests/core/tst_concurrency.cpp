@@ -95,20 +95,26 @@ struct RenamedOnce
     }
 };
 
-// The child's side of killedBulkEdit: one edit renaming every Вещь-N.
+// The child's side of killedBulkEdit: one edit renaming every Вещь-N. It says
+// "half" when half of them are renamed, inside the transaction.
 int renameEverythingInOneEdit(const QString &path)
 {
     auto db = Database::open(path, Database::Mode::ReadWrite);
     if (!db)
         return 2;
     Model model(**db, QStringLiteral("child"));
-    std::printf("begun\n");
-    std::fflush(stdout);
+    int renamed = 0;
     const Result<Edit> e = model.edit(L("Переименовать все вещи"), [&](Writer &) -> Result<Id> {
-        for (const Term &t : model.terms())
-            if (t.name.startsWith(L("Вещь-")))
-                if (Result<Edit> r = model.renameTerm(t.id, L("Предмет-") + t.name.mid(5)); !r)
-                    return Error{r.error()};
+        for (const Term &t : model.terms()) {
+            if (!t.name.startsWith(L("Вещь-")))
+                continue;
+            if (Result<Edit> r = model.renameTerm(t.id, L("Предмет-") + t.name.mid(5)); !r)
+                return Error{r.error()};
+            if (++renamed == ThingCount / 2) {
+                std::printf("half\n");
+                std::fflush(stdout);
+            }
+        }
         return Id(0);
     });
     return e ? 0 : 1;
@@ -210,9 +216,9 @@ void TestConcurrency::waitingWriterSaysSo()
     cli.start(QStringLiteral(SEMA_CLI), {QStringLiteral("load"), f.path, text});
     QVERIFY(cli.waitForStarted());
     QString said;
+    // The notice comes as the wait begins; sema-cli may be slow to start (ASan).
     QTRY_VERIFY_WITH_TIMEOUT(
-        (said += QString::fromUtf8(cli.readAllStandardError())).contains(L("waiting")),
-        Database::BusyTimeoutMs - 1000);
+        (said += QString::fromUtf8(cli.readAllStandardError())).contains(L("waiting")), 30000);
     QCOMPARE(cli.state(), QProcess::Running);
     QVERIFY(f.db->commit());
     QVERIFY(cli.waitForFinished(30000));
@@ -310,18 +316,20 @@ void TestConcurrency::killedBulkEditIsAllOrNothing()
     const int fullMs = int(clock.elapsed());
     QCOMPARE(countNames(whole, L("Предмет-%")), ThingCount);
 
-    int killed = 0;
-    for (const double at : {0.3, 0.6, 0.85, 0.95, 0.99}) {
+    // Killed from half-way through the renames (so surely inside the
+    // transaction, with rows already written) to about its commit.
+    for (const double at : {0.5, 0.7, 0.85, 0.95, 0.99}) {
         const QString path = dir.filePath(QStringLiteral("edit-%1.db").arg(at));
         QVERIFY(QFile::copy(base, path));
         auto p = child(path);
-        killed += runAndKill(*p, int(fullMs * at), "begun");
+        const bool killed = runAndKill(*p, int(fullMs * (at - 0.5)), "half");
         checkConsistent(path, ThingCount, L("Предмет-%"));
         // The names not renamed are all still there when the edit is not.
         const int renamed = countNames(path, L("Предмет-%"));
         QCOMPARE(countNames(path, L("Вещь-%")), ThingCount - renamed);
+        if (at == 0.5)
+            QVERIFY2(killed && renamed == 0, "killed half-way, the edit must be all undone");
     }
-    QVERIFY2(killed > 0, "every edit finished before it could be killed");
 }
 
 int main(int argc, char **argv)
