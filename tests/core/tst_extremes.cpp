@@ -108,6 +108,7 @@ private Q_SLOTS:
     void termWithHundredThousandChildren();
     void ruleWithTwentyTiedParameters();
     void ruleWithTwentyLooseParametersGivesUp();
+    void logicRuleWithTwentyLooseParametersGivesUp();
     void fileTheUserMayNotWrite();
 };
 
@@ -169,6 +170,23 @@ void TestExtremes::ruleWithTwentyLooseParametersGivesUp()
     QVERIFY2(r.warnings.join(QLatin1Char('\n')).contains(L("grounding stopped")),
              qPrintable(r.warnings.join(QLatin1Char('\n'))));
     QVERIFY(r.warnings.join(QLatin1Char('\n')).contains(L("Собрать")));
+}
+
+void TestExtremes::logicRuleWithTwentyLooseParametersGivesUp()
+{
+    // The same as a static Logic rule: evaluated before planning, over the
+    // context's facts, under the same limit.
+    test::Fixture f;
+    QString text = twentyParameterModel(false);
+    text.replace(L("Действие: Собрать"), L("Логика: Собрать"));
+    text.replace(L("(Эффект+: РБ-НАХОДИТСЯ-В-СОСТОЯНИИ_(Собрано))"),
+                 L("(Предусловие: РБ-НАХОДИТСЯ-В-СОСТОЯНИИ_(Деталь))\n"
+                   "(Эффект+: ЕСТЬ_(Деталь-1-1))"));
+    QVERIFY(f.load(text));
+    const reason::PlanResult r = planAssembly(f);
+    QCOMPARE(r.outcome, reason::PlanResult::Outcome::NoPlan);
+    QVERIFY2(r.groundingStopped && r.warnings.join(QLatin1Char('\n')).contains(L("Собрать")),
+             qPrintable(r.warnings.join(QLatin1Char('\n'))));
 }
 
 void TestExtremes::fileTheUserMayNotWrite()
