@@ -347,6 +347,9 @@ bool isFluentLogic(const Schema &s, const QSet<Id> &fluent)
 // terms each: 3^20 bindings), and one such join would fill the memory.
 struct Budget
 {
+    explicit Budget(const GroundingOptions &o)
+        : options(o)
+    {}
     const GroundingOptions &options;
     qsizetype used = 0;
     QString exhaustedBy; // the rule being bound when the bindings ran out
@@ -464,7 +467,7 @@ Grounding ground(World &world, const Validities &context, const GroundingOptions
     }
 
     out.initial = context;
-    Budget budget{options};
+    Budget budget(options);
     closeStatic(world, staticLogic, out.initial, budget,
                 options.keepStatics ? &out.statics : nullptr);
 
