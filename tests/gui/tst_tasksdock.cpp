@@ -18,6 +18,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QDeadlineTimer>
+#include <QElapsedTimer>
 #include <QDockWidget>
 #include <QFile>
 #include <QLabel>
@@ -355,9 +356,16 @@ void TestTasksDock::resultsQueuedBeforeAnEditAreDropped()
             if (undone)
                 return;
             undone = true;
+            // The worker names itself once it runs, so a thread that has just
+            // started may not be counted yet: wait for none to be seen for 500 ms.
             QDeadlineTimer deadline(RunTimeoutMs);
-            while (taskThreads() > 0 && !deadline.hasExpired())
+            QElapsedTimer quiet;
+            quiet.start();
+            while (!deadline.hasExpired() && quiet.elapsed() < 500) {
+                if (taskThreads() > 0)
+                    quiet.restart();
                 QThread::msleep(10);
+            }
             QCOMPARE(taskThreads(), 0);
             QVERIFY(m_widget->isRunning()); // as far as the widget knows
             m_document->undoStack()->undo();
