@@ -45,6 +45,15 @@ QString updateAllSql(const schema::Table &t)
         .arg(t.name, sets.join(QLatin1Char(',')), keyCondition(t));
 }
 
+QString selectSql(const schema::Table &t)
+{
+    QStringList cols;
+    for (const QString &c : t.columns)
+        cols << quoted(c);
+    return QStringLiteral("SELECT %1 FROM %2 WHERE %3")
+        .arg(cols.join(QLatin1Char(',')), t.name, keyCondition(t));
+}
+
 QString deleteSql(const schema::Table &t)
 {
     return QStringLiteral("DELETE FROM %1 WHERE %2").arg(t.name, keyCondition(t));
@@ -154,13 +163,7 @@ Status Writer::insertFull(const schema::Table &t, const QVariantList &row)
 Result<std::optional<QVariantList>> Writer::fetch(const QString &tableName, const QVariantList &key)
 {
     const schema::Table &t = schema::table(tableName);
-    QStringList cols;
-    for (const QString &c : t.columns)
-        cols << quoted(c);
-    QSqlQuery &q = prepared(QStringLiteral("f:") + t.name, [&] {
-        return QStringLiteral("SELECT %1 FROM %2 WHERE %3")
-            .arg(cols.join(QLatin1Char(',')), t.name, keyCondition(t));
-    });
+    QSqlQuery &q = prepared(QStringLiteral("f:") + t.name, [&] { return selectSql(t); });
     if (Status s = run(q, key, m_db); !s)
         return Error{s.error()};
     std::optional<QVariantList> row;
@@ -278,12 +281,8 @@ Status requireUnchanged(Database &db,
                         const QVariantList &key,
                         const QString &action)
 {
-    QStringList cols;
-    for (const QString &c : t.columns)
-        cols << quoted(c);
     QSqlQuery q(db.sql());
-    q.prepare(QStringLiteral("SELECT %1 FROM %2 WHERE %3")
-                  .arg(cols.join(QLatin1Char(',')), t.name, keyCondition(t)));
+    q.prepare(selectSql(t));
     if (Status s = run(q, key, db); !s)
         return s;
     QVariantList current;
