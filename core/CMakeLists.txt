@@ -17,6 +17,9 @@ add_library(sema_core STATIC
     store/schema.cpp
     store/database.h
     store/database.cpp
+    store/database_server.cpp
+    store/location.h
+    store/location.cpp
     store/changeset.h
     store/rowview.h
     store/writer.h

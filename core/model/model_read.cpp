@@ -101,7 +101,7 @@ QList<Predicate> readPredicates(const Database &db, const QString &where, const 
     }
     if (out.isEmpty() || !db.hasTable(L("PredicateTerms")))
         return out;
-    const QString filter = out.size() == 1 ? L("PredicateID = %1").arg(out.first().id) : L("1");
+    const QString filter = out.size() == 1 ? L("PredicateID = %1").arg(out.first().id) : L("TRUE");
     QSqlQuery t = runQuery(db, L("SELECT PredicateID, TermNo, TermID FROM PredicateTerms WHERE "
                                  "%1 AND %2 ORDER BY PredicateID, TermNo")
                                    .arg(filter, db.live(L("PredicateTerms"))));

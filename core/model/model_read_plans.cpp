@@ -41,7 +41,7 @@ QList<Rule> readRules(const Database &db, const QString &where, const QVariantLi
     }
     if (out.isEmpty())
         return out;
-    const QString filter = out.size() == 1 ? L("RuleID = %1").arg(out.first().id) : L("1");
+    const QString filter = out.size() == 1 ? L("RuleID = %1").arg(out.first().id) : L("TRUE");
     if (db.hasTable(L("RuleVariables"))) {
         QSqlQuery v = runQuery(db, L("SELECT RuleID, VarNo, VarTermID, VarName FROM RuleVariables "
                                      "WHERE %1 AND %2 ORDER BY RuleID, VarNo")
@@ -143,7 +143,7 @@ QList<Script> readScripts(const Database &db, const QString &where, const QVaria
     }
     if (out.isEmpty())
         return out;
-    const QString filter = out.size() == 1 ? L("ScriptID = %1").arg(out.first().id) : L("1");
+    const QString filter = out.size() == 1 ? L("ScriptID = %1").arg(out.first().id) : L("TRUE");
     auto stepOf = [&](Id scriptId, int no) -> ScriptStep * {
         auto it = index.find(scriptId);
         if (it == index.end() || no < 1)
@@ -264,7 +264,7 @@ QList<Task> readTasks(const Database &db, const QString &where, const QVariantLi
     }
     if (out.isEmpty())
         return out;
-    const QString filter = out.size() == 1 ? L("TaskID = %1").arg(out.first().id) : L("1");
+    const QString filter = out.size() == 1 ? L("TaskID = %1").arg(out.first().id) : L("TRUE");
     QSqlQuery g = runQuery(db, L("SELECT TaskID, GroupID FROM TaskGroups WHERE %1 AND Deleted = 0 "
                                  "ORDER BY TaskID, Pos")
                                    .arg(filter));

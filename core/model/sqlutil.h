@@ -1,6 +1,7 @@
 #pragma once
 
 #include "store/database.h"
+#include "store/schema.h"
 
 #include <QSqlError>
 #include <QSqlQuery>
@@ -28,7 +29,7 @@ inline QString column(const Database &db,
                       const QString &name,
                       const QString &fallback = QStringLiteral("NULL"))
 {
-    return db.hasColumn(table, name) ? QLatin1Char('"') + name + QLatin1Char('"') : fallback;
+    return db.hasColumn(table, name) ? schema::sqlName(name) : fallback;
 }
 
 } // namespace sema

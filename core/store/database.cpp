@@ -13,6 +13,9 @@
 #include <QVariant>
 
 #include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <mutex>
 #include <sqlite3.h>
 
@@ -39,13 +42,16 @@ sqlite3 *nativeHandle(const QSqlDatabase &db)
 // 2 MB default cache makes that disk-bound. Memory is only taken when used.
 const char *const CacheSizePragma = "PRAGMA cache_size = -262144";
 
+} // namespace
+
 Error sqlError(const QString &path, const QSqlError &e)
 {
     QString text = e.databaseText().isEmpty() ? e.text() : e.databaseText();
-    return Error{QStringLiteral("%1: %2").arg(path, text)};
+    // PostgreSQL's own prefix and line break; the path says where already.
+    if (text.startsWith(QLatin1String("ERROR:")))
+        text = text.mid(6);
+    return Error{QStringLiteral("%1: %2").arg(path, text.trimmed())};
 }
-
-} // namespace
 
 Database::Database(QString path, Mode mode)
     : m_path(std::move(path))
@@ -115,11 +121,7 @@ int waitWhileBusy(void *database, int attempt)
 {
     constexpr int StepMs = 20;
     if (attempt == 100 / StepMs) {
-        std::function<void(const QString &)> notice;
-        {
-            const std::lock_guard lock(waitNoticeMutex);
-            notice = waitNotice;
-        }
+        const std::function<void(const QString &)> notice = Database::waitNoticeFunction();
         if (notice)
             notice(static_cast<const Database *>(database)->path());
     }
@@ -130,6 +132,12 @@ int waitWhileBusy(void *database, int attempt)
 }
 
 } // namespace
+
+std::function<void(const QString &path)> Database::waitNoticeFunction()
+{
+    const std::lock_guard lock(waitNoticeMutex);
+    return waitNotice;
+}
 
 void Database::setWaitNotice(std::function<void(const QString &path)> notice)
 {
@@ -163,6 +171,12 @@ Status Database::exec(const QString &statement)
 Result<std::unique_ptr<Database>>
 Database::create(const QString &path, const QString &user, Seed seed, Journal journal)
 {
+    if (isServerLocation(path)) {
+        Result<ServerLocation> where = parseServerLocation(path);
+        if (!where)
+            return Error{where.error()};
+        return createOnServer(where.value(), user, seed);
+    }
     if (QFileInfo::exists(path))
         return Error{QStringLiteral("%1: already exists; init makes a new model and never "
                                     "overwrites a file")
@@ -192,7 +206,8 @@ Database::create(const QString &path, const QString &user, Seed seed, Journal jo
         return fail(s.error());
     QStringList statements = schema::createStatements();
     for (const QString &row : schema::seedStatements())
-        if (seed == Seed::EmptyModel || row.contains(QLatin1String("Types VALUES")))
+        if (seed == Seed::EmptyModel ||
+            (seed == Seed::ServiceRowsOnly && row.contains(QLatin1String("Types VALUES"))))
             statements << row;
     statements << QStringLiteral("PRAGMA application_id = %1").arg(schema::ApplicationId)
                << QStringLiteral("PRAGMA user_version = %1").arg(schema::Version);
@@ -219,6 +234,12 @@ Database::create(const QString &path, const QString &user, Seed seed, Journal jo
 
 Result<std::unique_ptr<Database>> Database::open(const QString &path, Mode mode)
 {
+    if (isServerLocation(path)) {
+        Result<ServerLocation> where = parseServerLocation(path);
+        if (!where)
+            return Error{where.error()};
+        return openOnServer(where.value(), mode);
+    }
     QFileInfo info(path);
     if (!info.exists())
         return Error{QStringLiteral("%1: no such file").arg(path)};
@@ -290,7 +311,11 @@ Status Database::readSchema()
     const int appId = p.value(0).toInt();
     if (!p.exec(QStringLiteral("PRAGMA user_version")) || !p.next())
         return sqlError(m_path, p.lastError());
-    const int version = p.value(0).toInt();
+    return checkFlavour(appId, p.value(0).toInt());
+}
+
+Status Database::checkFlavour(int appId, int version)
+{
     if (appId == schema::ApplicationId) {
         if (version > schema::Version)
             return Error{QStringLiteral("%1: made by a newer Sema (schema version %2; this "
@@ -318,7 +343,7 @@ bool Database::hasColumn(const QString &table, const QString &column) const
 QString Database::live(const QString &table, const QString &alias) const
 {
     if (!hasColumn(table, QStringLiteral("Deleted")))
-        return QStringLiteral("1");
+        return QStringLiteral("TRUE");
     return (alias.isEmpty() ? QString() : alias + QLatin1Char('.')) + QStringLiteral("Deleted = 0");
 }
 
@@ -326,6 +351,8 @@ Status Database::begin()
 {
     if (m_inTransaction)
         return Error{QStringLiteral("%1: a transaction is already open").arg(m_path)};
+    if (m_server)
+        return beginOnServer();
     QSqlQuery q(sql());
     if (!q.exec(QStringLiteral("BEGIN IMMEDIATE"))) {
         const QSqlError e = q.lastError();
@@ -341,6 +368,8 @@ Status Database::begin()
 
 Status Database::commit()
 {
+    if (m_server)
+        return commitOnServer();
     QSqlQuery q(sql());
     if (!q.exec(QStringLiteral("COMMIT"))) {
         Error e = sqlError(m_path, q.lastError());
@@ -363,6 +392,10 @@ Status Database::backupTo(const QString &target) const
 {
     if (QFileInfo::exists(target))
         return Error{QStringLiteral("%1: already exists").arg(target)};
+    if (m_server)
+        return Error{QStringLiteral("%1: a model on a server is copied to a file with "
+                                    "sema-cli pull, not backed up")
+                         .arg(m_path)};
     sqlite3 *src = nativeHandle(sql());
     if (!src)
         return Error{QStringLiteral("%1: no SQLite handle for a backup").arg(m_path)};
@@ -391,6 +424,8 @@ Status Database::backupTo(const QString &target) const
 
 qint64 Database::dataVersion() const
 {
+    if (m_server)
+        return serverDataVersion();
     QSqlQuery q(sql());
     if (q.exec(QStringLiteral("PRAGMA data_version")) && q.next())
         return q.value(0).toLongLong();
@@ -402,14 +437,22 @@ Database::BulkInsert::BulkInsert(const Database &db,
                                  const QStringList &columns)
     : m_db(db)
 {
+    QStringList cols, marks;
+    for (const QString &c : columns) {
+        cols << schema::sqlName(c);
+        marks << QStringLiteral("?");
+    }
+    if (db.isServer()) {
+        m_query = std::make_unique<QSqlQuery>(db.sql());
+        if (!m_query->prepare(QStringLiteral("INSERT INTO %1 (%2) VALUES (%3)")
+                                  .arg(table, cols.join(QLatin1Char(',')),
+                                       marks.join(QLatin1Char(',')))))
+            m_query.reset();
+        return;
+    }
     sqlite3 *h = nativeHandle(db.sql());
     if (!h)
         return;
-    QStringList cols, marks;
-    for (const QString &c : columns) {
-        cols << QLatin1Char('"') + c + QLatin1Char('"');
-        marks << QStringLiteral("?");
-    }
     // OR FAIL: a bulk load aborts as a whole on any error, so SQLite need not keep a
     // statement journal to undo a half-inserted row (its per-row cost, measured).
     const QByteArray sql =
@@ -427,6 +470,13 @@ Database::BulkInsert::~BulkInsert()
 
 Status Database::BulkInsert::insert(const QVariantList &values)
 {
+    if (m_query) {
+        for (int i = 0; i < values.size(); ++i)
+            m_query->bindValue(i, values[i]);
+        if (!m_query->exec())
+            return sqlError(m_db.path(), m_query->lastError());
+        return {};
+    }
     if (m_bound.size() != values.size())
         m_bound = QVariantList(values.size());
     for (int i = 0; i < values.size(); ++i) {
@@ -512,19 +562,22 @@ Status Database::scanTable(const QString &table,
 {
     if (!hasTable(table))
         return {};
-    sqlite3 *h = nativeHandle(sql());
-    if (!h)
-        return Error{QStringLiteral("%1: no SQLite handle to read %2").arg(m_path, table)};
     QStringList select;
     for (const QString &c : schema::table(table).columns) {
         if (hasColumn(table, c) && !skip.contains(c))
-            select << QLatin1Char('"') + c + QLatin1Char('"');
+            select << schema::sqlName(c);
         else
             select << (c == QLatin1String("Deleted") ? QStringLiteral("0")
                                                      : QStringLiteral("NULL"));
     }
-    const QByteArray text =
-        QStringLiteral("SELECT %1 FROM \"%2\"").arg(select.join(QLatin1Char(',')), table).toUtf8();
+    const QString statement =
+        QStringLiteral("SELECT %1 FROM %2").arg(select.join(QLatin1Char(',')), table);
+    if (m_server)
+        return scanServerTable(statement, int(select.size()), row);
+    sqlite3 *h = nativeHandle(sql());
+    if (!h)
+        return Error{QStringLiteral("%1: no SQLite handle to read %2").arg(m_path, table)};
+    const QByteArray text = statement.toUtf8();
     sqlite3_stmt *stmt = nullptr;
     // A scan reads each page once: the large cache of configure() would only copy
     // every page of the table into memory (100+ MB for a large model).
@@ -551,6 +604,10 @@ Result<QString> Database::upgrade()
         return Error{QStringLiteral("%1: opened read-only; cannot upgrade").arg(m_path)};
     if (m_flavour == Flavour::Sema)
         return QString();
+    if (m_server)
+        return Error{QStringLiteral("%1: made by an older Sema; pull it to a file, open that "
+                                    "file to upgrade it, and push it back")
+                         .arg(m_path)};
     const QString stamp =
         QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMddThhmmss"));
     const QString backup = m_path + QStringLiteral(".before-sema-") + stamp;
@@ -625,6 +682,44 @@ Result<QString> Database::upgrade()
     if (Status s = readSchema(); !s)
         return Error{s.error()};
     return backup;
+}
+
+Result<bool> Database::exists(const QString &location)
+{
+    if (!isServerLocation(location))
+        return QFileInfo::exists(location);
+    Result<ServerLocation> where = parseServerLocation(location);
+    if (!where)
+        return Error{where.error()};
+    return existsOnServer(where.value());
+}
+
+Status Database::replace(const QString &staging, const QString &target)
+{
+    if (isServerLocation(target)) {
+        Result<ServerLocation> from = parseServerLocation(staging);
+        Result<ServerLocation> to = parseServerLocation(target);
+        if (!from || !to)
+            return Error{from ? to.error() : from.error()};
+        return replaceOnServer(from.value(), to.value());
+    }
+    // rename(2) replaces the target atomically; QFile::rename would refuse an existing file.
+    if (std::rename(QFile::encodeName(staging).constData(),
+                    QFile::encodeName(nativePath(target)).constData()) != 0)
+        return Error{QStringLiteral("%1: cannot write: %2")
+                         .arg(target, QString::fromLocal8Bit(strerror(errno)))};
+    return {};
+}
+
+void Database::discard(const QString &location)
+{
+    if (isServerLocation(location)) {
+        if (Result<ServerLocation> where = parseServerLocation(location))
+            discardOnServer(where.value());
+        return;
+    }
+    for (const char *suffix : {"", "-wal", "-shm", "-journal"})
+        QFile::remove(location + QString::fromLatin1(suffix));
 }
 
 } // namespace sema

@@ -1,6 +1,8 @@
 #pragma once
 
+#include "location.h"
 #include "rowview.h"
+#include "schema.h"
 #include "util/result.h"
 
 #include <QHash>
@@ -10,14 +12,23 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
+class QSqlError;
+class QSqlQuery;
 struct sqlite3_stmt;
 
 namespace sema {
 
-// One open model file. The only owner of the QtSql connection and of the
-// SQLite-native handle: every SQLite-only feature (defensive mode, the backup
-// API, data_version, BEGIN IMMEDIATE) lives in database.cpp.
+// A failed statement as one message: where, then the database's own words.
+Error sqlError(const QString &where, const QSqlError &e);
+
+// One open model: an SQLite file, or a schema on a PostgreSQL server when the
+// location is a connection (location.h). The only owner of the QtSql
+// connection and of the SQLite-native handle: every SQLite-only feature
+// (defensive mode, the backup API, data_version, BEGIN IMMEDIATE) lives in
+// database.cpp, every PostgreSQL-only one in database_server.cpp. Everything
+// else in Sema writes SQL that both accept.
 class Database final
 {
 public:
@@ -33,26 +44,43 @@ public:
     // for another program's lock: sema-cli says so on stderr, the editor in its
     // status bar. Set once, before connections are opened.
     static void setWaitNotice(std::function<void(const QString &path)> notice);
+    static std::function<void(const QString &path)> waitNoticeFunction();
 
     ~Database();
     Database(const Database &) = delete;
     Database &operator=(const Database &) = delete;
 
-    enum class Seed { EmptyModel, ServiceRowsOnly };
+    // Nothing: the bare tables, for a copy of a whole model (transfer.h).
+    enum class Seed { EmptyModel, ServiceRowsOnly, Nothing };
     enum class Journal { Wal, Rollback };
-    // A new empty model at a path that must not exist yet: the schema, the
-    // service rows and (EmptyModel) the root term Терм and the predicate ЭТО.
-    // A robot export asks for the service rows only and a rollback journal, so
-    // the robot gets one self-contained file.
+    // A new empty model at a location (a path or a connection) that must not
+    // exist yet: the schema, the service rows and (EmptyModel) the root term Терм
+    // and the predicate ЭТО. A robot export asks for the service rows only and a
+    // rollback journal, so the robot gets one self-contained file.
     static Result<std::unique_ptr<Database>> create(const QString &path,
                                                     const QString &user,
                                                     Seed seed = Seed::EmptyModel,
                                                     Journal journal = Journal::Wal);
-    // An existing model; never creates a file.
-    static Result<std::unique_ptr<Database>> open(const QString &path, Mode mode);
+    // An existing model; never creates a file or a schema.
+    static Result<std::unique_ptr<Database>> open(const QString &location, Mode mode);
+
+    // Whether a model is at the location; an error when the server cannot be asked.
+    static Result<bool> exists(const QString &location);
+    // Replaces the model at target with the one at staging, in one step: a
+    // rename(2) of files, or one transaction dropping the old schema and renaming
+    // the new one. Both locations are of one kind, on one server.
+    static Status replace(const QString &staging, const QString &target);
+    // Removes a model that must not stay (a half-made copy): its files, or its schema.
+    static void discard(const QString &location);
 
     QSqlDatabase sql() const { return QSqlDatabase::database(m_connection, false); }
+    // The file's path, or the connection without secrets: what messages name.
     const QString &path() const { return m_path; }
+    bool isServer() const { return m_server.has_value(); }
+    schema::Dialect dialect() const
+    {
+        return m_server ? schema::Dialect::PostgreSQL : schema::Dialect::SQLite;
+    }
     Flavour flavour() const { return m_flavour; }
     bool isReadOnly() const { return m_mode == Mode::ReadOnly; }
 
@@ -91,7 +119,8 @@ public:
                      const std::function<void(const RowView &)> &row,
                      const QStringList &skip = {}) const;
 
-    // SQLite's data_version: changes when another connection commits.
+    // Changes when another connection commits: SQLite's data_version; on a
+    // server, the model's commit count less this connection's own commits.
     qint64 dataVersion() const;
 
     // The fast path of bulk loads (a text load, a robot export): one native
@@ -111,6 +140,7 @@ public:
     private:
         const Database &m_db;
         ::sqlite3_stmt *m_stmt = nullptr;
+        std::unique_ptr<QSqlQuery> m_query; // on a server: one prepared INSERT
         QVariantList m_bound; // bindings survive a reset: equal values are not bound again
     };
 
@@ -119,8 +149,29 @@ private:
     Status connect();
     Status readSchema();
     Status configure();
+    Status checkFlavour(int applicationId, int version);
+
+    // database_server.cpp
+    static Result<bool> existsOnServer(const ServerLocation &where);
+    static Status replaceOnServer(const ServerLocation &staging, const ServerLocation &target);
+    static void discardOnServer(const ServerLocation &where);
+    static Result<std::unique_ptr<Database>>
+    createOnServer(const ServerLocation &where, const QString &user, Seed seed);
+    static Result<std::unique_ptr<Database>> openOnServer(const ServerLocation &where, Mode mode);
+    Status connectServer();
+    Status readServerSchema();
+    Status beginOnServer();
+    Status commitOnServer();
+    qint64 serverDataVersion() const;
+    Status scanServerTable(const QString &select,
+                           int columns,
+                           const std::function<void(const RowView &)> &row) const;
+    // The model's schema as an SQL identifier.
+    QString schemaName() const;
 
     QString m_path;
+    std::optional<ServerLocation> m_server;
+    qint64 m_ownCommits = 0;
     QString m_connection;
     Mode m_mode;
     Flavour m_flavour = Flavour::Sema;

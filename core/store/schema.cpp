@@ -1,6 +1,7 @@
 #include "schema.h"
 
 #include <QHash>
+#include <QRegularExpression>
 
 namespace sema::schema {
 
@@ -94,7 +95,12 @@ const QStringList &paperTables()
 // Audit columns: DESIGN §2. RecDate is UTC ISO 8601.
 #define AUDIT "Deleted INTEGER NOT NULL DEFAULT 0, RecDate TEXT, RecUser TEXT"
 
-QStringList createStatements()
+QString sqlName(const QString &column)
+{
+    return column == QLatin1String("Desc") ? QStringLiteral("\"Desc\"") : column;
+}
+
+QStringList createStatements(Dialect dialect)
 {
     const char *ddl[] = {
         "CREATE TABLE Terms (ID INTEGER PRIMARY KEY, Name TEXT NOT NULL, \"Desc\" TEXT NOT NULL "
@@ -163,9 +169,18 @@ QStringList createStatements()
         "CREATE TABLE TaskGoals (TaskID INTEGER NOT NULL, GoalNo INTEGER NOT NULL, FactID INTEGER "
         "NOT NULL, " AUDIT ", PRIMARY KEY (TaskID, GoalNo)) WITHOUT ROWID",
     };
+    static const QRegularExpression integer(QStringLiteral("\\bINTEGER\\b"));
+    static const QRegularExpression text(QStringLiteral("\\bTEXT\\b"));
     QStringList out;
-    for (const char *s : ddl)
-        out << QString::fromUtf8(s);
+    for (const char *s : ddl) {
+        QString statement = QString::fromUtf8(s);
+        if (dialect == Dialect::PostgreSQL) {
+            statement.replace(integer, QStringLiteral("BIGINT"));
+            statement.replace(text, QStringLiteral("TEXT COLLATE \"C\""));
+            statement.remove(QStringLiteral(" WITHOUT ROWID"));
+        }
+        out << statement;
+    }
     return out;
 }
 

@@ -23,8 +23,20 @@ struct Table
 const QList<Table> &tables();
 const Table &table(const QString &name);
 
-// The DDL of the current schema, one statement per entry.
-QStringList createStatements();
+// The SQL dialects a model is stored in: an SQLite file, or a schema on a
+// PostgreSQL server (DESIGN §1). Only the DDL differs; every query is written
+// in the SQL both accept.
+enum class Dialect { SQLite, PostgreSQL };
+
+// The DDL of the current schema, one statement per entry. On PostgreSQL IDs are
+// BIGINT (SQLite's integers are 64-bit) and text compares by code point
+// (COLLATE "C", SQLite's BINARY), so lists sort the same on both.
+QStringList createStatements(Dialect dialect = Dialect::SQLite);
+
+// A column's name as written in a statement. Only "Desc" (an SQL keyword) is
+// quoted: PostgreSQL folds unquoted names to lower case and keeps quoted ones,
+// so every other name must be written bare for one statement to serve both.
+QString sqlName(const QString &column);
 // The service rows and the rows of a new empty model (root term, ЭТО).
 QStringList seedStatements();
 

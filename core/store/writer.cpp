@@ -12,16 +12,11 @@ namespace sema {
 
 namespace {
 
-QString quoted(const QString &column)
-{
-    return QLatin1Char('"') + column + QLatin1Char('"');
-}
-
 QString keyCondition(const schema::Table &t)
 {
     QStringList parts;
     for (const QString &k : t.keys)
-        parts << quoted(k) + QStringLiteral(" = ?");
+        parts << schema::sqlName(k) + QStringLiteral(" = ?");
     return parts.join(QStringLiteral(" AND "));
 }
 
@@ -29,7 +24,7 @@ QString insertSql(const schema::Table &t)
 {
     QStringList cols, marks;
     for (const QString &c : t.columns) {
-        cols << quoted(c);
+        cols << schema::sqlName(c);
         marks << QStringLiteral("?");
     }
     return QStringLiteral("INSERT INTO %1 (%2) VALUES (%3)")
@@ -40,7 +35,7 @@ QString updateAllSql(const schema::Table &t)
 {
     QStringList sets;
     for (const QString &c : t.columns)
-        sets << quoted(c) + QStringLiteral(" = ?");
+        sets << schema::sqlName(c) + QStringLiteral(" = ?");
     return QStringLiteral("UPDATE %1 SET %2 WHERE %3")
         .arg(t.name, sets.join(QLatin1Char(',')), keyCondition(t));
 }
@@ -49,7 +44,7 @@ QString selectSql(const schema::Table &t)
 {
     QStringList cols;
     for (const QString &c : t.columns)
-        cols << quoted(c);
+        cols << schema::sqlName(c);
     return QStringLiteral("SELECT %1 FROM %2 WHERE %3")
         .arg(cols.join(QLatin1Char(',')), t.name, keyCondition(t));
 }

@@ -1,0 +1,353 @@
+// The PostgreSQL side of Database: a model is one schema of a server database,
+// with the same tables and columns as a file (DESIGN §1). Only what PostgreSQL
+// does differently from SQLite is here: connecting, reading the catalog, the
+// per-model write lock, the commit counter and the schema-level copy steps.
+
+#include "database.h"
+
+#include "schema.h"
+
+#include <QDateTime>
+#include <QSqlDriver>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QVariant>
+
+namespace sema {
+
+namespace {
+
+QString identifier(const QString &name)
+{
+    QString quoted = name;
+    quoted.replace(QLatin1Char('"'), QStringLiteral("\"\""));
+    return QLatin1Char('"') + quoted + QLatin1Char('"');
+}
+
+// Service settings of a server model, in the place PRAGMA application_id and
+// user_version take in a file; revision counts commits (dataVersion()).
+const char *const MetaTable = "sema_meta";
+
+// Names PostgreSQL folded to lower case, back to the schema's spelling.
+QString schemaTableName(const QString &folded)
+{
+    for (const schema::Table &t : schema::tables())
+        if (t.name.compare(folded, Qt::CaseInsensitive) == 0)
+            return t.name;
+    return folded;
+}
+
+bool sameServer(const ServerLocation &a, const ServerLocation &b)
+{
+    return a.host == b.host && a.port == b.port && a.database == b.database && a.user == b.user;
+}
+
+} // namespace
+
+QString Database::schemaName() const
+{
+    return identifier(m_server->model);
+}
+
+Status Database::connectServer()
+{
+    QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), m_connection);
+    if (!db.isValid())
+        return Error{QStringLiteral("%1: the Qt PostgreSQL driver (QPSQL) is not installed "
+                                    "(Debian: libqt6sql6-psql)")
+                         .arg(m_path)};
+    const ServerLocation &s = *m_server;
+    if (!s.host.isEmpty())
+        db.setHostName(s.host);
+    if (s.port > 0)
+        db.setPort(s.port);
+    if (!s.user.isEmpty())
+        db.setUserName(s.user);
+    if (!s.database.isEmpty())
+        db.setDatabaseName(s.database);
+    db.setConnectOptions(s.options);
+    if (!db.open())
+        return Error{QStringLiteral("%1: cannot connect: %2")
+                         .arg(m_path, db.lastError().databaseText().trimmed())};
+    QStringList settings{
+        QStringLiteral("SET search_path TO %1").arg(schemaName()),
+        // Notices ("schema ... does not exist, skipping") are not for the user.
+        QStringLiteral("SET client_min_messages TO warning"),
+    };
+    if (m_mode == Mode::ReadOnly)
+        settings << QStringLiteral("SET default_transaction_read_only TO on");
+    for (const QString &statement : settings)
+        if (Status s = exec(statement); !s)
+            return s;
+    return {};
+}
+
+Result<std::unique_ptr<Database>> Database::openOnServer(const ServerLocation &where, Mode mode)
+{
+    std::unique_ptr<Database> d(new Database(where.display(), mode));
+    d->m_server = where;
+    if (Status s = d->connectServer(); !s)
+        return Error{s.error()};
+    if (Status s = d->readServerSchema(); !s)
+        return Error{s.error()};
+    return d;
+}
+
+Status Database::readServerSchema()
+{
+    const QString model = m_server->model;
+    QSqlQuery q(sql());
+    q.prepare(QStringLiteral("SELECT 1 FROM pg_namespace WHERE nspname = ?"));
+    q.addBindValue(model);
+    if (!q.exec())
+        return sqlError(m_path, q.lastError());
+    if (!q.next())
+        return Error{QStringLiteral("%1: there is no model “%2” on the server (sema-cli push "
+                                    "MODEL.db %1 puts one there)")
+                         .arg(m_path, model)};
+    m_columns.clear();
+    q.prepare(QStringLiteral("SELECT table_name, column_name FROM information_schema.columns "
+                             "WHERE table_schema = ? ORDER BY table_name, ordinal_position"));
+    q.addBindValue(model);
+    if (!q.exec())
+        return sqlError(m_path, q.lastError());
+    while (q.next())
+        m_columns[schemaTableName(q.value(0).toString())] << q.value(1).toString();
+    // Whatever runs by itself on a write (a trigger, a rule) or stands in for a
+    // table (a view) is not Sema's: as in a file, such a model is only read.
+    m_planted.clear();
+    q.prepare(QStringLiteral(
+        "SELECT t.tgname, 'trigger' FROM pg_trigger t JOIN pg_class c ON c.oid = t.tgrelid "
+        "JOIN pg_namespace n ON n.oid = c.relnamespace WHERE n.nspname = ? AND NOT t.tgisinternal "
+        "UNION ALL SELECT r.rulename, 'rule' FROM pg_rewrite r JOIN pg_class c ON c.oid = "
+        "r.ev_class JOIN pg_namespace n ON n.oid = c.relnamespace WHERE n.nspname = ? AND "
+        "r.rulename <> '_RETURN' "
+        "UNION ALL SELECT c.relname, 'view' FROM pg_class c JOIN pg_namespace n ON n.oid = "
+        "c.relnamespace WHERE n.nspname = ? AND c.relkind IN ('v', 'm') ORDER BY 1"));
+    for (int i = 0; i < 3; ++i)
+        q.addBindValue(model);
+    if (!q.exec())
+        return sqlError(m_path, q.lastError());
+    while (q.next())
+        m_planted << QStringLiteral("%1 (%2)").arg(q.value(0).toString(), q.value(1).toString());
+    if (!m_planted.isEmpty() && m_mode == Mode::ReadWrite)
+        return Error{QStringLiteral("%1: holds triggers, rules or views that Sema does not make "
+                                    "(%2); they would run on every edit, so the model can only "
+                                    "be opened read-only")
+                         .arg(m_path, m_planted.join(QStringLiteral(", ")))};
+    if (!m_columns.contains(QString::fromLatin1(MetaTable)) ||
+        !m_columns.contains(QStringLiteral("Terms")))
+        return Error{QStringLiteral("%1: the schema “%2” is not a Sema model (it has no %3 or "
+                                    "Terms table)")
+                         .arg(m_path, model, QString::fromLatin1(MetaTable))};
+    int appId = 0, version = 0;
+    if (!q.exec(QStringLiteral("SELECT key, value FROM %1").arg(QString::fromLatin1(MetaTable))))
+        return sqlError(m_path, q.lastError());
+    while (q.next()) {
+        if (q.value(0).toString() == QLatin1String("application_id"))
+            appId = q.value(1).toInt();
+        else if (q.value(0).toString() == QLatin1String("user_version"))
+            version = q.value(1).toInt();
+    }
+    return checkFlavour(appId, version);
+}
+
+Result<std::unique_ptr<Database>>
+Database::createOnServer(const ServerLocation &where, const QString &user, Seed seed)
+{
+    std::unique_ptr<Database> d(new Database(where.display(), Mode::ReadWrite));
+    d->m_server = where;
+    if (Status s = d->connectServer(); !s)
+        return Error{s.error()};
+    Result<bool> exists = existsOnServer(where);
+    if (!exists)
+        return Error{exists.error()};
+    if (exists.value())
+        return Error{QStringLiteral("%1: already exists; Sema makes a new model and never "
+                                    "overwrites one")
+                         .arg(d->m_path)};
+    // One transaction: PostgreSQL's DDL is transactional, so a failure leaves no schema.
+    if (Status s = d->exec(QStringLiteral("BEGIN")); !s)
+        return Error{s.error()};
+    d->m_inTransaction = true;
+    QStringList statements{QStringLiteral("CREATE SCHEMA %1").arg(d->schemaName())};
+    statements << schema::createStatements(schema::Dialect::PostgreSQL);
+    for (const QString &row : schema::seedStatements())
+        if (seed == Seed::EmptyModel ||
+            (seed == Seed::ServiceRowsOnly && row.contains(QLatin1String("Types VALUES"))))
+            statements << row;
+    statements << QStringLiteral("CREATE TABLE %1 (key TEXT PRIMARY KEY, value BIGINT NOT NULL)")
+                      .arg(QString::fromLatin1(MetaTable))
+               << QStringLiteral("INSERT INTO %1 VALUES ('application_id', %2), "
+                                 "('user_version', %3), ('revision', 0)")
+                      .arg(QString::fromLatin1(MetaTable))
+                      .arg(schema::ApplicationId)
+                      .arg(schema::Version);
+    for (const QString &s : statements) {
+        if (Status st = d->exec(s); !st) {
+            d->rollback();
+            return Error{st.error()};
+        }
+    }
+    QSqlQuery stamp(d->sql());
+    const QString now = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+    for (const char *t : {"Terms", "Predicates", "PredicateTerms"}) {
+        stamp.prepare(
+            QStringLiteral("UPDATE %1 SET RecDate = ?, RecUser = ?").arg(QString::fromLatin1(t)));
+        stamp.addBindValue(now);
+        stamp.addBindValue(user);
+        if (!stamp.exec()) {
+            Error e = sqlError(d->m_path, stamp.lastError());
+            d->rollback();
+            return e;
+        }
+    }
+    if (Status s = d->exec(QStringLiteral("COMMIT")); !s) {
+        d->rollback();
+        return Error{s.error()};
+    }
+    d->m_inTransaction = false;
+    if (Status s = d->readServerSchema(); !s)
+        return Error{s.error()};
+    return d;
+}
+
+Status Database::beginOnServer()
+{
+    if (Status s = exec(QStringLiteral("BEGIN")); !s)
+        return s;
+    m_inTransaction = true;
+    // One writer per model at a time, as SQLite's write lock gives a file: the
+    // edits of a model are serialized, so each reads what the last one wrote.
+    auto fail = [&](const Error &e) -> Status {
+        rollback();
+        return e;
+    };
+    if (Status s = exec(QStringLiteral("SET LOCAL lock_timeout = %1").arg(BusyTimeoutMs)); !s)
+        return fail(Error{s.error()});
+    const QString key = QStringLiteral("sema:") + m_server->model;
+    QSqlQuery q(sql());
+    q.prepare(QStringLiteral("SELECT pg_try_advisory_xact_lock(hashtext(?))"));
+    q.addBindValue(key);
+    if (!q.exec() || !q.next())
+        return fail(sqlError(m_path, q.lastError()));
+    if (q.value(0).toBool())
+        return {};
+    {
+        std::function<void(const QString &)> notice = waitNoticeFunction();
+        if (notice)
+            notice(m_path);
+    }
+    q.prepare(QStringLiteral("SELECT pg_advisory_xact_lock(hashtext(?))"));
+    q.addBindValue(key);
+    if (!q.exec()) {
+        const QSqlError e = q.lastError();
+        if (e.nativeErrorCode() == QLatin1String("55P03"))
+            return fail(Error{QStringLiteral("%1: the model is in use by another program (another "
+                                             "client is writing it); try again")
+                                  .arg(m_path)});
+        return fail(sqlError(m_path, e));
+    }
+    return {};
+}
+
+Status Database::commitOnServer()
+{
+    if (m_mode == Mode::ReadWrite) {
+        if (Status s = exec(QStringLiteral("UPDATE %1 SET value = value + 1 WHERE key = 'revision'")
+                                .arg(QString::fromLatin1(MetaTable)));
+            !s) {
+            rollback();
+            return s;
+        }
+    }
+    if (Status s = exec(QStringLiteral("COMMIT")); !s) {
+        rollback();
+        return s;
+    }
+    m_inTransaction = false;
+    if (m_mode == Mode::ReadWrite)
+        ++m_ownCommits;
+    return {};
+}
+
+qint64 Database::serverDataVersion() const
+{
+    QSqlQuery q(sql());
+    if (q.exec(QStringLiteral("SELECT value FROM %1 WHERE key = 'revision'")
+                   .arg(QString::fromLatin1(MetaTable))) &&
+        q.next())
+        return q.value(0).toLongLong() - m_ownCommits;
+    return -1;
+}
+
+Status Database::scanServerTable(const QString &select,
+                                 int columns,
+                                 const std::function<void(const RowView &)> &row) const
+{
+    QSqlQuery q(sql());
+    q.setForwardOnly(true);
+    if (!q.exec(select))
+        return sqlError(m_path, q.lastError());
+    QVariantList values(columns);
+    const VariantRow view(values);
+    while (q.next()) {
+        for (int i = 0; i < columns; ++i)
+            values[i] = q.value(i);
+        row(view);
+    }
+    if (q.lastError().isValid())
+        return sqlError(m_path, q.lastError());
+    return {};
+}
+
+Result<bool> Database::existsOnServer(const ServerLocation &where)
+{
+    std::unique_ptr<Database> d(new Database(where.display(), Mode::ReadOnly));
+    d->m_server = where;
+    if (Status s = d->connectServer(); !s)
+        return Error{s.error()};
+    QSqlQuery q(d->sql());
+    q.prepare(QStringLiteral("SELECT 1 FROM pg_namespace WHERE nspname = ?"));
+    q.addBindValue(where.model);
+    if (!q.exec())
+        return sqlError(d->m_path, q.lastError());
+    return q.next();
+}
+
+Status Database::replaceOnServer(const ServerLocation &staging, const ServerLocation &target)
+{
+    if (!sameServer(staging, target))
+        return Error{QStringLiteral("%1: a model is only replaced by one on the same server")
+                         .arg(target.display())};
+    std::unique_ptr<Database> d(new Database(target.display(), Mode::ReadWrite));
+    d->m_server = target;
+    if (Status s = d->connectServer(); !s)
+        return s;
+    const QStringList steps{
+        QStringLiteral("BEGIN"),
+        QStringLiteral("DROP SCHEMA IF EXISTS %1 CASCADE").arg(identifier(target.model)),
+        QStringLiteral("ALTER SCHEMA %1 RENAME TO %2")
+            .arg(identifier(staging.model), identifier(target.model)),
+        QStringLiteral("COMMIT"),
+    };
+    d->m_inTransaction = true;
+    for (const QString &step : steps) {
+        if (Status s = d->exec(step); !s) {
+            d->rollback();
+            return s;
+        }
+    }
+    d->m_inTransaction = false;
+    return {};
+}
+
+void Database::discardOnServer(const ServerLocation &where)
+{
+    std::unique_ptr<Database> d(new Database(where.display(), Mode::ReadWrite));
+    d->m_server = where;
+    if (d->connectServer())
+        d->exec(QStringLiteral("DROP SCHEMA IF EXISTS %1 CASCADE").arg(identifier(where.model)));
+}
+
+} // namespace sema
