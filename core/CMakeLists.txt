@@ -20,6 +20,8 @@ add_library(sema_core STATIC
     store/database_server.cpp
     store/location.h
     store/location.cpp
+    store/transfer.h
+    store/transfer.cpp
     store/changeset.h
     store/rowview.h
     store/writer.h

@@ -73,5 +73,7 @@ int cmdExportPddl(const QStringList &args, const QCommandLineParser &p);
 int cmdSimulate(const QStringList &args, const QCommandLineParser &p);
 int cmdTest(const QStringList &args, const QCommandLineParser &p);
 int cmdWhy(const QStringList &args, const QCommandLineParser &p);
+int cmdPush(const QStringList &args, const QCommandLineParser &p);
+int cmdPull(const QStringList &args, const QCommandLineParser &p);
 
 } // namespace sema::cli

@@ -63,6 +63,14 @@ const char *usageText =
     "  why    MODEL.db (--context G1,G2 --goal FACT… | --task NAME) [--json] [--lang ru]\n"
     "                                  which goals are unreachable and why, the earliest level\n"
     "                                  of the others; exit 1 when one is unreachable\n"
+    "  push   MODEL.db CONNECTION [--force]\n"
+    "                                  copy a model file to a team server (all or nothing)\n"
+    "  pull   CONNECTION MODEL.db [--force]\n"
+    "                                  copy a model from a team server to a file\n"
+    "\n"
+    "MODEL.db may everywhere be a model on a PostgreSQL server instead, named by a connection:\n"
+    "postgresql://USER@HOST:PORT/DATABASE?model=NAME (a socket directory as ?host=/DIR). The\n"
+    "password comes from ~/.pgpass or PGPASSFILE, never from the connection.\n"
     "\n"
     "Exit codes: 0 success, 1 errors in the input, 2 bad usage or a file that is not a model,\n"
     "3 no plan exists, 4 the simulated robot did not reach the goal.\n";
@@ -319,7 +327,7 @@ int main(int argc, char **argv)
     p.addPositionalArgument(
         QStringLiteral("command"),
         QStringLiteral("init, load, dump, check, stats, export, plan, validate, "
-                       "simulate, test, why"));
+                       "simulate, test, why, push, pull"));
     p.addOption({QStringLiteral("robot"), QStringLiteral("Export the robot database to FILE."),
                  QStringLiteral("FILE")});
     p.addOption({QStringLiteral("text"), QStringLiteral("Export the text notation to FILE."),
@@ -374,7 +382,8 @@ int main(int argc, char **argv)
     p.addOption({QStringLiteral("no-scripts"),
                  QStringLiteral("simulate: always ask the planner, never a stored Script.")});
     p.addOption({QStringLiteral("force"),
-                 QStringLiteral("export --robot: export even a model with errors.")});
+                 QStringLiteral("export --robot: export even a model with errors; push, pull: "
+                                "replace the model at the target.")});
     if (!p.parse(QCoreApplication::arguments()))
         return fail(Usage, p.errorText());
     if (p.isSet(QStringLiteral("help"))) {
@@ -389,7 +398,8 @@ int main(int argc, char **argv)
     if (args.isEmpty())
         return fail(Usage,
                     QStringLiteral("no command (expected init, load, dump, check, stats, "
-                                   "export, plan, validate, simulate, test or why; see --help)"));
+                                   "export, plan, validate, simulate, test, why, push or pull; see "
+                                   "--help)"));
     const QString command = args.takeFirst();
     const QString lang = p.value(QStringLiteral("lang"));
     if (p.isSet(QStringLiteral("lang")) && lang != QLatin1String("ru") &&
@@ -424,9 +434,13 @@ int main(int argc, char **argv)
         return cmdTest(args, p);
     if (command == QLatin1String("why"))
         return cmdWhy(args, p);
+    if (command == QLatin1String("push"))
+        return cmdPush(args, p);
+    if (command == QLatin1String("pull"))
+        return cmdPull(args, p);
     return fail(Usage,
                 QStringLiteral(
                     "unknown command '%1' (expected init, load, dump, check, stats, export, plan, "
-                    "validate, simulate, test or why; see --help)")
+                    "validate, simulate, test, why, push or pull; see --help)")
                     .arg(command));
 }

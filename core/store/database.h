@@ -133,7 +133,7 @@ public:
         ~BulkInsert();
         BulkInsert(const BulkInsert &) = delete;
         BulkInsert &operator=(const BulkInsert &) = delete;
-        bool isValid() const { return m_stmt != nullptr; }
+        bool isValid() const { return m_stmt != nullptr || m_query != nullptr; }
         // Binds the values (in the order of columns) and inserts the row.
         Status insert(const QVariantList &values);
 

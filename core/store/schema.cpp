@@ -100,6 +100,14 @@ QString sqlName(const QString &column)
     return column == QLatin1String("Desc") ? QStringLiteral("\"Desc\"") : column;
 }
 
+bool isTextColumn(const QString &column)
+{
+    static const QStringList text{QStringLiteral("Name"), QStringLiteral("Desc"),
+                                  QStringLiteral("VarName"), QStringLiteral("RecDate"),
+                                  QStringLiteral("RecUser")};
+    return text.contains(column);
+}
+
 QStringList createStatements(Dialect dialect)
 {
     const char *ddl[] = {

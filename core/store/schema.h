@@ -37,6 +37,8 @@ QStringList createStatements(Dialect dialect = Dialect::SQLite);
 // quoted: PostgreSQL folds unquoted names to lower case and keeps quoted ones,
 // so every other name must be written bare for one statement to serve both.
 QString sqlName(const QString &column);
+// Whether a column holds text (names, descriptions, audit stamps) rather than integers.
+bool isTextColumn(const QString &column);
 // The service rows and the rows of a new empty model (root term, ЭТО).
 QStringList seedStatements();
 
