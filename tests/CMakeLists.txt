@@ -52,3 +52,29 @@ add_dependencies(tst_concurrency sema-cli)
 if(SEMA_BUILD_GUI)
     add_subdirectory(gui)
 endif()
+
+# The same suites again on a PostgreSQL server (issue 9): a throwaway cluster
+# started for the run (scripts/pg-cluster), every model the suites make in a
+# schema of its own there (testutil.h, onServer()).
+file(GLOB SEMA_PG_INITDB /usr/lib/postgresql/*/bin/initdb)
+if(SEMA_PG_INITDB)
+    set(SEMA_PG_DIR ${PROJECT_BINARY_DIR}/pg)
+    set(SEMA_PG_SERVER "postgresql://sema@/sema?host=${SEMA_PG_DIR}&port=54329")
+    add_test(NAME postgresql_start
+             COMMAND ${PROJECT_SOURCE_DIR}/scripts/pg-cluster start ${SEMA_PG_DIR})
+    add_test(NAME postgresql_stop
+             COMMAND ${PROJECT_SOURCE_DIR}/scripts/pg-cluster stop ${SEMA_PG_DIR})
+    set_tests_properties(postgresql_start PROPERTIES FIXTURES_SETUP postgresql LABELS postgresql)
+    set_tests_properties(postgresql_stop PROPERTIES FIXTURES_CLEANUP postgresql LABELS postgresql)
+    foreach(name tst_model tst_closure tst_notation tst_apply tst_check tst_planner tst_monitor
+                 tst_injection)
+        add_test(NAME ${name}@postgresql COMMAND ${name})
+        set_tests_properties(${name}@postgresql PROPERTIES
+            FIXTURES_REQUIRED postgresql
+            ENVIRONMENT "SEMA_TEST_SERVER=${SEMA_PG_SERVER}"
+            LABELS postgresql)
+    endforeach()
+else()
+    message(STATUS "PostgreSQL server not installed: the @postgresql test runs are left out "
+                   "(scripts/deps installs it)")
+endif()

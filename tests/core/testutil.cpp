@@ -4,6 +4,10 @@
 #include "notation/loader.h"
 #include "notation/parser.h"
 #include "reason/world.h"
+#include "store/schema.h"
+#include "store/transfer.h"
+
+#include <QCoreApplication>
 
 #include <QFile>
 #include <QProcess>
@@ -18,15 +22,14 @@ namespace sema::test {
 QString snapshot(const Database &db)
 {
     QStringList out;
-    QSqlQuery tables(db.sql());
-    tables.exec(
-        QStringLiteral("SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name"));
     QStringList names;
-    while (tables.next())
-        names << tables.value(0).toString();
+    for (const schema::Table &t : schema::tables())
+        if (db.hasTable(t.name))
+            names << t.name;
+    names.sort();
     for (const QString &t : std::as_const(names)) {
         QSqlQuery q(db.sql());
-        q.exec(QStringLiteral("SELECT * FROM \"%1\"").arg(t));
+        q.exec(QStringLiteral("SELECT * FROM %1").arg(t));
         QStringList rows;
         while (q.next()) {
             QStringList cells;
@@ -46,14 +49,59 @@ QString snapshotFile(const QString &path)
     return db ? snapshot(*db.value()) : db.error();
 }
 
+bool onServer()
+{
+    return qEnvironmentVariableIsSet("SEMA_TEST_SERVER");
+}
+
+QString newLocation(const QTemporaryDir &dir, const QString &name)
+{
+    if (!onServer())
+        return dir.filePath(name);
+    static int counter = 0;
+    // One schema per model, named after the process so that runs never meet.
+    return qEnvironmentVariable("SEMA_TEST_SERVER") +
+           QStringLiteral("&model=t%1_%2").arg(QCoreApplication::applicationPid()).arg(++counter);
+}
+
+void discardLocation(const QString &location)
+{
+    if (isServerLocation(location))
+        Database::discard(location);
+}
+
+QString sampleCopy(const QTemporaryDir &dir, const QString &name)
+{
+    const QString location = newLocation(dir, name);
+    if (!onServer()) {
+        if (!QFile::copy(QStringLiteral(SEMA_SAMPLE_DB), location))
+            qFatal("cannot copy the sample to %s", qPrintable(location));
+        return location;
+    }
+    auto sample = Database::open(QStringLiteral(SEMA_SAMPLE_DB), Database::Mode::ReadOnly);
+    if (!sample)
+        qFatal("%s", qPrintable(sample.error()));
+    Result<CopyReport> pushed = copyModel(*sample.value(), location, QStringLiteral("tester"), false);
+    if (!pushed)
+        qFatal("cannot push the sample: %s", qPrintable(pushed.error()));
+    return location;
+}
+
 Fixture::Fixture()
 {
-    path = dir.filePath(QStringLiteral("model.db"));
+    path = newLocation(dir, QStringLiteral("model.db"));
     auto created = Database::create(path, QStringLiteral("tester"));
     if (!created)
         qFatal("cannot create a model: %s", qPrintable(created.error()));
     db = std::move(created).value();
     model = std::make_unique<Model>(*db, QStringLiteral("tester"));
+}
+
+Fixture::~Fixture()
+{
+    model.reset();
+    db.reset();
+    discardLocation(path);
 }
 
 bool Fixture::load(const QString &text)

@@ -20,7 +20,18 @@ QString snapshot(const Database &db);
 // The snapshot of a database file, opened read-only.
 QString snapshotFile(const QString &path);
 
-// A new empty model in a temporary directory.
+// The PostgreSQL server the tests run against, when SEMA_TEST_SERVER names one
+// (postgresql://…, without ?model=): the same suites then store every model
+// they make there instead of in files (tests/CMakeLists.txt, NAME@postgresql).
+bool onServer();
+// Where a test's new model goes: a file in dir, or a schema of its own on the
+// test server (dropped by discardLocation, or when the cluster is stopped).
+QString newLocation(const QTemporaryDir &dir, const QString &name);
+void discardLocation(const QString &location);
+// A copy of the sample apartment model at a new location (file or server).
+QString sampleCopy(const QTemporaryDir &dir, const QString &name = QStringLiteral("sample.db"));
+
+// A new empty model in a temporary directory, or on the test server.
 struct Fixture
 {
     QTemporaryDir dir;
@@ -29,6 +40,7 @@ struct Fixture
     QString path;
 
     Fixture();
+    ~Fixture();
     // Loads notation text; fails the test on an error.
     bool load(const QString &text);
 };

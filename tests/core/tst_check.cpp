@@ -46,7 +46,7 @@ Checker checked(const Database &db)
 QVariant pick(const Database &db, QRandomGenerator &rng, const QString &sql)
 {
     QSqlQuery count(db.sql());
-    count.exec(QStringLiteral("SELECT count(*) FROM (%1)").arg(sql));
+    count.exec(QStringLiteral("SELECT count(*) FROM (%1) AS picked").arg(sql));
     count.next();
     const int n = count.value(0).toInt();
     if (n == 0)
@@ -79,7 +79,8 @@ private Q_SLOTS:
 
 void TestCheck::sampleChecksClean()
 {
-    auto db = Database::open(QStringLiteral(SEMA_SAMPLE_DB), Database::Mode::ReadOnly);
+    QTemporaryDir dir;
+    auto db = Database::open(test::sampleCopy(dir), Database::Mode::ReadOnly);
     QVERIFY2(db, qPrintable(db.error()));
     const Checker c = checked(*db.value());
     QCOMPARE(c.count(Severity::Error), 0);
@@ -279,7 +280,8 @@ void TestCheck::updatesThatOnceLeftStaleDiagnostics()
 
 void TestCheck::fullCheckReportsProgressAndCancels()
 {
-    auto db = Database::open(QStringLiteral(SEMA_SAMPLE_DB), Database::Mode::ReadOnly);
+    QTemporaryDir dir;
+    auto db = Database::open(test::sampleCopy(dir), Database::Mode::ReadOnly);
     QVERIFY(db);
     QList<int> seen;
     auto c = Checker::run(*db.value(), [&](int percent) {
@@ -316,12 +318,7 @@ void TestCheck::incrementalAgreesWithFull()
     QFETCH(quint32, seed);
     QRandomGenerator rng(seed);
     QTemporaryDir dir;
-    const QString path = dir.filePath(L("модель.db"));
-    {
-        auto sample = Database::open(QStringLiteral(SEMA_SAMPLE_DB), Database::Mode::ReadOnly);
-        QVERIFY(sample);
-        QVERIFY(sample.value()->backupTo(path));
-    }
+    const QString path = test::sampleCopy(dir, L("модель.db"));
     auto opened = Database::open(path, Database::Mode::ReadWrite);
     QVERIFY2(opened, qPrintable(opened.error()));
     Database &db = *opened.value();

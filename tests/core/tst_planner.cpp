@@ -145,8 +145,7 @@ private Q_SLOTS:
 
 void TestPlanner::initTestCase()
 {
-    const QString copy = m_dir.filePath(QStringLiteral("apartment.db"));
-    QVERIFY(QFile::copy(QStringLiteral(SEMA_SAMPLE_DB), copy));
+    const QString copy = test::sampleCopy(m_dir, QStringLiteral("apartment.db"));
     auto db = Database::open(copy, Database::Mode::ReadOnly);
     QVERIFY2(db, qPrintable(db.error()));
     m_sampleDb = std::move(db).value();
@@ -648,7 +647,7 @@ void TestPlanner::noPlanIsProvedWhenGoalsAreReachableOneByOne()
 
 void TestPlanner::cliContract()
 {
-    const QString db = QStringLiteral(SEMA_SAMPLE_DB);
+    const QString db = m_sampleDb->path();
     QString out, err;
     const QStringList kitchen{L("plan"),      db,
                               L("--context"), L("Стационарная-модель,Утро,Старт-Док"),
