@@ -49,16 +49,17 @@ add_dependencies(tst_extremes sema-cli sample_db)
 sema_core_test(tst_concurrency)
 add_dependencies(tst_concurrency sema-cli)
 
-if(SEMA_BUILD_GUI)
-    add_subdirectory(gui)
-endif()
-
 # The same suites again on a PostgreSQL server (issue 9): a throwaway cluster
 # started for the run (scripts/pg-cluster), every model the suites make in a
 # schema of its own there (testutil.h, onServer()).
 file(GLOB SEMA_PG_INITDB /usr/lib/postgresql/*/bin/initdb)
 if(SEMA_PG_INITDB)
-    set(SEMA_PG_DIR ${PROJECT_BINARY_DIR}/pg)
+    # In /tmp, not in the build folder: as root the server runs as the postgres
+    # user, who may not enter a root-owned checkout; a short path also keeps the
+    # socket's name within the 107 bytes a Unix socket may have.
+    string(MD5 SEMA_PG_TAG "${PROJECT_BINARY_DIR}")
+    string(SUBSTRING "${SEMA_PG_TAG}" 0 10 SEMA_PG_TAG)
+    set(SEMA_PG_DIR /tmp/sema-pg-${SEMA_PG_TAG})
     set(SEMA_PG_SERVER "postgresql://sema@/sema?host=${SEMA_PG_DIR}&port=54329")
     add_test(NAME postgresql_start
              COMMAND ${PROJECT_SOURCE_DIR}/scripts/pg-cluster start ${SEMA_PG_DIR})
@@ -77,4 +78,8 @@ if(SEMA_PG_INITDB)
 else()
     message(STATUS "PostgreSQL server not installed: the @postgresql test runs are left out "
                    "(scripts/deps installs it)")
+endif()
+
+if(SEMA_BUILD_GUI)
+    add_subdirectory(gui)
 endif()

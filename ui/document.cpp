@@ -91,8 +91,8 @@ Result<std::unique_ptr<Document>> Document::open(const QString &path)
         reason = tr("This file holds triggers or views that Sema does not make (%1). They "
                     "would run on every edit, so it is open read-only.")
                      .arg((*db)->plantedObjects().join(QStringLiteral(", ")));
-    } else if (!QFileInfo(path).isWritable() ||
-               !QFileInfo(QFileInfo(path).absolutePath()).isWritable()) {
+    } else if (!(*db)->isServer() && (!QFileInfo(path).isWritable() ||
+                                      !QFileInfo(QFileInfo(path).absolutePath()).isWritable())) {
         reason = tr("You may not write to this file (or to its folder, where SQLite keeps its "
                     "journal), so it is open read-only.");
     } else {
@@ -244,7 +244,7 @@ QString Document::path() const
 
 QString Document::fileName() const
 {
-    return QFileInfo(m_db->path()).fileName();
+    return locationName(m_db->path());
 }
 
 bool Document::isReadOnly() const

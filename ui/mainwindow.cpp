@@ -163,13 +163,7 @@ MainWindow::MainWindow(QWidget *parent)
     });
     m_externalCheck = new QTimer(this);
     m_externalCheck->setInterval(ExternalCheckMs);
-    connect(m_externalCheck, &QTimer::timeout, this, [this] {
-        // Not under a dialog or a menu: the views must not change beneath code
-        // that is waiting for the user; the next tick after it closes looks.
-        if (m_document && !m_document->database().inTransaction() &&
-            !QApplication::activeModalWidget() && !QApplication::activePopupWidget())
-            m_document->checkExternalChanges();
-    });
+    connect(m_externalCheck, &QTimer::timeout, this, &MainWindow::lookForExternalChanges);
     connect(m_problems, &ProblemsWidget::fullCheckFinished, this, [this](bool ok) {
         // A cancelled or failed check is not started again by itself.
         if (std::exchange(m_recheckWhenDone, false) && ok && m_document)
@@ -180,6 +174,15 @@ MainWindow::MainWindow(QWidget *parent)
     updateTitle();
     updateActions();
     statusBar()->showMessage(tr("Open a model with File ▸ Open… or drop a .db file here."));
+}
+
+void MainWindow::lookForExternalChanges()
+{
+    // Not under a dialog or a menu: the views must not change beneath code that
+    // is waiting for the user; the next tick after it closes looks.
+    if (m_document && !m_document->database().inTransaction() &&
+        !QApplication::activeModalWidget() && !QApplication::activePopupWidget())
+        m_document->checkExternalChanges();
 }
 
 MainWindow::~MainWindow()
@@ -378,6 +381,7 @@ void MainWindow::createMenus()
     QMenu *file = menuBar()->addMenu(tr("&File"));
     file->addAction(m_newAction);
     file->addAction(m_openAction);
+    file->addAction(m_openServerAction);
     m_recentMenu = file->addMenu(tr("Recent &Files"));
     file->addAction(m_reloadAction);
     file->addSeparator();

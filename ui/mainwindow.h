@@ -121,6 +121,8 @@ private:
     void writeSettings() const;
     void applyPreferences();
     void showOpenDialog();
+    void showOpenServerDialog();
+    void lookForExternalChanges();
     void showNewDialog();
     void showImportDialog();
     void showExportNotationDialog();
@@ -175,6 +177,7 @@ private:
 
     QAction *m_newAction = nullptr;
     QAction *m_openAction = nullptr;
+    QAction *m_openServerAction = nullptr;
     QAction *m_closeAction = nullptr;
     QAction *m_reloadAction = nullptr;
     QAction *m_importAction = nullptr;

@@ -11,6 +11,7 @@
 #include "plandebugger.h"
 #include "problemsdock.h"
 #include "store/changeset.h"
+#include "store/database.h"
 #include "summaryview.h"
 #include "tableinspector.h"
 #include "tasksdock.h"
@@ -19,6 +20,7 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSqlDriver>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTimer>
@@ -82,10 +84,21 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
     m_problemCounts->clear();
     m_taskCounts->clear();
     m_recheckWhenDone = false;
-    if (m_document)
+    if (m_document) {
         m_externalCheck->start();
-    else
+        // On a server another client's commit is announced at once (PostgreSQL's
+        // NOTIFY); the timer stays, for files and as the fallback.
+        if (m_document->database().listenForCommits())
+            connect(m_document->database().sql().driver(), &QSqlDriver::notification,
+                    m_document.get(),
+                    [this](const QString &, QSqlDriver::NotificationSource source,
+                           const QVariant &) {
+                        if (source == QSqlDriver::OtherSource)
+                            lookForExternalChanges();
+                    });
+    } else {
         m_externalCheck->stop();
+    }
     updateTitle();
     updateActions();
 }

@@ -9,6 +9,7 @@
 #include "problemsmodel.h"
 #include "settingsdialog.h"
 #include "store/database.h"
+#include "store/transfer.h"
 
 #include <QAction>
 #include <QApplication>
@@ -18,6 +19,8 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
@@ -37,17 +40,23 @@ namespace {
 
 const QString RecentFilesKey = QStringLiteral("recentFiles");
 const QString LastFileKey = QStringLiteral("lastFile");
+const QString LastServerKey = QStringLiteral("lastServerModel");
 
 // A file next to the open model with its name and a suffix: where save dialogs
 // open (the current directory is the folder Sema was started in).
 QString besideModelOf(const QString &model, const QString &suffix)
 {
+    // A server model has no folder: its exports start in the home folder, named after it.
+    if (Result<ServerLocation> where = parseServerLocation(model); isServerLocation(model))
+        return QDir::home().filePath((where ? where->model : QStringLiteral("model")) + suffix);
     const QFileInfo info(model);
     return info.absoluteDir().filePath(info.completeBaseName() + suffix);
 }
 
 QString canonical(const QString &path)
 {
+    if (isServerLocation(path))
+        return path;
     const QFileInfo info(path);
     const QString c = info.canonicalFilePath();
     return c.isEmpty() ? info.absoluteFilePath() : c;
@@ -81,6 +90,11 @@ void MainWindow::createFileActions()
     m_openAction->setShortcut(QKeySequence::Open);
     m_openAction->setStatusTip(tr("Open a model file"));
     connect(m_openAction, &QAction::triggered, this, &MainWindow::showOpenDialog);
+
+    m_openServerAction = new QAction(tr("Open from &Server…"), this);
+    m_openServerAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+    m_openServerAction->setStatusTip(tr("Open a model a team shares on a PostgreSQL server"));
+    connect(m_openServerAction, &QAction::triggered, this, &MainWindow::showOpenServerDialog);
 
     m_closeAction = new QAction(tr("&Close Model"), this);
     m_closeAction->setShortcuts(
@@ -156,10 +170,11 @@ void MainWindow::updateRecentFilesMenu()
         const QString &path = files[i];
         // &1 … &8: the digit is the menu shortcut.
         QAction *a = m_recentMenu->addAction(
-            QStringLiteral("&%1  %2").arg(i + 1).arg(QFileInfo(path).fileName()));
+            QStringLiteral("&%1  %2").arg(i + 1).arg(locationName(path)));
         a->setStatusTip(QDir::toNativeSeparators(path));
         a->setToolTip(QDir::toNativeSeparators(path));
-        a->setEnabled(QFileInfo::exists(path));
+        // A server is only asked when the model is opened.
+        a->setEnabled(isServerLocation(path) || QFileInfo::exists(path));
         connect(a, &QAction::triggered, this, [this, path] { openFile(path); });
     }
     if (files.isEmpty()) {
@@ -202,7 +217,7 @@ bool MainWindow::openFile(const QString &path)
     if (s)
         return true;
     showError(tr("Cannot Open Model"),
-              tr("“%1” could not be opened as a model.").arg(QFileInfo(path).fileName()),
+              tr("“%1” could not be opened as a model.").arg(locationName(path)),
               s.error());
     updateRecentFilesMenu();
     return false;
@@ -211,7 +226,7 @@ bool MainWindow::openFile(const QString &path)
 bool MainWindow::openLastFile()
 {
     const QString last = QSettings().value(LastFileKey).toString();
-    if (last.isEmpty() || !QFileInfo::exists(last))
+    if (last.isEmpty() || (!isServerLocation(last) && !QFileInfo::exists(last)))
         return false;
     return openFile(last);
 }
@@ -323,6 +338,14 @@ Status MainWindow::saveAsSemaModel(const QString &path)
     if (QFileInfo::exists(path))
         return Error{tr("%1 already exists; choose a new file.").arg(path)};
     const BusyCursor busy;
+    if (m_document->database().isServer()) {
+        // A copy of a server model is a whole-model copy, like sema-cli pull.
+        Result<CopyReport> copied =
+            copyModel(m_document->database(), path, SettingsDialog::userName(), false);
+        if (!copied)
+            return Error{copied.error()};
+        return loadFile(path);
+    }
     if (Status s = m_document->database().backupTo(path); !s)
         return s;
     Result<std::unique_ptr<Database>> copy = Database::open(path, Database::Mode::ReadWrite);
@@ -345,12 +368,47 @@ Status MainWindow::saveAsSemaModel(const QString &path)
 
 void MainWindow::showOpenDialog()
 {
-    QString dir = m_document ? QFileInfo(m_document->path()).absolutePath() : QString();
-    if (dir.isEmpty() && !recentFiles().isEmpty())
-        dir = QFileInfo(recentFiles().first()).absolutePath();
+    QString dir;
+    for (const QString &model : (m_document ? QStringList{m_document->path()} : QStringList()) +
+                                    recentFiles())
+        if (!isServerLocation(model)) {
+            dir = QFileInfo(model).absolutePath();
+            break;
+        }
     const QString path = QFileDialog::getOpenFileName(this, tr("Open Model"), dir, ModelFilter());
     if (!path.isEmpty())
         openFile(path);
+}
+
+void MainWindow::showOpenServerDialog()
+{
+    QString last = QSettings().value(LastServerKey).toString();
+    if (last.isEmpty())
+        last = QStringLiteral("postgresql://%1@localhost:5432/sema?model=")
+                   .arg(SettingsDialog::userName());
+    bool ok = false;
+    const QString connection =
+        QInputDialog::getText(this, tr("Open from Server"),
+                              tr("The model's connection, as "
+                                 "postgresql://USER@HOST:PORT/DATABASE?model=NAME.\n"
+                                 "The password comes from your ~/.pgpass file; do not type it "
+                                 "here."),
+                              QLineEdit::Normal, last, &ok)
+            .trimmed();
+    if (!ok || connection.isEmpty())
+        return;
+    if (!isServerLocation(connection)) {
+        showError(tr("Cannot Open Model"),
+                  tr("“%1” is not a server connection.").arg(connection),
+                  tr("A connection starts with postgresql://; open a model file with Open…"));
+        return;
+    }
+    if (Result<ServerLocation> where = parseServerLocation(connection); !where) {
+        showError(tr("Cannot Open Model"), tr("The connection is not valid."), where.error());
+        return;
+    }
+    if (openFile(connection))
+        QSettings().setValue(LastServerKey, connection);
 }
 
 void MainWindow::showNewDialog()

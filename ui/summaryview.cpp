@@ -2,6 +2,8 @@
 
 #include "document.h"
 #include "icons.h"
+#include "store/database.h"
+#include "store/location.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -147,10 +149,17 @@ void SummaryView::fill()
     const Stats s = document->model().stats();
 
     m_title->setText(document->fileName());
-    m_path->setText(QDir::toNativeSeparators(QFileInfo(document->path()).absoluteFilePath()));
+    m_path->setText(isServerLocation(document->path())
+                        ? document->path()
+                        : QDir::toNativeSeparators(QFileInfo(document->path()).absoluteFilePath()));
     m_schema->setText(document->isReadOnly()
                           ? tr("Schema: %1. Read-only: %2")
                                 .arg(document->flavourText(), document->readOnlyReason())
+                      : document->database().isServer()
+                          ? tr("Schema: %1, on a server the team shares. Every edit is saved "
+                               "there as you make it, and others' edits appear here as they "
+                               "make them; Undo takes yours back.")
+                                .arg(document->flavourText())
                           : tr("Schema: %1. Every edit is saved to the file as you make it; "
                                "Undo takes it back.")
                                 .arg(document->flavourText()));

@@ -94,6 +94,14 @@ public:
     // Deleted column (paper-schema files) always true.
     QString live(const QString &table, const QString &alias = {}) const;
 
+    // An inner join that keeps the tables in the order written: SQLite's CROSS
+    // JOIN (its one join-order hint); a plain JOIN on a server, which has no such
+    // hint and takes no ON clause after CROSS JOIN.
+    QString orderedJoin() const
+    {
+        return m_server ? QStringLiteral("JOIN") : QStringLiteral("CROSS JOIN");
+    }
+
     // Turns a paper-schema file (or an older Sema schema) into the current
     // Sema schema, after writing a backup copy next to it. Returns the backup path.
     Result<QString> upgrade();
@@ -122,6 +130,12 @@ public:
     // Changes when another connection commits: SQLite's data_version; on a
     // server, the model's commit count less this connection's own commits.
     qint64 dataVersion() const;
+    // On a server every commit also sends a PostgreSQL notification on the
+    // model's channel. This subscribes the connection's driver to it: its
+    // QSqlDriver::notification signal then fires (on this connection's thread,
+    // from its event loop) when another client commits. False for a file, whose
+    // other writers are seen only by asking dataVersion().
+    bool listenForCommits();
 
     // The fast path of bulk loads (a text load, a robot export): one native
     // prepared INSERT, values bound without QVariant conversions. Same SQL,

@@ -7,6 +7,7 @@
 
 #include "schema.h"
 
+#include <QCryptographicHash>
 #include <QDateTime>
 #include <QSqlDriver>
 #include <QSqlError>
@@ -47,6 +48,26 @@ bool sameServer(const ServerLocation &a, const ServerLocation &b)
 QString Database::schemaName() const
 {
     return identifier(m_server->model);
+}
+
+namespace {
+
+// A channel name is an identifier of at most 63 bytes; a model's name may be
+// longer and in any script, so the channel is named by a hash of it.
+QString channelOf(const QString &model)
+{
+    return QStringLiteral("sema_") +
+           QString::fromLatin1(
+               QCryptographicHash::hash(model.toUtf8(), QCryptographicHash::Sha1).toHex().left(20));
+}
+
+} // namespace
+
+bool Database::listenForCommits()
+{
+    if (!m_server)
+        return false;
+    return sql().driver()->subscribeToNotification(channelOf(m_server->model));
 }
 
 Status Database::connectServer()
@@ -259,6 +280,15 @@ Status Database::commitOnServer()
             !s) {
             rollback();
             return s;
+        }
+        // Delivered to every listener when the transaction commits, never before.
+        QSqlQuery notify(sql());
+        notify.prepare(QStringLiteral("SELECT pg_notify(?, '')"));
+        notify.addBindValue(channelOf(m_server->model));
+        if (!notify.exec()) {
+            Error e = sqlError(m_path, notify.lastError());
+            rollback();
+            return e;
         }
     }
     if (Status s = exec(QStringLiteral("COMMIT")); !s) {

@@ -1,5 +1,6 @@
 #include "location.h"
 
+#include <QFileInfo>
 #include <QUrl>
 #include <QUrlQuery>
 
@@ -97,6 +98,19 @@ Result<ServerLocation> parseServerLocation(const QString &location)
         return bad(QStringLiteral("“%1” is a name PostgreSQL keeps for itself").arg(s.model));
     s.options = options.join(QLatin1Char(';'));
     return s;
+}
+
+QString locationName(const QString &location)
+{
+    if (!isServerLocation(location))
+        return QFileInfo(location).fileName();
+    Result<ServerLocation> where = parseServerLocation(location);
+    if (!where)
+        return location;
+    const QString host = where->host.isEmpty() || where->host.startsWith(QLatin1Char('/'))
+                             ? QStringLiteral("localhost")
+                             : where->host;
+    return QStringLiteral("%1 on %2").arg(where->model, host);
 }
 
 QString ServerLocation::display() const

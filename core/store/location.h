@@ -33,4 +33,8 @@ bool isServerLocation(const QString &location);
 // Reads a connection; the error says what is wrong with it and what was expected.
 Result<ServerLocation> parseServerLocation(const QString &location);
 
+// A model's short name for titles and menus: the file's name, or the model's
+// name and its server ("квартира on db.example.org").
+QString locationName(const QString &location);
+
 } // namespace sema

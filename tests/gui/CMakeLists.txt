@@ -30,6 +30,19 @@ sema_gui_test(tst_mainwindow SOURCES tst_mainwindow.h tst_mainwindow.cpp tst_mai
 # Another program writing the same model: sema-cli, to load into it.
 target_compile_definitions(tst_mainwindow PRIVATE SEMA_CLI="$<TARGET_FILE:sema-cli>")
 add_dependencies(tst_mainwindow sema-cli)
+if(SEMA_PG_SERVER)
+    # The shared-model tests again with the model on the test cluster: windows
+    # and sema-cli as clients of one server model, live by PostgreSQL's NOTIFY.
+    add_test(NAME tst_mainwindow@postgresql
+             COMMAND tst_mainwindow anotherProgramsEditIsShown
+                     anotherProgramsEditKeepsTypedNotation undoOfAnotherProgramsChangeIsRefused
+                     twoWindowsAndTheCliShareOneModel)
+    set_tests_properties(tst_mainwindow@postgresql PROPERTIES
+        FIXTURES_REQUIRED postgresql
+        LABELS "gui;postgresql"
+        ENVIRONMENT
+            "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8;LANG=C.UTF-8;SEMA_TEST_SERVER=${SEMA_PG_SERVER}")
+endif()
 # The editor's flows: edits through the forms, the tree and the text pane, undo, problems.
 sema_gui_test(tst_editor SOURCES tst_editor.h tst_editor.cpp tst_editor_text.cpp tst_editor_docks.cpp
     TRANSLATIONS)

@@ -101,6 +101,7 @@ private Q_SLOTS:
     void anotherProgramsEditIsShown();
     void anotherProgramsEditKeepsTypedNotation();
     void undoOfAnotherProgramsChangeIsRefused();
+    void twoWindowsAndTheCliShareOneModel();
     void dropOpensModel();
     void robotExportAsksAboutErrors();
     void settingsPersist();

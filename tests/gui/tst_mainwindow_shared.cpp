@@ -8,6 +8,7 @@
 #include "navigatorpage.h"
 #include "notationpane.h"
 #include "store/database.h"
+#include "store/transfer.h"
 #include "tst_mainwindow.h"
 #include "typing.h"
 
@@ -17,6 +18,8 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProcess>
+#include <QSignalSpy>
+#include <QSqlDriver>
 #include <QSortFilterProxyModel>
 #include <QStatusBar>
 #include <QTimer>
@@ -28,9 +31,22 @@ using namespace mainwindowtest;
 
 namespace {
 
-// A copy of the sample of this test's own: the other program writes to it.
+// A copy of the sample of this test's own: the other program writes to it. With
+// SEMA_TEST_SERVER set (tst_mainwindow@postgresql) it is a model on that server.
 QString sharedCopy(const QTemporaryDir &dir, const QString &sample)
 {
+    if (qEnvironmentVariableIsSet("SEMA_TEST_SERVER")) {
+        static int counter = 0;
+        const QString location =
+            qEnvironmentVariable("SEMA_TEST_SERVER") +
+            L("&model=общая-%1-%2").arg(QCoreApplication::applicationPid()).arg(++counter);
+        auto from = Database::open(sample, Database::Mode::ReadOnly);
+        if (!from)
+            qFatal("%s", qPrintable(from.error()));
+        if (Result<CopyReport> r = copyModel(**from, location, L("Иван"), false); !r)
+            qFatal("%s", qPrintable(r.error()));
+        return location;
+    }
     const QString path = dir.filePath(L("общая-модель.db"));
     QFile::remove(path);
     if (!QFile::copy(sample, path))
@@ -130,3 +146,59 @@ void TestMainWindow::undoOfAnotherProgramsChangeIsRefused()
     QCOMPARE(doc->model().term(stol)->name, L("Стол-кухонный"));
     QCOMPARE(doc->undoStack()->count(), 0);
 }
+
+// The whole flow: two windows and sema-cli on one model. Each edit is
+// seen by the other window; on a server through PostgreSQL's notifications.
+void TestMainWindow::twoWindowsAndTheCliShareOneModel()
+{
+    const QString location = sharedCopy(m_dir, m_modelPath);
+    QVERIFY(m_window->loadFile(location).ok());
+    MainWindow second;
+    second.resize(1280, 800);
+    second.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&second));
+    QVERIFY(second.loadFile(location).ok());
+    QVERIFY(!m_window->document()->isReadOnly());
+    QVERIFY(!second.document()->isReadOnly());
+    const bool server = second.document()->database().isServer();
+    QCOMPARE(server, qEnvironmentVariableIsSet("SEMA_TEST_SERVER"));
+    std::unique_ptr<QSignalSpy> announced;
+    if (server) {
+        QVERIFY(m_window->windowTitle().contains(L(" on localhost")));
+        announced = std::make_unique<QSignalSpy>(m_window->document()->database().sql().driver(),
+                                                 &QSqlDriver::notification);
+    }
+
+    // The second window renames a term; the first shows it.
+    Document *doc2 = second.document();
+    const Id stul = doc2->model().termId(L("Стул")).value();
+    QVERIFY(doc2->perform(doc2->model().renameTerm(stul, L("Стул-венский"))));
+    QTRY_COMPARE_WITH_TIMEOUT(m_window->document()->termName(stul), L("Стул-венский"), 5000);
+    if (server) {
+        QVERIFY(!announced->isEmpty());
+        QCOMPARE(announced->first().at(1).value<QSqlDriver::NotificationSource>(),
+                 QSqlDriver::OtherSource);
+    }
+    // The first window's own edit reaches the second one.
+    Document *doc1 = m_window->document();
+    QVERIFY(doc1->perform(doc1->model().describeTerm(stul, L("Гнутый стул"))));
+    QTRY_COMPARE_WITH_TIMEOUT(doc2->model().term(stul)->desc, L("Гнутый стул"), 5000);
+
+    // sema-cli, a third client, adds a term: both windows list it.
+    const QString text = m_dir.filePath(L("полка.txt"));
+    QFile f(text);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(L("Термы:\n  Полка-для-обуви это Мебель \"У двери\"\n").toUtf8());
+    f.close();
+    QProcess cli;
+    cli.start(QStringLiteral(SEMA_CLI), {QStringLiteral("load"), location, text});
+    QVERIFY(cli.waitForFinished(30000));
+    QCOMPARE(cli.exitCode(), 0);
+    for (MainWindow *w : {m_window.get(), &second})
+        QTRY_VERIFY_WITH_TIMEOUT(names(w->navigator()->page(Navigator::Terms)->proxy(), true)
+                                     .contains(L("Полка-для-обуви")),
+                                 5000);
+    if (server)
+        m_window->grab().save(QStringLiteral(SEMA_SCREENSHOT_DIR "/server_two_windows.png"));
+}
+
