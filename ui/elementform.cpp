@@ -20,20 +20,15 @@ ElementForm::ElementForm(const QString &kind, const QString &descPlaceholder, QW
     , m_name(new QLineEdit(this))
     , m_desc(new QLineEdit(this))
 {
+    m_table = kind.left(1).toUpper() + kind.mid(1) + QLatin1Char('s');
     m_name->setObjectName(kind + QStringLiteral("Name"));
     m_desc->setObjectName(kind + QStringLiteral("Desc"));
     m_desc->setMaxLength(255); // the robot's column
     m_desc->setPlaceholderText(descPlaceholder);
     // Only what the user typed: a field that lost the focus before a refresh caught up
     // with an undo would otherwise record its stale text again.
-    connect(m_name, &QLineEdit::editingFinished, this, [this] {
-        if (m_name->isModified())
-            applyName();
-    });
-    connect(m_desc, &QLineEdit::editingFinished, this, [this] {
-        if (m_desc->isModified())
-            applyDesc();
-    });
+    connect(m_name, &QLineEdit::editingFinished, this, [this] { applyField(m_name); });
+    connect(m_desc, &QLineEdit::editingFinished, this, [this] { applyField(m_desc); });
 
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -71,6 +66,24 @@ void ElementForm::showElement(Id id)
     }
     m_id = id;
     refresh();
+}
+
+void ElementForm::applyField(QLineEdit *field)
+{
+    if (!field->isModified() || !m_document)
+        return;
+    const QPointer<ElementForm> alive(this);
+    model().expectBasis(m_basis);
+    if (field == m_name)
+        applyName();
+    else
+        applyDesc();
+    if (!alive || !m_document)
+        return;
+    model().clearBasis();
+    // What the user sees now (their edit, or the other client's row with the
+    // refusal above it) is what a next attempt is based on.
+    m_basis = model().basisOf(m_table, m_id);
 }
 
 bool ElementForm::perform(const Result<Edit> &edit)
@@ -121,6 +134,11 @@ bool ElementForm::focusField(const check::Field &field)
 void ElementForm::showNameAndDesc(const QString &name, const QString &desc)
 {
     const bool readOnly = !m_document || m_document->isReadOnly();
+    const auto typing = [](const QLineEdit *field) {
+        return field->hasFocus() && field->isModified();
+    };
+    if (m_document && !typing(m_name) && !typing(m_desc))
+        m_basis = model().basisOf(m_table, m_id);
     for (auto [field, text] : {std::pair{m_name, name}, std::pair{m_desc, desc}}) {
         field->setReadOnly(readOnly);
         // Text being typed is the user's until Enter or leaving the field, even

@@ -101,8 +101,15 @@ protected:
     void revealMessage(QWidget *near);
 
 private:
+    // Applies a typed name or description, held to the row the user saw when
+    // they began typing (Model::expectBasis): another client's edit of the
+    // element meanwhile refuses it instead of being overwritten unseen.
+    void applyField(QLineEdit *field);
+
     Document *m_document = nullptr;
     Id m_id = 0;
+    QString m_table; // the element's own table: Terms, Rules, …
+    Model::Basis m_basis;
     QLabel *m_message;
     QVBoxLayout *m_body;
     QLineEdit *m_name;

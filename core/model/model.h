@@ -156,6 +156,23 @@ public:
     Status undo(const Edit &edit);
     Status redo(const Edit &edit);
 
+    // What an edit in a form is based on: the element's own row (Terms, Rules,
+    // …) as it was when the user began typing.
+    struct Basis
+    {
+        QString table;
+        Id id = 0;
+        QVariantList row; // empty: no such row
+    };
+    Basis basisOf(const QString &table, Id id) const;
+    // The next edit is refused when that row has changed since: another client
+    // (a second editor on the same server model or file) edited the element
+    // while the user was typing, and making the edit would silently throw that
+    // change away. The refusal names who and when. Only the next edit is held to
+    // it; clearBasis() drops an expectation no edit used.
+    void expectBasis(Basis basis) { m_expected = std::move(basis); }
+    void clearBasis() { m_expected.reset(); }
+
     // Runs body as one edit: one transaction, journalled. Bulk edits (a load,
     // a macro of the GUI) use it to make many changes one undoable step. Edits
     // made inside body (any of the edits above) join it: their changes go into
@@ -193,6 +210,7 @@ private:
     Database &m_db;
     QString m_user;
     Writer *m_openWriter = nullptr; // while edit() runs its body
+    std::optional<Basis> m_expected;
 };
 
 } // namespace sema

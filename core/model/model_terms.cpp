@@ -41,8 +41,19 @@ Result<Edit> Model::edit(const QString &description,
         e.id = r.value();
         return e;
     }
+    const std::optional<Basis> basis = std::exchange(m_expected, std::nullopt);
     if (Status s = m_db.begin(); !s)
         return Error{s.error()};
+    if (basis) {
+        // Inside the transaction, under the model's write lock: no other client
+        // can change the row between this look and the edit.
+        if (Status s = Writer::requireRow(m_db, basis->table, {basis->id}, basis->row,
+                                          QStringLiteral("make \u201c%1\u201d").arg(description));
+            !s) {
+            m_db.rollback();
+            return Error{s.error()};
+        }
+    }
     Result<Id> r = [&] {
         Writer w(m_db, m_user, journal ? &e.changes : nullptr);
         m_openWriter = &w;
@@ -84,6 +95,15 @@ Status Model::redo(const Edit &e)
         return s;
     }
     return m_db.commit();
+}
+
+Model::Basis Model::basisOf(const QString &table, Id id) const
+{
+    Basis b{table, id, {}};
+    Writer w(m_db, m_user, nullptr);
+    if (Result<std::optional<QVariantList>> row = w.fetch(table, {id}); row && row.value())
+        b.row = *row.value();
+    return b;
 }
 
 Result<Id> Model::nextId(const QString &table, const QString &column) const

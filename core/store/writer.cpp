@@ -326,6 +326,15 @@ Status applyRow(Database &db,
 
 } // namespace
 
+Status Writer::requireRow(Database &db,
+                          const QString &table,
+                          const QVariantList &key,
+                          const QVariantList &expected,
+                          const QString &action)
+{
+    return requireUnchanged(db, schema::table(table), expected, key, action);
+}
+
 Status Writer::revert(Database &db, const ChangeSet &changes, const QString &description)
 {
     const QString action = QStringLiteral("undo \u201c%1\u201d").arg(description);

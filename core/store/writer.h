@@ -45,6 +45,14 @@ public:
     // program has changed since is refused, naming the row, who and when.
     static Status revert(Database &db, const ChangeSet &changes, const QString &description);
     static Status reapply(Database &db, const ChangeSet &changes, const QString &description);
+    // The same check for one row the caller read before: refused, naming who
+    // changed it and when, unless the row is still as expected (empty: absent).
+    // action completes "cannot …" ("make “Rename term”").
+    static Status requireRow(Database &db,
+                             const QString &table,
+                             const QVariantList &key,
+                             const QVariantList &expected,
+                             const QString &action);
 
 private:
     QSqlQuery &prepared(const QString &key, const std::function<QString()> &sql);

@@ -70,6 +70,7 @@ private Q_SLOTS:
     void failedEditChangesNothing();
     void nestedEditsAreOneStep();
     void failedNestedEditRollsBackAll();
+    void editOnStaleDataIsRefused();
 };
 
 void TestModel::init()
@@ -394,6 +395,38 @@ void TestModel::failedNestedEditRollsBackAll()
     QCOMPARE(test::snapshot(*f->db), before);
     QVERIFY(!f->db->inTransaction());
     QVERIFY(f->model->createTerm(QStringLiteral("Кресло"))); // the model still edits
+}
+
+// Two clients of one model (a second connection: another editor, on the same
+// file or server model). One began renaming a term; the other renamed it first.
+void TestModel::editOnStaleDataIsRefused()
+{
+    auto other = Database::open(f->path, Database::Mode::ReadWrite);
+    QVERIFY2(other, qPrintable(other.error()));
+    Model maria(**other, QStringLiteral("Мария"));
+    const Id stol = id("Стол");
+    const Model::Basis seen = f->model->basisOf(QStringLiteral("Terms"), stol);
+    QCOMPARE(seen.row.value(1).toString(), QStringLiteral("Стол"));
+
+    QVERIFY(maria.renameTerm(stol, QStringLiteral("Стол-кухонный")));
+    f->model->expectBasis(seen);
+    Result<Edit> mine = f->model->renameTerm(stol, QStringLiteral("Стол-обеденный"));
+    QVERIFY(!mine);
+    QVERIFY2(mine.error().contains(QStringLiteral("row Terms %1 was changed by Мария at").arg(stol)) &&
+                 mine.error().contains(QStringLiteral("nothing was changed")),
+             qPrintable(mine.error()));
+    // Nothing is lost: Мария's name stands, the refused edit left no trace.
+    QCOMPARE(f->model->term(stol)->name, QStringLiteral("Стол-кухонный"));
+    QVERIFY(!f->db->inTransaction());
+    // The expectation held for that one edit only; based on what is there now, it works.
+    QVERIFY(f->model->describeTerm(stol, QStringLiteral("Кухонный стол")));
+    f->model->expectBasis(f->model->basisOf(QStringLiteral("Terms"), stol));
+    QVERIFY(f->model->renameTerm(stol, QStringLiteral("Стол-обеденный")));
+    QCOMPARE(maria.term(stol)->name, QStringLiteral("Стол-обеденный"));
+    // A basis of a row nobody else touched holds.
+    const Id shkaf = id("Шкаф");
+    f->model->expectBasis(f->model->basisOf(QStringLiteral("Terms"), shkaf));
+    QVERIFY(f->model->renameTerm(shkaf, QStringLiteral("Шкаф-платяной")));
 }
 
 QTEST_GUILESS_MAIN(TestModel)

@@ -36,7 +36,7 @@ if(SEMA_PG_SERVER)
     add_test(NAME tst_mainwindow@postgresql
              COMMAND tst_mainwindow anotherProgramsEditIsShown
                      anotherProgramsEditKeepsTypedNotation undoOfAnotherProgramsChangeIsRefused
-                     twoWindowsAndTheCliShareOneModel)
+                     twoWindowsAndTheCliShareOneModel renameOnStaleDataIsRefused)
     set_tests_properties(tst_mainwindow@postgresql PROPERTIES
         FIXTURES_REQUIRED postgresql
         LABELS "gui;postgresql"

@@ -102,6 +102,7 @@ private Q_SLOTS:
     void anotherProgramsEditKeepsTypedNotation();
     void undoOfAnotherProgramsChangeIsRefused();
     void twoWindowsAndTheCliShareOneModel();
+    void renameOnStaleDataIsRefused();
     void dropOpensModel();
     void robotExportAsksAboutErrors();
     void settingsPersist();

@@ -5,6 +5,7 @@
 // away is refused and says whose change it was.
 #include "document.h"
 #include "elementeditor.h"
+#include "elementform.h"
 #include "navigatorpage.h"
 #include "notationpane.h"
 #include "store/database.h"
@@ -14,6 +15,7 @@
 
 #include <QApplication>
 #include <QFile>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPlainTextEdit>
@@ -200,5 +202,50 @@ void TestMainWindow::twoWindowsAndTheCliShareOneModel()
                                  5000);
     if (server)
         m_window->grab().save(QStringLiteral(SEMA_SCREENSHOT_DIR "/server_two_windows.png"));
+}
+
+// Two engineers rename one term: the second, who began typing before the first
+// one's rename arrived, is refused with a message naming the first; nothing is
+// lost (her name stands, his text stays in the field), and Enter again applies
+// his name now that he has seen hers.
+void TestMainWindow::renameOnStaleDataIsRefused()
+{
+    const QString location = sharedCopy(m_dir, m_modelPath);
+    QVERIFY(m_window->loadFile(location).ok());
+    const Id stul = m_window->document()->model().termId(L("Стул")).value();
+    m_window->openElement({ElementKind::Term, stul});
+    auto *name = m_window->editor()->findChild<QLineEdit *>(QStringLiteral("termName"));
+    QVERIFY(name);
+    QTRY_COMPARE(name->text(), L("Стул"));
+    name->setFocus();
+    name->selectAll();
+    sematest::typeText(name, L("Стул-офисный"));
+
+    auto other = Database::open(location, Database::Mode::ReadWrite);
+    QVERIFY2(other, qPrintable(other.error()));
+    Model maria(**other, L("Мария"));
+    const Result<Edit> hers = maria.renameTerm(stul, L("Стул-складной"));
+    QVERIFY2(hers, qPrintable(hers.error()));
+    QTRY_COMPARE_WITH_TIMEOUT(m_window->document()->termName(stul), L("Стул-складной"), 5000);
+    QCOMPARE(name->text(), L("Стул-офисный"));
+
+    QTest::keyClick(name, Qt::Key_Return);
+    // The message line of the term's form (every form has one).
+    QWidget *form = name;
+    while (form && !qobject_cast<ElementForm *>(form))
+        form = form->parentWidget();
+    QVERIFY(form);
+    auto *message = form->findChild<QLabel *>(QStringLiteral("formMessage"));
+    QVERIFY(message);
+    QTRY_VERIFY(message->isVisible());
+    QVERIFY2(message->text().contains(L("changed by Мария")), qPrintable(message->text()));
+    QCOMPARE(maria.term(stul)->name, L("Стул-складной"));
+    QCOMPARE(name->text(), L("Стул-офисный"));
+    if (m_window->document()->database().isServer())
+        m_window->grab().save(QStringLiteral(SEMA_SCREENSHOT_DIR "/server_stale_rename.png"));
+
+    QTest::keyClick(name, Qt::Key_Return);
+    QTRY_COMPARE(maria.term(stul)->name, L("Стул-офисный"));
+    QVERIFY(!message->isVisible());
 }
 
