@@ -54,17 +54,18 @@ Result<Edit> Model::edit(const QString &description,
             return Error{s.error()};
         }
     }
-    Result<Id> r = [&] {
-        Writer w(m_db, m_user, journal ? &e.changes : nullptr);
-        m_openWriter = &w;
-        Result<Id> out = body(w);
-        m_openWriter = nullptr;
-        return out;
-    }();
+    // The writer's prepared statements are freed after the rollback: on a server
+    // a failed statement aborts the transaction, and nothing runs in it until then.
+    std::optional<Writer> w(std::in_place, m_db, m_user, journal ? &e.changes : nullptr);
+    m_openWriter = &*w;
+    Result<Id> r = body(*w);
+    m_openWriter = nullptr;
     if (!r) {
         m_db.rollback();
+        w.reset();
         return Error{r.error()};
     }
+    w.reset();
     if (Status s = m_db.commit(); !s)
         return Error{s.error()};
     e.id = r.value();

@@ -5,6 +5,7 @@
 #include <QDateTime>
 #include <QFile>
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <QScopeGuard>
 #include <QSqlDriver>
 #include <QSqlError>
@@ -46,11 +47,17 @@ const char *const CacheSizePragma = "PRAGMA cache_size = -262144";
 
 Error sqlError(const QString &path, const QSqlError &e)
 {
-    QString text = e.databaseText().isEmpty() ? e.text() : e.databaseText();
-    // PostgreSQL's own prefix and line break; the path says where already.
+    QString text = e.databaseText().trimmed();
+    // PostgreSQL's own prefix, and QPSQL's SQLSTATE line; the path says where already.
     if (text.startsWith(QLatin1String("ERROR:")))
-        text = text.mid(6);
-    return Error{QStringLiteral("%1: %2").arg(path, text.trimmed())};
+        text = text.mid(6).trimmed();
+    static const QRegularExpression sqlState(QStringLiteral("\\n\\([0-9A-Z]{5}\\)$"));
+    text.remove(sqlState);
+    if (text.isEmpty())
+        text = e.text().trimmed(); // a connection lost says nothing of its own
+    if (text.isEmpty())
+        text = QStringLiteral("the database did not answer");
+    return Error{QStringLiteral("%1: %2").arg(path, text)};
 }
 
 Database::Database(QString path, Mode mode)
@@ -345,6 +352,19 @@ QString Database::live(const QString &table, const QString &alias) const
     if (!hasColumn(table, QStringLiteral("Deleted")))
         return QStringLiteral("TRUE");
     return (alias.isEmpty() ? QString() : alias + QLatin1Char('.')) + QStringLiteral("Deleted = 0");
+}
+
+Status Database::beginSnapshot()
+{
+    if (m_inTransaction)
+        return Error{QStringLiteral("%1: a transaction is already open").arg(m_path)};
+    // SQLite's snapshot starts at the first read of a deferred transaction.
+    if (Status s = exec(m_server ? QStringLiteral("BEGIN ISOLATION LEVEL REPEATABLE READ READ ONLY")
+                                 : QStringLiteral("BEGIN"));
+        !s)
+        return s;
+    m_inTransaction = true;
+    return {};
 }
 
 Status Database::begin()
@@ -703,11 +723,24 @@ Status Database::replace(const QString &staging, const QString &target)
             return Error{from ? to.error() : from.error()};
         return replaceOnServer(from.value(), to.value());
     }
+    // A model file being written (or not closed cleanly) has a -wal holding
+    // changes beside it: renaming over it would leave that log to the new file,
+    // whose next open would replay it onto the wrong pages, and the program
+    // writing it would go on writing to a file nobody sees.
+    const QFileInfo wal(target + QStringLiteral("-wal"));
+    if (wal.exists() && wal.size() > 0)
+        return Error{QStringLiteral("%1: is open in another program, or was not closed cleanly "
+                                    "(%2 holds changes); close it, or open and close it once, "
+                                    "then try again")
+                         .arg(target, wal.fileName())};
     // rename(2) replaces the target atomically; QFile::rename would refuse an existing file.
     if (std::rename(QFile::encodeName(staging).constData(),
                     QFile::encodeName(nativePath(target)).constData()) != 0)
         return Error{QStringLiteral("%1: cannot write: %2")
                          .arg(target, QString::fromLocal8Bit(strerror(errno)))};
+    // An empty log and the shared-memory index a reader left belong to the old file.
+    QFile::remove(target + QStringLiteral("-wal"));
+    QFile::remove(target + QStringLiteral("-shm"));
     return {};
 }
 

@@ -112,6 +112,9 @@ public:
     Status commit();
     void rollback();
     bool inTransaction() const { return m_inTransaction; }
+    // A read-only transaction in which every read sees one moment of the model,
+    // whatever other clients commit meanwhile (a whole-model copy); ended by rollback().
+    Status beginSnapshot();
 
     // Copies the whole database to a new file with SQLite's backup API.
     Status backupTo(const QString &target) const;

@@ -354,20 +354,80 @@ Status Database::replaceOnServer(const ServerLocation &staging, const ServerLoca
     d->m_server = target;
     if (Status s = d->connectServer(); !s)
         return s;
-    const QStringList steps{
-        QStringLiteral("BEGIN"),
-        QStringLiteral("DROP SCHEMA IF EXISTS %1 CASCADE").arg(identifier(target.model)),
-        QStringLiteral("ALTER SCHEMA %1 RENAME TO %2")
-            .arg(identifier(staging.model), identifier(target.model)),
-        QStringLiteral("COMMIT"),
+    // The open model's writers wait for this as for any edit, and its editors
+    // are told (NOTIFY) and see a revision they have not seen.
+    if (Status s = d->beginOnServer(); !s)
+        return s;
+    auto fail = [&](const Error &e) -> Status {
+        d->rollback();
+        return e;
     };
-    d->m_inTransaction = true;
-    for (const QString &step : steps) {
-        if (Status s = d->exec(step); !s) {
-            d->rollback();
-            return s;
+    const QString schema = identifier(target.model);
+    const QString meta = schema + QLatin1Char('.') + QString::fromLatin1(MetaTable);
+    qint64 revision = 0;
+    Result<bool> exists = existsOnServer(target);
+    if (!exists)
+        return fail(Error{exists.error()});
+    if (exists.value()) {
+        // Only a Sema model is replaced, and only its own tables go: a schema of
+        // something else, or tables another schema's views depend on, stay.
+        QSqlQuery q(d->sql());
+        if (!q.exec(QStringLiteral("SELECT key, value FROM %1").arg(meta)))
+            return fail(Error{QStringLiteral("%1: the schema “%2” is not a Sema model; it was not "
+                                             "replaced")
+                                  .arg(d->m_path, target.model)});
+        int appId = 0;
+        while (q.next()) {
+            if (q.value(0).toString() == QLatin1String("application_id"))
+                appId = q.value(1).toInt();
+            else if (q.value(0).toString() == QLatin1String("revision"))
+                revision = q.value(1).toLongLong();
         }
+        if (appId != schema::ApplicationId)
+            return fail(Error{QStringLiteral("%1: the schema “%2” is not a Sema model; it was not "
+                                             "replaced")
+                                  .arg(d->m_path, target.model)});
+        QStringList tables;
+        q.prepare(QStringLiteral("SELECT tablename FROM pg_tables WHERE schemaname = ?"));
+        q.addBindValue(target.model);
+        if (!q.exec())
+            return fail(sqlError(d->m_path, q.lastError()));
+        while (q.next())
+            tables << schema + QLatin1Char('.') + identifier(q.value(0).toString());
+        if (!tables.isEmpty()) {
+            QSqlQuery drop(d->sql());
+            if (!drop.exec(
+                    QStringLiteral("DROP TABLE %1 RESTRICT").arg(tables.join(QStringLiteral(", "))))) {
+                const QSqlError e = drop.lastError();
+                if (e.nativeErrorCode() != QLatin1String("2BP01"))
+                    return fail(sqlError(d->m_path, e));
+                // Not PostgreSQL's hint (DROP … CASCADE would drop the others' views).
+                const QString text = e.databaseText();
+                const qsizetype at = text.indexOf(QLatin1String("DETAIL:"));
+                const QString detail =
+                    at < 0 ? QString() : text.mid(at + 7).section(QLatin1Char('\n'), 0, 0).trimmed();
+                return fail(Error{QStringLiteral("%1: other objects on the server depend on the "
+                                                 "model's tables (%2); it was not replaced")
+                                      .arg(d->m_path, detail)});
+            }
+        }
+        if (Status s = d->exec(QStringLiteral("DROP SCHEMA %1 RESTRICT").arg(schema)); !s)
+            return fail(Error{s.error()});
     }
+    for (const QString &step :
+         {QStringLiteral("ALTER SCHEMA %1 RENAME TO %2").arg(identifier(staging.model), schema),
+          QStringLiteral("UPDATE %1 SET value = value + %2 WHERE key = 'revision'")
+              .arg(meta)
+              .arg(revision + 1)})
+        if (Status s = d->exec(step); !s)
+            return fail(Error{s.error()});
+    QSqlQuery notify(d->sql());
+    notify.prepare(QStringLiteral("SELECT pg_notify(?, '')"));
+    notify.addBindValue(channelOf(target.model));
+    if (!notify.exec())
+        return fail(sqlError(d->m_path, notify.lastError()));
+    if (Status s = d->exec(QStringLiteral("COMMIT")); !s)
+        return fail(Error{s.error()});
     d->m_inTransaction = false;
     return {};
 }

@@ -38,8 +38,9 @@ Result<ServerLocation> parseServerLocation(const QString &location)
                                     "database?model=NAME)")
                          .arg(shown, what)};
     };
+    // Not QUrl's errorString(): it quotes the whole text, password and all.
     if (!url.isValid())
-        return bad(QStringLiteral("not a valid connection: %1").arg(url.errorString()));
+        return bad(QStringLiteral("not a valid connection"));
     if (!url.password().isEmpty())
         return bad(QStringLiteral("holds a password, which would be shown and saved with it; "
                                   "put the password in ~/.pgpass (or the file PGPASSFILE names) "
@@ -106,38 +107,60 @@ QString locationName(const QString &location)
         return QFileInfo(location).fileName();
     Result<ServerLocation> where = parseServerLocation(location);
     if (!where)
-        return location;
+        return QStringLiteral("a server model"); // the text may hold a password
     const QString host = where->host.isEmpty() || where->host.startsWith(QLatin1Char('/'))
                              ? QStringLiteral("localhost")
                              : where->host;
     return QStringLiteral("%1 on %2").arg(where->model, host);
 }
 
+namespace {
+
+// Percent-encodes what would end or split a part of the connection, and
+// nothing else: Cyrillic model names stay readable in titles and messages.
+QString encoded(const QString &part, const QString &special)
+{
+    QString out;
+    for (const QChar c : part) {
+        if (c.unicode() < 0x20 || c == QLatin1Char('%') || c == QLatin1Char(' ') ||
+            special.contains(c))
+            out += QString::fromLatin1(QUrl::toPercentEncoding(QString(c)));
+        else
+            out += c;
+    }
+    return out;
+}
+
+} // namespace
+
 QString ServerLocation::display() const
 {
-    QUrl url;
-    url.setScheme(QStringLiteral("postgresql"));
-    url.setUserName(user);
-    QUrlQuery query;
-    // A socket directory is not a host name: it goes in the query, as libpq takes it.
-    if (host.startsWith(QLatin1Char('/')))
-        query.addQueryItem(QStringLiteral("host"), host);
-    else
-        url.setHost(host);
-    url.setPath(QLatin1Char('/') + database);
-    if (port > 0) {
-        if (host.startsWith(QLatin1Char('/')) || host.isEmpty())
-            query.addQueryItem(QStringLiteral("port"), QString::number(port));
-        else
-            url.setPort(port);
-    }
-    query.addQueryItem(QStringLiteral("model"), model);
+    // Written out by hand: QUrl drops the "//" of an empty authority
+    // (postgresql:///db, libpq's default host), and the result must read back
+    // as the same connection (it is the model's path for every later open).
+    const QString authoritySpecial = QStringLiteral("/?#@:[]&=+\\\"");
+    const QString valueSpecial = QStringLiteral("?#&=+\\\"");
+    const bool socket = host.startsWith(QLatin1Char('/'));
+    QString out = QStringLiteral("postgresql://");
+    if (!user.isEmpty())
+        out += encoded(user, authoritySpecial) + QLatin1Char('@');
+    if (!socket && !host.isEmpty())
+        out += host.contains(QLatin1Char(':')) ? QLatin1Char('[') + host + QLatin1Char(']')
+                                               : encoded(host, authoritySpecial);
+    if (port > 0 && !socket && !host.isEmpty())
+        out += QLatin1Char(':') + QString::number(port);
+    out += QLatin1Char('/') + encoded(database, authoritySpecial);
+    QStringList query;
+    if (socket)
+        query << QStringLiteral("host=") + encoded(host, valueSpecial);
+    if (port > 0 && (socket || host.isEmpty()))
+        query << QStringLiteral("port=%1").arg(port);
+    query << QStringLiteral("model=") + encoded(model, valueSpecial);
     for (const QString &o : options.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
         const qsizetype eq = o.indexOf(QLatin1Char('='));
-        query.addQueryItem(o.left(eq), o.mid(eq + 1));
+        query << o.left(eq) + QLatin1Char('=') + encoded(o.mid(eq + 1), valueSpecial);
     }
-    url.setQuery(query);
-    return url.toString(QUrl::PrettyDecoded);
+    return out + QLatin1Char('?') + query.join(QLatin1Char('&'));
 }
 
 } // namespace sema

@@ -5,6 +5,7 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QScopeGuard>
 #include <QUuid>
 
 namespace sema {
@@ -39,9 +40,14 @@ bool sameLocation(const QString &a, const QString &b)
     return fa.exists() && fb.exists() && fa.canonicalFilePath() == fb.canonicalFilePath();
 }
 
-Result<CopyReport> copyRows(const Database &from, Database &to)
+Result<CopyReport> copyRows(Database &from, Database &to)
 {
     CopyReport report;
+    // One moment of the source: a commit landing between two tables' reads
+    // would otherwise be half in the copy (a term's TermTypes row without it).
+    if (Status s = from.beginSnapshot(); !s)
+        return Error{s.error()};
+    const auto endSnapshot = qScopeGuard([&] { from.rollback(); });
     if (Status s = to.begin(); !s)
         return Error{s.error()};
     for (const schema::Table &t : schema::tables()) {
@@ -83,7 +89,7 @@ Result<CopyReport> copyRows(const Database &from, Database &to)
 } // namespace
 
 Result<CopyReport>
-copyModel(const Database &from, const QString &target, const QString &user, bool replace)
+copyModel(Database &from, const QString &target, const QString &user, bool replace)
 {
     if (from.flavour() != Database::Flavour::Sema)
         return Error{QStringLiteral("%1: in the paper's schema or an older Sema's; open it for "

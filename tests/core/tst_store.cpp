@@ -2,6 +2,7 @@
 #include "store/database.h"
 #include "store/schema.h"
 #include "testutil.h"
+#include "util/text.h"
 
 #include <QFile>
 #include <QSqlQuery>
@@ -25,6 +26,9 @@ private Q_SLOTS:
     void paperSchemaIsReadAsItIs();
     void paperSchemaUpgradeKeepsABackup();
     void readOnlyOpenRefusesEdits();
+    void serverConnectionsReadBackAsWritten_data();
+    void serverConnectionsReadBackAsWritten();
+    void serverConnectionNeverShowsAPassword();
 };
 
 static int pragma(const Database &db, const char *name)
@@ -43,12 +47,22 @@ void TestStore::createHasThePaperSchema()
         for (const QString &c : t.columns)
             QVERIFY2(f.db->hasColumn(t.name, c), qPrintable(t.name + QLatin1Char('.') + c));
     }
-    QCOMPARE(pragma(*f.db, "application_id"), schema::ApplicationId);
-    QCOMPARE(pragma(*f.db, "user_version"), schema::Version);
     QSqlQuery q(f.db->sql());
-    q.exec(QStringLiteral("PRAGMA journal_mode"));
-    QVERIFY(q.next());
-    QCOMPARE(q.value(0).toString(), QStringLiteral("wal"));
+    if (f.db->isServer()) {
+        // On a server the marks a file keeps in PRAGMAs are rows of sema_meta.
+        QVERIFY(q.exec(QStringLiteral("SELECT value FROM sema_meta WHERE key IN "
+                                      "('application_id', 'user_version') ORDER BY key")));
+        QVERIFY(q.next());
+        QCOMPARE(q.value(0).toInt(), schema::ApplicationId);
+        QVERIFY(q.next());
+        QCOMPARE(q.value(0).toInt(), schema::Version);
+    } else {
+        QCOMPARE(pragma(*f.db, "application_id"), schema::ApplicationId);
+        QCOMPARE(pragma(*f.db, "user_version"), schema::Version);
+        q.exec(QStringLiteral("PRAGMA journal_mode"));
+        QVERIFY(q.next());
+        QCOMPARE(q.value(0).toString(), QStringLiteral("wal"));
+    }
     // Service rows with the fixed IDs.
     QCOMPARE(f.model->predicateTypeName(1), QStringLiteral("Свойство"));
     QCOMPARE(f.model->predicateTypeName(2), QStringLiteral("Классификация"));
@@ -234,6 +248,70 @@ void TestStore::readOnlyOpenRefusesEdits()
     auto e = m.createTerm(QStringLiteral("Стул"));
     QVERIFY(!e);
     QVERIFY2(e.error().contains(QStringLiteral("read-only")), qPrintable(e.error()));
+}
+
+void TestStore::serverConnectionsReadBackAsWritten_data()
+{
+    QTest::addColumn<QString>("connection");
+    QTest::addColumn<QString>("model");
+    QTest::addColumn<QString>("host");
+    QTest::addColumn<QString>("user");
+    QTest::newRow("default host and user")
+        << L("postgresql:///sema?host=/run/postgresql&model=x") << L("x") << L("/run/postgresql")
+        << QString();
+    QTest::newRow("ipv6, port, encoded user and space")
+        << L("postgresql://us%40er@[::1]:5433/db?model=my%20model&sslmode=require")
+        << L("my model") << L("::1") << L("us@er");
+    QTest::newRow("cyrillic and a literal percent")
+        << L("postgres://иван@db.example.org/команда?model=квартира%2541") << L("квартира%41")
+        << L("db.example.org") << L("иван");
+    QTest::newRow("socket dir with a space")
+        << L("postgresql://sema@/sema?host=/tmp/my%20sockets&port=54329&model=a%26b")
+        << L("a&b") << L("/tmp/my sockets") << L("sema");
+}
+
+// A connection's display() is the model's path from then on (titles, recent
+// files, every later open): it must read back as the same connection.
+void TestStore::serverConnectionsReadBackAsWritten()
+{
+    QFETCH(QString, connection);
+    QFETCH(QString, model);
+    QFETCH(QString, host);
+    QFETCH(QString, user);
+    Result<ServerLocation> where = parseServerLocation(connection);
+    QVERIFY2(where, qPrintable(where.error()));
+    QCOMPARE(where->model, model);
+    QCOMPARE(where->host, host);
+    QCOMPARE(where->user, user);
+    const QString shown = where->display();
+    QVERIFY2(isServerLocation(shown), qPrintable(shown));
+    Result<ServerLocation> again = parseServerLocation(shown);
+    QVERIFY2(again, qPrintable(shown + L(": ") + again.error()));
+    QCOMPARE(again->model, where->model);
+    QCOMPARE(again->host, where->host);
+    QCOMPARE(again->port, where->port);
+    QCOMPARE(again->user, where->user);
+    QCOMPARE(again->database, where->database);
+    QCOMPARE(again->options, where->options);
+    QCOMPARE(again->display(), shown);
+}
+
+void TestStore::serverConnectionNeverShowsAPassword()
+{
+    for (const QString &c : {L("postgresql://ivan:s3cr3t@host/db?model=m"),
+                             L("postgresql://ivan:s3cr3t@host:99999/db?model=m"),
+                             L("postgresql://ivan@host/db?model=m&password=s3cr3t"),
+                             L("postgresql://ivan:s3cr3t@host/db?model=m&bogus=1")}) {
+        Result<ServerLocation> where = parseServerLocation(c);
+        QVERIFY(!where);
+        QVERIFY2(!where.error().contains(L("s3cr3t")), qPrintable(where.error()));
+        QVERIFY(!locationName(c).contains(L("s3cr3t")));
+        Result<std::unique_ptr<Database>> db = Database::open(c, Database::Mode::ReadOnly);
+        QVERIFY(!db);
+        QVERIFY2(!db.error().contains(L("s3cr3t")), qPrintable(db.error()));
+    }
+    QVERIFY(parseServerLocation(L("postgresql://h/db?model=m"))->display().startsWith(
+        L("postgresql://h/db?model=m")));
 }
 
 QTEST_GUILESS_MAIN(TestStore)
