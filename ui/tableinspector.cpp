@@ -297,7 +297,8 @@ void TableInspector::fillTables()
     m_tables->clear();
     if (!m_db)
         return;
-    QStringList others = m_db->sql().tables(QSql::Tables);
+    // Not QSqlDatabase::tables(): on a server it lists every schema's tables.
+    QStringList others = m_db->storedTableNames();
     QStringList robot;
     for (const schema::Table &t : schema::tables()) {
         const auto it = std::find_if(others.begin(), others.end(), [&](const QString &name) {
@@ -410,7 +411,10 @@ TableInspector::Where TableInspector::where() const
         for (const QString &c : columns) {
             terms << (sqlite
                           ? quoted(c) + QStringLiteral(" GLOB ?")
-                          : QStringLiteral("CAST(%1 AS TEXT) ILIKE ? ESCAPE '\\'").arg(quoted(c)));
+                          // The database's own collation: Sema's columns compare as "C",
+                          // whose ILIKE folds ASCII only.
+                          : QStringLiteral("CAST(%1 AS TEXT) COLLATE \"default\" ILIKE ? ESCAPE '\\'")
+                                .arg(quoted(c)));
             w.values << pattern;
         }
     }

@@ -283,6 +283,7 @@ Status Database::readSchema()
     QStringList names;
     while (q.next())
         names << q.value(0).toString();
+    m_storedTables = names;
     for (const QString &name : std::as_const(names)) {
         QSqlQuery info(sql());
         // table_info takes an identifier, not a value; the name comes from sqlite_master.

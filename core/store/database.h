@@ -89,6 +89,9 @@ public:
     const QStringList &plantedObjects() const { return m_planted; }
 
     bool hasTable(const QString &table) const { return m_columns.contains(table); }
+    // Every table of the model as the database spells it (a server folds the
+    // schema's names to lower case), for statements on tables Sema does not know.
+    const QStringList &storedTableNames() const { return m_storedTables; }
     bool hasColumn(const QString &table, const QString &column) const;
     // SQL condition selecting live rows of a table, for tables without a
     // Deleted column (paper-schema files) always true.
@@ -192,7 +195,8 @@ private:
     QString m_connection;
     Mode m_mode;
     Flavour m_flavour = Flavour::Sema;
-    QHash<QString, QStringList> m_columns; // table -> columns, as in the file
+    QHash<QString, QStringList> m_columns; // table (the schema's spelling) -> columns
+    QStringList m_storedTables;
     QStringList m_planted;
     bool m_inTransaction = false;
 };

@@ -132,8 +132,13 @@ Status Database::readServerSchema()
     q.addBindValue(model);
     if (!q.exec())
         return sqlError(m_path, q.lastError());
-    while (q.next())
-        m_columns[schemaTableName(q.value(0).toString())] << q.value(1).toString();
+    m_storedTables.clear();
+    while (q.next()) {
+        const QString table = q.value(0).toString();
+        if (m_storedTables.isEmpty() || m_storedTables.last() != table)
+            m_storedTables << table;
+        m_columns[schemaTableName(table)] << q.value(1).toString();
+    }
     // Whatever runs by itself on a write (a trigger, a rule) or stands in for a
     // table (a view) is not Sema's: as in a file, such a model is only read.
     m_planted.clear();

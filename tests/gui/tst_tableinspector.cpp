@@ -179,22 +179,15 @@ QList<QSqlRecord> TestTableInspector::allRows(const QString &table) const
     return out;
 }
 
-// Another writer: a second QtSql connection to the same file.
+// Another writer: a second connection to the same model.
 void TestTableInspector::write(const QStringList &statements) const
 {
-    {
-        QSqlDatabase db =
-            QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("writer"));
-        db.setDatabaseName(m_path);
-        db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=5000"));
-        QVERIFY(db.open());
-        for (const QString &sql : statements) {
-            QSqlQuery q(db);
-            QVERIFY2(q.exec(sql), qPrintable(sql + QLatin1Char(' ') + q.lastError().text()));
-        }
-        db.close();
+    Result<std::unique_ptr<Database>> db = Database::open(m_path, Database::Mode::ReadWrite);
+    QVERIFY2(db, qPrintable(db.error()));
+    for (const QString &sql : statements) {
+        const Status s = (*db)->exec(sql);
+        QVERIFY2(s, qPrintable(sql + QLatin1Char(' ') + s.error()));
     }
-    QSqlDatabase::removeDatabase(QStringLiteral("writer"));
 }
 
 void TestTableInspector::filter(const QString &text, const QString &column)
