@@ -3132,6 +3132,35 @@
         <source>Another program changed the model; the views show it as it is now. Text you had not applied is kept.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Open from &amp;Server…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a model a team shares on a PostgreSQL server</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open from Server</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The model&apos;s connection, as postgresql://USER@HOST:PORT/DATABASE?model=NAME.
+The password comes from your ~/.pgpass file; do not type it here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>“%1” is not a server connection.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A connection starts with postgresql://; open a model file with Open…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The connection is not valid.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::MonteCarloChart</name>
@@ -4876,6 +4905,10 @@
     </message>
     <message>
         <source>Select an element in the navigator to edit it, or create one with Edit ▸ New.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Schema: %1, on a server the team shares. Every edit is saved there as you make it, and others&apos; edits appear here as they make them; Undo takes yours back.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

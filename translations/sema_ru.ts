@@ -3171,6 +3171,36 @@
         <source>Another program changed the model; the views show it as it is now. Text you had not applied is kept.</source>
         <translation>Другая программа изменила модель; все виды показывают её такой, какая она сейчас. Не применённый вами текст сохранён.</translation>
     </message>
+    <message>
+        <source>Open from &amp;Server…</source>
+        <translation>Открыть с &amp;сервера…</translation>
+    </message>
+    <message>
+        <source>Open a model a team shares on a PostgreSQL server</source>
+        <translation>Открыть модель, общую для команды, на сервере PostgreSQL</translation>
+    </message>
+    <message>
+        <source>Open from Server</source>
+        <translation>Открыть с сервера</translation>
+    </message>
+    <message>
+        <source>The model&apos;s connection, as postgresql://USER@HOST:PORT/DATABASE?model=NAME.
+The password comes from your ~/.pgpass file; do not type it here.</source>
+        <translation>Подключение к модели: postgresql://ПОЛЬЗОВАТЕЛЬ@СЕРВЕР:ПОРТ/БАЗА?model=ИМЯ.
+Пароль берётся из вашего файла ~/.pgpass; не вводите его здесь.</translation>
+    </message>
+    <message>
+        <source>“%1” is not a server connection.</source>
+        <translation>«%1» — не подключение к серверу.</translation>
+    </message>
+    <message>
+        <source>A connection starts with postgresql://; open a model file with Open…</source>
+        <translation>Подключение начинается с postgresql://; файл модели открывается через «Открыть…»</translation>
+    </message>
+    <message>
+        <source>The connection is not valid.</source>
+        <translation>Подключение записано неверно.</translation>
+    </message>
 </context>
 <context>
     <name>sema::ui::MonteCarloChart</name>
@@ -4927,6 +4957,10 @@
     <message>
         <source>Select an element in the navigator to edit it, or create one with Edit ▸ New.</source>
         <translation>Выберите элемент в навигаторе, чтобы изменить его, или создайте новый: Правка ▸ Создать.</translation>
+    </message>
+    <message>
+        <source>Schema: %1, on a server the team shares. Every edit is saved there as you make it, and others&apos; edits appear here as they make them; Undo takes yours back.</source>
+        <translation>Схема: %1, на общем сервере команды. Каждая правка сохраняется там сразу, правки других появляются здесь по мере их внесения; «Отменить» отменяет ваши.</translation>
     </message>
 </context>
 <context>
