@@ -89,13 +89,12 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
         // On a server another client's commit is announced at once (PostgreSQL's
         // NOTIFY); the timer stays, for files and as the fallback.
         if (m_document->database().listenForCommits())
-            connect(m_document->database().sql().driver(), &QSqlDriver::notification,
-                    m_document.get(),
-                    [this](const QString &, QSqlDriver::NotificationSource source,
-                           const QVariant &) {
-                        if (source == QSqlDriver::OtherSource)
-                            lookForExternalChanges();
-                    });
+            connect(
+                m_document->database().sql().driver(), &QSqlDriver::notification, m_document.get(),
+                [this](const QString &, QSqlDriver::NotificationSource source, const QVariant &) {
+                    if (source == QSqlDriver::OtherSource)
+                        lookForExternalChanges();
+                });
     } else {
         m_externalCheck->stop();
     }

@@ -169,8 +169,8 @@ void MainWindow::updateRecentFilesMenu()
     for (qsizetype i = 0; i < files.size(); ++i) {
         const QString &path = files[i];
         // &1 … &8: the digit is the menu shortcut.
-        QAction *a = m_recentMenu->addAction(
-            QStringLiteral("&%1  %2").arg(i + 1).arg(locationName(path)));
+        QAction *a =
+            m_recentMenu->addAction(QStringLiteral("&%1  %2").arg(i + 1).arg(locationName(path)));
         a->setStatusTip(QDir::toNativeSeparators(path));
         a->setToolTip(QDir::toNativeSeparators(path));
         // A server is only asked when the model is opened.
@@ -217,8 +217,7 @@ bool MainWindow::openFile(const QString &path)
     if (s)
         return true;
     showError(tr("Cannot Open Model"),
-              tr("“%1” could not be opened as a model.").arg(locationName(path)),
-              s.error());
+              tr("“%1” could not be opened as a model.").arg(locationName(path)), s.error());
     updateRecentFilesMenu();
     return false;
 }
@@ -369,8 +368,8 @@ Status MainWindow::saveAsSemaModel(const QString &path)
 void MainWindow::showOpenDialog()
 {
     QString dir;
-    for (const QString &model : (m_document ? QStringList{m_document->path()} : QStringList()) +
-                                    recentFiles())
+    for (const QString &model :
+         (m_document ? QStringList{m_document->path()} : QStringList()) + recentFiles())
         if (!isServerLocation(model)) {
             dir = QFileInfo(model).absolutePath();
             break;
@@ -398,8 +397,7 @@ void MainWindow::showOpenServerDialog()
     if (!ok || connection.isEmpty())
         return;
     if (!isServerLocation(connection)) {
-        showError(tr("Cannot Open Model"),
-                  tr("“%1” is not a server connection.").arg(connection),
+        showError(tr("Cannot Open Model"), tr("“%1” is not a server connection.").arg(connection),
                   tr("A connection starts with postgresql://; open a model file with Open…"));
         return;
     }

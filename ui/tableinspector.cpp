@@ -409,12 +409,12 @@ TableInspector::Where TableInspector::where() const
     } else {
         const QString pattern = sqlite ? caseInsensitiveGlob(text) : likePattern(text);
         for (const QString &c : columns) {
-            terms << (sqlite
-                          ? quoted(c) + QStringLiteral(" GLOB ?")
-                          // The database's own collation: Sema's columns compare as "C",
-                          // whose ILIKE folds ASCII only.
-                          : QStringLiteral("CAST(%1 AS TEXT) COLLATE \"default\" ILIKE ? ESCAPE '\\'")
-                                .arg(quoted(c)));
+            terms << (sqlite ? quoted(c) + QStringLiteral(" GLOB ?")
+                             // The database's own collation: Sema's columns compare as "C",
+                             // whose ILIKE folds ASCII only.
+                             : QStringLiteral(
+                                   "CAST(%1 AS TEXT) COLLATE \"default\" ILIKE ? ESCAPE '\\'")
+                                   .arg(quoted(c)));
             w.values << pattern;
         }
     }

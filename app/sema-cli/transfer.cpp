@@ -1,6 +1,7 @@
 // sema-cli push and pull: a model between a file and a team server.
-#include "cli.h"
 #include "store/transfer.h"
+
+#include "cli.h"
 
 using namespace sema;
 

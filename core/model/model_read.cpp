@@ -426,12 +426,12 @@ QList<std::pair<Id, Id>> Model::classificationEdges() const
 {
     // Driven by the few classification predicates through Props_Predicate, in
     // that order (the other way round scans Props).
-    QSqlQuery q = runQuery(
-        m_db, L("SELECT DISTINCT p1.TermID, p2.TermID FROM Predicates pr %4 Props p1 "
-                "ON p1.PredicateID = pr.ID AND p1.TermNo = 1 AND %1 %4 Props p2 ON "
-                "p2.ID = p1.ID AND p2.TermNo = 2 AND %2 WHERE pr.TypeID = 2 AND %3")
-                  .arg(m_db.live(L("Props"), L("p1")), m_db.live(L("Props"), L("p2")),
-                       m_db.live(L("Predicates"), L("pr")), m_db.orderedJoin()));
+    QSqlQuery q =
+        runQuery(m_db, L("SELECT DISTINCT p1.TermID, p2.TermID FROM Predicates pr %4 Props p1 "
+                         "ON p1.PredicateID = pr.ID AND p1.TermNo = 1 AND %1 %4 Props p2 ON "
+                         "p2.ID = p1.ID AND p2.TermNo = 2 AND %2 WHERE pr.TypeID = 2 AND %3")
+                           .arg(m_db.live(L("Props"), L("p1")), m_db.live(L("Props"), L("p2")),
+                                m_db.live(L("Predicates"), L("pr")), m_db.orderedJoin()));
     QList<std::pair<Id, Id>> out;
     while (q.next())
         out.emplace_back(q.value(0).toLongLong(), q.value(1).toLongLong());

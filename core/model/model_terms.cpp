@@ -109,8 +109,8 @@ Model::Basis Model::basisOf(const QString &table, Id id) const
 
 Result<Id> Model::nextId(const QString &table, const QString &column) const
 {
-    QSqlQuery q =
-        runQuery(m_db, L("SELECT COALESCE(MAX(%1), 0) + 1 FROM %2").arg(schema::sqlName(column), table));
+    QSqlQuery q = runQuery(
+        m_db, L("SELECT COALESCE(MAX(%1), 0) + 1 FROM %2").arg(schema::sqlName(column), table));
     if (!q.next())
         return Error{tr("%1: cannot read table %2").arg(m_db.path(), table)};
     return q.value(0).toLongLong();

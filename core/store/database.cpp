@@ -465,9 +465,9 @@ Database::BulkInsert::BulkInsert(const Database &db,
     }
     if (db.isServer()) {
         m_query = std::make_unique<QSqlQuery>(db.sql());
-        if (!m_query->prepare(QStringLiteral("INSERT INTO %1 (%2) VALUES (%3)")
-                                  .arg(table, cols.join(QLatin1Char(',')),
-                                       marks.join(QLatin1Char(',')))))
+        if (!m_query->prepare(
+                QStringLiteral("INSERT INTO %1 (%2) VALUES (%3)")
+                    .arg(table, cols.join(QLatin1Char(',')), marks.join(QLatin1Char(',')))))
             m_query.reset();
         return;
     }

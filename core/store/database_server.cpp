@@ -4,7 +4,6 @@
 // per-model write lock, the commit counter and the schema-level copy steps.
 
 #include "database.h"
-
 #include "schema.h"
 
 #include <QCryptographicHash>
@@ -401,8 +400,8 @@ Status Database::replaceOnServer(const ServerLocation &staging, const ServerLoca
             tables << schema + QLatin1Char('.') + identifier(q.value(0).toString());
         if (!tables.isEmpty()) {
             QSqlQuery drop(d->sql());
-            if (!drop.exec(
-                    QStringLiteral("DROP TABLE %1 RESTRICT").arg(tables.join(QStringLiteral(", "))))) {
+            if (!drop.exec(QStringLiteral("DROP TABLE %1 RESTRICT")
+                               .arg(tables.join(QStringLiteral(", "))))) {
                 const QSqlError e = drop.lastError();
                 if (e.nativeErrorCode() != QLatin1String("2BP01"))
                     return fail(sqlError(d->m_path, e));
@@ -410,7 +409,8 @@ Status Database::replaceOnServer(const ServerLocation &staging, const ServerLoca
                 const QString text = e.databaseText();
                 const qsizetype at = text.indexOf(QLatin1String("DETAIL:"));
                 const QString detail =
-                    at < 0 ? QString() : text.mid(at + 7).section(QLatin1Char('\n'), 0, 0).trimmed();
+                    at < 0 ? QString()
+                           : text.mid(at + 7).section(QLatin1Char('\n'), 0, 0).trimmed();
                 return fail(Error{QStringLiteral("%1: other objects on the server depend on the "
                                                  "model's tables (%2); it was not replaced")
                                       .arg(d->m_path, detail)});

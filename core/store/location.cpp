@@ -31,9 +31,8 @@ Result<ServerLocation> parseServerLocation(const QString &location)
     const QUrl url(location, QUrl::StrictMode);
     auto bad = [&](const QString &what) -> Result<ServerLocation> {
         // The text as typed may hold a password: show only what cannot.
-        const QString shown = url.isValid()
-                                  ? url.toString(QUrl::RemovePassword | QUrl::RemoveQuery)
-                                  : QStringLiteral("the connection");
+        const QString shown = url.isValid() ? url.toString(QUrl::RemovePassword | QUrl::RemoveQuery)
+                                            : QStringLiteral("the connection");
         return Error{QStringLiteral("%1: %2 (expected postgresql://user@host:port/"
                                     "database?model=NAME)")
                          .arg(shown, what)};

@@ -97,16 +97,15 @@ copyModel(Database &from, const QString &target, const QString &user, bool repla
                                     "then copy it")
                          .arg(from.path())};
     if (sameLocation(from.path(), target))
-        return Error{QStringLiteral("%1: is the model being copied; choose another place")
-                         .arg(target)};
+        return Error{
+            QStringLiteral("%1: is the model being copied; choose another place").arg(target)};
     Result<bool> exists = Database::exists(target);
     if (!exists)
         return Error{exists.error()};
     if (exists.value() && !replace)
         return Error{QStringLiteral("%1: already exists; add --force to replace it").arg(target)};
     if (!isServerLocation(target) && !QFileInfo(target).absoluteDir().exists())
-        return Error{
-            QStringLiteral("%1: no such directory").arg(QFileInfo(target).absolutePath())};
+        return Error{QStringLiteral("%1: no such directory").arg(QFileInfo(target).absolutePath())};
     Result<QString> staging = stagingLocation(target);
     if (!staging)
         return Error{staging.error()};

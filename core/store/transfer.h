@@ -19,9 +19,7 @@ struct CopyReport
 // columns included, so the copy has the same history. All or nothing: the copy
 // is made beside the target and put in its place in one step at the end. An
 // existing target is replaced only when asked to.
-Result<CopyReport> copyModel(Database &from,
-                             const QString &target,
-                             const QString &user,
-                             bool replace);
+Result<CopyReport>
+copyModel(Database &from, const QString &target, const QString &user, bool replace);
 
 } // namespace sema

@@ -8,7 +8,6 @@
 #include "store/transfer.h"
 
 #include <QCoreApplication>
-
 #include <QFile>
 #include <QProcess>
 #include <QSqlQuery>
@@ -81,7 +80,8 @@ QString sampleCopy(const QTemporaryDir &dir, const QString &name)
     auto sample = Database::open(QStringLiteral(SEMA_SAMPLE_DB), Database::Mode::ReadOnly);
     if (!sample)
         qFatal("%s", qPrintable(sample.error()));
-    Result<CopyReport> pushed = copyModel(*sample.value(), location, QStringLiteral("tester"), false);
+    Result<CopyReport> pushed =
+        copyModel(*sample.value(), location, QStringLiteral("tester"), false);
     if (!pushed)
         qFatal("cannot push the sample: %s", qPrintable(pushed.error()));
     return location;

@@ -412,9 +412,10 @@ void TestModel::editOnStaleDataIsRefused()
     f->model->expectBasis(seen);
     Result<Edit> mine = f->model->renameTerm(stol, QStringLiteral("Стол-обеденный"));
     QVERIFY(!mine);
-    QVERIFY2(mine.error().contains(QStringLiteral("row Terms %1 was changed by Мария at").arg(stol)) &&
-                 mine.error().contains(QStringLiteral("nothing was changed")),
-             qPrintable(mine.error()));
+    QVERIFY2(
+        mine.error().contains(QStringLiteral("row Terms %1 was changed by Мария at").arg(stol)) &&
+            mine.error().contains(QStringLiteral("nothing was changed")),
+        qPrintable(mine.error()));
     // Nothing is lost: Мария's name stands, the refused edit left no trace.
     QCOMPARE(f->model->term(stol)->name, QStringLiteral("Стол-кухонный"));
     QVERIFY(!f->db->inTransaction());

@@ -256,18 +256,17 @@ void TestStore::serverConnectionsReadBackAsWritten_data()
     QTest::addColumn<QString>("model");
     QTest::addColumn<QString>("host");
     QTest::addColumn<QString>("user");
-    QTest::newRow("default host and user")
-        << L("postgresql:///sema?host=/run/postgresql&model=x") << L("x") << L("/run/postgresql")
-        << QString();
+    QTest::newRow("default host and user") << L("postgresql:///sema?host=/run/postgresql&model=x")
+                                           << L("x") << L("/run/postgresql") << QString();
     QTest::newRow("ipv6, port, encoded user and space")
-        << L("postgresql://us%40er@[::1]:5433/db?model=my%20model&sslmode=require")
-        << L("my model") << L("::1") << L("us@er");
+        << L("postgresql://us%40er@[::1]:5433/db?model=my%20model&sslmode=require") << L("my model")
+        << L("::1") << L("us@er");
     QTest::newRow("cyrillic and a literal percent")
         << L("postgres://иван@db.example.org/команда?model=квартира%2541") << L("квартира%41")
         << L("db.example.org") << L("иван");
     QTest::newRow("socket dir with a space")
-        << L("postgresql://sema@/sema?host=/tmp/my%20sockets&port=54329&model=a%26b")
-        << L("a&b") << L("/tmp/my sockets") << L("sema");
+        << L("postgresql://sema@/sema?host=/tmp/my%20sockets&port=54329&model=a%26b") << L("a&b")
+        << L("/tmp/my sockets") << L("sema");
 }
 
 // A connection's display() is the model's path from then on (titles, recent
@@ -310,8 +309,9 @@ void TestStore::serverConnectionNeverShowsAPassword()
         QVERIFY(!db);
         QVERIFY2(!db.error().contains(L("s3cr3t")), qPrintable(db.error()));
     }
-    QVERIFY(parseServerLocation(L("postgresql://h/db?model=m"))->display().startsWith(
-        L("postgresql://h/db?model=m")));
+    QVERIFY(parseServerLocation(L("postgresql://h/db?model=m"))
+                ->display()
+                .startsWith(L("postgresql://h/db?model=m")));
 }
 
 QTEST_GUILESS_MAIN(TestStore)

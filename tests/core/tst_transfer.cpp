@@ -94,7 +94,8 @@ void TestTransfer::nothingIsReplacedWithoutForce()
     test::Fixture empty; // a file or server model with only Терм and ЭТО
     Result<CopyReport> refused = copyModel(*empty.db, server, L("tester"), false);
     QVERIFY(!refused);
-    QVERIFY2(refused.error().contains(L("already exists; add --force")), qPrintable(refused.error()));
+    QVERIFY2(refused.error().contains(L("already exists; add --force")),
+             qPrintable(refused.error()));
     auto db = Database::open(server, Database::Mode::ReadOnly);
     QCOMPARE(test::snapshot(**db), sampleRows());
     QVERIFY(copyModel(*empty.db, server, L("tester"), true));
@@ -130,7 +131,8 @@ void TestTransfer::onlyASemaModelIsReplaced()
     test::Fixture empty;
     Result<CopyReport> r = copyModel(*empty.db, other.display(), L("tester"), true);
     QVERIFY(!r);
-    QVERIFY2(r.error().contains(L("is not a Sema model; it was not replaced")), qPrintable(r.error()));
+    QVERIFY2(r.error().contains(L("is not a Sema model; it was not replaced")),
+             qPrintable(r.error()));
     QSqlQuery q((*db)->sql());
     QVERIFY(q.exec(L("SELECT count(*) FROM \"чужая\".customers")));
 

@@ -21,8 +21,8 @@
 #include <QPlainTextEdit>
 #include <QProcess>
 #include <QSignalSpy>
-#include <QSqlDriver>
 #include <QSortFilterProxyModel>
+#include <QSqlDriver>
 #include <QStatusBar>
 #include <QTimer>
 #include <QUndoStack>
@@ -248,4 +248,3 @@ void TestMainWindow::renameOnStaleDataIsRefused()
     QTRY_COMPARE(maria.term(stul)->name, L("Стул-офисный"));
     QVERIFY(!message->isVisible());
 }
-
