@@ -178,6 +178,10 @@ private:
     static Result<std::unique_ptr<Database>>
     createOnServer(const ServerLocation &where, const QString &user, Seed seed);
     static Result<std::unique_ptr<Database>> openOnServer(const ServerLocation &where, Mode mode);
+    // A connection to the server, the model's schema first in the search path;
+    // reads nothing of the model (it may not exist yet).
+    static Result<std::unique_ptr<Database>> connectToServer(const ServerLocation &where,
+                                                             Mode mode);
     Status connectServer();
     Status readServerSchema();
     Status beginOnServer();

@@ -102,12 +102,21 @@ Status Database::connectServer()
     return {};
 }
 
-Result<std::unique_ptr<Database>> Database::openOnServer(const ServerLocation &where, Mode mode)
+Result<std::unique_ptr<Database>> Database::connectToServer(const ServerLocation &where, Mode mode)
 {
     std::unique_ptr<Database> d(new Database(where.display(), mode));
     d->m_server = where;
     if (Status s = d->connectServer(); !s)
         return Error{s.error()};
+    return d;
+}
+
+Result<std::unique_ptr<Database>> Database::openOnServer(const ServerLocation &where, Mode mode)
+{
+    Result<std::unique_ptr<Database>> connected = connectToServer(where, mode);
+    if (!connected)
+        return connected;
+    std::unique_ptr<Database> d = std::move(connected).value();
     if (Status s = d->readServerSchema(); !s)
         return Error{s.error()};
     return d;
@@ -180,10 +189,10 @@ Status Database::readServerSchema()
 Result<std::unique_ptr<Database>>
 Database::createOnServer(const ServerLocation &where, const QString &user, Seed seed)
 {
-    std::unique_ptr<Database> d(new Database(where.display(), Mode::ReadWrite));
-    d->m_server = where;
-    if (Status s = d->connectServer(); !s)
-        return Error{s.error()};
+    Result<std::unique_ptr<Database>> connected = connectToServer(where, Mode::ReadWrite);
+    if (!connected)
+        return connected;
+    std::unique_ptr<Database> d = std::move(connected).value();
     Result<bool> exists = existsOnServer(where);
     if (!exists)
         return Error{exists.error()};
@@ -337,15 +346,14 @@ Status Database::scanServerTable(const QString &select,
 
 Result<bool> Database::existsOnServer(const ServerLocation &where)
 {
-    std::unique_ptr<Database> d(new Database(where.display(), Mode::ReadOnly));
-    d->m_server = where;
-    if (Status s = d->connectServer(); !s)
-        return Error{s.error()};
-    QSqlQuery q(d->sql());
+    Result<std::unique_ptr<Database>> d = connectToServer(where, Mode::ReadOnly);
+    if (!d)
+        return Error{d.error()};
+    QSqlQuery q((*d)->sql());
     q.prepare(QStringLiteral("SELECT 1 FROM pg_namespace WHERE nspname = ?"));
     q.addBindValue(where.model);
     if (!q.exec())
-        return sqlError(d->m_path, q.lastError());
+        return sqlError((*d)->m_path, q.lastError());
     return q.next();
 }
 
@@ -354,10 +362,10 @@ Status Database::replaceOnServer(const ServerLocation &staging, const ServerLoca
     if (!sameServer(staging, target))
         return Error{QStringLiteral("%1: a model is only replaced by one on the same server")
                          .arg(target.display())};
-    std::unique_ptr<Database> d(new Database(target.display(), Mode::ReadWrite));
-    d->m_server = target;
-    if (Status s = d->connectServer(); !s)
-        return s;
+    Result<std::unique_ptr<Database>> connected = connectToServer(target, Mode::ReadWrite);
+    if (!connected)
+        return Error{connected.error()};
+    std::unique_ptr<Database> d = std::move(connected).value();
     // The open model's writers wait for this as for any edit, and its editors
     // are told (NOTIFY) and see a revision they have not seen.
     if (Status s = d->beginOnServer(); !s)
@@ -439,10 +447,8 @@ Status Database::replaceOnServer(const ServerLocation &staging, const ServerLoca
 
 void Database::discardOnServer(const ServerLocation &where)
 {
-    std::unique_ptr<Database> d(new Database(where.display(), Mode::ReadWrite));
-    d->m_server = where;
-    if (d->connectServer())
-        d->exec(QStringLiteral("DROP SCHEMA IF EXISTS %1 CASCADE").arg(identifier(where.model)));
+    if (Result<std::unique_ptr<Database>> d = connectToServer(where, Mode::ReadWrite))
+        (*d)->exec(QStringLiteral("DROP SCHEMA IF EXISTS %1 CASCADE").arg(identifier(where.model)));
 }
 
 } // namespace sema
