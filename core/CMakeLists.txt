@@ -18,6 +18,9 @@ add_library(sema_core STATIC
     store/database.h
     store/database.cpp
     store/database_server.cpp
+    store/database_bulk.cpp
+    store/database_upgrade.cpp
+    store/sqlitenative.h
     store/location.h
     store/location.cpp
     store/transfer.h

@@ -1,6 +1,7 @@
 #include "database.h"
 
 #include "schema.h"
+#include "sqlitenative.h"
 
 #include <QDateTime>
 #include <QFile>
@@ -22,26 +23,11 @@
 
 namespace sema {
 
+using namespace native;
+
 namespace {
 
 std::atomic<int> connectionCounter{0};
-
-QString nativePath(const QString &path)
-{
-    return QFileInfo(path).absoluteFilePath();
-}
-
-sqlite3 *nativeHandle(const QSqlDatabase &db)
-{
-    const QVariant v = db.driver()->handle();
-    if (v.isValid() && qstrcmp(v.typeName(), "sqlite3*") == 0)
-        return *static_cast<sqlite3 *const *>(v.data());
-    return nullptr;
-}
-
-// A bulk load or a full read of a large model touches 1M-row B-trees; SQLite's
-// 2 MB default cache makes that disk-bound. Memory is only taken when used.
-const char *const CacheSizePragma = "PRAGMA cache_size = -262144";
 
 } // namespace
 
@@ -107,7 +93,7 @@ Status Database::connect()
         db.setDatabaseName(url.toString(QUrl::FullyEncoded));
         options += QStringLiteral(";QSQLITE_OPEN_URI");
     } else {
-        db.setDatabaseName(nativePath(m_path));
+        db.setDatabaseName(native::path(m_path));
     }
     db.setConnectOptions(options);
     if (!db.open())
@@ -155,7 +141,7 @@ void Database::setWaitNotice(std::function<void(const QString &path)> notice)
 Status Database::configure()
 {
     QSqlDatabase db = sql();
-    if (sqlite3 *h = nativeHandle(db)) {
+    if (sqlite3 *h = handle(db)) {
         // Nothing stored in a file from elsewhere (triggers, views, schema tricks) may run
         // with more than plain SQL rights.
         sqlite3_db_config(h, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr);
@@ -222,7 +208,18 @@ Database::create(const QString &path, const QString &user, Seed seed, Journal jo
         if (Status st = d->exec(s); !st)
             return fail(st.error());
     }
-    QSqlQuery stamp(d->sql());
+    if (Status s = d->stampSeedRows(user); !s)
+        return fail(s.error());
+    if (Status s = d->commit(); !s)
+        return fail(s.error());
+    if (Status s = d->readSchema(); !s)
+        return fail(s.error());
+    return d;
+}
+
+Status Database::stampSeedRows(const QString &user)
+{
+    QSqlQuery stamp(sql());
     const QString now = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
     for (const char *t : {"Terms", "Predicates", "PredicateTerms"}) {
         stamp.prepare(
@@ -230,13 +227,9 @@ Database::create(const QString &path, const QString &user, Seed seed, Journal jo
         stamp.addBindValue(now);
         stamp.addBindValue(user);
         if (!stamp.exec())
-            return fail(sqlError(path, stamp.lastError()).message);
+            return sqlError(m_path, stamp.lastError());
     }
-    if (Status s = d->commit(); !s)
-        return fail(s.error());
-    if (Status s = d->readSchema(); !s)
-        return fail(s.error());
-    return d;
+    return {};
 }
 
 Result<std::unique_ptr<Database>> Database::open(const QString &path, Mode mode)
@@ -409,40 +402,6 @@ void Database::rollback()
     m_inTransaction = false;
 }
 
-Status Database::backupTo(const QString &target) const
-{
-    if (QFileInfo::exists(target))
-        return Error{QStringLiteral("%1: already exists").arg(target)};
-    if (m_server)
-        return Error{QStringLiteral("%1: a model on a server is copied to a file with "
-                                    "sema-cli pull, not backed up")
-                         .arg(m_path)};
-    sqlite3 *src = nativeHandle(sql());
-    if (!src)
-        return Error{QStringLiteral("%1: no SQLite handle for a backup").arg(m_path)};
-    sqlite3 *dst = nullptr;
-    const QByteArray targetPath = QFile::encodeName(nativePath(target));
-    int rc = sqlite3_open_v2(targetPath.constData(), &dst,
-                             SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
-    if (rc == SQLITE_OK) {
-        sqlite3_backup *b = sqlite3_backup_init(dst, "main", src, "main");
-        if (b) {
-            rc = sqlite3_backup_step(b, -1);
-            sqlite3_backup_finish(b);
-            rc = rc == SQLITE_DONE ? SQLITE_OK : rc;
-        } else {
-            rc = sqlite3_errcode(dst);
-        }
-    }
-    const QString message = QString::fromUtf8(sqlite3_errstr(rc));
-    sqlite3_close(dst);
-    if (rc != SQLITE_OK) {
-        QFile::remove(target);
-        return Error{QStringLiteral("%1: backup failed: %2").arg(target, message)};
-    }
-    return {};
-}
-
 qint64 Database::dataVersion() const
 {
     if (m_server)
@@ -451,258 +410,6 @@ qint64 Database::dataVersion() const
     if (q.exec(QStringLiteral("PRAGMA data_version")) && q.next())
         return q.value(0).toLongLong();
     return -1;
-}
-
-Database::BulkInsert::BulkInsert(const Database &db,
-                                 const QString &table,
-                                 const QStringList &columns)
-    : m_db(db)
-{
-    QStringList cols, marks;
-    for (const QString &c : columns) {
-        cols << schema::sqlName(c);
-        marks << QStringLiteral("?");
-    }
-    if (db.isServer()) {
-        m_query = std::make_unique<QSqlQuery>(db.sql());
-        if (!m_query->prepare(
-                QStringLiteral("INSERT INTO %1 (%2) VALUES (%3)")
-                    .arg(table, cols.join(QLatin1Char(',')), marks.join(QLatin1Char(',')))))
-            m_query.reset();
-        return;
-    }
-    sqlite3 *h = nativeHandle(db.sql());
-    if (!h)
-        return;
-    // OR FAIL: a bulk load aborts as a whole on any error, so SQLite need not keep a
-    // statement journal to undo a half-inserted row (its per-row cost, measured).
-    const QByteArray sql =
-        QStringLiteral("INSERT OR FAIL INTO %1 (%2) VALUES (%3)")
-            .arg(table, cols.join(QLatin1Char(',')), marks.join(QLatin1Char(',')))
-            .toUtf8();
-    if (sqlite3_prepare_v2(h, sql.constData(), int(sql.size()), &m_stmt, nullptr) != SQLITE_OK)
-        m_stmt = nullptr;
-}
-
-Database::BulkInsert::~BulkInsert()
-{
-    sqlite3_finalize(m_stmt);
-}
-
-Status Database::BulkInsert::insert(const QVariantList &values)
-{
-    if (m_query) {
-        for (int i = 0; i < values.size(); ++i)
-            m_query->bindValue(i, values[i]);
-        if (!m_query->exec())
-            return sqlError(m_db.path(), m_query->lastError());
-        return {};
-    }
-    if (m_bound.size() != values.size())
-        m_bound = QVariantList(values.size());
-    for (int i = 0; i < values.size(); ++i) {
-        const QVariant &v = values[i];
-        if (m_bound[i].isValid() && v.typeId() == m_bound[i].typeId() && v == m_bound[i])
-            continue;
-        m_bound[i] = v;
-        int rc = SQLITE_OK;
-        switch (v.typeId()) {
-        case QMetaType::LongLong:
-        case QMetaType::Int:
-        case QMetaType::UInt:
-        case QMetaType::ULongLong:
-        case QMetaType::Bool:
-            rc = sqlite3_bind_int64(m_stmt, i + 1, v.toLongLong());
-            break;
-        case QMetaType::QString: {
-            const QByteArray utf8 = v.toString().toUtf8();
-            rc = sqlite3_bind_text(m_stmt, i + 1, utf8.constData(), int(utf8.size()),
-                                   SQLITE_TRANSIENT);
-            break;
-        }
-        default:
-            if (v.isNull())
-                rc = sqlite3_bind_null(m_stmt, i + 1);
-            else {
-                const QByteArray utf8 = v.toString().toUtf8();
-                rc = sqlite3_bind_text(m_stmt, i + 1, utf8.constData(), int(utf8.size()),
-                                       SQLITE_TRANSIENT);
-            }
-        }
-        if (rc != SQLITE_OK)
-            return Error{
-                QStringLiteral("%1: %2").arg(m_db.path(), QString::fromUtf8(sqlite3_errstr(rc)))};
-    }
-    const int rc = sqlite3_step(m_stmt);
-    sqlite3_reset(m_stmt);
-    if (rc != SQLITE_DONE)
-        m_bound = QVariantList(values.size());
-    if (rc != SQLITE_DONE)
-        return Error{QStringLiteral("%1: %2").arg(
-            m_db.path(), QString::fromUtf8(sqlite3_errmsg(sqlite3_db_handle(m_stmt))))};
-    return {};
-}
-
-namespace {
-
-class NativeRow final : public RowView
-{
-public:
-    explicit NativeRow(sqlite3_stmt *stmt)
-        : m_stmt(stmt)
-    {}
-    bool isNull(int column) const override
-    {
-        return sqlite3_column_type(m_stmt, column) == SQLITE_NULL;
-    }
-    qint64 integer(int column) const override
-    {
-        // One column call (each takes the connection's mutex), then the value's own.
-        sqlite3_value *v = sqlite3_column_value(m_stmt, column);
-        const int type = sqlite3_value_type(v);
-        if (type != SQLITE_INTEGER && type != SQLITE_FLOAT)
-            return 0; // text in an ID column names nothing, like NULL
-        return sqlite3_value_int64(v);
-    }
-    QString text(int column) const override
-    {
-        sqlite3_value *v = sqlite3_column_value(m_stmt, column);
-        const auto *utf8 = reinterpret_cast<const char *>(sqlite3_value_text(v));
-        return utf8 ? QString::fromUtf8(utf8, sqlite3_value_bytes(v)) : QString();
-    }
-
-private:
-    sqlite3_stmt *m_stmt;
-};
-
-} // namespace
-
-Status Database::scanTable(const QString &table,
-                           const std::function<void(const RowView &)> &row,
-                           const QStringList &skip) const
-{
-    if (!hasTable(table))
-        return {};
-    QStringList select;
-    for (const QString &c : schema::table(table).columns) {
-        if (hasColumn(table, c) && !skip.contains(c))
-            select << schema::sqlName(c);
-        else
-            select << (c == QLatin1String("Deleted") ? QStringLiteral("0")
-                                                     : QStringLiteral("NULL"));
-    }
-    const QString statement =
-        QStringLiteral("SELECT %1 FROM %2").arg(select.join(QLatin1Char(',')), table);
-    if (m_server)
-        return scanServerTable(statement, int(select.size()), row);
-    sqlite3 *h = nativeHandle(sql());
-    if (!h)
-        return Error{QStringLiteral("%1: no SQLite handle to read %2").arg(m_path, table)};
-    const QByteArray text = statement.toUtf8();
-    sqlite3_stmt *stmt = nullptr;
-    // A scan reads each page once: the large cache of configure() would only copy
-    // every page of the table into memory (100+ MB for a large model).
-    sqlite3_exec(h, "PRAGMA cache_size = -2048", nullptr, nullptr, nullptr);
-    const auto restoreCache =
-        qScopeGuard([h] { sqlite3_exec(h, CacheSizePragma, nullptr, nullptr, nullptr); });
-    if (sqlite3_prepare_v2(h, text.constData(), int(text.size()), &stmt, nullptr) != SQLITE_OK)
-        return Error{QStringLiteral("%1: cannot read %2: %3")
-                         .arg(m_path, table, QString::fromUtf8(sqlite3_errmsg(h)))};
-    const NativeRow view(stmt);
-    int rc;
-    while ((rc = sqlite3_step(stmt)) == SQLITE_ROW)
-        row(view);
-    sqlite3_finalize(stmt);
-    if (rc != SQLITE_DONE)
-        return Error{QStringLiteral("%1: cannot read %2: %3")
-                         .arg(m_path, table, QString::fromUtf8(sqlite3_errmsg(h)))};
-    return {};
-}
-
-Result<QString> Database::upgrade()
-{
-    if (m_mode == Mode::ReadOnly)
-        return Error{QStringLiteral("%1: opened read-only; cannot upgrade").arg(m_path)};
-    if (m_flavour == Flavour::Sema)
-        return QString();
-    if (m_server)
-        return Error{QStringLiteral("%1: made by an older Sema; pull it to a file, open that "
-                                    "file to upgrade it, and push it back")
-                         .arg(m_path)};
-    const QString stamp =
-        QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMddThhmmss"));
-    const QString backup = m_path + QStringLiteral(".before-sema-") + stamp;
-    if (Status s = backupTo(backup); !s)
-        return Error{s.error()};
-    if (Status s = begin(); !s)
-        return Error{s.error()};
-    auto fail = [&](const QString &message) -> Result<QString> {
-        rollback();
-        return Error{QStringLiteral("%1 (the file is unchanged; backup: %2)").arg(message, backup)};
-    };
-    const QStringList ddl = schema::createStatements();
-    for (const schema::Table &t : schema::tables()) {
-        if (!hasTable(t.name)) {
-            const QString prefix = QStringLiteral("CREATE TABLE ") + t.name + QLatin1Char(' ');
-            for (const QString &s : ddl)
-                if (s.startsWith(prefix))
-                    if (Status st = exec(s); !st)
-                        return fail(st.error());
-            continue;
-        }
-        for (const QString &col : t.columns) {
-            if (hasColumn(t.name, col))
-                continue;
-            QString type = QStringLiteral("INTEGER");
-            if (col == QLatin1String("Deleted"))
-                type = QStringLiteral("INTEGER NOT NULL DEFAULT 0");
-            else if (col == QLatin1String("RecDate") || col == QLatin1String("RecUser") ||
-                     col == QLatin1String("Name") || col == QLatin1String("VarName"))
-                type = QStringLiteral("TEXT");
-            else if (col == QLatin1String("Desc"))
-                type = QStringLiteral("TEXT NOT NULL DEFAULT ''");
-            if (Status st = exec(
-                    QStringLiteral("ALTER TABLE %1 ADD COLUMN \"%2\" %3").arg(t.name, col, type));
-                !st)
-                return fail(st.error());
-        }
-    }
-    // The paper has no Groups table: its groups are known only by ID.
-    if (!hasTable(QStringLiteral("Groups")) && hasTable(QStringLiteral("PropGroups"))) {
-        if (Status st = exec(QStringLiteral(
-                "INSERT INTO Groups (ID, Name) SELECT DISTINCT GroupID, CAST(GroupID AS TEXT) "
-                "FROM PropGroups"));
-            !st)
-            return fail(st.error());
-    }
-    for (const QString &s : ddl) {
-        if (!s.startsWith(QLatin1String("CREATE UNIQUE INDEX")) &&
-            !s.startsWith(QLatin1String("CREATE INDEX")))
-            continue;
-        QString ifNot = s;
-        ifNot.replace(QLatin1String("INDEX "), QLatin1String("INDEX IF NOT EXISTS "));
-        if (Status st = exec(ifNot); !st)
-            return fail(QStringLiteral("cannot make it a Sema model: %1").arg(st.error()));
-    }
-    for (const QString &s : schema::seedStatements()) {
-        if (!s.contains(QLatin1String("Types VALUES")))
-            continue;
-        QString orIgnore = s;
-        orIgnore.replace(QLatin1String("INSERT INTO"), QLatin1String("INSERT OR IGNORE INTO"));
-        if (Status st = exec(orIgnore); !st)
-            return fail(st.error());
-    }
-    for (const QString &s :
-         {QStringLiteral("PRAGMA application_id = %1").arg(schema::ApplicationId),
-          QStringLiteral("PRAGMA user_version = %1").arg(schema::Version)})
-        if (Status st = exec(s); !st)
-            return fail(st.error());
-    if (Status s = commit(); !s)
-        return fail(s.error());
-    exec(QStringLiteral("PRAGMA journal_mode = WAL"));
-    if (Status s = readSchema(); !s)
-        return Error{s.error()};
-    return backup;
 }
 
 Result<bool> Database::exists(const QString &location)
@@ -736,7 +443,7 @@ Status Database::replace(const QString &staging, const QString &target)
                          .arg(target, wal.fileName())};
     // rename(2) replaces the target atomically; QFile::rename would refuse an existing file.
     if (std::rename(QFile::encodeName(staging).constData(),
-                    QFile::encodeName(nativePath(target)).constData()) != 0)
+                    QFile::encodeName(native::path(target)).constData()) != 0)
         return Error{QStringLiteral("%1: cannot write: %2")
                          .arg(target, QString::fromLocal8Bit(strerror(errno)))};
     // An empty log and the shared-memory index a reader left belong to the old file.

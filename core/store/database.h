@@ -26,9 +26,10 @@ Error sqlError(const QString &where, const QSqlError &e);
 // One open model: an SQLite file, or a schema on a PostgreSQL server when the
 // location is a connection (location.h). The only owner of the QtSql
 // connection and of the SQLite-native handle: every SQLite-only feature
-// (defensive mode, the backup API, data_version, BEGIN IMMEDIATE) lives in
-// database.cpp, every PostgreSQL-only one in database_server.cpp. Everything
-// else in Sema writes SQL that both accept.
+// (defensive mode, the backup API, data_version, BEGIN IMMEDIATE, native bulk
+// statements) lives in database.cpp, database_bulk.cpp and database_upgrade.cpp,
+// every PostgreSQL-only one in database_server.cpp. Everything else in Sema
+// writes SQL that both accept.
 class Database final
 {
 public:
@@ -170,6 +171,8 @@ private:
     Status readSchema();
     Status configure();
     Status checkFlavour(int applicationId, int version);
+    // RecDate and RecUser of the rows a new model starts with.
+    Status stampSeedRows(const QString &user);
 
     // database_server.cpp
     static Result<bool> existsOnServer(const ServerLocation &where);

@@ -223,18 +223,9 @@ Database::createOnServer(const ServerLocation &where, const QString &user, Seed 
             return Error{st.error()};
         }
     }
-    QSqlQuery stamp(d->sql());
-    const QString now = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-    for (const char *t : {"Terms", "Predicates", "PredicateTerms"}) {
-        stamp.prepare(
-            QStringLiteral("UPDATE %1 SET RecDate = ?, RecUser = ?").arg(QString::fromLatin1(t)));
-        stamp.addBindValue(now);
-        stamp.addBindValue(user);
-        if (!stamp.exec()) {
-            Error e = sqlError(d->m_path, stamp.lastError());
-            d->rollback();
-            return e;
-        }
+    if (Status s = d->stampSeedRows(user); !s) {
+        d->rollback();
+        return Error{s.error()};
     }
     if (Status s = d->exec(QStringLiteral("COMMIT")); !s) {
         d->rollback();
