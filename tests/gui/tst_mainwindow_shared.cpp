@@ -238,7 +238,10 @@ void TestMainWindow::renameOnStaleDataIsRefused()
     auto *message = form->findChild<QLabel *>(QStringLiteral("formMessage"));
     QVERIFY(message);
     QTRY_VERIFY(message->isVisible());
-    QVERIFY2(message->text().contains(L("changed by Мария")), qPrintable(message->text()));
+    QVERIFY2(message->text().startsWith(L("Cannot make “Rename term Стул-складной to "
+                                          "Стул-офисный”: row Terms")) &&
+                 message->text().contains(L("changed by Мария")),
+             qPrintable(message->text()));
     QCOMPARE(maria.term(stul)->name, L("Стул-складной"));
     QCOMPARE(name->text(), L("Стул-офисный"));
     if (m_window->document()->database().isServer())
