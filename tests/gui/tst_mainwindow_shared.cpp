@@ -57,6 +57,20 @@ QString sharedCopy(const QTemporaryDir &dir, const QString &sample)
     return path;
 }
 
+// sema-cli, another program, loads notation text into the model; its exit code.
+int loadWithCli(const QTemporaryDir &dir, const QString &location, const QString &notation)
+{
+    const QString text = dir.filePath(L("загрузка.txt"));
+    QFile f(text);
+    if (!f.open(QIODevice::WriteOnly))
+        return -1;
+    f.write(notation.toUtf8());
+    f.close();
+    QProcess cli;
+    cli.start(QStringLiteral(SEMA_CLI), {QStringLiteral("load"), location, text});
+    return cli.waitForFinished(30000) ? cli.exitCode() : -1;
+}
+
 } // namespace
 
 void TestMainWindow::anotherProgramsEditIsShown()
@@ -73,15 +87,9 @@ void TestMainWindow::anotherProgramsEditIsShown()
     name->selectAll();
     sematest::typeText(name, L("Стол-обеденный"));
 
-    const QString text = m_dir.filePath(L("ещё.txt"));
-    QFile f(text);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write(L("Термы:\n  Полка-книжная это Мебель \"Полка в кабинете\"\n").toUtf8());
-    f.close();
-    QProcess cli;
-    cli.start(QStringLiteral(SEMA_CLI), {QStringLiteral("load"), path, text});
-    QVERIFY(cli.waitForFinished(30000));
-    QCOMPARE(cli.exitCode(), 0);
+    QCOMPARE(
+        loadWithCli(m_dir, path, L("Термы:\n  Полка-книжная это Мебель \"Полка в кабинете\"\n")),
+        0);
 
     // Within a second or so the navigator has it, and the status bar says why.
     QTRY_VERIFY_WITH_TIMEOUT(names(m_window->navigator()->page(Navigator::Terms)->proxy(), true)
@@ -187,15 +195,8 @@ void TestMainWindow::twoWindowsAndTheCliShareOneModel()
     QTRY_COMPARE_WITH_TIMEOUT(doc2->model().term(stul)->desc, L("Гнутый стул"), 5000);
 
     // sema-cli, a third client, adds a term: both windows list it.
-    const QString text = m_dir.filePath(L("полка.txt"));
-    QFile f(text);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write(L("Термы:\n  Полка-для-обуви это Мебель \"У двери\"\n").toUtf8());
-    f.close();
-    QProcess cli;
-    cli.start(QStringLiteral(SEMA_CLI), {QStringLiteral("load"), location, text});
-    QVERIFY(cli.waitForFinished(30000));
-    QCOMPARE(cli.exitCode(), 0);
+    QCOMPARE(loadWithCli(m_dir, location, L("Термы:\n  Полка-для-обуви это Мебель \"У двери\"\n")),
+             0);
     for (MainWindow *w : {m_window.get(), &second})
         QTRY_VERIFY_WITH_TIMEOUT(names(w->navigator()->page(Navigator::Terms)->proxy(), true)
                                      .contains(L("Полка-для-обуви")),
