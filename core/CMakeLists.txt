@@ -7,6 +7,10 @@ add_library(sema_core STATIC
     model/model_read.cpp
     model/model_read_plans.cpp
     model/model_terms.cpp
+    model/model_commit.cpp
+    model/history.h
+    model/history.cpp
+    model/uses.h
     model/model_edit.cpp
     model/model_edit_plans.cpp
     model/validation.h
@@ -18,6 +22,7 @@ add_library(sema_core STATIC
     store/database.h
     store/database.cpp
     store/database_server.cpp
+    store/database_access.cpp
     store/database_bulk.cpp
     store/database_upgrade.cpp
     store/sqlitenative.h

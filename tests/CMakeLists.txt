@@ -12,6 +12,8 @@ endfunction()
 
 sema_core_test(tst_store)
 sema_core_test(tst_model)
+sema_core_test(tst_history)
+add_dependencies(tst_history sema-cli)
 sema_core_test(tst_closure)
 sema_core_test(tst_notation)
 sema_core_test(tst_apply)
@@ -51,6 +53,9 @@ add_dependencies(tst_concurrency sema-cli)
 # push and pull between a file and the server (runs as tst_transfer@postgresql only).
 sema_core_test(tst_transfer)
 add_dependencies(tst_transfer sema-cli sample_db)
+# The reader and editor roles of sema-cli server-init, and passwords (tst_roles@postgresql only).
+sema_core_test(tst_roles)
+add_dependencies(tst_roles sema-cli sample_db)
 
 # The same suites again on a PostgreSQL server (issue 9): a throwaway cluster
 # started for the run (scripts/pg-cluster), every model the suites make in a
@@ -71,7 +76,7 @@ if(SEMA_PG_INITDB)
     set_tests_properties(postgresql_start PROPERTIES FIXTURES_SETUP postgresql LABELS postgresql)
     set_tests_properties(postgresql_stop PROPERTIES FIXTURES_CLEANUP postgresql LABELS postgresql)
     foreach(name tst_model tst_closure tst_notation tst_apply tst_check tst_planner tst_monitor
-                 tst_injection tst_transfer tst_store)
+                 tst_injection tst_transfer tst_store tst_history tst_roles)
         add_test(NAME ${name}@postgresql COMMAND ${name})
         set_tests_properties(${name}@postgresql PROPERTIES
             FIXTURES_REQUIRED postgresql

@@ -1,4 +1,5 @@
-add_executable(sema-cli main.cpp cli.h cli.cpp plan.cpp simulate.cpp exportpddl.cpp why.cpp transfer.cpp)
+add_executable(sema-cli main.cpp cli.h cli.cpp plan.cpp simulate.cpp exportpddl.cpp why.cpp transfer.cpp
+    server.cpp history.cpp)
 target_link_libraries(sema-cli PRIVATE sema_core sema_graphviz)
 target_compile_definitions(sema-cli PRIVATE SEMA_VERSION="${PROJECT_VERSION}")
 

@@ -14,6 +14,7 @@
 #include <QTextStream>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace sema {
@@ -75,5 +76,11 @@ int cmdTest(const QStringList &args, const QCommandLineParser &p);
 int cmdWhy(const QStringList &args, const QCommandLineParser &p);
 int cmdPush(const QStringList &args, const QCommandLineParser &p);
 int cmdPull(const QStringList &args, const QCommandLineParser &p);
+int cmdHistory(const QStringList &args, const QCommandLineParser &p);
+int cmdRevert(const QStringList &args);
+int cmdServerInit(const QStringList &args, const QCommandLineParser &p);
+// The password a server asks for, read from the terminal without echo; nothing
+// when stdin is not a terminal (Database::setPasswordPrompt).
+std::optional<QString> askPassword(const QString &connection, bool again);
 
 } // namespace sema::cli

@@ -67,10 +67,18 @@ const char *usageText =
     "                                  copy a model file to a team server (all or nothing)\n"
     "  pull   CONNECTION MODEL.db [--force]\n"
     "                                  copy a model from a team server to a file\n"
+    "  history MODEL.db [--element KIND:NAME] [--limit N] [--json]\n"
+    "                                  the latest changes (of one term, predicate, group,\n"
+    "                                  rule, script or task): who, when, what\n"
+    "  revert MODEL.db CHANGE          undo an old change, as a new edit\n"
+    "  server-init CONNECTION [--reader USER]... [--editor USER]...\n"
+    "                                  the roles sema_reader and sema_editor, granted every\n"
+    "                                  model of the database (docs/server.md); USERs join them\n"
     "\n"
     "MODEL.db may everywhere be a model on a PostgreSQL server instead, named by a connection:\n"
     "postgresql://USER@HOST:PORT/DATABASE?model=NAME (a socket directory as ?host=/DIR). The\n"
-    "password comes from ~/.pgpass or PGPASSFILE, never from the connection.\n"
+    "password comes from ~/.pgpass or PGPASSFILE (or, on a terminal, a prompt), never from the\n"
+    "connection. A command that writes a model a role may only read is refused, saying so.\n"
     "\n"
     "Exit codes: 0 success, 1 errors in the input, 2 bad usage or a file that is not a model,\n"
     "3 no plan exists, 4 the simulated robot did not reach the goal.\n";
@@ -96,6 +104,8 @@ int cmdLoad(const QStringList &args)
     auto db = Database::open(args[0], Database::Mode::ReadWrite);
     if (!db)
         return fail(Usage, db.error());
+    if (const QString why = Model::readOnlyReason(*db.value()); !why.isEmpty())
+        return fail(Usage, why + QStringLiteral("; nothing was loaded"));
     if (db.value()->flavour() == Database::Flavour::Paper) {
         Result<QString> backup = db.value()->upgrade();
         if (!backup)
@@ -319,6 +329,7 @@ int main(int argc, char **argv)
               << Database::BusyTimeoutMs / 1000 << " s)\n";
         err().flush();
     });
+    Database::setPasswordPrompt(askPassword);
 
     QCommandLineParser p;
     p.setApplicationDescription(QString::fromUtf8(usageText));
@@ -327,7 +338,7 @@ int main(int argc, char **argv)
     p.addPositionalArgument(
         QStringLiteral("command"),
         QStringLiteral("init, load, dump, check, stats, export, plan, validate, "
-                       "simulate, test, why, push, pull"));
+                       "simulate, test, why, push, pull, history, revert, server-init"));
     p.addOption({QStringLiteral("robot"), QStringLiteral("Export the robot database to FILE."),
                  QStringLiteral("FILE")});
     p.addOption({QStringLiteral("text"), QStringLiteral("Export the text notation to FILE."),
@@ -339,8 +350,8 @@ int main(int argc, char **argv)
                  QStringLiteral("Language: of dump's keywords (default ru), of check's messages "
                                 "(default en)."),
                  QStringLiteral("LANG")});
-    p.addOption(
-        {QStringLiteral("json"), QStringLiteral("check, plan, why: one JSON document on stdout.")});
+    p.addOption({QStringLiteral("json"),
+                 QStringLiteral("check, plan, why, history: one JSON document on stdout.")});
     p.addOption({QStringLiteral("context"),
                  QStringLiteral("plan, export --pddl: the groups of the context, in order (names "
                                 "or IDs)."),
@@ -379,11 +390,21 @@ int main(int argc, char **argv)
                      "N"}})
         p.addOption(
             {QString::fromLatin1(name), QString::fromLatin1(what), QString::fromLatin1(value)});
+    p.addOption({QStringLiteral("element"),
+                 QStringLiteral("history: of one element (term:NAME, rule:NAME, …)."),
+                 QStringLiteral("KIND:NAME")});
+    p.addOption({QStringLiteral("limit"),
+                 QStringLiteral("history: at most this many changes (default 50)."),
+                 QStringLiteral("N")});
     p.addOption({QStringLiteral("no-scripts"),
                  QStringLiteral("simulate: always ask the planner, never a stored Script.")});
     p.addOption({QStringLiteral("force"),
                  QStringLiteral("export --robot: export even a model with errors; push, pull: "
                                 "replace the model at the target.")});
+    for (const auto &[name, what] :
+         {std::pair{"reader", "server-init: make this login role a reader (repeatable)."},
+          std::pair{"editor", "server-init: make this login role an editor (repeatable)."}})
+        p.addOption({QString::fromLatin1(name), QString::fromLatin1(what), QStringLiteral("USER")});
     if (!p.parse(QCoreApplication::arguments()))
         return fail(Usage, p.errorText());
     if (p.isSet(QStringLiteral("help"))) {
@@ -398,8 +419,8 @@ int main(int argc, char **argv)
     if (args.isEmpty())
         return fail(Usage,
                     QStringLiteral("no command (expected init, load, dump, check, stats, "
-                                   "export, plan, validate, simulate, test, why, push or pull; see "
-                                   "--help)"));
+                                   "export, plan, validate, simulate, test, why, push, pull, "
+                                   "history, revert or server-init; see --help)"));
     const QString command = args.takeFirst();
     const QString lang = p.value(QStringLiteral("lang"));
     if (p.isSet(QStringLiteral("lang")) && lang != QLatin1String("ru") &&
@@ -438,9 +459,16 @@ int main(int argc, char **argv)
         return cmdPush(args, p);
     if (command == QLatin1String("pull"))
         return cmdPull(args, p);
+    if (command == QLatin1String("history"))
+        return cmdHistory(args, p);
+    if (command == QLatin1String("revert"))
+        return cmdRevert(args);
+    if (command == QLatin1String("server-init"))
+        return cmdServerInit(args, p);
     return fail(Usage,
                 QStringLiteral(
                     "unknown command '%1' (expected init, load, dump, check, stats, export, plan, "
-                    "validate, simulate, test, why, push or pull; see --help)")
+                    "validate, simulate, test, why, push, pull, history, revert or server-init; "
+                    "see --help)")
                     .arg(command));
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/history.h"
 #include "model/types.h"
 #include "store/changeset.h"
 #include "util/result.h"
@@ -23,7 +24,8 @@ struct Edit
 {
     QString description;
     ChangeSet changes;
-    Id id = 0; // the element the edit created or changed
+    Id id = 0;            // the element the edit created or changed
+    qint64 historyId = 0; // its entry in the change history (history.h); 0: none kept
 };
 
 struct Stats
@@ -43,6 +45,11 @@ class Model final
 
 public:
     explicit Model(Database &db, QString user = {});
+
+    // Why the user may only read a server model (the role's privileges, which
+    // no reopening changes), or nothing when it may be written: the one reason
+    // the editor's banner shows and sema-cli's writing commands refuse with.
+    static QString readOnlyReason(const Database &db);
 
     Database &database() const { return m_db; }
     const QString &user() const { return m_user; }
@@ -153,8 +160,13 @@ public:
     Result<Edit> deleteTask(Id id);
     Result<Edit> restoreTask(Id id);
 
+    // Both are recorded in the change history, naming the edit's entry.
     Status undo(const Edit &edit);
     Status redo(const Edit &edit);
+    // Reverts an old change from the history as a new edit, made now by this
+    // model's user and undoable like any other. Refused, naming who and when,
+    // if a later edit changed any of its rows since: revert that one first.
+    Result<Edit> revertChange(qint64 historyId);
 
     // What an edit in a form is based on: the element's own row (Terms, Rules,
     // …) as it was when the user began typing.
@@ -204,6 +216,14 @@ public:
 
 private:
     Status requireWritable() const;
+    // edit(), recorded in the history as the kind given, acting on target.
+    Result<Edit> recordedEdit(const QString &description,
+                              const std::function<Result<Id>(Writer &)> &body,
+                              bool journal,
+                              history::Kind kind,
+                              qint64 target);
+    // Undo and redo: rows rewritten exactly as recorded, then the history entry.
+    Status rewrite(const Edit &edit, bool forward);
     Result<Edit> setDeleted(const QString &table, Id id, bool deleted, const QString &what);
     bool isClassificationPredicate(Id predicateId) const;
 

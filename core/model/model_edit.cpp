@@ -405,4 +405,16 @@ Result<Edit> Model::removeFromGroup(Id groupId, Id propId)
         });
 }
 
+QString Model::readOnlyReason(const Database &db)
+{
+    if (!db.isServer() || db.mayWrite())
+        return {};
+    const Result<ServerLocation> where = parseServerLocation(db.path());
+    if (!where)
+        return {};
+    return tr("You (%1) may only read the model “%2” on %3: your role has no privilege to write "
+              "it (ask the server's administrator for %4)")
+        .arg(db.serverRole(), where->model, where->hostName(), QLatin1String(Database::EditorRole));
+}
+
 } // namespace sema

@@ -2,6 +2,7 @@
 #include "model.h"
 #include "model/rows.h"
 #include "model/sqlutil.h"
+#include "model/uses.h"
 #include "model/validation.h"
 #include "store/database.h"
 #include "store/writer.h"
@@ -13,99 +14,6 @@
 #include <functional>
 
 namespace sema {
-
-Status Model::requireWritable() const
-{
-    if (m_db.isReadOnly())
-        return Error{tr("%1: the model is open read-only").arg(m_db.path())};
-    if (m_db.flavour() != Database::Flavour::Sema)
-        return Error{tr("%1: a database in the paper's schema from another tool; save it as a "
-                        "Sema model before editing")
-                         .arg(m_db.path())};
-    return {};
-}
-
-Result<Edit> Model::edit(const QString &description,
-                         const std::function<Result<Id>(Writer &)> &body,
-                         bool journal)
-{
-    if (Status s = requireWritable(); !s)
-        return Error{s.error()};
-    Edit e;
-    e.description = description;
-    if (m_openWriter) {
-        // Nested: the outer edit's transaction and journal take these changes.
-        Result<Id> r = body(*m_openWriter);
-        if (!r)
-            return Error{r.error()};
-        e.id = r.value();
-        return e;
-    }
-    const std::optional<Basis> basis = std::exchange(m_expected, std::nullopt);
-    if (Status s = m_db.begin(); !s)
-        return Error{s.error()};
-    if (basis) {
-        // Inside the transaction, under the model's write lock: no other client
-        // can change the row between this look and the edit.
-        if (Status s = Writer::requireRow(m_db, basis->table, {basis->id}, basis->row,
-                                          QStringLiteral("make \u201c%1\u201d").arg(description));
-            !s) {
-            m_db.rollback();
-            return Error{s.error()};
-        }
-    }
-    // The writer's prepared statements are freed after the rollback: on a server
-    // a failed statement aborts the transaction, and nothing runs in it until then.
-    std::optional<Writer> w(std::in_place, m_db, m_user, journal ? &e.changes : nullptr);
-    m_openWriter = &*w;
-    Result<Id> r = body(*w);
-    m_openWriter = nullptr;
-    if (!r) {
-        m_db.rollback();
-        w.reset();
-        return Error{r.error()};
-    }
-    w.reset();
-    if (Status s = m_db.commit(); !s)
-        return Error{s.error()};
-    e.id = r.value();
-    return e;
-}
-
-Status Model::undo(const Edit &e)
-{
-    if (Status s = requireWritable(); !s)
-        return s;
-    if (Status s = m_db.begin(); !s)
-        return s;
-    if (Status s = Writer::revert(m_db, e.changes, e.description); !s) {
-        m_db.rollback();
-        return s;
-    }
-    return m_db.commit();
-}
-
-Status Model::redo(const Edit &e)
-{
-    if (Status s = requireWritable(); !s)
-        return s;
-    if (Status s = m_db.begin(); !s)
-        return s;
-    if (Status s = Writer::reapply(m_db, e.changes, e.description); !s) {
-        m_db.rollback();
-        return s;
-    }
-    return m_db.commit();
-}
-
-Model::Basis Model::basisOf(const QString &table, Id id) const
-{
-    Basis b{table, id, {}};
-    Writer w(m_db, m_user, nullptr);
-    if (Result<std::optional<QVariantList>> row = w.fetch(table, {id}); row && row.value())
-        b.row = *row.value();
-    return b;
-}
 
 Result<Id> Model::nextId(const QString &table, const QString &column) const
 {
@@ -179,8 +87,6 @@ Result<Edit> Model::describeTerm(Id id, const QString &desc)
     });
 }
 
-namespace {
-
 // Where a term is used other than in props, for a refusal that says what to fix.
 QStringList termUses(const Database &db, Id id)
 {
@@ -242,7 +148,7 @@ QStringList propUses(const Database &db, Id propId)
     return uses;
 }
 
-Status setPropDeleted(Writer &w, const Prop &p, bool deleted)
+static Status setPropDeleted(Writer &w, const Prop &p, bool deleted)
 {
     for (int no = 1; no <= p.terms.size(); ++no)
         if (Status s = w.update(L("Props"), {p.id, no}, {{L("Deleted"), deleted ? 1 : 0}}); !s)
@@ -258,8 +164,6 @@ QString usesText(const QStringList &uses)
         text += Model::tr(" and %n more", nullptr, int(uses.size() - 3));
     return text;
 }
-
-} // namespace
 
 Result<Edit> Model::deleteTerm(Id id)
 {

@@ -153,6 +153,16 @@ Status Database::configure()
     return exec(QStringLiteral("PRAGMA foreign_keys = OFF"));
 }
 
+QSqlDatabase Database::sql() const
+{
+    QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+    // The driver closes a connection the server has ended; reopening it changes
+    // the connection, not the model this object stands for.
+    if (m_server && !db.isOpen() && !m_inTransaction && db.isValid())
+        const_cast<Database *>(this)->reconnectServer();
+    return db;
+}
+
 Status Database::exec(const QString &statement)
 {
     QSqlQuery q(sql());
@@ -197,11 +207,7 @@ Database::create(const QString &path, const QString &user, Seed seed, Journal jo
         return fail(s.error());
     if (Status s = d->begin(); !s)
         return fail(s.error());
-    QStringList statements = schema::createStatements();
-    for (const QString &row : schema::seedStatements())
-        if (seed == Seed::EmptyModel ||
-            (seed == Seed::ServiceRowsOnly && row.contains(QLatin1String("Types VALUES"))))
-            statements << row;
+    QStringList statements = creationStatements(schema::Dialect::SQLite, seed);
     statements << QStringLiteral("PRAGMA application_id = %1").arg(schema::ApplicationId)
                << QStringLiteral("PRAGMA user_version = %1").arg(schema::Version);
     for (const QString &s : statements) {
@@ -264,7 +270,35 @@ Result<std::unique_ptr<Database>> Database::open(const QString &path, Mode mode)
         return Error{s.error()};
     if (Status s = d->readSchema(); !s)
         return Error{s.error()};
+    if (Status s = d->migrateIfOlder(); !s)
+        return Error{s.error()};
     return d;
+}
+
+QStringList Database::creationStatements(schema::Dialect dialect, Seed seed)
+{
+    QStringList out;
+    for (const QString &ddl : schema::createStatements(dialect))
+        // The robot gets the model, not the record of how it was made.
+        if (seed != Seed::ServiceRowsOnly || !ddl.startsWith(QLatin1String("CREATE TABLE History")))
+            out << ddl;
+    for (const QString &row : schema::seedStatements())
+        if (seed == Seed::EmptyModel ||
+            (seed == Seed::ServiceRowsOnly && row.contains(QLatin1String("Types VALUES"))))
+            out << row;
+    return out;
+}
+
+Status Database::migrateIfOlder()
+{
+    if (m_mode != Mode::ReadWrite || !isOlderSema())
+        return {};
+    Result<QString> r = upgrade();
+    // On a server only the schema's owner may add tables to it: an editor keeps
+    // working on the model as it is (without a history) until the owner opens it.
+    if (!r && !m_server)
+        return Error{r.error()};
+    return {};
 }
 
 Status Database::readSchema()
@@ -324,7 +358,9 @@ Status Database::checkFlavour(int appId, int version)
                              .arg(m_path)
                              .arg(version)
                              .arg(schema::Version)};
-        m_flavour = version == schema::Version ? Flavour::Sema : Flavour::Paper;
+        // Version 0: an early Sema file without the audit and extension columns.
+        m_flavour = version >= 1 ? Flavour::Sema : Flavour::Paper;
+        m_schemaVersion = version;
     } else if (appId == 0) {
         m_flavour = Flavour::Paper;
     } else {
@@ -402,7 +438,7 @@ void Database::rollback()
     m_inTransaction = false;
 }
 
-qint64 Database::dataVersion() const
+qint64 Database::dataVersion()
 {
     if (m_server)
         return serverDataVersion();

@@ -46,6 +46,26 @@ public:
     // status bar. Set once, before connections are opened.
     static void setWaitNotice(std::function<void(const QString &path)> notice);
     static std::function<void(const QString &path)> waitNoticeFunction();
+    // Asked, on the connecting thread, when a server wants a password that
+    // libpq's password file does not hold (again: the last one was refused):
+    // the password, or nothing to give up. The editor asks in a dialog, sema-cli
+    // on the terminal. A password given is kept in memory only, for the session's
+    // other connections to that server as that user; it is never shown or saved.
+    using PasswordPrompt =
+        std::function<std::optional<QString>(const QString &connection, bool again)>;
+    static void setPasswordPrompt(PasswordPrompt prompt);
+
+    // The server's roles of a team (sema-cli server-init, docs/server.md): a
+    // reader may read every model of the database, an editor also edit it.
+    static constexpr const char ReaderRole[] = "sema_reader";
+    static constexpr const char EditorRole[] = "sema_editor";
+    // Makes the two roles when they are missing and grants them every Sema
+    // model of the connection's database, and the models its user makes later;
+    // makes readers and editors of existing login roles. All or nothing; one
+    // line per step taken.
+    static Result<QStringList> initServerRoles(const QString &connection,
+                                               const QStringList &readers,
+                                               const QStringList &editors);
 
     ~Database();
     Database(const Database &) = delete;
@@ -56,8 +76,9 @@ public:
     enum class Journal { Wal, Rollback };
     // A new empty model at a location (a path or a connection) that must not
     // exist yet: the schema, the service rows and (EmptyModel) the root term Терм
-    // and the predicate ЭТО. A robot export asks for the service rows only and a
-    // rollback journal, so the robot gets one self-contained file.
+    // and the predicate ЭТО. A robot export asks for the service rows only (and
+    // no change history) and a rollback journal, so the robot gets one
+    // self-contained file.
     static Result<std::unique_ptr<Database>> create(const QString &path,
                                                     const QString &user,
                                                     Seed seed = Seed::EmptyModel,
@@ -74,7 +95,9 @@ public:
     // Removes a model that must not stay (a half-made copy): its files, or its schema.
     static void discard(const QString &location);
 
-    QSqlDatabase sql() const { return QSqlDatabase::database(m_connection, false); }
+    // On a server a connection the server dropped is opened again here, at its
+    // next use outside a transaction (reconnectServer()).
+    QSqlDatabase sql() const;
     // The file's path, or the connection without secrets: what messages name.
     const QString &path() const { return m_path; }
     bool isServer() const { return m_server.has_value(); }
@@ -83,7 +106,19 @@ public:
         return m_server ? schema::Dialect::PostgreSQL : schema::Dialect::SQLite;
     }
     Flavour flavour() const { return m_flavour; }
+    // Made by an older Sema (schema::Version): read as it is, migrated when it
+    // is opened for writing (upgrade()).
+    bool isOlderSema() const
+    {
+        return m_flavour == Flavour::Sema && m_schemaVersion < schema::Version;
+    }
     bool isReadOnly() const { return m_mode == Mode::ReadOnly; }
+    // On a server: the role the server knows this connection as, and whether it
+    // may write every table of the model. A model opened ReadWrite by a role
+    // that may not is open ReadOnly instead, so that no edit (nor its write
+    // lock) is ever tried; Model::readOnlyReason says why.
+    const QString &serverRole() const { return m_serverRole; }
+    bool mayWrite() const { return m_mayWrite; }
 
     // Triggers and views in the file, which Sema never makes: "name (trigger)".
     // A trigger would run on Sema's own edits, so such a file opens read-only.
@@ -107,7 +142,9 @@ public:
     }
 
     // Turns a paper-schema file (or an older Sema schema) into the current
-    // Sema schema, after writing a backup copy next to it. Returns the backup path.
+    // Sema schema, after writing a backup copy next to it. Returns the backup path
+    // (empty when there was nothing to do, or on a server, whose DDL is one
+    // transaction: a failed upgrade leaves the model as it was).
     Result<QString> upgrade();
 
     // One transaction per edit. BEGIN IMMEDIATE takes the write lock up front,
@@ -136,7 +173,9 @@ public:
 
     // Changes when another connection commits: SQLite's data_version; on a
     // server, the model's commit count less this connection's own commits.
-    qint64 dataVersion() const;
+    // On a server a connection the server dropped (a restart) is opened again
+    // here, so a window's once-a-second look also brings it back.
+    qint64 dataVersion();
     // On a server every commit also sends a PostgreSQL notification on the
     // model's channel. This subscribes the connection's driver to it: its
     // QSqlDriver::notification signal then fires (on this connection's thread,
@@ -171,6 +210,10 @@ private:
     Status readSchema();
     Status configure();
     Status checkFlavour(int applicationId, int version);
+    // An older Sema's model opened for writing is brought up to date at once.
+    Status migrateIfOlder();
+    // The tables and rows of a new model (create()).
+    static QStringList creationStatements(schema::Dialect dialect, Seed seed);
     // RecDate and RecUser of the rows a new model starts with.
     Status stampSeedRows(const QString &user);
 
@@ -187,14 +230,29 @@ private:
                                                              Mode mode);
     Status connectServer();
     Status readServerSchema();
+    Status upgradeOnServer();
     Status beginOnServer();
     Status commitOnServer();
-    qint64 serverDataVersion() const;
+    qint64 serverDataVersion();
+    // The session settings of a server connection (search path, read-only, …).
+    Status configureSession();
+    // A connection the server has dropped (a restart, an idle timeout), opened
+    // again outside a transaction with its session and its subscription; false
+    // when it was not lost or cannot be opened now.
+    bool reconnectServer();
     Status scanServerTable(const QString &select,
                            int columns,
                            const std::function<void(const RowView &)> &row) const;
     // The model's schema as an SQL identifier.
     QString schemaName() const;
+
+    // database_access.cpp
+    // Opens the connection, asking for a password (setPasswordPrompt) when the
+    // server wants one that libpq's password file does not hold.
+    Status openServerConnection(QSqlDatabase &db);
+    // Whether the role may read the model (an error when not) and write it.
+    Status readServerPrivileges();
+    Status requireCreatePrivilege();
 
     QString m_path;
     std::optional<ServerLocation> m_server;
@@ -202,10 +260,16 @@ private:
     QString m_connection;
     Mode m_mode;
     Flavour m_flavour = Flavour::Sema;
+    int m_schemaVersion = schema::Version;
     QHash<QString, QStringList> m_columns; // table (the schema's spelling) -> columns
     QStringList m_storedTables;
     QStringList m_planted;
     bool m_inTransaction = false;
+    bool m_listening = false; // subscribed to the model's notifications
+    bool m_reconnecting = false;
+    bool m_connected = false; // once: only a lost connection is opened again
+    QString m_serverRole;
+    bool m_mayWrite = true;
 };
 
 } // namespace sema

@@ -8,6 +8,7 @@
 
 #include <QCryptographicHash>
 #include <QDateTime>
+#include <QScopedValueRollback>
 #include <QSqlDriver>
 #include <QSqlError>
 #include <QSqlQuery>
@@ -17,13 +18,6 @@ namespace sema {
 
 namespace {
 
-QString identifier(const QString &name)
-{
-    QString quoted = name;
-    quoted.replace(QLatin1Char('"'), QStringLiteral("\"\""));
-    return QLatin1Char('"') + quoted + QLatin1Char('"');
-}
-
 // Service settings of a server model, in the place PRAGMA application_id and
 // user_version take in a file; revision counts commits (dataVersion()).
 const char *const MetaTable = "sema_meta";
@@ -31,9 +25,10 @@ const char *const MetaTable = "sema_meta";
 // Names PostgreSQL folded to lower case, back to the schema's spelling.
 QString schemaTableName(const QString &folded)
 {
-    for (const schema::Table &t : schema::tables())
-        if (t.name.compare(folded, Qt::CaseInsensitive) == 0)
-            return t.name;
+    for (const QList<schema::Table> *list : {&schema::tables(), &schema::historyTables()})
+        for (const schema::Table &t : *list)
+            if (t.name.compare(folded, Qt::CaseInsensitive) == 0)
+                return t.name;
     return folded;
 }
 
@@ -46,7 +41,7 @@ bool sameServer(const ServerLocation &a, const ServerLocation &b)
 
 QString Database::schemaName() const
 {
-    return identifier(m_server->model);
+    return schema::quoted(m_server->model);
 }
 
 namespace {
@@ -66,7 +61,24 @@ bool Database::listenForCommits()
 {
     if (!m_server)
         return false;
-    return sql().driver()->subscribeToNotification(channelOf(m_server->model));
+    m_listening = sql().driver()->subscribeToNotification(channelOf(m_server->model));
+    return m_listening;
+}
+
+bool Database::reconnectServer()
+{
+    if (!m_server || m_inTransaction || m_reconnecting || !m_connected)
+        return false;
+    const QScopedValueRollback guard(m_reconnecting, true);
+    QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+    if (db.isOpen() && QSqlQuery(db).exec(QStringLiteral("SELECT 1")))
+        return false;
+    db.close();
+    if (!openServerConnection(db) || !configureSession())
+        return false;
+    if (m_listening)
+        listenForCommits();
+    return true;
 }
 
 Status Database::connectServer()
@@ -86,14 +98,19 @@ Status Database::connectServer()
     if (!s.database.isEmpty())
         db.setDatabaseName(s.database);
     db.setConnectOptions(s.options);
-    if (!db.open())
-        return Error{QStringLiteral("%1: cannot connect: %2")
-                         .arg(m_path, db.lastError().databaseText().trimmed())};
-    QStringList settings{
-        QStringLiteral("SET search_path TO %1").arg(schemaName()),
-        // Notices ("schema ... does not exist, skipping") are not for the user.
-        QStringLiteral("SET client_min_messages TO warning"),
-    };
+    if (Status opened = openServerConnection(db); !opened)
+        return opened;
+    m_connected = true;
+    return configureSession();
+}
+
+Status Database::configureSession()
+{
+    const ServerLocation &s = *m_server;
+    // Notices ("schema ... does not exist, skipping") are not for the user.
+    QStringList settings{QStringLiteral("SET client_min_messages TO warning")};
+    if (!s.model.isEmpty()) // none: a connection to the whole database (server-init)
+        settings << QStringLiteral("SET search_path TO %1").arg(schemaName());
     if (m_mode == Mode::ReadOnly)
         settings << QStringLiteral("SET default_transaction_read_only TO on");
     for (const QString &statement : settings)
@@ -119,7 +136,55 @@ Result<std::unique_ptr<Database>> Database::openOnServer(const ServerLocation &w
     std::unique_ptr<Database> d = std::move(connected).value();
     if (Status s = d->readServerSchema(); !s)
         return Error{s.error()};
+    if (Status s = d->migrateIfOlder(); !s)
+        return Error{s.error()};
     return d;
+}
+
+Status Database::upgradeOnServer()
+{
+    // The tables the model lacks, then the version, in one transaction.
+    if (Status s = exec(QStringLiteral("BEGIN")); !s)
+        return s;
+    m_inTransaction = true;
+    QStringList statements;
+    for (const QList<schema::Table> *list : {&schema::tables(), &schema::historyTables()})
+        for (const schema::Table &t : *list)
+            if (!hasTable(t.name))
+                for (const QString &ddl : schema::createStatements(schema::Dialect::PostgreSQL))
+                    if (ddl.startsWith(QStringLiteral("CREATE TABLE %1 ").arg(t.name)) ||
+                        ddl.contains(QStringLiteral(" ON %1(").arg(t.name)))
+                        statements << ddl;
+    // The new tables get the grants the model's tables have (sema-cli server-init),
+    // so readers and editors keep their access.
+    QSqlQuery grants(sql());
+    grants.prepare(QStringLiteral(
+        "SELECT DISTINCT grantee, privilege_type FROM information_schema.role_table_grants "
+        "WHERE table_schema = ? AND table_name = 'terms' AND grantee <> current_user"));
+    grants.addBindValue(m_server->model);
+    if (grants.exec())
+        while (grants.next())
+            for (const schema::Table &t : schema::historyTables())
+                if (!hasTable(t.name))
+                    statements << QStringLiteral("GRANT %1 ON %2 TO %3")
+                                      .arg(grants.value(1).toString(), t.name,
+                                           grants.value(0).toString() == QLatin1String("PUBLIC")
+                                               ? QStringLiteral("PUBLIC")
+                                               : schema::quoted(grants.value(0).toString()));
+    statements << QStringLiteral("UPDATE %1 SET value = %2 WHERE key = 'user_version'")
+                      .arg(QString::fromLatin1(MetaTable))
+                      .arg(schema::Version);
+    for (const QString &st : std::as_const(statements))
+        if (Status s = exec(st); !s) {
+            rollback();
+            return Error{QStringLiteral("%1 (the model is unchanged)").arg(s.error())};
+        }
+    if (Status s = exec(QStringLiteral("COMMIT")); !s) {
+        rollback();
+        return s;
+    }
+    m_inTransaction = false;
+    return readServerSchema();
 }
 
 Status Database::readServerSchema()
@@ -134,6 +199,8 @@ Status Database::readServerSchema()
         return Error{QStringLiteral("%1: there is no model “%2” on the server (sema-cli push "
                                     "MODEL.db %1 puts one there)")
                          .arg(m_path, model)};
+    if (Status s = readServerPrivileges(); !s)
+        return s;
     m_columns.clear();
     q.prepare(QStringLiteral("SELECT table_name, column_name FROM information_schema.columns "
                              "WHERE table_schema = ? ORDER BY table_name, ordinal_position"));
@@ -193,6 +260,8 @@ Database::createOnServer(const ServerLocation &where, const QString &user, Seed 
     if (!connected)
         return connected;
     std::unique_ptr<Database> d = std::move(connected).value();
+    if (Status s = d->requireCreatePrivilege(); !s)
+        return Error{s.error()};
     Result<bool> exists = existsOnServer(where);
     if (!exists)
         return Error{exists.error()};
@@ -205,11 +274,7 @@ Database::createOnServer(const ServerLocation &where, const QString &user, Seed 
         return Error{s.error()};
     d->m_inTransaction = true;
     QStringList statements{QStringLiteral("CREATE SCHEMA %1").arg(d->schemaName())};
-    statements << schema::createStatements(schema::Dialect::PostgreSQL);
-    for (const QString &row : schema::seedStatements())
-        if (seed == Seed::EmptyModel ||
-            (seed == Seed::ServiceRowsOnly && row.contains(QLatin1String("Types VALUES"))))
-            statements << row;
+    statements << creationStatements(schema::Dialect::PostgreSQL, seed);
     statements << QStringLiteral("CREATE TABLE %1 (key TEXT PRIMARY KEY, value BIGINT NOT NULL)")
                       .arg(QString::fromLatin1(MetaTable))
                << QStringLiteral("INSERT INTO %1 VALUES ('application_id', %2), "
@@ -239,8 +304,16 @@ Database::createOnServer(const ServerLocation &where, const QString &user, Seed 
 
 Status Database::beginOnServer()
 {
-    if (Status s = exec(QStringLiteral("BEGIN")); !s)
-        return s;
+    // A reader never takes the write lock nor bumps the revision.
+    if (m_mode == Mode::ReadOnly)
+        return Error{QStringLiteral("%1: the model is open read-only").arg(m_path)};
+    if (Status s = exec(QStringLiteral("BEGIN")); !s) {
+        // Nothing has been done yet: after a server restart, once more.
+        if (!reconnectServer())
+            return s;
+        if (Status again = exec(QStringLiteral("BEGIN")); !again)
+            return again;
+    }
     m_inTransaction = true;
     // One writer per model at a time, as SQLite's write lock gives a file: the
     // edits of a model are serialized, so each reads what the last one wrote.
@@ -305,13 +378,17 @@ Status Database::commitOnServer()
     return {};
 }
 
-qint64 Database::serverDataVersion() const
+qint64 Database::serverDataVersion()
 {
-    QSqlQuery q(sql());
-    if (q.exec(QStringLiteral("SELECT value FROM %1 WHERE key = 'revision'")
-                   .arg(QString::fromLatin1(MetaTable))) &&
-        q.next())
-        return q.value(0).toLongLong() - m_ownCommits;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        QSqlQuery q(sql());
+        if (q.exec(QStringLiteral("SELECT value FROM %1 WHERE key = 'revision'")
+                       .arg(QString::fromLatin1(MetaTable))) &&
+            q.next())
+            return q.value(0).toLongLong() - m_ownCommits;
+        if (!reconnectServer())
+            break;
+    }
     return -1;
 }
 
@@ -365,7 +442,7 @@ Status Database::replaceOnServer(const ServerLocation &staging, const ServerLoca
         d->rollback();
         return e;
     };
-    const QString schema = identifier(target.model);
+    const QString schema = schema::quoted(target.model);
     const QString meta = schema + QLatin1Char('.') + QString::fromLatin1(MetaTable);
     qint64 revision = 0;
     Result<bool> exists = existsOnServer(target);
@@ -396,7 +473,7 @@ Status Database::replaceOnServer(const ServerLocation &staging, const ServerLoca
         if (!q.exec())
             return fail(sqlError(d->m_path, q.lastError()));
         while (q.next())
-            tables << schema + QLatin1Char('.') + identifier(q.value(0).toString());
+            tables << schema + QLatin1Char('.') + schema::quoted(q.value(0).toString());
         if (!tables.isEmpty()) {
             QSqlQuery drop(d->sql());
             if (!drop.exec(QStringLiteral("DROP TABLE %1 RESTRICT")
@@ -419,7 +496,7 @@ Status Database::replaceOnServer(const ServerLocation &staging, const ServerLoca
             return fail(Error{s.error()});
     }
     for (const QString &step :
-         {QStringLiteral("ALTER SCHEMA %1 RENAME TO %2").arg(identifier(staging.model), schema),
+         {QStringLiteral("ALTER SCHEMA %1 RENAME TO %2").arg(schema::quoted(staging.model), schema),
           QStringLiteral("UPDATE %1 SET value = value + %2 WHERE key = 'revision'")
               .arg(meta)
               .arg(revision + 1)})
@@ -439,7 +516,8 @@ Status Database::replaceOnServer(const ServerLocation &staging, const ServerLoca
 void Database::discardOnServer(const ServerLocation &where)
 {
     if (Result<std::unique_ptr<Database>> d = connectToServer(where, Mode::ReadWrite))
-        (*d)->exec(QStringLiteral("DROP SCHEMA IF EXISTS %1 CASCADE").arg(identifier(where.model)));
+        (*d)->exec(
+            QStringLiteral("DROP SCHEMA IF EXISTS %1 CASCADE").arg(schema::quoted(where.model)));
 }
 
 } // namespace sema

@@ -57,25 +57,44 @@ Result<QString> Database::upgrade()
 {
     if (m_mode == Mode::ReadOnly)
         return Error{QStringLiteral("%1: opened read-only; cannot upgrade").arg(m_path)};
-    if (m_flavour == Flavour::Sema)
+    if (m_flavour == Flavour::Sema && !isOlderSema())
         return QString();
+    if (m_server && isOlderSema()) {
+        if (Status s = upgradeOnServer(); !s)
+            return Error{s.error()};
+        return QString();
+    }
     if (m_server)
         return Error{QStringLiteral("%1: made by an older Sema; pull it to a file, open that "
                                     "file to upgrade it, and push it back")
                          .arg(m_path)};
     const QString stamp =
         QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMddThhmmss"));
-    const QString backup = m_path + QStringLiteral(".before-sema-") + stamp;
+    QString backup = m_path + QStringLiteral(".before-sema-") + stamp;
+    for (int n = 2; QFileInfo::exists(backup); ++n)
+        backup = m_path + QStringLiteral(".before-sema-%1-%2").arg(stamp).arg(n);
     if (Status s = backupTo(backup); !s)
         return Error{s.error()};
     if (Status s = begin(); !s)
         return Error{s.error()};
+    if (isOlderSema()) {
+        // Another program may have migrated it while this one was opening it.
+        QSqlQuery v(sql());
+        if (v.exec(QStringLiteral("PRAGMA user_version")) && v.next() &&
+            v.value(0).toInt() == schema::Version) {
+            rollback();
+            QFile::remove(backup);
+            if (Status s = readSchema(); !s)
+                return Error{s.error()};
+            return QString();
+        }
+    }
     auto fail = [&](const QString &message) -> Result<QString> {
         rollback();
         return Error{QStringLiteral("%1 (the file is unchanged; backup: %2)").arg(message, backup)};
     };
     const QStringList ddl = schema::createStatements();
-    for (const schema::Table &t : schema::tables()) {
+    for (const schema::Table &t : schema::tables() + schema::historyTables()) {
         if (!hasTable(t.name)) {
             const QString prefix = QStringLiteral("CREATE TABLE ") + t.name + QLatin1Char(' ');
             for (const QString &s : ddl)

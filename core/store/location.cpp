@@ -26,7 +26,7 @@ bool isServerLocation(const QString &location)
            location.startsWith(QLatin1String("postgres://"), Qt::CaseInsensitive);
 }
 
-Result<ServerLocation> parseServerLocation(const QString &location)
+Result<ServerLocation> parseServerLocation(const QString &location, ModelName model)
 {
     const QUrl url(location, QUrl::StrictMode);
     auto bad = [&](const QString &what) -> Result<ServerLocation> {
@@ -85,7 +85,7 @@ Result<ServerLocation> parseServerLocation(const QString &location)
                            .arg(key, PassedOptions.join(QStringLiteral(", "))));
         }
     }
-    if (s.model.isEmpty())
+    if (s.model.isEmpty() && model == ModelName::Required)
         return bad(QStringLiteral("names no model: add ?model=NAME, the model's schema on the "
                                   "server"));
     if (s.model.toUtf8().size() > 63)
@@ -107,10 +107,12 @@ QString locationName(const QString &location)
     Result<ServerLocation> where = parseServerLocation(location);
     if (!where)
         return QStringLiteral("a server model"); // the text may hold a password
-    const QString host = where->host.isEmpty() || where->host.startsWith(QLatin1Char('/'))
-                             ? QStringLiteral("localhost")
-                             : where->host;
-    return QStringLiteral("%1 on %2").arg(where->model, host);
+    return QStringLiteral("%1 on %2").arg(where->model, where->hostName());
+}
+
+QString ServerLocation::hostName() const
+{
+    return host.isEmpty() || host.startsWith(QLatin1Char('/')) ? QStringLiteral("localhost") : host;
 }
 
 namespace {
@@ -154,12 +156,13 @@ QString ServerLocation::display() const
         query << QStringLiteral("host=") + encoded(host, valueSpecial);
     if (port > 0 && (socket || host.isEmpty()))
         query << QStringLiteral("port=%1").arg(port);
-    query << QStringLiteral("model=") + encoded(model, valueSpecial);
+    if (!model.isEmpty())
+        query << QStringLiteral("model=") + encoded(model, valueSpecial);
     for (const QString &o : options.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
         const qsizetype eq = o.indexOf(QLatin1Char('='));
         query << o.left(eq) + QLatin1Char('=') + encoded(o.mid(eq + 1), valueSpecial);
     }
-    return out + QLatin1Char('?') + query.join(QLatin1Char('&'));
+    return query.isEmpty() ? out : out + QLatin1Char('?') + query.join(QLatin1Char('&'));
 }
 
 } // namespace sema

@@ -24,14 +24,21 @@ struct ServerLocation
 
     // The connection as a user writes it, in one canonical spelling.
     QString display() const;
+    // The server as titles name it: the host, or localhost for a socket.
+    QString hostName() const;
 };
 
 // Whether a model location names a server (postgresql:// or postgres://)
 // rather than a file.
 bool isServerLocation(const QString &location);
 
+// Whether a connection must name a model: every model location does; a command
+// on the whole database (sema-cli server-init) takes one without.
+enum class ModelName { Required, Optional };
+
 // Reads a connection; the error says what is wrong with it and what was expected.
-Result<ServerLocation> parseServerLocation(const QString &location);
+Result<ServerLocation> parseServerLocation(const QString &location,
+                                           ModelName model = ModelName::Required);
 
 // A model's short name for titles and menus: the file's name, or the model's
 // name and its server ("квартира on db.example.org").

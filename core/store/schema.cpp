@@ -58,15 +58,35 @@ const QList<Table> &tables()
     return all;
 }
 
+const QList<Table> &historyTables()
+{
+    static const QList<Table> all{
+        {QStringLiteral("History"),
+         {QStringLiteral("ID")},
+         {QStringLiteral("ID"), QStringLiteral("Kind"), QStringLiteral("Target"),
+          QStringLiteral("Description"), QStringLiteral("RowCount"), QStringLiteral("Changes"),
+          QStringLiteral("RecDate"), QStringLiteral("RecUser")},
+         false},
+        {QStringLiteral("HistoryElements"),
+         {QStringLiteral("ElementTable"), QStringLiteral("ElementID"), QStringLiteral("HistoryID")},
+         {QStringLiteral("ElementTable"), QStringLiteral("ElementID"), QStringLiteral("HistoryID")},
+         false},
+    };
+    return all;
+}
+
 const Table &table(const QString &name)
 {
-    static const QHash<QString, qsizetype> index = [] {
-        QHash<QString, qsizetype> h;
-        for (qsizetype i = 0; i < tables().size(); ++i)
-            h.insert(tables()[i].name, i);
+    static const QHash<QString, const Table *> index = [] {
+        QHash<QString, const Table *> h;
+        for (const QList<Table> *list : {&tables(), &historyTables()})
+            for (const Table &t : *list)
+                h.insert(t.name, &t);
         return h;
     }();
-    return tables()[index.value(name)];
+    static const Table unknown;
+    const Table *t = index.value(name);
+    return t ? *t : unknown;
 }
 
 const QStringList &paperTables()
@@ -100,11 +120,19 @@ QString sqlName(const QString &column)
     return column == QLatin1String("Desc") ? QStringLiteral("\"Desc\"") : column;
 }
 
+QString quoted(const QString &identifier)
+{
+    QString inner = identifier;
+    inner.replace(QLatin1Char('"'), QStringLiteral("\"\""));
+    return QLatin1Char('"') + inner + QLatin1Char('"');
+}
+
 bool isTextColumn(const QString &column)
 {
-    static const QStringList text{QStringLiteral("Name"), QStringLiteral("Desc"),
+    static const QStringList text{QStringLiteral("Name"),    QStringLiteral("Desc"),
                                   QStringLiteral("VarName"), QStringLiteral("RecDate"),
-                                  QStringLiteral("RecUser")};
+                                  QStringLiteral("RecUser"), QStringLiteral("Description"),
+                                  QStringLiteral("Changes"), QStringLiteral("ElementTable")};
     return text.contains(column);
 }
 
@@ -176,6 +204,15 @@ QStringList createStatements(Dialect dialect)
         "NOT NULL, " AUDIT ", PRIMARY KEY (TaskID, Pos)) WITHOUT ROWID",
         "CREATE TABLE TaskGoals (TaskID INTEGER NOT NULL, GoalNo INTEGER NOT NULL, FactID INTEGER "
         "NOT NULL, " AUDIT ", PRIMARY KEY (TaskID, GoalNo)) WITHOUT ROWID",
+        // Kind: history.h; Target: the entry an undo, redo or revert acts on;
+        // Changes: the edit's rows as JSON, '' for a bulk load; RowCount: how many
+        // (0 for a bulk load), so lists need not read Changes.
+        "CREATE TABLE History (ID INTEGER PRIMARY KEY, Kind INTEGER NOT NULL, Target INTEGER, "
+        "Description TEXT NOT NULL, RowCount INTEGER NOT NULL, Changes TEXT NOT NULL, RecDate "
+        "TEXT NOT NULL, RecUser TEXT NOT NULL)",
+        "CREATE TABLE HistoryElements (ElementTable TEXT NOT NULL, ElementID INTEGER NOT NULL, "
+        "HistoryID INTEGER NOT NULL, PRIMARY KEY (ElementTable, ElementID, HistoryID)) WITHOUT "
+        "ROWID",
     };
     static const QRegularExpression integer(QStringLiteral("\\bINTEGER\\b"));
     static const QRegularExpression text(QStringLiteral("\\bTEXT\\b"));

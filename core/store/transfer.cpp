@@ -50,8 +50,9 @@ Result<CopyReport> copyRows(Database &from, Database &to)
     const auto endSnapshot = qScopeGuard([&] { from.rollback(); });
     if (Status s = to.begin(); !s)
         return Error{s.error()};
-    for (const schema::Table &t : schema::tables()) {
-        if (!from.hasTable(t.name))
+    // The history travels with the model: a team's record survives push --force.
+    for (const schema::Table &t : schema::tables() + schema::historyTables()) {
+        if (!from.hasTable(t.name) || !to.hasTable(t.name))
             continue;
         Database::BulkInsert insert(to, t.name, t.columns);
         if (!insert.isValid()) {

@@ -84,9 +84,14 @@ QVariantList keyOf(const schema::Table &t, const QVariantList &row)
 Writer::Writer(Database &db, QString user, ChangeSet *journal)
     : m_db(db)
     , m_user(std::move(user))
-    , m_now(QDateTime::currentDateTimeUtc().toString(Qt::ISODate))
+    , m_now(timestamp())
     , m_journal(journal)
 {}
+
+QString Writer::timestamp()
+{
+    return QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+}
 
 QSqlQuery &Writer::prepared(const QString &key, const std::function<QString()> &sql)
 {
@@ -268,13 +273,23 @@ bool sameRow(const QVariantList &a, const QVariantList &b)
     return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), sameValue);
 }
 
+// The row without its RecDate and RecUser.
+QVariantList withoutStamps(const schema::Table &t, QVariantList row)
+{
+    for (const char *c : {"RecDate", "RecUser"})
+        if (const qsizetype at = t.columns.indexOf(QLatin1String(c)); at >= 0 && at < row.size())
+            row[at] = QVariant();
+    return row;
+}
+
 // An undo or redo rewrites rows as they were recorded; if another program has
 // changed one of them since, doing so would silently throw its change away.
 Status requireUnchanged(Database &db,
                         const schema::Table &t,
                         const QVariantList &expected,
                         const QVariantList &key,
-                        const QString &action)
+                        const QString &action,
+                        bool stampsToo = true)
 {
     QSqlQuery q(db.sql());
     q.prepare(selectSql(t));
@@ -284,7 +299,8 @@ Status requireUnchanged(Database &db,
     if (q.next())
         for (int i = 0; i < t.columns.size(); ++i)
             current << q.value(i);
-    if (sameRow(current, expected))
+    if (stampsToo ? sameRow(current, expected)
+                  : sameRow(withoutStamps(t, current), withoutStamps(t, expected)))
         return {};
     QStringList keyText;
     for (const QVariant &k : key)
@@ -330,9 +346,10 @@ Status Writer::requireRow(Database &db,
                           const QString &table,
                           const QVariantList &key,
                           const QVariantList &expected,
-                          const QString &action)
+                          const QString &action,
+                          bool stampsToo)
 {
-    return requireUnchanged(db, schema::table(table), expected, key, action);
+    return requireUnchanged(db, schema::table(table), expected, key, action, stampsToo);
 }
 
 Status Writer::revert(Database &db, const ChangeSet &changes, const QString &description)

@@ -38,6 +38,8 @@ public:
     Result<std::optional<QVariantList>> fetch(const QString &table, const QVariantList &key);
 
     const QString &now() const { return m_now; }
+    // RecDate's form: the current time, UTC, ISO 8601.
+    static QString timestamp();
     const QString &user() const { return m_user; }
 
     // Undo and redo of a recorded edit, inside the caller's transaction. Each row
@@ -48,11 +50,14 @@ public:
     // The same check for one row the caller read before: refused, naming who
     // changed it and when, unless the row is still as expected (empty: absent).
     // action completes "cannot …" ("make “Rename term”").
+    // With stampsToo false, RecDate and RecUser are not compared: a revert asks
+    // whether the data is as the change left it, not who wrote it last.
     static Status requireRow(Database &db,
                              const QString &table,
                              const QVariantList &key,
                              const QVariantList &expected,
-                             const QString &action);
+                             const QString &action,
+                             bool stampsToo = true);
 
 private:
     QSqlQuery &prepared(const QString &key, const std::function<QString()> &sql);

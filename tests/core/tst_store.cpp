@@ -5,6 +5,8 @@
 #include "util/text.h"
 
 #include <QFile>
+#include <QSignalSpy>
+#include <QSqlDriver>
 #include <QSqlQuery>
 #include <QTest>
 
@@ -29,6 +31,7 @@ private Q_SLOTS:
     void serverConnectionsReadBackAsWritten_data();
     void serverConnectionsReadBackAsWritten();
     void serverConnectionNeverShowsAPassword();
+    void lostServerConnectionIsOpenedAgain();
 };
 
 static int pragma(const Database &db, const char *name)
@@ -312,6 +315,43 @@ void TestStore::serverConnectionNeverShowsAPassword()
     QVERIFY(parseServerLocation(L("postgresql://h/db?model=m"))
                 ->display()
                 .startsWith(L("postgresql://h/db?model=m")));
+}
+
+// A server restart (here: the server ending this client's session) costs at
+// most the statement under way: the next look or edit connects again, with
+// the model's search path and the subscription to its notifications.
+void TestStore::lostServerConnectionIsOpenedAgain()
+{
+    if (!test::onServer())
+        QSKIP("a server connection (tst_store@postgresql)");
+    test::Fixture f;
+    QVERIFY(f.db->listenForCommits());
+    auto other = Database::open(f.path, Database::Mode::ReadWrite);
+    QVERIFY2(other, qPrintable(other.error()));
+    const auto dropSession = [&] {
+        QSqlQuery pid(f.db->sql());
+        QVERIFY(pid.exec(QStringLiteral("SELECT pg_backend_pid()")) && pid.next());
+        QSqlQuery end((*other)->sql());
+        const qint64 backend = pid.value(0).toLongLong();
+        QVERIFY(end.exec(QStringLiteral("SELECT pg_terminate_backend(%1)").arg(backend)));
+        QTRY_VERIFY(end.exec(QStringLiteral("SELECT count(*) FROM pg_stat_activity WHERE pid = %1")
+                                 .arg(backend)) &&
+                    end.next() && end.value(0).toInt() == 0);
+    };
+    dropSession();
+    Result<Edit> created = f.model->createTerm(QStringLiteral("Стул"));
+    QVERIFY2(created, qPrintable(created.error()));
+    QVERIFY(f.model->termId(QStringLiteral("Стул")));
+
+    dropSession();
+    const qint64 seen = f.db->dataVersion();
+    QVERIFY(seen >= 0);
+    QSignalSpy notified(f.db->sql().driver(), &QSqlDriver::notification);
+    Model maria(**other, QStringLiteral("Мария"));
+    QVERIFY(maria.createTerm(QStringLiteral("Стол")));
+    QTRY_VERIFY(!notified.isEmpty());
+    QVERIFY(f.db->dataVersion() != seen);
+    QVERIFY(f.model->termId(QStringLiteral("Стол")));
 }
 
 QTEST_GUILESS_MAIN(TestStore)

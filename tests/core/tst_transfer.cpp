@@ -4,6 +4,7 @@
 // the same model pulled to a file. Runs against the test cluster only
 // (tst_transfer@postgresql).
 #include "export/robotexport.h"
+#include "model/history.h"
 #include "model/model.h"
 #include "store/database.h"
 #include "store/transfer.h"
@@ -62,8 +63,23 @@ void TestTransfer::pushThenPullGivesTheSameModel()
     const QString file = m_dir.filePath(L("вернулась.db"));
     Result<CopyReport> pulled = copyModel(**db, file, L("tester"), false);
     QVERIFY2(pulled, qPrintable(pulled.error()));
-    QCOMPARE(pulled->tables, 20);
+    QCOMPARE(pulled->tables, 22); // the model's 20 and its history's 2
     QCOMPARE(test::snapshotFile(file), sampleRows());
+    // The history travels with the model, entry for entry.
+    auto back = Database::open(file, Database::Mode::ReadOnly);
+    QVERIFY(back);
+    const auto listed = [](const Database &d) {
+        QStringList out;
+        const QList<history::Entry> entries = history::entries(d).value();
+        for (const history::Entry &e : entries)
+            out << QStringLiteral("%1 %2 %3 %4 %5")
+                       .arg(e.id)
+                       .arg(e.user, e.date, e.description)
+                       .arg(e.rows);
+        return out;
+    };
+    QVERIFY(!listed(**db).isEmpty());
+    QCOMPARE(listed(**back), listed(**db));
     // Read once, as sema-cli check would: that does not keep a later pull out.
     QVERIFY(copyModel(**db, file, L("tester"), true));
 }
@@ -167,7 +183,7 @@ void TestTransfer::cliContract()
     const QString server = test::newLocation(m_dir, {});
     QString out, err;
     QCOMPARE(test::runCli({L("push"), QStringLiteral(SEMA_SAMPLE_DB), server}, &out, &err), 0);
-    QVERIFY2(out.contains(L("pushed")) && out.contains(L("rows of 20 tables")), qPrintable(out));
+    QVERIFY2(out.contains(L("pushed")) && out.contains(L("rows of 22 tables")), qPrintable(out));
     QCOMPARE(test::runCli({L("push"), QStringLiteral(SEMA_SAMPLE_DB), server}, &out, &err), 2);
     QVERIFY2(err.contains(L("already exists; add --force")), qPrintable(err));
     QCOMPARE(test::runCli({L("push"), QStringLiteral(SEMA_SAMPLE_DB), server, L("--force")}), 0);

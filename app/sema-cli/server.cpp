@@ -1,0 +1,57 @@
+// sema-cli and a team server: server-init, and the password asked on the terminal.
+#include "cli.h"
+
+#include <cstdio>
+#include <string>
+#include <termios.h>
+#include <unistd.h>
+
+using namespace sema;
+
+namespace sema::cli {
+
+std::optional<QString> askPassword(const QString &connection, bool again)
+{
+    // Not from a pipe or a script: there the password belongs in ~/.pgpass.
+    if (!isatty(STDIN_FILENO))
+        return std::nullopt;
+    termios saved{};
+    if (tcgetattr(STDIN_FILENO, &saved) != 0)
+        return std::nullopt;
+    termios silent = saved;
+    silent.c_lflag &= ~tcflag_t(ECHO);
+    err() << (again ? "sema-cli: the password was refused; password for " : "Password for ")
+          << connection << ": ";
+    err().flush();
+    tcsetattr(STDIN_FILENO, TCSANOW, &silent);
+    std::string line;
+    bool read = false;
+    for (int c; (c = std::getchar()) != EOF;) {
+        read = true;
+        if (c == '\n')
+            break;
+        line += char(c);
+    }
+    tcsetattr(STDIN_FILENO, TCSANOW, &saved);
+    err() << Qt::endl;
+    if (!read)
+        return std::nullopt;
+    return QString::fromStdString(line);
+}
+
+int cmdServerInit(const QStringList &args, const QCommandLineParser &p)
+{
+    if (args.size() != 1 || !isServerLocation(args[0]))
+        return fail(Usage, QStringLiteral("server-init takes one argument: CONNECTION "
+                                          "(postgresql://USER@HOST:PORT/DATABASE)"));
+    Result<QStringList> done = Database::initServerRoles(
+        args[0], p.values(QStringLiteral("reader")), p.values(QStringLiteral("editor")));
+    if (!done)
+        return fail(Usage, done.error());
+    for (const QString &line : done.value())
+        out() << line << '\n';
+    out().flush();
+    return Ok;
+}
+
+} // namespace sema::cli
