@@ -72,6 +72,8 @@ add_library(sema_ui STATIC
     problemsdock.cpp
     tasksdock.h
     tasksdock.cpp
+    changehistory.h
+    changehistory.cpp
     tableinspector.h
     tableinspector.cpp
     simulationdata.h

@@ -91,13 +91,24 @@ Result<std::unique_ptr<Document>> Document::open(const QString &path)
         reason = tr("This file holds triggers or views that Sema does not make (%1). They "
                     "would run on every edit, so it is open read-only.")
                      .arg((*db)->plantedObjects().join(QStringLiteral(", ")));
+    } else if (const QString why = Model::readOnlyReason(**db); !why.isEmpty()) {
+        reason = why + QLatin1Char('.');
     } else if (!(*db)->isServer() && (!QFileInfo(path).isWritable() ||
                                       !QFileInfo(QFileInfo(path).absolutePath()).isWritable())) {
         reason = tr("You may not write to this file (or to its folder, where SQLite keeps its "
                     "journal), so it is open read-only.");
     } else {
+        const bool older = (*db)->isOlderSema();
         db.value().reset();
         db = Database::open(path, Database::Mode::ReadWrite);
+        if (!db && older) {
+            // Its upgrade failed (another program holds it, say): it is still
+            // readable as it is.
+            reason = tr("This model was made by an older Sema and could not be brought up to "
+                        "date for editing (%1), so it is open read-only. Open it again to retry.")
+                         .arg(db.error());
+            db = Database::open(path, Database::Mode::ReadOnly);
+        }
         if (!db)
             return Error{db.error()};
     }

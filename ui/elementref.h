@@ -3,6 +3,7 @@
 #include "model/types.h"
 
 #include <QMetaType>
+#include <QString>
 #include <Qt>
 
 namespace sema::ui {
@@ -18,6 +19,14 @@ struct ElementRef
     bool isNull() const { return kind == ElementKind::None; }
     friend bool operator==(const ElementRef &, const ElementRef &) = default;
 };
+
+// The table holding an element's own row: Terms, Predicates, …; empty for None.
+inline QString tableOf(ElementKind kind)
+{
+    static const char *const names[] = {"",      "Terms",   "Predicates", "Groups",
+                                        "Rules", "Scripts", "Tasks"};
+    return QString::fromLatin1(names[int(kind)]);
+}
 
 // Item data roles shared by the navigator's models.
 enum ItemRole {

@@ -1,5 +1,6 @@
 #include "mainwindow.h"
 
+#include "changehistory.h"
 #include "classgraph.h"
 #include "document.h"
 #include "elementeditor.h"
@@ -20,7 +21,9 @@
 #include <QDockWidget>
 #include <QFrame>
 #include <QHBoxLayout>
+#include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -45,8 +48,9 @@ const QString StateKey = QStringLiteral("mainWindow/state");
 const QString EnglishNotationKey = QStringLiteral("notation/english");
 
 // Version 2: the editor's docks (Problems, Graph, Tables, Undo History);
-// 3: the Tasks dock, tabified with Problems, which an older layout does not place.
-constexpr int StateVersion = 3;
+// 3: the Tasks dock, tabified with Problems, which an older layout does not place;
+// 4: the Change History dock, tabified with Problems.
+constexpr int StateVersion = 4;
 
 } // namespace
 
@@ -66,6 +70,7 @@ MainWindow::MainWindow(QWidget *parent)
     , m_tables(new TableInspector(this))
     , m_undoGroup(new QUndoGroup(this))
     , m_undoView(new QUndoView(m_undoGroup, this))
+    , m_changeHistory(new ChangeHistoryWidget(this))
     , m_fieldUndo(new FieldUndo(this))
     , m_readOnlyLabel(new QLabel(this))
     , m_problemCounts(new QLabel(this))
@@ -144,6 +149,8 @@ MainWindow::MainWindow(QWidget *parent)
         if (index.data(TasksWidget::StateRole).toInt() == int(TasksWidget::State::Failed))
             showPlanDebugger(task);
     });
+    connect(m_changeHistory, &ChangeHistoryWidget::revertRequested, this,
+            &MainWindow::revertChange);
     connect(m_tasks, &TasksWidget::countsChanged, this, [this](int, int failed) {
         m_taskCounts->setText(failed ? tr("%n task(s) failing", nullptr, failed) : QString());
     });
@@ -160,6 +167,21 @@ MainWindow::MainWindow(QWidget *parent)
         statusBar()->showMessage(tr("Waiting: %1 is being written by another program…").arg(path),
                                  StatusMessageMs);
         statusBar()->repaint();
+    });
+    // Only this thread asks: the views' worker threads reconnect with the
+    // password given here, which Database keeps in memory for the session.
+    Database::setPasswordPrompt([this](const QString &connection,
+                                       bool again) -> std::optional<QString> {
+        if (QThread::currentThread() != thread())
+            return std::nullopt;
+        bool ok = false;
+        const QString password =
+            QInputDialog::getText(this, tr("Password"),
+                                  (again ? tr("The server refused the password. Password for %1:")
+                                         : tr("The server asks for a password. Password for %1:"))
+                                      .arg(connection),
+                                  QLineEdit::Password, QString(), &ok);
+        return ok ? std::optional<QString>(password) : std::nullopt;
     });
     m_externalCheck = new QTimer(this);
     m_externalCheck->setInterval(ExternalCheckMs);
@@ -190,6 +212,7 @@ MainWindow::~MainWindow()
     // The views refer to the document: detach them before it goes.
     setDocument(nullptr);
     Database::setWaitNotice({});
+    Database::setPasswordPrompt({});
 }
 
 // ---------------------------------------------------------------- actions
@@ -367,6 +390,10 @@ void MainWindow::createDocks()
         addDock(m_tasks, tr("Tasks"), QStringLiteral("tasksDock"), Qt::BottomDockWidgetArea);
     tabifyDockWidget(problems, tables);
     tabifyDockWidget(problems, tasks);
+    // Wide rows (what, who, when) suit the bottom.
+    QDockWidget *changes = addDock(m_changeHistory, tr("Change History"),
+                                   QStringLiteral("changeHistoryDock"), Qt::BottomDockWidgetArea);
+    tabifyDockWidget(problems, changes);
     problems->raise();
     QDockWidget *graph =
         addDock(m_graph, tr("Graph"), QStringLiteral("graphDock"), Qt::RightDockWidgetArea);

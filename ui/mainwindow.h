@@ -36,6 +36,7 @@ class ProblemsWidget;
 class SummaryView;
 class TableInspector;
 class TasksWidget;
+class ChangeHistoryWidget;
 
 // The editor's main window: the navigator on the left, the selected element's
 // editor in the middle, the Problems, Tables and Tasks docks at the bottom, the
@@ -78,6 +79,7 @@ public:
     ElementEditor *editor() const { return m_editor; }
     ProblemsWidget *problems() const { return m_problems; }
     TasksWidget *tasks() const { return m_tasks; }
+    ChangeHistoryWidget *changeHistory() const { return m_changeHistory; }
     ClassGraphWidget *graph() const { return m_graph; }
     TableInspector *tables() const { return m_tables; }
     PlanDebugger *planDebugger() const { return m_planDebugger; }
@@ -146,6 +148,8 @@ private:
     void refreshViews();
     void followInNavigator();
     void onSuperclassDropped(Id child, Id oldParent, Id parent, bool move);
+    // Revert Change in the Change History dock: an old change undone as a new edit.
+    void revertChange(qint64 entry);
     void createElement(ElementKind kind);
     // A predicate, rule, script or task: its template in the text pane.
     void writeNewElement(ElementKind kind, int ruleType = 0);
@@ -168,6 +172,7 @@ private:
     TableInspector *m_tables;
     QUndoGroup *m_undoGroup;
     QUndoView *m_undoView;
+    ChangeHistoryWidget *m_changeHistory;
     FieldUndo *m_fieldUndo;
     QList<QDockWidget *> m_docks;
     QLabel *m_readOnlyLabel;

@@ -1,6 +1,7 @@
 // The main window's model and elements: the document it shows, the views it
 // refreshes after each edit, the element shown and the way back to it, and the
 // edits it makes itself (create, delete, a superclass dropped in the tree).
+#include "changehistory.h"
 #include "classgraph.h"
 #include "document.h"
 #include "elementeditor.h"
@@ -47,6 +48,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
     m_graph->setModel(nullptr);
     m_tables->setDatabase(nullptr);
     m_planDebugger->setDocument(nullptr);
+    m_changeHistory->setDocument(nullptr);
     if (m_document)
         m_undoGroup->removeStack(m_document->undoStack());
     m_document = std::move(document);
@@ -74,6 +76,7 @@ void MainWindow::setDocument(std::unique_ptr<Document> document)
         m_problems->startFullCheck(m_document->path());
         m_tasks->setDocument(m_document.get());
         m_planDebugger->setDocument(m_document.get());
+        m_changeHistory->setDocument(m_document.get());
     }
     const bool showBanner = m_document && m_document->isReadOnly();
     m_banner->setVisible(showBanner);
@@ -184,6 +187,7 @@ void MainWindow::refreshViews()
     else
         m_graph->refresh();
     m_tables->refresh();
+    m_changeHistory->refresh();
     m_planDebugger->modelChanged(
         bool(changed & ~Document::Parts(Document::Part::Scripts | Document::Part::Tasks)));
     updateTitle();
@@ -242,6 +246,7 @@ void MainWindow::showElement(const ElementRef &element)
         }
     } while (!(shown == m_pendingElement));
     m_showingElement = false;
+    m_changeHistory->setElement(shown);
     if (!shown.isNull() && !m_walkingHistory) {
         if (m_historyPos < 0 || !(m_history.value(m_historyPos) == shown)) {
             m_history.resize(m_historyPos + 1);
@@ -388,6 +393,21 @@ bool MainWindow::deleteCurrentElement()
             .arg(edit->description, m_undoAction->shortcut().toString(QKeySequence::NativeText)),
         StatusMessageMs);
     return true;
+}
+
+void MainWindow::revertChange(qint64 entry)
+{
+    if (!m_document)
+        return;
+    const Result<Edit> edit = m_document->model().revertChange(entry);
+    if (Status s = m_document->perform(edit); !s) {
+        showError(tr("Cannot Revert"), tr("Change #%1 was not reverted.").arg(entry), s.error());
+        return;
+    }
+    statusBar()->showMessage(
+        tr("%1. Undo (%2) brings it back.")
+            .arg(edit->description, m_undoAction->shortcut().toString(QKeySequence::NativeText)),
+        StatusMessageMs);
 }
 
 void MainWindow::onSuperclassDropped(Id child, Id oldParent, Id parent, bool move)

@@ -36,8 +36,19 @@ if(SEMA_PG_SERVER)
     add_test(NAME tst_mainwindow@postgresql
              COMMAND tst_mainwindow anotherProgramsEditIsShown
                      anotherProgramsEditKeepsTypedNotation undoOfAnotherProgramsChangeIsRefused
-                     twoWindowsAndTheCliShareOneModel renameOnStaleDataIsRefused)
+                     twoWindowsAndTheCliShareOneModel renameOnStaleDataIsRefused
+                     changeHistoryShowsWhoAndReverts)
     set_tests_properties(tst_mainwindow@postgresql PROPERTIES
+        FIXTURES_REQUIRED postgresql
+        LABELS "gui;postgresql"
+        ENVIRONMENT
+            "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8;LANG=C.UTF-8;SEMA_TEST_SERVER=${SEMA_PG_SERVER}")
+endif()
+# A server model the user may only read, and the password dialog (tst_roles_window@postgresql only).
+sema_gui_test(tst_roles_window SOURCES tst_roles_window.cpp)
+if(SEMA_PG_SERVER)
+    add_test(NAME tst_roles_window@postgresql COMMAND tst_roles_window)
+    set_tests_properties(tst_roles_window@postgresql PROPERTIES
         FIXTURES_REQUIRED postgresql
         LABELS "gui;postgresql"
         ENVIRONMENT

@@ -97,12 +97,14 @@ private Q_SLOTS:
     void groupShowsPropsTable();
     void notAModelIsAnError();
     void opensPaperSchemaFile();
+    void olderModelThatCannotBeUpgradedOpensReadOnly();
     void plantedTriggerOpensReadOnly();
     void anotherProgramsEditIsShown();
     void anotherProgramsEditKeepsTypedNotation();
     void undoOfAnotherProgramsChangeIsRefused();
     void twoWindowsAndTheCliShareOneModel();
     void renameOnStaleDataIsRefused();
+    void changeHistoryShowsWhoAndReverts();
     void dropOpensModel();
     void robotExportAsksAboutErrors();
     void settingsPersist();

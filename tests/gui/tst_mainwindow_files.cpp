@@ -68,6 +68,38 @@ void TestMainWindow::notAModelIsAnError()
     QVERIFY(missing.error().contains(QStringLiteral("no such file")));
 }
 
+// A model of an older Sema whose upgrade cannot be made now (another program
+// holds the write lock) still opens, read-only, saying why; once free, it opens
+// for editing, upgraded.
+void TestMainWindow::olderModelThatCannotBeUpgradedOpensReadOnly()
+{
+    const QString path = m_dir.filePath(QStringLiteral("старая.db"));
+    QFile::remove(path);
+    QVERIFY(QFile::copy(m_modelPath, path));
+    QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner);
+    QSqlDatabase other =
+        QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("old"));
+    other.setDatabaseName(path);
+    QVERIFY(other.open());
+    {
+        QSqlQuery q(other);
+        for (const char *s : {"DROP TABLE HistoryElements", "DROP TABLE History",
+                              "PRAGMA user_version = 1", "BEGIN IMMEDIATE"})
+            QVERIFY2(q.exec(QString::fromLatin1(s)), s);
+    }
+    QVERIFY(m_window->loadFile(path).ok());
+    QVERIFY(m_window->document()->isReadOnly());
+    QVERIFY2(m_window->document()->readOnlyReason().contains(QStringLiteral("older Sema")),
+             qPrintable(m_window->document()->readOnlyReason()));
+    QSqlQuery(other).exec(QStringLiteral("ROLLBACK"));
+    other.close();
+    other = QSqlDatabase();
+    QSqlDatabase::removeDatabase(QStringLiteral("old"));
+    QVERIFY(m_window->loadFile(path).ok());
+    QVERIFY(!m_window->document()->isReadOnly());
+    QVERIFY(m_window->document()->database().hasTable(QStringLiteral("History")));
+}
+
 void TestMainWindow::opensPaperSchemaFile()
 {
     // A file in the paper's schema from another tool: no audit columns, no group

@@ -3,6 +3,7 @@
 // within a second (SQLite's data_version), shows the file as it is now and keeps
 // what the user was typing; an undo that would throw the other program's change
 // away is refused and says whose change it was.
+#include "changehistory.h"
 #include "document.h"
 #include "elementeditor.h"
 #include "elementform.h"
@@ -13,7 +14,9 @@
 #include "tst_mainwindow.h"
 #include "typing.h"
 
+#include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -23,8 +26,10 @@
 #include <QSignalSpy>
 #include <QSortFilterProxyModel>
 #include <QSqlDriver>
+#include <QStandardItemModel>
 #include <QStatusBar>
 #include <QTimer>
+#include <QTreeView>
 #include <QUndoStack>
 
 using namespace sema;
@@ -251,4 +256,74 @@ void TestMainWindow::renameOnStaleDataIsRefused()
     QTest::keyClick(name, Qt::Key_Return);
     QTRY_COMPARE(maria.term(stul)->name, L("Стул-офисный"));
     QVERIFY(!message->isVisible());
+}
+
+// The Change History dock: every client's edits with who and when, of the model
+// or of the element shown; an old change reverted as a new, undoable edit, and a
+// revert of rows changed since refused with whose change it was.
+void TestMainWindow::changeHistoryShowsWhoAndReverts()
+{
+    const QString location = sharedCopy(m_dir, m_modelPath);
+    QVERIFY(m_window->loadFile(location).ok());
+    Document *doc = m_window->document();
+    doc->model().setUser(L("Иван"));
+    ChangeHistoryWidget *history = m_window->changeHistory();
+    auto *dock = qobject_cast<QDockWidget *>(history->parentWidget());
+    QVERIFY(dock);
+    dock->show();
+    dock->raise();
+    const Id stul = doc->model().termId(L("Стул")).value();
+    const Id stol = doc->model().termId(L("Стол")).value();
+    m_window->openElement({ElementKind::Term, stul});
+    QVERIFY(doc->perform(doc->model().renameTerm(stul, L("Стул-офисный"))));
+
+    auto other = Database::open(location, Database::Mode::ReadWrite);
+    QVERIFY2(other, qPrintable(other.error()));
+    Model maria(**other, L("Мария"));
+    QVERIFY(maria.renameTerm(stol, L("Стол-обеденный")));
+    // Hers arrives as another client's commit, on top.
+    const auto cell = [&](int row, int column) {
+        return history->model()->index(row, column).data().toString();
+    };
+    QTRY_COMPARE_WITH_TIMEOUT(cell(0, ChangeHistoryWidget::UserColumn), L("Мария"), 5000);
+    QCOMPARE(cell(0, ChangeHistoryWidget::WhatColumn), L("Rename term Стол to Стол-обеденный"));
+    QCOMPARE(cell(1, ChangeHistoryWidget::UserColumn), L("Иван"));
+    QCOMPARE(cell(1, ChangeHistoryWidget::WhatColumn), L("Rename term Стул to Стул-офисный"));
+
+    // Only the term shown: his rename; the sample's bulk import names no element.
+    history->setElementOnly(true);
+    QCOMPARE(history->model()->rowCount(), 1);
+    QCOMPARE(cell(0, ChangeHistoryWidget::WhatColumn), L("Rename term Стул to Стул-офисный"));
+    QVERIFY(!history->revertAction()->isEnabled());
+    history->view()->setCurrentIndex(history->model()->index(0, 0));
+    QVERIFY(history->revertAction()->isEnabled());
+    if (doc->database().isServer())
+        m_window->grab().save(QStringLiteral(SEMA_SCREENSHOT_DIR "/server_change_history.png"));
+    history->revertAction()->trigger();
+    QCOMPARE(doc->model().term(stul)->name, L("Стул"));
+    QCOMPARE(doc->undoStack()->undoText(), L("Revert “Rename term Стул to Стул-офисный”"));
+    QTRY_COMPARE(history->model()->rowCount(), 2);
+    QCOMPARE(cell(0, ChangeHistoryWidget::WhatColumn),
+             L("Revert “Rename term Стул to Стул-офисный”"));
+    QTRY_COMPARE_WITH_TIMEOUT(maria.term(stul)->name, L("Стул"), 5000);
+
+    // The rename again: its row has changed since (the revert), so it is refused.
+    history->view()->setCurrentIndex(history->model()->index(1, 0));
+    const MessageBoxReader reader;
+    history->revertAction()->trigger();
+    QTRY_VERIFY(!reader.shown().isEmpty());
+    QVERIFY2(reader.shown().contains(L("was not reverted")) &&
+                 reader.shown().contains(L("changed by Иван")),
+             qPrintable(reader.shown()));
+    QCOMPARE(doc->model().term(stul)->name, L("Стул"));
+
+    // Undo of the revert is an ordinary undo, and recorded too.
+    doc->undoStack()->undo();
+    QCOMPARE(doc->model().term(stul)->name, L("Стул-офисный"));
+    QTRY_COMPARE(history->model()->rowCount(), 3);
+    QCOMPARE(cell(0, ChangeHistoryWidget::WhatColumn),
+             L("Undo: Revert “Rename term Стул to Стул-офисный”"));
+    history->setElementOnly(false);
+    if (!doc->database().isServer())
+        m_window->grab().save(QStringLiteral(SEMA_SCREENSHOT_DIR "/change_history.png"));
 }

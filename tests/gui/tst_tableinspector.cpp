@@ -220,7 +220,8 @@ void TestTableInspector::listsTablesWithCounts()
     QVERIFY(robot.contains(QStringLiteral("RuleStatements")));
     QCOMPARE(listed.mid(0, robot.size()), robot);
     QCOMPARE(listed.mid(robot.size()),
-             (QStringList{QStringLiteral("Bulk"), L(OddTable)})); // then the others, by name
+             (QStringList{QStringLiteral("Bulk"), QStringLiteral("History"),
+                          QStringLiteral("HistoryElements"), L(OddTable)})); // the others, by name
     QVERIFY(sqlCount(QStringLiteral("Props")) > 0);
     QCOMPARE(m_inspector->currentTable(), QStringLiteral("Terms"));
 }
