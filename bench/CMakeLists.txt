@@ -25,3 +25,13 @@ if(SEMA_BUILD_GUI)
     target_link_libraries(sema-bench-gui PRIVATE sema_ui sema_common)
     target_compile_definitions(sema-bench-gui PRIVATE SEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# Concurrent clients on one model, and sema-cli's check and plan, on a server or
+# in a file (team server, issue 9). Runs itself as the client processes.
+add_executable(sema-bench-server bench_server.cpp bench_util.h machine.h stats.h)
+target_link_libraries(sema-bench-server PRIVATE sema_core)
+target_compile_definitions(sema-bench-server PRIVATE
+    SEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SEMA_CLI="$<TARGET_FILE:sema-cli>"
+    SEMA_SAMPLE_DB="${PROJECT_BINARY_DIR}/samples/apartment.db")
+add_dependencies(sema-bench-server sema-cli sample_db)
