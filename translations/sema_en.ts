@@ -1394,6 +1394,30 @@
         <source>Change term %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>You (%1) may only read the model “%2” on %3: your role has no privilege to write it (ask the server&apos;s administrator for %4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>change #%1 “%2” cannot be reverted: a bulk load is recorded without its rows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Revert “%1”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>prop %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot revert change #%1 “%2”: it would delete %3 %4, which %5 still use; nothing was changed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot revert change #%1 “%2”: %3; nothing was changed</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Notation</name>
@@ -2300,6 +2324,73 @@
     </message>
 </context>
 <context>
+    <name>sema::ui::ChangeHistoryWidget</name>
+    <message>
+        <source>No element shown.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This database keeps no change history.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1
+A bulk load: recorded without its rows, so it cannot be reverted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Latest %1 of %2 changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n change(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Current element only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show only the changes of the element shown in the editor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Revert Change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo the selected change as a new edit; refused if a later change touched the same rows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Who</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>sema::ui::ClassGraphWidget</name>
     <message numerus="yes">
         <source>… %n more</source>
@@ -2366,6 +2457,10 @@
     </message>
     <message>
         <source>This file holds triggers or views that Sema does not make (%1). They would run on every edit, so it is open read-only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This model was made by an older Sema and could not be brought up to date for editing (%1), so it is open read-only. Open it again to retry.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3159,6 +3254,30 @@ The password comes from your ~/.pgpass file; do not type it here.</source>
     </message>
     <message>
         <source>The connection is not valid.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The server refused the password. Password for %1:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The server asks for a password. Password for %1:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change History</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot Revert</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change #%1 was not reverted.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

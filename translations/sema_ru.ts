@@ -1404,6 +1404,30 @@
         <source>Change term %1</source>
         <translation>Изменить терм %1</translation>
     </message>
+    <message>
+        <source>You (%1) may only read the model “%2” on %3: your role has no privilege to write it (ask the server&apos;s administrator for %4)</source>
+        <translation>Вы (%1) можете только читать модель «%2» на %3: у вашей роли нет права её изменять (попросите администратора сервера о роли %4)</translation>
+    </message>
+    <message>
+        <source>change #%1 “%2” cannot be reverted: a bulk load is recorded without its rows</source>
+        <translation>изменение №%1 «%2» нельзя откатить: массовая загрузка записана без своих строк</translation>
+    </message>
+    <message>
+        <source>Revert “%1”</source>
+        <translation>Откатить «%1»</translation>
+    </message>
+    <message>
+        <source>prop %1</source>
+        <translation>высказывание %1</translation>
+    </message>
+    <message>
+        <source>cannot revert change #%1 “%2”: it would delete %3 %4, which %5 still use; nothing was changed</source>
+        <translation>нельзя откатить изменение №%1 «%2»: оно удалило бы %3 %4, а это ещё используют: %5; ничего не изменено</translation>
+    </message>
+    <message>
+        <source>cannot revert change #%1 “%2”: %3; nothing was changed</source>
+        <translation>нельзя откатить изменение №%1 «%2»: %3; ничего не изменено</translation>
+    </message>
 </context>
 <context>
     <name>Notation</name>
@@ -2328,6 +2352,75 @@
     </message>
 </context>
 <context>
+    <name>sema::ui::ChangeHistoryWidget</name>
+    <message>
+        <source>No element shown.</source>
+        <translation>Элемент не выбран.</translation>
+    </message>
+    <message>
+        <source>This database keeps no change history.</source>
+        <translation>Эта база данных не ведёт журнал изменений.</translation>
+    </message>
+    <message>
+        <source>Undo: %1</source>
+        <translation>Отмена: %1</translation>
+    </message>
+    <message>
+        <source>Redo: %1</source>
+        <translation>Повтор: %1</translation>
+    </message>
+    <message>
+        <source>%1
+A bulk load: recorded without its rows, so it cannot be reverted.</source>
+        <translation>%1
+Массовая загрузка: записана без своих строк, поэтому её нельзя откатить.</translation>
+    </message>
+    <message>
+        <source>Latest %1 of %2 changes</source>
+        <translation>Последние %1 из %2 изменений</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n change(s)</source>
+        <translation>
+            <numerusform>%n изменение</numerusform>
+            <numerusform>%n изменения</numerusform>
+            <numerusform>%n изменений</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Current element only</source>
+        <translation>Только текущий элемент</translation>
+    </message>
+    <message>
+        <source>Show only the changes of the element shown in the editor</source>
+        <translation>Показывать только изменения элемента, открытого в редакторе</translation>
+    </message>
+    <message>
+        <source>Revert Change</source>
+        <translation>Откатить изменение</translation>
+    </message>
+    <message>
+        <source>Undo the selected change as a new edit; refused if a later change touched the same rows</source>
+        <translation>Отменить выбранное изменение новой правкой; откат не выполняется, если более позднее изменение затронуло те же строки</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>№</translation>
+    </message>
+    <message>
+        <source>What</source>
+        <translation>Что</translation>
+    </message>
+    <message>
+        <source>Who</source>
+        <translation>Кто</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>Когда</translation>
+    </message>
+</context>
+<context>
     <name>sema::ui::ClassGraphWidget</name>
     <message numerus="yes">
         <source>… %n more</source>
@@ -2397,6 +2490,10 @@
     <message>
         <source>This file holds triggers or views that Sema does not make (%1). They would run on every edit, so it is open read-only.</source>
         <translation>В файле есть триггеры или представления, которых Sema не создаёт (%1). Они срабатывали бы при каждом изменении, поэтому файл открыт только для чтения.</translation>
+    </message>
+    <message>
+        <source>This model was made by an older Sema and could not be brought up to date for editing (%1), so it is open read-only. Open it again to retry.</source>
+        <translation>Эта модель создана более старой версией Sema, и её не удалось обновить для редактирования (%1), поэтому она открыта только для чтения. Откройте её снова, чтобы повторить попытку.</translation>
     </message>
 </context>
 <context>
@@ -3200,6 +3297,30 @@ The password comes from your ~/.pgpass file; do not type it here.</source>
     <message>
         <source>The connection is not valid.</source>
         <translation>Подключение записано неверно.</translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation>Пароль</translation>
+    </message>
+    <message>
+        <source>The server refused the password. Password for %1:</source>
+        <translation>Сервер не принял пароль. Пароль для %1:</translation>
+    </message>
+    <message>
+        <source>The server asks for a password. Password for %1:</source>
+        <translation>Сервер просит пароль. Пароль для %1:</translation>
+    </message>
+    <message>
+        <source>Change History</source>
+        <translation>Журнал изменений</translation>
+    </message>
+    <message>
+        <source>Cannot Revert</source>
+        <translation>Не удалось откатить</translation>
+    </message>
+    <message>
+        <source>Change #%1 was not reverted.</source>
+        <translation>Изменение №%1 не откачено.</translation>
     </message>
 </context>
 <context>
