@@ -1,12 +1,28 @@
 // sema-cli and a team server: server-init, and the password asked on the terminal.
 #include "cli.h"
 
+#include <csignal>
 #include <cstdio>
+#include <iterator>
 #include <string>
 #include <termios.h>
 #include <unistd.h>
 
 using namespace sema;
+
+namespace {
+
+termios savedTerminal{};
+
+// Ctrl+C at the prompt must not leave the terminal without echo.
+extern "C" void restoreTerminalAndStop(int signal)
+{
+    tcsetattr(STDIN_FILENO, TCSANOW, &savedTerminal); // async-signal-safe
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+}
+
+} // namespace
 
 namespace sema::cli {
 
@@ -15,14 +31,19 @@ std::optional<QString> askPassword(const QString &connection, bool again)
     // Not from a pipe or a script: there the password belongs in ~/.pgpass.
     if (!isatty(STDIN_FILENO))
         return std::nullopt;
-    termios saved{};
-    if (tcgetattr(STDIN_FILENO, &saved) != 0)
+    if (tcgetattr(STDIN_FILENO, &savedTerminal) != 0)
         return std::nullopt;
-    termios silent = saved;
+    termios silent = savedTerminal;
     silent.c_lflag &= ~tcflag_t(ECHO);
     err() << (again ? "sema-cli: the password was refused; password for " : "Password for ")
           << connection << ": ";
     err().flush();
+    constexpr int stops[] = {SIGINT, SIGTERM, SIGQUIT, SIGHUP};
+    struct sigaction restore = {}, before[std::size(stops)] = {};
+    restore.sa_handler = restoreTerminalAndStop;
+    sigemptyset(&restore.sa_mask);
+    for (size_t i = 0; i < std::size(stops); ++i)
+        sigaction(stops[i], &restore, &before[i]);
     tcsetattr(STDIN_FILENO, TCSANOW, &silent);
     std::string line;
     bool read = false;
@@ -32,7 +53,9 @@ std::optional<QString> askPassword(const QString &connection, bool again)
             break;
         line += char(c);
     }
-    tcsetattr(STDIN_FILENO, TCSANOW, &saved);
+    tcsetattr(STDIN_FILENO, TCSANOW, &savedTerminal);
+    for (size_t i = 0; i < std::size(stops); ++i)
+        sigaction(stops[i], &before[i], nullptr);
     err() << Qt::endl;
     if (!read)
         return std::nullopt;

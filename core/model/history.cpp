@@ -225,6 +225,37 @@ Result<qint64> count(const Database &db, const std::optional<ElementKey> &elemen
     return q.value(0).toLongLong();
 }
 
+Result<qint64> latestId(const Database &db)
+{
+    if (!isKept(db))
+        return qint64(0);
+    QSqlQuery q = runQuery(db, QStringLiteral("SELECT COALESCE(MAX(ID), 0) FROM History"), {});
+    if (!q.next())
+        return Error{sqlError(db.path(), q.lastError())};
+    return q.value(0).toLongLong();
+}
+
+Result<std::optional<Entry>> latestSince(const Database &db, const ElementKey &element, qint64 mark)
+{
+    if (!isKept(db))
+        return std::optional<Entry>();
+    for (const bool ofElement : {true, false}) {
+        QVariantList binds;
+        QString where = elementFilter(ofElement ? std::optional(element) : std::nullopt, binds);
+        where += where.isEmpty() ? QStringLiteral(" WHERE ID > ?") : QStringLiteral(" AND ID > ?");
+        binds << mark;
+        QSqlQuery q = runQuery(db,
+                               QString::fromLatin1(EntryColumns) + where +
+                                   QStringLiteral(" ORDER BY ID DESC LIMIT 1"),
+                               binds);
+        if (!q.isActive())
+            return Error{sqlError(db.path(), q.lastError())};
+        if (q.next())
+            return std::optional<Entry>(entryFrom(q));
+    }
+    return std::optional<Entry>();
+}
+
 Result<Entry> entry(const Database &db, qint64 id)
 {
     if (!isKept(db))

@@ -62,6 +62,12 @@ Result<QList<Entry>>
 entries(const Database &db, const std::optional<ElementKey> &element = {}, int limit = 1000);
 Result<qint64> count(const Database &db, const std::optional<ElementKey> &element = {});
 Result<Entry> entry(const Database &db, qint64 id);
+// The latest entry's ID; 0 when there is none or no history is kept.
+Result<qint64> latestId(const Database &db);
+// The latest entry after mark that changed the element, or else any entry after
+// mark (a bulk load names no element): who changed it since the user saw it.
+Result<std::optional<Entry>>
+latestSince(const Database &db, const ElementKey &element, qint64 mark);
 // The rows an entry changed, as the journal of an edit (revert, redo).
 Result<ChangeSet> changes(const Database &db, qint64 id);
 

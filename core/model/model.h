@@ -168,20 +168,25 @@ public:
     // if a later edit changed any of its rows since: revert that one first.
     Result<Edit> revertChange(qint64 historyId);
 
-    // What an edit in a form is based on: the element's own row (Terms, Rules,
-    // …) as it was when the user began typing.
+    // What an edit in a form or the text pane is based on: the element's own
+    // row (Terms, Rules, …) as it was when the user began typing, or, for the
+    // text pane, the element's whole definition as printed then.
     struct Basis
     {
         QString table;
         Id id = 0;
-        QVariantList row; // empty: no such row
+        QVariantList row;       // empty: no such row
+        qint64 historyMark = 0; // the history's latest entry then
+        // Set by the text pane: the definition then, and how to print it now.
+        QString text;
+        std::function<QString()> textNow;
     };
     Basis basisOf(const QString &table, Id id) const;
-    // The next edit is refused when that row has changed since: another client
-    // (a second editor on the same server model or file) edited the element
-    // while the user was typing, and making the edit would silently throw that
-    // change away. The refusal names who and when. Only the next edit is held to
-    // it; clearBasis() drops an expectation no edit used.
+    // The next edit is refused when that row (or text) has changed since:
+    // another client (a second editor on the same server model or file) edited
+    // the element while the user was typing, and making the edit would silently
+    // throw that change away. The refusal names who and when. Only the next edit
+    // is held to it; clearBasis() drops an expectation no edit used.
     void expectBasis(Basis basis) { m_expected = std::move(basis); }
     void clearBasis() { m_expected.reset(); }
 
@@ -224,6 +229,8 @@ private:
                               qint64 target);
     // Undo and redo: rows rewritten exactly as recorded, then the history entry.
     Status rewrite(const Edit &edit, bool forward);
+    // Inside the edit's transaction: refused when the basis no longer holds.
+    Status requireBasis(const Basis &basis, const QString &description) const;
     Result<Edit> setDeleted(const QString &table, Id id, bool deleted, const QString &what);
     bool isClassificationPredicate(Id predicateId) const;
 

@@ -55,16 +55,13 @@ Result<Edit> Model::recordedEdit(const QString &description,
     const std::optional<Basis> basis = std::exchange(m_expected, std::nullopt);
     if (Status s = m_db.begin(); !s)
         return Error{s.error()};
-    if (basis) {
-        // Inside the transaction, under the model's write lock: no other client
-        // can change the row between this look and the edit.
-        if (Status s = Writer::requireRow(m_db, basis->table, {basis->id}, basis->row,
-                                          QStringLiteral("make \u201c%1\u201d").arg(description));
-            !s) {
+    // Inside the transaction, under the model's write lock: no other client can
+    // change the element between this look and the edit.
+    if (basis)
+        if (Status s = requireBasis(*basis, description); !s) {
             m_db.rollback();
             return Error{s.error()};
         }
-    }
     // The writer's prepared statements are freed after the rollback: on a server
     // a failed statement aborts the transaction, and nothing runs in it until then.
     std::optional<Writer> w(std::in_place, m_db, m_user, journal ? &e.changes : nullptr);
@@ -205,6 +202,92 @@ QStringList liveUses(const Database &db, const QString &table, Id id)
     return uses;
 }
 
+// The elements a row names (besides its own key), by column: what must be live
+// for the row to stand. A prop's terms and predicate are checked as a prop.
+const QHash<QString, QList<QPair<QString, QString>>> &references()
+{
+    static const QHash<QString, QList<QPair<QString, QString>>> map = [] {
+        const auto L = [](const char *s) {
+            return QString::fromLatin1(s);
+        };
+        QHash<QString, QList<QPair<QString, QString>>> m;
+        m[L("PredicateTerms")] = {{L("TermID"), L("Terms")}};
+        m[L("PropGroups")] = {{L("GroupID"), L("Groups")}, {L("PropID"), L("Props")}};
+        m[L("RuleVariables")] = {{L("VarTermID"), L("Terms")}};
+        m[L("RuleStatements")] = {{L("PredicateID"), L("Predicates")}, {L("TermID"), L("Terms")}};
+        m[L("ScriptActionTerms")] = {{L("TermID"), L("Terms")}};
+        m[L("ScriptConditions")] = {{L("FactID"), L("Props")}};
+        m[L("TaskGroups")] = {{L("GroupID"), L("Groups")}};
+        m[L("TaskGoals")] = {{L("FactID"), L("Props")}};
+        return m;
+    }();
+    return map;
+}
+
+bool isLiveElement(const Database &db, const QString &table, Id id)
+{
+    return runQuery(db, QStringLiteral("SELECT 1 FROM %1 WHERE ID = ? AND Deleted = 0").arg(table),
+                    {id})
+        .next();
+}
+
+// A row the revert writes back, checked in the model as it is now (before it is
+// written: the unique index would refuse it with a message of its own): a live
+// element's name is its own. Empty when it is.
+QString nameClash(const Database &db, const NetRow &row)
+{
+    const schema::Table &t = *row.table;
+    const qsizetype at = t.columns.indexOf(QLatin1String("Name"));
+    if (at < 0 || !t.audited || !isLive(t, row.before))
+        return {};
+    QSqlQuery other = runQuery(
+        db,
+        QStringLiteral("SELECT ID FROM %1 WHERE Name = ? AND Deleted = 0 AND ID <> ?").arg(t.name),
+        {row.before[at], row.key.value(0)});
+    if (!other.next())
+        return {};
+    return Model::tr("%1 %2 would be named “%3”, which %1 %4 is named now")
+        .arg(t.name, row.key.value(0).toString(), row.before[at].toString(),
+             other.value(0).toString());
+}
+
+// The same once every row is written: the elements it names are live (the
+// revert may have brought them back too). Empty when they are.
+QString deadReference(const Model &m, const Database &db, const NetRow &row)
+{
+    const schema::Table &t = *row.table;
+    if (!isLive(t, row.before))
+        return {};
+    QList<QPair<QString, QString>> refs = references().value(t.name);
+    if (t.name == QLatin1String("ScriptActions"))
+        refs << QPair{QStringLiteral("RuleOrScriptID"),
+                      row.before[t.columns.indexOf(QLatin1String("RuleOrScript"))].toInt() == 0
+                          ? QStringLiteral("Rules")
+                          : QStringLiteral("Scripts")};
+    for (const auto &[column, table] : std::as_const(refs)) {
+        const QVariant value = row.before.value(t.columns.indexOf(column));
+        if (value.isNull() || value.toLongLong() == 0)
+            continue; // a variable's slot, not a term
+        if (!isLiveElement(db, table, value.toLongLong()))
+            return Model::tr("%1 %2 names %3 %4, which has been deleted since")
+                .arg(t.name, row.key.value(0).toString(), table, value.toString());
+    }
+    if (t.name == QLatin1String("Props") &&
+        row.before.value(t.columns.indexOf(QLatin1String("TermNo"))).toInt() == 1) {
+        const Id id = row.key.value(0).toLongLong();
+        const std::optional<Prop> p = m.prop(id);
+        if (!p)
+            return {};
+        if (Status s = m.checkPropTerms(p->predicateId, p->terms); !s)
+            return Model::tr("prop %1: %2").arg(QString::number(id), s.error());
+        if (const std::optional<Id> other = m.findProp(p->predicateId, p->terms);
+            other && *other != id)
+            return Model::tr("%1 would be there twice (prop %2 is now)")
+                .arg(m.propText(p->predicateId, p->terms), QString::number(*other));
+    }
+    return {};
+}
+
 } // namespace
 
 Result<Edit> Model::revertChange(qint64 historyId)
@@ -225,11 +308,29 @@ Result<Edit> Model::revertChange(qint64 historyId)
     const QString action =
         QStringLiteral("revert change #%1 \u201c%2\u201d").arg(historyId).arg(what);
     const QList<NetRow> rows = netRows(*old);
+    // Elements the change created: reverting it retires them as the model deletes
+    // one, keeping their bodies (slots, statements, steps, memberships) for a Restore.
+    QSet<QPair<QString, Id>> created;
+    for (const NetRow &r : rows)
+        if (r.before.isEmpty() && isElementTable(r.table->name))
+            created.insert({r.table->name, r.key.value(0).toLongLong()});
+    const auto ofCreated = [&](const NetRow &r) {
+        for (const history::ElementKey &k :
+             history::elementsOf(ChangeSet{{RowChange{r.table, {}, r.after}}}))
+            if (created.contains({k.table, k.id}))
+                return true;
+        return false;
+    };
+    const auto refusal = [&](const QString &why) {
+        return Error{tr("cannot revert change #%1 “%2”: %3; nothing was changed")
+                         .arg(QString::number(historyId), what, why)};
+    };
     return recordedEdit(
         description,
         [&](Writer &w) -> Result<Id> {
             QSet<Id> children; // terms whose superclasses change: TermTypes is made again below
             QList<QPair<QString, Id>> retired; // elements the revert takes out of the model
+            QList<const NetRow *> written;     // rows written back, checked once all are
             // Latest row first, as an undo does. Each must still hold what the change
             // left (whoever wrote it since); what is written is the row as it was,
             // stamped now by this user.
@@ -237,6 +338,8 @@ Result<Edit> Model::revertChange(qint64 historyId)
                 const schema::Table &t = *it->table;
                 if (t.name == QLatin1String("TermTypes"))
                     continue; // derived from the classification
+                if (it->before.isEmpty() && !isElementTable(t.name) && ofCreated(*it))
+                    continue; // whatever was made of it since, it goes with its element
                 if (Status s = Writer::requireRow(m_db, t.name, it->key, it->after, action, false);
                     !s)
                     return Error{s.error()};
@@ -252,6 +355,11 @@ Result<Edit> Model::revertChange(qint64 historyId)
                 const bool element = isElementTable(t.name);
                 if (element && isLive(t, it->after) && !isLive(t, it->before))
                     retired.append({t.name, it->key.value(0).toLongLong()});
+                if (!it->before.isEmpty()) {
+                    if (const QString why = nameClash(m_db, *it); !why.isEmpty())
+                        return refusal(why);
+                    written << &*it;
+                }
                 Status s;
                 if (it->before.isEmpty()) {
                     // A creation: an element is deleted as the model deletes one, so its
@@ -272,18 +380,15 @@ Result<Edit> Model::revertChange(qint64 historyId)
             }
             for (const auto &[table, id] : std::as_const(retired))
                 if (const QStringList uses = liveUses(m_db, table, id); !uses.isEmpty())
-                    return Error{tr("cannot revert change #%1 “%2”: it would delete %3 %4, "
-                                    "which %5 still use; nothing was changed")
-                                     .arg(historyId)
-                                     .arg(what, table)
-                                     .arg(id)
-                                     .arg(usesText(uses))};
+                    return refusal(tr("it would delete %1 %2, which %3 still use")
+                                       .arg(table, QString::number(id), usesText(uses)));
+            for (const NetRow *row : std::as_const(written))
+                if (const QString why = deadReference(*this, m_db, *row); !why.isEmpty())
+                    return refusal(why);
             // The rebuild adds what the restored edges imply and finds cycles; the
             // subtree recomputation then drops what the removed edges implied.
             if (Status s = closureRebuild(w, children); !s)
-                return Error{tr("cannot revert change #%1 “%2”: %3; nothing was changed")
-                                 .arg(historyId)
-                                 .arg(what, s.error())};
+                return refusal(s.error());
             for (Id child : std::as_const(children))
                 if (Status s = closureRemoveEdge(w, child); !s)
                     return Error{s.error()};
@@ -294,11 +399,37 @@ Result<Edit> Model::revertChange(qint64 historyId)
 
 Model::Basis Model::basisOf(const QString &table, Id id) const
 {
-    Basis b{table, id, {}};
+    Basis b;
+    b.table = table;
+    b.id = id;
     Writer w(m_db, m_user, nullptr);
     if (Result<std::optional<QVariantList>> row = w.fetch(table, {id}); row && row.value())
         b.row = *row.value();
+    if (Result<qint64> mark = history::latestId(m_db))
+        b.historyMark = mark.value();
     return b;
+}
+
+Status Model::requireBasis(const Basis &basis, const QString &description) const
+{
+    if (!basis.textNow)
+        return Writer::requireRow(m_db, basis.table, {basis.id}, basis.row,
+                                  QStringLiteral("make \u201c%1\u201d").arg(description));
+    // The text covers the row and every row the element's definition prints.
+    if (basis.textNow() == basis.text)
+        return {};
+    // Who first: a window may show only the message's first lines.
+    QString by = tr("another client changed the element");
+    if (Result<std::optional<history::Entry>> since =
+            history::latestSince(m_db, {basis.table, basis.id}, basis.historyMark);
+        since && since.value())
+        by = tr("%1 changed the element at %2 (\u201c%3\u201d)")
+                 .arg(since.value()->user, history::localDate(since.value()->date),
+                      since.value()->description);
+    return Error{tr("%1: %2 since you began editing its text, so \u201c%3\u201d was not made; "
+                    "nothing was changed. Apply again to replace it with your text, or Revert "
+                    "to see it")
+                     .arg(m_db.path(), by, description)};
 }
 
 } // namespace sema

@@ -17,8 +17,16 @@ namespace sema {
 
 Result<Id> Model::nextId(const QString &table, const QString &column) const
 {
-    QSqlQuery q = runQuery(
-        m_db, L("SELECT COALESCE(MAX(%1), 0) + 1 FROM %2").arg(schema::sqlName(column), table));
+    QString sql = L("SELECT COALESCE(MAX(%1), 0) AS n FROM %2").arg(schema::sqlName(column), table);
+    QVariantList binds;
+    // An undone creation removes the element's rows, but its history stays: the
+    // ID is not given to another element, whose history it would then show.
+    if (column == QLatin1String("ID") && history::isKept(m_db)) {
+        sql += L(" UNION ALL SELECT COALESCE(MAX(ElementID), 0) FROM HistoryElements WHERE "
+                 "ElementTable = ?");
+        binds << table;
+    }
+    QSqlQuery q = runQuery(m_db, L("SELECT MAX(n) + 1 FROM (%1) AS ids").arg(sql), binds);
     if (!q.next())
         return Error{tr("%1: cannot read table %2").arg(m_db.path(), table)};
     return q.value(0).toLongLong();

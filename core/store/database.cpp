@@ -55,7 +55,8 @@ Database::Database(QString path, Mode mode)
 Database::~Database()
 {
     {
-        QSqlDatabase db = sql();
+        // Not sql(): a connection the server has ended is not opened again to be closed.
+        QSqlDatabase db = QSqlDatabase::database(m_connection, false);
         if (db.isOpen()) {
             if (m_inTransaction)
                 QSqlQuery(db).exec(QStringLiteral("ROLLBACK"));
@@ -434,7 +435,8 @@ void Database::rollback()
 {
     if (!m_inTransaction)
         return;
-    QSqlQuery(sql()).exec(QStringLiteral("ROLLBACK"));
+    // The transaction is gone with a lost connection: nothing to open again for.
+    QSqlQuery(QSqlDatabase::database(m_connection, false)).exec(QStringLiteral("ROLLBACK"));
     m_inTransaction = false;
 }
 

@@ -5,6 +5,7 @@
 #include "schema.h"
 #include "util/result.h"
 
+#include <QDeadlineTimer>
 #include <QHash>
 #include <QSqlDatabase>
 #include <QString>
@@ -267,7 +268,10 @@ private:
     bool m_inTransaction = false;
     bool m_listening = false; // subscribed to the model's notifications
     bool m_reconnecting = false;
-    bool m_connected = false; // once: only a lost connection is opened again
+    QDeadlineTimer m_nextReconnect; // expired: a lost connection may be opened again now
+    static constexpr int ReconnectPauseMs = 3000;
+    static constexpr int ConnectTimeoutS = 10; // unless the connection names connect_timeout
+    bool m_connected = false;                  // once: only a lost connection is opened again
     QString m_serverRole;
     bool m_mayWrite = true;
 };

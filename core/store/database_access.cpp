@@ -51,10 +51,14 @@ Status Database::openServerConnection(QSqlDatabase &db)
             db.setPassword(*password);
         if (db.open())
             break;
-        // libpq's words, which never hold the password.
+        // libpq's words, which never hold the password. No code comes with them:
+        // the refusal is the server's, in the server's language (lc_messages),
+        // English or the one of this project's users; libpq's own is never translated.
         const QString text = db.lastError().databaseText().trimmed();
         const bool none = text.contains(QLatin1String("no password supplied"));
-        const bool refused = text.contains(QLatin1String("password authentication failed"));
+        const bool refused =
+            text.contains(QLatin1String("password authentication failed")) ||
+            text.contains(QStringLiteral("не прошёл проверку подлинности (по паролю)"));
         if (refused && password) {
             const std::lock_guard lock(passwordMutex);
             givenPasswords.remove(key);
@@ -224,7 +228,9 @@ Result<QStringList> Database::initServerRoles(const QString &connection,
     if (!q.exec(QStringLiteral("SELECT n.nspname, pg_get_userbyid(n.nspowner), "
                                "pg_has_role(n.nspowner, 'USAGE') FROM pg_namespace n JOIN "
                                "pg_class c ON c.relnamespace = n.oid AND c.relname = 'sema_meta' "
-                               "AND c.relkind = 'r' ORDER BY 1")))
+                               "AND c.relkind = 'r' WHERE (SELECT COUNT(*) FROM pg_attribute a "
+                               "WHERE a.attrelid = c.oid AND a.attname IN ('key', 'value') AND "
+                               "NOT a.attisdropped) = 2 ORDER BY 1")))
         return sqlError(at, q.lastError());
     while (q.next())
         candidates << Candidate{q.value(0).toString(), q.value(1).toString(), q.value(2).toBool()};

@@ -69,13 +69,19 @@ bool Database::reconnectServer()
 {
     if (!m_server || m_inTransaction || m_reconnecting || !m_connected)
         return false;
+    // After a failed attempt the next waits a while: every query would
+    // otherwise block on its own attempt while the server is away.
+    if (!m_nextReconnect.hasExpired())
+        return false;
     const QScopedValueRollback guard(m_reconnecting, true);
     QSqlDatabase db = QSqlDatabase::database(m_connection, false);
     if (db.isOpen() && QSqlQuery(db).exec(QStringLiteral("SELECT 1")))
         return false;
     db.close();
-    if (!openServerConnection(db) || !configureSession())
+    if (!openServerConnection(db) || !configureSession()) {
+        m_nextReconnect.setRemainingTime(ReconnectPauseMs);
         return false;
+    }
     if (m_listening)
         listenForCommits();
     return true;
@@ -97,7 +103,12 @@ Status Database::connectServer()
         db.setUserName(s.user);
     if (!s.database.isEmpty())
         db.setDatabaseName(s.database);
-    db.setConnectOptions(s.options);
+    // libpq waits for ever for a host that does not answer.
+    QString options = s.options;
+    if (!options.contains(QLatin1String("connect_timeout=")))
+        options += QLatin1String(options.isEmpty() ? "" : ";") +
+                   QStringLiteral("connect_timeout=%1").arg(ConnectTimeoutS);
+    db.setConnectOptions(options);
     if (Status opened = openServerConnection(db); !opened)
         return opened;
     m_connected = true;
@@ -143,10 +154,15 @@ Result<std::unique_ptr<Database>> Database::openOnServer(const ServerLocation &w
 
 Status Database::upgradeOnServer()
 {
-    // The tables the model lacks, then the version, in one transaction.
-    if (Status s = exec(QStringLiteral("BEGIN")); !s)
+    // The tables the model lacks, then the version, in one transaction under the
+    // model's write lock; its commit tells the other clients, who read the schema
+    // again (serverDataVersion) and so record their edits in the new history.
+    if (Status s = begin(); !s)
         return s;
-    m_inTransaction = true;
+    if (Status s = readServerSchema(); !s || !isOlderSema()) {
+        rollback(); // upgraded by another client meanwhile
+        return s;
+    }
     QStringList statements;
     for (const QList<schema::Table> *list : {&schema::tables(), &schema::historyTables()})
         for (const schema::Table &t : *list)
@@ -179,11 +195,8 @@ Status Database::upgradeOnServer()
             rollback();
             return Error{QStringLiteral("%1 (the model is unchanged)").arg(s.error())};
         }
-    if (Status s = exec(QStringLiteral("COMMIT")); !s) {
-        rollback();
+    if (Status s = commit(); !s)
         return s;
-    }
-    m_inTransaction = false;
     return readServerSchema();
 }
 
@@ -382,10 +395,16 @@ qint64 Database::serverDataVersion()
 {
     for (int attempt = 0; attempt < 2; ++attempt) {
         QSqlQuery q(sql());
-        if (q.exec(QStringLiteral("SELECT value FROM %1 WHERE key = 'revision'")
+        if (q.exec(QStringLiteral("SELECT key, value FROM %1 WHERE key IN ('revision', "
+                                  "'user_version') ORDER BY key")
                        .arg(QString::fromLatin1(MetaTable))) &&
-            q.next())
-            return q.value(0).toLongLong() - m_ownCommits;
+            q.next()) {
+            const qint64 revision = q.value(1).toLongLong();
+            // Another client upgraded the model: its new tables are this one's too.
+            if (q.next() && q.value(1).toInt() != m_schemaVersion && !m_inTransaction)
+                readServerSchema();
+            return revision - m_ownCommits;
+        }
         if (!reconnectServer())
             break;
     }

@@ -75,8 +75,10 @@ Result<QString> Database::upgrade()
         backup = m_path + QStringLiteral(".before-sema-%1-%2").arg(stamp).arg(n);
     if (Status s = backupTo(backup); !s)
         return Error{s.error()};
-    if (Status s = begin(); !s)
+    if (Status s = begin(); !s) {
+        QFile::remove(backup); // nothing was upgraded: a retry makes its own
         return Error{s.error()};
+    }
     if (isOlderSema()) {
         // Another program may have migrated it while this one was opening it.
         QSqlQuery v(sql());

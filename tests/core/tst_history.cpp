@@ -29,6 +29,9 @@ private Q_SLOTS:
     void revertedCreationStillUsedIsRefused();
     void revertKeepsTheClassificationExact();
     void revertMakingACycleIsRefused();
+    void revertBringsBackOnlyWhatStandsNow();
+    void revertedCreationKeepsItsBody();
+    void undoneCreationsIdIsNotReused();
     void cliShowsTheHistoryOfADeletedTerm();
     void olderSemaModelIsMigrated();
 };
@@ -332,6 +335,82 @@ void TestHistory::revertMakingACycleIsRefused()
     QVERIFY(!refused);
     QVERIFY2(refused.error().contains(QStringLiteral("cycle")), qPrintable(refused.error()));
     QCOMPARE(test::snapshot(*f.db), before);
+}
+
+// A revert writes rows back into the model as it is now: a superclass edge to a
+// term deleted since, or a name another element has taken since, would leave
+// the model broken (or fail on the database's unique index); both are refused
+// with a message of the model's own.
+void TestHistory::revertBringsBackOnlyWhatStandsNow()
+{
+    test::Fixture f;
+    const Id furniture = f.model->createTerm(QStringLiteral("Мебель"))->id;
+    const Id chair = f.model->createTerm(QStringLiteral("Стул"))->id;
+    QVERIFY(f.model->addSuperclass(chair, furniture));
+    Result<Edit> removed = f.model->removeSuperclass(chair, furniture);
+    QVERIFY(removed);
+    Result<Edit> gone = f.model->deleteTerm(furniture);
+    QVERIFY2(gone, qPrintable(gone.error()));
+    QString before = test::snapshot(*f.db);
+    Result<Edit> refused = f.model->revertChange(removed->historyId);
+    QVERIFY(!refused);
+    QVERIFY2(refused.error().startsWith(QStringLiteral("cannot revert change #")) &&
+                 refused.error().contains(QStringLiteral("names no term")) &&
+                 refused.error().endsWith(QStringLiteral("nothing was changed")),
+             qPrintable(refused.error()));
+    QCOMPARE(test::snapshot(*f.db), before);
+    // Restored first, the edge comes back.
+    QVERIFY(f.model->revertChange(gone->historyId));
+    QVERIFY2(f.model->revertChange(removed->historyId), "after the restore");
+    QVERIFY(f.model->fits(chair, furniture));
+
+    Result<Edit> renamed = f.model->renameTerm(chair, QStringLiteral("Табурет"));
+    QVERIFY(renamed);
+    QVERIFY(f.model->createTerm(QStringLiteral("Стул")));
+    before = test::snapshot(*f.db);
+    refused = f.model->revertChange(renamed->historyId);
+    QVERIFY(!refused);
+    QVERIFY2(refused.error().contains(QStringLiteral("would be named “Стул”")),
+             qPrintable(refused.error()));
+    QCOMPARE(test::snapshot(*f.db), before);
+}
+
+// Reverting a creation deletes the element as the model deletes one: its body
+// (a predicate's slots, a rule's statements) stays, so a Restore brings it back whole.
+void TestHistory::revertedCreationKeepsItsBody()
+{
+    test::Fixture f;
+    const Id object = f.model->createTerm(QStringLiteral("Объект"))->id;
+    const Id room = f.model->createTerm(QStringLiteral("Помещение"))->id;
+    Predicate p;
+    p.name = QStringLiteral("НАХОДИТСЯ-В");
+    p.typeId = int(PredicateType::Position);
+    p.slots = {object, room};
+    Result<Edit> created = f.model->createPredicate(p);
+    QVERIFY2(created, qPrintable(created.error()));
+    const Predicate made = *f.model->predicate(created->id);
+    Result<Edit> reverted = f.model->revertChange(created->historyId);
+    QVERIFY2(reverted, qPrintable(reverted.error()));
+    QVERIFY(f.model->predicate(created->id)->deleted);
+    QVERIFY(f.model->restorePredicate(created->id));
+    QCOMPARE(*f.model->predicate(created->id), made);
+}
+
+// An undone creation removes its rows; the next element must not get its ID,
+// or the history of the one would show the other's changes.
+void TestHistory::undoneCreationsIdIsNotReused()
+{
+    test::Fixture f;
+    Result<Edit> chair = f.model->createTerm(QStringLiteral("Стул"));
+    QVERIFY(chair);
+    QVERIFY(f.model->undo(*chair));
+    QVERIFY(!f.model->term(chair->id));
+    Result<Edit> table = f.model->createTerm(QStringLiteral("Стол"));
+    QVERIFY(table);
+    QVERIFY(table->id != chair->id);
+    QCOMPARE(
+        descriptions(::entries(*f.db, history::ElementKey{QStringLiteral("Terms"), table->id})),
+        QStringList{table->description});
 }
 
 // Who deleted Стул? The history of an element asked for by name finds it deleted too.
