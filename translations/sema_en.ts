@@ -1411,11 +1411,39 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>cannot revert change #%1 “%2”: it would delete %3 %4, which %5 still use; nothing was changed</source>
+        <source>cannot revert change #%1 “%2”: %3; nothing was changed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>cannot revert change #%1 “%2”: %3; nothing was changed</source>
+        <source>%1 %2 would be named “%3”, which %1 %4 is named now</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2 names %3 %4, which has been deleted since</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>prop %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 would be there twice (prop %2 is now)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it would delete %1 %2, which %3 still use</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>another client changed the element</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 changed the element at %2 (“%3”)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 since you began editing its text, so “%3” was not made; nothing was changed. Apply again to replace it with your text, or Revert to see it</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1421,12 +1421,40 @@
         <translation>высказывание %1</translation>
     </message>
     <message>
-        <source>cannot revert change #%1 “%2”: it would delete %3 %4, which %5 still use; nothing was changed</source>
-        <translation>нельзя откатить изменение №%1 «%2»: оно удалило бы %3 %4, а это ещё используют: %5; ничего не изменено</translation>
-    </message>
-    <message>
         <source>cannot revert change #%1 “%2”: %3; nothing was changed</source>
         <translation>нельзя откатить изменение №%1 «%2»: %3; ничего не изменено</translation>
+    </message>
+    <message>
+        <source>%1 %2 would be named “%3”, which %1 %4 is named now</source>
+        <translation>%1 %2 получил бы имя «%3», которое теперь носит %1 %4</translation>
+    </message>
+    <message>
+        <source>%1 %2 names %3 %4, which has been deleted since</source>
+        <translation>%1 %2 ссылается на %3 %4, удалённый с тех пор</translation>
+    </message>
+    <message>
+        <source>prop %1: %2</source>
+        <translation>высказывание %1: %2</translation>
+    </message>
+    <message>
+        <source>%1 would be there twice (prop %2 is now)</source>
+        <translation>%1 оказалось бы в модели дважды (теперь это высказывание %2)</translation>
+    </message>
+    <message>
+        <source>it would delete %1 %2, which %3 still use</source>
+        <translation>оно удалило бы %1 %2, которым ещё пользуются: %3</translation>
+    </message>
+    <message>
+        <source>another client changed the element</source>
+        <translation>другой клиент изменил элемент</translation>
+    </message>
+    <message>
+        <source>%1 changed the element at %2 (“%3”)</source>
+        <translation>%1 изменил(а) элемент в %2 («%3»)</translation>
+    </message>
+    <message>
+        <source>%1: %2 since you began editing its text, so “%3” was not made; nothing was changed. Apply again to replace it with your text, or Revert to see it</source>
+        <translation>%1: %2 после того, как вы начали править его текст, поэтому «%3» не выполнено; ничего не изменено. Примените ещё раз, чтобы заменить его вашим текстом, или нажмите «Сбросить», чтобы увидеть его</translation>
     </message>
 </context>
 <context>

@@ -253,6 +253,16 @@ QString Document::path() const
     return m_db->path();
 }
 
+QString Document::sentence(const QString &message) const
+{
+    QString out = message;
+    if (const QString where = path() + QStringLiteral(": "); out.startsWith(where))
+        out.remove(0, where.size());
+    if (!out.isEmpty())
+        out[0] = out[0].toUpper();
+    return out;
+}
+
 QString Document::fileName() const
 {
     return locationName(m_db->path());

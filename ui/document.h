@@ -55,6 +55,11 @@ public:
     static Result<std::unique_ptr<Document>> open(const QString &path);
 
     QString path() const;
+    // A core message as a sentence in this model's window. The core's messages
+    // start with the model's path and go on in lower case, to read well on the
+    // command line; here the path says nothing (and a server connection would
+    // make the sentence start with "Postgresql://").
+    QString sentence(const QString &message) const;
     QString fileName() const;
     Database &database() const { return *m_db; }
     Model &model() const { return *m_model; }

@@ -155,17 +155,7 @@ Model &ElementForm::model() const
 
 void ElementForm::showMessage(const QString &message)
 {
-    // The core's messages start with the model's path and go on in lower case, to
-    // read well on the command line; in the model's own window the path says nothing
-    // (and a server connection would make the sentence start with "Postgresql://").
-    QString sentence = message;
-    if (m_document) {
-        const QString where = m_document->path() + QStringLiteral(": ");
-        if (sentence.startsWith(where))
-            sentence.remove(0, where.size());
-    }
-    if (!sentence.isEmpty())
-        sentence[0] = sentence[0].toUpper();
+    const QString sentence = m_document ? m_document->sentence(message) : message;
     m_message->setText(sentence);
     m_message->show();
 }

@@ -159,30 +159,7 @@ MainWindow::MainWindow(QWidget *parent)
     // Another program writing the same file (sema-cli, a second editor): noticed
     // within a second, by SQLite's data_version, which only another connection's
     // commit changes. PRAGMA data_version reads no page: cheap enough to ask often.
-    // An edit that has to wait for another program's write blocks this thread for
-    // up to Database::BusyTimeoutMs: say so before it does.
-    Database::setWaitNotice([this](const QString &path) {
-        if (QThread::currentThread() != thread())
-            return;
-        statusBar()->showMessage(tr("Waiting: %1 is being written by another program…").arg(path),
-                                 StatusMessageMs);
-        statusBar()->repaint();
-    });
-    // Only this thread asks: the views' worker threads reconnect with the
-    // password given here, which Database keeps in memory for the session.
-    Database::setPasswordPrompt([this](const QString &connection,
-                                       bool again) -> std::optional<QString> {
-        if (QThread::currentThread() != thread())
-            return std::nullopt;
-        bool ok = false;
-        const QString password =
-            QInputDialog::getText(this, tr("Password"),
-                                  (again ? tr("The server refused the password. Password for %1:")
-                                         : tr("The server asks for a password. Password for %1:"))
-                                      .arg(connection),
-                                  QLineEdit::Password, QString(), &ok);
-        return ok ? std::optional<QString>(password) : std::nullopt;
-    });
+    installDatabaseHooks();
     m_externalCheck = new QTimer(this);
     m_externalCheck->setInterval(ExternalCheckMs);
     connect(m_externalCheck, &QTimer::timeout, this, &MainWindow::lookForExternalChanges);
@@ -211,8 +188,44 @@ MainWindow::~MainWindow()
 {
     // The views refer to the document: detach them before it goes.
     setDocument(nullptr);
-    Database::setWaitNotice({});
-    Database::setPasswordPrompt({});
+}
+
+void MainWindow::installDatabaseHooks()
+{
+    // Once for the application, whichever window comes and goes: they are the
+    // core's, not one window's.
+    static bool installed = false;
+    if (std::exchange(installed, true))
+        return;
+    // An edit that has to wait for another program's write blocks this thread for
+    // up to Database::BusyTimeoutMs: the window of that model says so before it does.
+    Database::setWaitNotice([](const QString &path) {
+        if (QThread::currentThread() != qApp->thread())
+            return;
+        for (QWidget *top : QApplication::topLevelWidgets()) {
+            auto *window = qobject_cast<MainWindow *>(top);
+            if (!window || !window->document() || window->document()->path() != path)
+                continue;
+            window->statusBar()->showMessage(
+                tr("Waiting: %1 is being written by another program…").arg(path), StatusMessageMs);
+            window->statusBar()->repaint();
+        }
+    });
+    // Only the GUI thread asks: the views' worker threads reconnect with the
+    // password given here, which Database keeps in memory for the session.
+    Database::setPasswordPrompt([](const QString &connection,
+                                   bool again) -> std::optional<QString> {
+        if (QThread::currentThread() != qApp->thread())
+            return std::nullopt;
+        bool ok = false;
+        const QString password =
+            QInputDialog::getText(QApplication::activeWindow(), tr("Password"),
+                                  (again ? tr("The server refused the password. Password for %1:")
+                                         : tr("The server asks for a password. Password for %1:"))
+                                      .arg(connection),
+                                  QLineEdit::Password, QString(), &ok);
+        return ok ? std::optional<QString>(password) : std::nullopt;
+    });
 }
 
 // ---------------------------------------------------------------- actions

@@ -155,6 +155,8 @@ private:
     void writeNewElement(ElementKind kind, int ruleType = 0);
     void setEnglishNotation(bool english);
     static QString droppedModelFile(const QMimeData *mime);
+    // The core's wait notice and password prompt, given to the windows' models.
+    static void installDatabaseHooks();
 
     std::unique_ptr<Document> m_document;
     Navigator *m_navigator;

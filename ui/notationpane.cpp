@@ -202,23 +202,28 @@ QString NotationPane::definition() const
 {
     if (!m_document || m_element.isNull())
         return {};
+    if (m_element.kind == ElementKind::Group && tooLargeForText()) {
+        const int facts = m_document->groupSizes().value(m_element.id);
+        return QStringLiteral("# ") +
+               tr("%1 has %n fact(s): too many to show as text. Edit them in the table "
+                  "above; File ▸ Export ▸ Text Notation writes them all.",
+                  nullptr, facts)
+                   .arg(m_document->model().groupLabel(m_element.id)) +
+               QLatin1Char('\n');
+    }
+    const QString text = printedBy(m_document->printer());
+    return m_element.kind == ElementKind::Term ? text + groupHeldNote() : text;
+}
+
+QString NotationPane::printedBy(const notation::Printer &p) const
+{
     const Model &m = m_document->model();
-    const notation::Printer &p = m_document->printer();
     switch (m_element.kind) {
     case ElementKind::Term:
-        return p.term(m_element.id) + groupHeldNote();
+        return p.term(m_element.id);
     case ElementKind::Predicate:
         return p.predicate(m_element.id);
     case ElementKind::Group:
-        if (tooLargeForText()) {
-            const int facts = m_document->groupSizes().value(m_element.id);
-            return QStringLiteral("# ") +
-                   tr("%1 has %n fact(s): too many to show as text. Edit them in the table "
-                      "above; File ▸ Export ▸ Text Notation writes them all.",
-                      nullptr, facts)
-                       .arg(m.groupLabel(m_element.id)) +
-                   QLatin1Char('\n');
-        }
         return p.group(m_element.id);
     case ElementKind::Rule:
         if (std::optional<Rule> r = m.rule(m_element.id))
@@ -236,6 +241,16 @@ QString NotationPane::definition() const
         break;
     }
     return {};
+}
+
+void NotationPane::rebase()
+{
+    m_basis = {};
+    if (!m_document || m_element.isNull() || isNew())
+        return;
+    m_basis = m_document->model().basisOf(tableOf(m_element.kind), m_element.id);
+    m_basis.text =
+        printedBy(notation::Printer(m_document->model(), m_document->notationLanguage()));
 }
 
 QString NotationPane::groupHeldNote() const
@@ -337,6 +352,7 @@ void NotationPane::showElement(const ElementRef &element)
     m_element = element;
     m_stale = false;
     m_shown = definition();
+    rebase();
     m_edit->setPlainText(m_shown);
     m_edit->setReadOnly(!m_document || m_document->isReadOnly() || element.isNull() ||
                         tooLargeForText());
@@ -360,7 +376,10 @@ void NotationPane::refresh()
         m_edit->verticalScrollBar()->setValue(scroll);
         return;
     }
-    if (definition() != m_shown) {
+    // Only a change the pane has not yet told of (a refused Apply told of it).
+    if (definition() != m_shown &&
+        printedBy(notation::Printer(m_document->model(), m_document->notationLanguage())) !=
+            m_basis.text) {
         m_stale = true;
         setStatus(tr("The element was changed elsewhere; your text is kept. Revert to see the "
                      "model's version."),
@@ -382,6 +401,7 @@ QString NotationPane::statusText() const
 void NotationPane::setStatus(const QString &text, bool error)
 {
     m_status->setText(text);
+    m_status->setToolTip(text); // a long message may be cut to the lines the pane has
     m_status->setStyleSheet(error ? QStringLiteral("QLabel { color: #c62828; }") : QString());
 }
 
@@ -423,13 +443,35 @@ bool NotationPane::apply()
     const std::optional<notation::ElementType> type = elementType(m_element.kind);
     if (!m_document || !type || m_document->isReadOnly() || !isModified())
         return false;
+    Model &model = m_document->model();
+    if (!isNew()) {
+        // Refused, inside the edit's transaction, if another client changed the
+        // element since it was shown: the text would silently undo that change.
+        Model::Basis basis = m_basis;
+        basis.textNow = [this, &model] {
+            return printedBy(notation::Printer(model, m_document->notationLanguage()));
+        };
+        model.expectBasis(std::move(basis));
+    }
     const Result<Edit> edit =
-        notation::applyDefinition(m_document->model(), *type, m_element.id, m_edit->toPlainText());
+        notation::applyDefinition(model, *type, m_element.id, m_edit->toPlainText());
+    model.clearBasis();
     if (!edit) {
         const std::optional<notation::TextPosition> at = notation::errorPosition(edit.error());
         if (at)
             m_edit->setError(at->line, at->column, at->message);
-        setStatus(edit.error(), true);
+        setStatus(m_document->sentence(edit.error()), true);
+        // Refused as stale (the text itself is fine, but the element has changed
+        // since): the user has now been told, and a second Apply is based on the
+        // element as it reads now.
+        if (!isNew() && !at &&
+            notation::checkDefinition(model, *type, m_element.id, m_edit->toPlainText()) &&
+            printedBy(notation::Printer(model, m_document->notationLanguage())) != m_basis.text) {
+            rebase();
+            m_shown = definition();
+            m_stale = true; // the message stays, as a "changed elsewhere" one does
+            updateButtons();
+        }
         return false;
     }
     const ElementRef applied{m_element.kind, edit->id ? edit->id : m_element.id};

@@ -1,12 +1,17 @@
 #pragma once
 
 #include "elementref.h"
+#include "model/model.h"
 
 #include <QPlainTextEdit>
 
 class QLabel;
 class QPushButton;
 class QTimer;
+
+namespace sema::notation {
+class Printer;
+}
 
 namespace sema::ui {
 
@@ -83,6 +88,11 @@ Q_SIGNALS:
 
 private:
     QString definition() const;
+    // The element's text as the printer gives it, without the pane's notes: what
+    // an apply is held to (Model::Basis) when another client edits the element.
+    QString printedBy(const notation::Printer &printer) const;
+    // A basis of the element as it reads now, from a printer of its own.
+    void rebase();
     QString templateText(ElementKind kind) const;
     // For a term: the superclass edges its groups hold, which its entry does not list.
     QString groupHeldNote() const;
@@ -95,6 +105,7 @@ private:
     ElementRef m_element;
     QString m_shown; // the definition as printed when shown: what "modified" compares to
     bool m_stale = false;
+    Model::Basis m_basis; // what the shown text was printed from
     int m_newRuleType = int(RuleType::Action);
     NotationEdit *m_edit;
     QLabel *m_status;

@@ -37,6 +37,7 @@ if(SEMA_PG_SERVER)
              COMMAND tst_mainwindow anotherProgramsEditIsShown
                      anotherProgramsEditKeepsTypedNotation undoOfAnotherProgramsChangeIsRefused
                      twoWindowsAndTheCliShareOneModel renameOnStaleDataIsRefused
+                     notationApplyOnStaleDataIsRefused
                      changeHistoryShowsWhoAndReverts)
     set_tests_properties(tst_mainwindow@postgresql PROPERTIES
         FIXTURES_REQUIRED postgresql

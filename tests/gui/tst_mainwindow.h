@@ -104,6 +104,7 @@ private Q_SLOTS:
     void undoOfAnotherProgramsChangeIsRefused();
     void twoWindowsAndTheCliShareOneModel();
     void renameOnStaleDataIsRefused();
+    void notationApplyOnStaleDataIsRefused();
     void changeHistoryShowsWhoAndReverts();
     void dropOpensModel();
     void robotExportAsksAboutErrors();

@@ -258,6 +258,71 @@ void TestMainWindow::renameOnStaleDataIsRefused()
     QVERIFY(!message->isVisible());
 }
 
+// The text pane on stale data: an Apply is held to the element's whole text as
+// the pane printed it, inside the edit's transaction. Refused when another
+// editor has changed the element since (here before this window has heard of
+// it, and a fact of a group, which leaves the group's own row alone), naming
+// her change; nothing is lost, and Apply again applies the text.
+void TestMainWindow::notationApplyOnStaleDataIsRefused()
+{
+    const QString location = sharedCopy(m_dir, m_modelPath);
+    QVERIFY(m_window->loadFile(location).ok());
+    Document *doc = m_window->document();
+    const Id stul = doc->model().termId(L("Стул")).value();
+    m_window->openElement({ElementKind::Term, stul});
+    NotationPane *pane = m_window->editor()->notationPane();
+    QTRY_VERIFY2(pane->editor()->toPlainText().contains(L("  Стул это Мебель\n")),
+                 qPrintable(pane->editor()->toPlainText()));
+    QString text = pane->editor()->toPlainText();
+    text.replace(L("  Стул это Мебель\n"), L("  Стул это Мебель \"Стул из текста\"\n"));
+    pane->editor()->setPlainText(text);
+
+    auto other = Database::open(location, Database::Mode::ReadWrite);
+    QVERIFY2(other, qPrintable(other.error()));
+    Model maria(**other, L("Мария"));
+    QVERIFY(maria.describeTerm(stul, L("Стул на кухне")));
+    // No event has run: the window has not heard of her edit yet.
+    QVERIFY(!pane->apply());
+    QVERIFY2(pane->statusText().startsWith(L("Мария changed the element at ")) &&
+                 pane->statusText().contains(L("(“Describe term Стул”)")) &&
+                 pane->statusText().contains(L("nothing was changed")),
+             qPrintable(pane->statusText()));
+    QCOMPARE(maria.term(stul)->desc, L("Стул на кухне"));
+    QCOMPARE(pane->editor()->toPlainText(), text);
+    // Her edit arriving now does not hide the refusal that told of it.
+    QTRY_COMPARE_WITH_TIMEOUT(doc->model().term(stul)->desc, L("Стул на кухне"), 5000);
+    QTest::qWait(200);
+    QVERIFY2(pane->statusText().startsWith(L("Мария changed")), qPrintable(pane->statusText()));
+    QVERIFY(pane->apply());
+    QCOMPARE(maria.term(stul)->desc, L("Стул из текста"));
+
+    // A group's text covers its facts: she changes one validity, not the group's row.
+    const std::optional<Id> guesses = doc->model().groupId(L("Предположения"));
+    QVERIFY(guesses);
+    m_window->openElement({ElementKind::Group, *guesses});
+    QTRY_VERIFY2(pane->editor()->toPlainText().contains(L("Дверь-Х, Открыта) : 70")),
+                 qPrintable(pane->editor()->toPlainText()));
+    text = pane->editor()->toPlainText();
+    text.replace(L("Дверь-Х, Открыта) : 70"), L("Дверь-Х, Открыта) : 75"));
+    pane->editor()->setPlainText(text);
+    const Membership door = [&] {
+        for (const Membership &m : maria.memberships(*guesses))
+            if (m.validity == 30)
+                return m;
+        return Membership{};
+    }();
+    QVERIFY(door.propId);
+    QVERIFY(maria.setValidity(*guesses, door.propId, 35));
+    QTRY_VERIFY_WITH_TIMEOUT(pane->statusText().contains(L("changed elsewhere")), 5000);
+    QVERIFY(!pane->apply());
+    QVERIFY2(pane->statusText().startsWith(L("Мария changed")), qPrintable(pane->statusText()));
+    QCOMPARE(maria.validity(*guesses, door.propId), 35);
+    if (m_window->document()->database().isServer())
+        m_window->grab().save(QStringLiteral(SEMA_SCREENSHOT_DIR "/server_stale_notation.png"));
+    QVERIFY(pane->apply());
+    QCOMPARE(maria.validity(*guesses, door.propId), 30); // the text was his to apply
+}
+
 // The Change History dock: every client's edits with who and when, of the model
 // or of the element shown; an old change reverted as a new, undoable edit, and a
 // revert of rows changed since refused with whose change it was.

@@ -16,6 +16,7 @@
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -112,33 +113,38 @@ void TestRolesWindow::theBannerSaysWhyAReaderMayOnlyRead()
 
 void TestRolesWindow::aPasswordIsAskedAndNotKept()
 {
-    QString asked;
+    QStringList asked;
     bool hidden = false;
+    const QString wrong = L("не-тот-пароль");
     {
         MainWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
-        // The dialog the connection opens: typed into, as a user would.
+        // The dialog the connection opens: typed into, as a user would; first a
+        // wrong password, which the server refuses, then the right one.
         QTimer answer;
         connect(&answer, &QTimer::timeout, this, [&] {
             auto *dialog = qobject_cast<QInputDialog *>(QApplication::activeModalWidget());
             if (!dialog)
                 return;
-            asked = dialog->labelText();
+            asked << dialog->labelText();
             hidden = dialog->textEchoMode() == QLineEdit::Password;
-            dialog->setTextValue(m_password);
+            dialog->setTextValue(asked.size() == 1 ? wrong : m_password);
             dialog->accept();
         });
         answer.start(20);
         const Status opened = window.loadFile(connection(m_passwordUser));
         answer.stop();
         QVERIFY2(opened, qPrintable(opened.error()));
-        QVERIFY(!opened.error().contains(m_password));
         QVERIFY(window.document()->isReadOnly());
-        QVERIFY(!window.document()->readOnlyReason().contains(m_password));
+        for (const QString &secret : {m_password, wrong})
+            QVERIFY(!window.document()->readOnlyReason().contains(secret) &&
+                    !window.statusBar()->currentMessage().contains(secret));
     }
-    QCOMPARE(asked, L("The server asks for a password. Password for ") +
-                        connection(m_passwordUser) + L(":"));
+    QCOMPARE(asked, (QStringList{L("The server asks for a password. Password for ") +
+                                     connection(m_passwordUser) + L(":"),
+                                 L("The server refused the password. Password for ") +
+                                     connection(m_passwordUser) + L(":")}));
     QVERIFY(hidden);
     // The window has saved its settings (recent files among them): no password there.
     QSettings().sync();
@@ -147,7 +153,9 @@ void TestRolesWindow::aPasswordIsAskedAndNotKept()
         QFile f(it.next());
         QVERIFY(f.open(QIODevice::ReadOnly));
         ++files;
-        QVERIFY2(!f.readAll().contains(m_password.toUtf8()), qPrintable(f.fileName()));
+        const QByteArray content = f.readAll();
+        QVERIFY2(!content.contains(m_password.toUtf8()) && !content.contains(wrong.toUtf8()),
+                 qPrintable(f.fileName()));
     }
     QVERIFY(files > 0);
 }
