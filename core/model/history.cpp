@@ -11,6 +11,8 @@
 #include <QSet>
 #include <QTimeZone>
 
+#include <algorithm>
+
 namespace sema::history {
 
 namespace {
@@ -182,14 +184,24 @@ Result<qint64> record(Database &db,
     const QList<ElementKey> elements = elementsOf(changes);
     if (elements.isEmpty())
         return id;
-    q.prepare(QStringLiteral(
-        "INSERT INTO HistoryElements (ElementTable, ElementID, HistoryID) VALUES (?, ?, ?)"));
-    for (const ElementKey &k : elements) {
-        q.bindValue(0, k.table);
-        q.bindValue(1, k.id);
-        q.bindValue(2, id);
-        if (!q.exec())
-            return Error{sqlError(db.path(), q.lastError())};
+    // Many rows per statement: on a server each statement is a round trip, and a
+    // bulk edit names thousands of elements.
+    constexpr qsizetype RowsPerInsert = 200;
+    for (qsizetype from = 0; from < elements.size(); from += RowsPerInsert) {
+        const qsizetype rows = std::min(RowsPerInsert, elements.size() - from);
+        QSqlQuery insert(db.sql());
+        insert.prepare(
+            QStringLiteral("INSERT INTO HistoryElements (ElementTable, ElementID, HistoryID) "
+                           "VALUES ") +
+            QStringList(rows, QStringLiteral("(?, ?, ?)")).join(QStringLiteral(", ")));
+        int at = 0;
+        for (qsizetype i = from; i < from + rows; ++i) {
+            insert.bindValue(at++, elements[i].table);
+            insert.bindValue(at++, elements[i].id);
+            insert.bindValue(at++, id);
+        }
+        if (!insert.exec())
+            return Error{sqlError(db.path(), insert.lastError())};
     }
     return id;
 }

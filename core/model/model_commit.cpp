@@ -260,10 +260,10 @@ QString deadReference(const Model &m, const Database &db, const NetRow &row)
         return {};
     QList<QPair<QString, QString>> refs = references().value(t.name);
     if (t.name == QLatin1String("ScriptActions"))
-        refs << QPair{QStringLiteral("RuleOrScriptID"),
-                      row.before[t.columns.indexOf(QLatin1String("RuleOrScript"))].toInt() == 0
-                          ? QStringLiteral("Rules")
-                          : QStringLiteral("Scripts")};
+        refs << qMakePair(QStringLiteral("RuleOrScriptID"),
+                          row.before[t.columns.indexOf(QLatin1String("RuleOrScript"))].toInt() == 0
+                              ? QStringLiteral("Rules")
+                              : QStringLiteral("Scripts"));
     for (const auto &[column, table] : std::as_const(refs)) {
         const QVariant value = row.before.value(t.columns.indexOf(column));
         if (value.isNull() || value.toLongLong() == 0)

@@ -3,6 +3,7 @@
 #include "store/database.h"
 #include "store/schema.h"
 
+#include <QSqlDriver>
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QVariantList>
@@ -13,14 +14,23 @@ namespace sema {
 // opened can only fail on a broken file, which the caller reports.
 inline QSqlQuery runQuery(const Database &db, const QString &sql, const QVariantList &binds = {})
 {
-    QSqlQuery q(db.sql());
-    q.setForwardOnly(true);
-    q.prepare(sql);
-    for (int i = 0; i < binds.size(); ++i)
-        q.bindValue(i, binds[i]);
-    if (!q.exec())
+    for (int attempt = 0;; ++attempt) {
+        QSqlQuery q(db.sql());
+        q.setForwardOnly(true);
+        q.prepare(sql);
+        for (int i = 0; i < binds.size(); ++i)
+            q.bindValue(i, binds[i]);
+        if (q.exec())
+            return q;
+        // A server that has ended the connection fails the first statement after
+        // it; outside a transaction that one runs again on the connection sql()
+        // opens anew.
+        if (attempt == 0 && db.isServer() && !db.inTransaction() && !q.driver()->isOpen() &&
+            db.sql().isOpen())
+            continue;
         qWarning("sema: query failed: %s: %s", qPrintable(sql), qPrintable(q.lastError().text()));
-    return q;
+        return q;
+    }
 }
 
 // A column of a table, or a stand-in when a paper-schema file lacks it.

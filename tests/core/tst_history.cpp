@@ -32,6 +32,7 @@ private Q_SLOTS:
     void revertBringsBackOnlyWhatStandsNow();
     void revertedCreationKeepsItsBody();
     void undoneCreationsIdIsNotReused();
+    void oneEditOfManyElementsIndexesEach();
     void cliShowsTheHistoryOfADeletedTerm();
     void olderSemaModelIsMigrated();
 };
@@ -411,6 +412,33 @@ void TestHistory::undoneCreationsIdIsNotReused()
     QCOMPARE(
         descriptions(::entries(*f.db, history::ElementKey{QStringLiteral("Terms"), table->id})),
         QStringList{table->description});
+}
+
+// A macro making 450 terms at once: one entry, found from each of them (the
+// index is written many rows to a statement).
+void TestHistory::oneEditOfManyElementsIndexesEach()
+{
+    test::Fixture f;
+    QList<Id> made;
+    Result<Edit> macro = f.model->edit(QStringLiteral("Комнаты"), [&](Writer &) -> Result<Id> {
+        for (int i = 1; i <= 450; ++i) {
+            Result<Edit> e = f.model->createTerm(QStringLiteral("Комната-%1").arg(i));
+            if (!e)
+                return Error{e.error()};
+            made << e->id;
+        }
+        return Id(0);
+    });
+    QVERIFY2(macro, qPrintable(macro.error()));
+    QCOMPARE(made.size(), 450);
+    for (const Id id : {made.first(), made[199], made[200], made.last()})
+        QCOMPARE(descriptions(::entries(*f.db, history::ElementKey{QStringLiteral("Terms"), id})),
+                 QStringList{QStringLiteral("Комнаты")});
+    QSqlQuery q(f.db->sql());
+    QVERIFY(q.exec(QStringLiteral("SELECT COUNT(*) FROM HistoryElements WHERE HistoryID = %1")
+                       .arg(macro->historyId)) &&
+            q.next());
+    QCOMPARE(q.value(0).toInt(), 450);
 }
 
 // Who deleted Стул? The history of an element asked for by name finds it deleted too.

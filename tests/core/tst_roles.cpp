@@ -16,6 +16,7 @@
 #include <QCoreApplication>
 #include <QFile>
 #include <QProcess>
+#include <QScopeGuard>
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QTest>
@@ -291,6 +292,17 @@ void TestRoles::aRoleWithoutGrantsIsToldSo()
 // opens it: the new tables carry the model's grants, so its readers still read.
 void TestRoles::anUpgradedModelKeepsItsReaders()
 {
+    // Without the default privileges server-init gave, only the grants the
+    // upgrade copies from the model's tables let the roles at the new ones.
+    const QStringList defaults{L("SELECT ON TABLES TO sema_reader"),
+                               L("SELECT, INSERT, UPDATE, DELETE ON TABLES TO sema_editor")};
+    for (const QString &grant : defaults)
+        QVERIFY(admin(L("ALTER DEFAULT PRIVILEGES REVOKE ") +
+                      QString(grant).replace(L(" TO "), L(" FROM "))));
+    const auto restore = qScopeGuard([&] {
+        for (const QString &grant : defaults)
+            admin(L("ALTER DEFAULT PRIVILEGES GRANT ") + grant);
+    });
     QVERIFY(admin(L("DROP TABLE before.historyelements, before.history")));
     QVERIFY(admin(L("UPDATE before.sema_meta SET value = 1 WHERE key = 'user_version'")));
     {

@@ -352,6 +352,11 @@ void TestStore::lostServerConnectionIsOpenedAgain()
     QTRY_VERIFY(!notified.isEmpty());
     QVERIFY(f.db->dataVersion() != seen);
     QVERIFY(f.model->termId(QStringLiteral("Стол")));
+
+    // A plain read, the first statement after the drop, finds what is there.
+    dropSession();
+    QVERIFY(f.model->termId(QStringLiteral("Стул")));
+    QCOMPARE(f.model->term(created->id)->name, QStringLiteral("Стул"));
 }
 
 QTEST_GUILESS_MAIN(TestStore)

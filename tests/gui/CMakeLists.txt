@@ -37,7 +37,7 @@ if(SEMA_PG_SERVER)
              COMMAND tst_mainwindow anotherProgramsEditIsShown
                      anotherProgramsEditKeepsTypedNotation undoOfAnotherProgramsChangeIsRefused
                      twoWindowsAndTheCliShareOneModel renameOnStaleDataIsRefused
-                     notationApplyOnStaleDataIsRefused
+                     notationApplyOnStaleDataIsRefused waitForAnotherWriterIsShown
                      changeHistoryShowsWhoAndReverts)
     set_tests_properties(tst_mainwindow@postgresql PROPERTIES
         FIXTURES_REQUIRED postgresql

@@ -105,6 +105,7 @@ private Q_SLOTS:
     void twoWindowsAndTheCliShareOneModel();
     void renameOnStaleDataIsRefused();
     void notationApplyOnStaleDataIsRefused();
+    void waitForAnotherWriterIsShown();
     void changeHistoryShowsWhoAndReverts();
     void dropOpensModel();
     void robotExportAsksAboutErrors();

@@ -258,6 +258,31 @@ void TestMainWindow::renameOnStaleDataIsRefused()
     QVERIFY(!message->isVisible());
 }
 
+// Another program holds the model's write lock: an edit waits for it (up to
+// Database::BusyTimeoutMs), and the window of that model says so while it does;
+// then the edit is refused as the model being in use, changing nothing.
+void TestMainWindow::waitForAnotherWriterIsShown()
+{
+    const QString location = sharedCopy(m_dir, m_modelPath);
+    QVERIFY(m_window->loadFile(location).ok());
+    Document *doc = m_window->document();
+    const Id stul = doc->model().termId(L("Стул")).value();
+    auto other = Database::open(location, Database::Mode::ReadWrite);
+    QVERIFY2(other, qPrintable(other.error()));
+    QVERIFY((*other)->begin());
+    QSignalSpy messages(m_window->statusBar(), &QStatusBar::messageChanged);
+    const Result<Edit> waited = doc->model().renameTerm(stul, L("Стул-офисный"));
+    (*other)->rollback();
+    QVERIFY(!waited);
+    QVERIFY2(waited.error().contains(L("in use by another program")), qPrintable(waited.error()));
+    bool told = false;
+    for (const QList<QVariant> &m : std::as_const(messages))
+        told = told || m.value(0).toString() ==
+                           L("Waiting: %1 is being written by another program…").arg(doc->path());
+    QVERIFY(told);
+    QCOMPARE(doc->model().term(stul)->name, L("Стул"));
+}
+
 // The text pane on stale data: an Apply is held to the element's whole text as
 // the pane printed it, inside the edit's transaction. Refused when another
 // editor has changed the element since (here before this window has heard of
