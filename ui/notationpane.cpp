@@ -243,14 +243,26 @@ QString NotationPane::printedBy(const notation::Printer &p) const
     return {};
 }
 
-void NotationPane::rebase()
+void NotationPane::rebase(bool fresh)
 {
     m_basis = {};
-    if (!m_document || m_element.isNull() || isNew())
+    if (!m_document || m_element.isNull() || isNew() || tooLargeForText())
         return;
     m_basis = m_document->model().basisOf(tableOf(m_element.kind), m_element.id);
-    m_basis.text =
-        printedBy(notation::Printer(m_document->model(), m_document->notationLanguage()));
+    m_basisLanguage = m_document->notationLanguage();
+    // As shown (the document's printer may not have heard of another client's
+    // commit yet: then the Apply is refused, as it should be), or as it reads now.
+    if (fresh)
+        m_basis.text = printedNow();
+    else if (m_element.kind == ElementKind::Term)
+        m_basis.text = printedBy(m_document->printer());
+    else
+        m_basis.text = m_shown;
+}
+
+QString NotationPane::printedNow() const
+{
+    return printedBy(notation::Printer(m_document->model(), m_basisLanguage));
 }
 
 QString NotationPane::groupHeldNote() const
@@ -352,7 +364,7 @@ void NotationPane::showElement(const ElementRef &element)
     m_element = element;
     m_stale = false;
     m_shown = definition();
-    rebase();
+    rebase(false);
     m_edit->setPlainText(m_shown);
     m_edit->setReadOnly(!m_document || m_document->isReadOnly() || element.isNull() ||
                         tooLargeForText());
@@ -377,9 +389,7 @@ void NotationPane::refresh()
         return;
     }
     // Only a change the pane has not yet told of (a refused Apply told of it).
-    if (definition() != m_shown &&
-        printedBy(notation::Printer(m_document->model(), m_document->notationLanguage())) !=
-            m_basis.text) {
+    if (definition() != m_shown && !m_basis.table.isEmpty() && printedNow() != m_basis.text) {
         m_stale = true;
         setStatus(tr("The element was changed elsewhere; your text is kept. Revert to see the "
                      "model's version."),
@@ -444,12 +454,12 @@ bool NotationPane::apply()
     if (!m_document || !type || m_document->isReadOnly() || !isModified())
         return false;
     Model &model = m_document->model();
-    if (!isNew()) {
+    if (!isNew() && !m_basis.table.isEmpty()) {
         // Refused, inside the edit's transaction, if another client changed the
         // element since it was shown: the text would silently undo that change.
         Model::Basis basis = m_basis;
-        basis.textNow = [this, &model] {
-            return printedBy(notation::Printer(model, m_document->notationLanguage()));
+        basis.textNow = [this] {
+            return printedNow();
         };
         model.expectBasis(std::move(basis));
     }
@@ -464,10 +474,8 @@ bool NotationPane::apply()
         // Refused as stale (the text itself is fine, but the element has changed
         // since): the user has now been told, and a second Apply is based on the
         // element as it reads now.
-        if (!isNew() && !at &&
-            notation::checkDefinition(model, *type, m_element.id, m_edit->toPlainText()) &&
-            printedBy(notation::Printer(model, m_document->notationLanguage())) != m_basis.text) {
-            rebase();
+        if (!isNew() && model.refusedAsStale()) {
+            rebase(true);
             m_shown = definition();
             m_stale = true; // the message stays, as a "changed elsewhere" one does
             updateButtons();

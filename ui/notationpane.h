@@ -2,6 +2,7 @@
 
 #include "elementref.h"
 #include "model/model.h"
+#include "notation/keywords.h"
 
 #include <QPlainTextEdit>
 
@@ -91,8 +92,10 @@ private:
     // The element's text as the printer gives it, without the pane's notes: what
     // an apply is held to (Model::Basis) when another client edits the element.
     QString printedBy(const notation::Printer &printer) const;
-    // A basis of the element as it reads now, from a printer of its own.
-    void rebase();
+    // The basis of an Apply: the element as shown, or (fresh) as it reads now.
+    void rebase(bool fresh);
+    // The element's text now, from a printer of its own, in the basis's language.
+    QString printedNow() const;
     QString templateText(ElementKind kind) const;
     // For a term: the superclass edges its groups hold, which its entry does not list.
     QString groupHeldNote() const;
@@ -106,6 +109,7 @@ private:
     QString m_shown; // the definition as printed when shown: what "modified" compares to
     bool m_stale = false;
     Model::Basis m_basis; // what the shown text was printed from
+    notation::Language m_basisLanguage = notation::Language::Russian;
     int m_newRuleType = int(RuleType::Action);
     NotationEdit *m_edit;
     QLabel *m_status;

@@ -43,7 +43,8 @@ std::optional<QString> askPassword(const QString &connection, bool again)
     restore.sa_handler = restoreTerminalAndStop;
     sigemptyset(&restore.sa_mask);
     for (size_t i = 0; i < std::size(stops); ++i)
-        sigaction(stops[i], &restore, &before[i]);
+        if (sigaction(stops[i], &restore, &before[i]) == 0 && before[i].sa_handler == SIG_IGN)
+            sigaction(stops[i], &before[i], nullptr); // an ignored signal stays ignored
     tcsetattr(STDIN_FILENO, TCSANOW, &silent);
     std::string line;
     bool read = false;

@@ -302,6 +302,14 @@ ChangeSet inverse(const ChangeSet &changes)
     return out;
 }
 
+std::optional<QPair<QString, QString>> ownerOf(const QString &table)
+{
+    const auto it = elementColumns().constFind(table);
+    if (it == elementColumns().cend() || it->first().first == table)
+        return std::nullopt;
+    return it->first();
+}
+
 QList<ElementKey> elementsOf(const ChangeSet &changes)
 {
     QList<ElementKey> out;

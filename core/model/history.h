@@ -5,6 +5,7 @@
 #include "util/result.h"
 
 #include <QList>
+#include <QPair>
 #include <QString>
 
 #include <optional>
@@ -78,6 +79,10 @@ ChangeSet inverse(const ChangeSet &changes);
 // its terms, a rule's statements the rule, and so on. TermTypes, derived from
 // the classification, names nothing.
 QList<ElementKey> elementsOf(const ChangeSet &changes);
+
+// The element a row of a body table belongs to, as its table and the column
+// naming it (RuleStatements: Rules, RuleID); none for an element's own table.
+std::optional<QPair<QString, QString>> ownerOf(const QString &table);
 
 // "2026-12-22 14:03" in local time, for lists and messages.
 QString localDate(const QString &isoUtc);

@@ -187,8 +187,15 @@ public:
     // the element while the user was typing, and making the edit would silently
     // throw that change away. The refusal names who and when. Only the next edit
     // is held to it; clearBasis() drops an expectation no edit used.
-    void expectBasis(Basis basis) { m_expected = std::move(basis); }
+    void expectBasis(Basis basis)
+    {
+        m_expected = std::move(basis);
+        m_refusedAsStale = false;
+    }
     void clearBasis() { m_expected.reset(); }
+    // Whether the last edit was refused because its basis no longer held (and
+    // not for its own sake, or because the model was busy).
+    bool refusedAsStale() const { return m_refusedAsStale; }
 
     // Runs body as one edit: one transaction, journalled. Bulk edits (a load,
     // a macro of the GUI) use it to make many changes one undoable step. Edits
@@ -238,6 +245,7 @@ private:
     QString m_user;
     Writer *m_openWriter = nullptr; // while edit() runs its body
     std::optional<Basis> m_expected;
+    bool m_refusedAsStale = false;
 };
 
 } // namespace sema

@@ -60,6 +60,7 @@ Result<Edit> Model::recordedEdit(const QString &description,
     if (basis)
         if (Status s = requireBasis(*basis, description); !s) {
             m_db.rollback();
+            m_refusedAsStale = true;
             return Error{s.error()};
         }
     // The writer's prepared statements are freed after the rollback: on a server
@@ -202,8 +203,9 @@ QStringList liveUses(const Database &db, const QString &table, Id id)
     return uses;
 }
 
-// The elements a row names (besides its own key), by column: what must be live
-// for the row to stand. A prop's terms and predicate are checked as a prop.
+// The elements a row names (besides its own key and its owner), by column:
+// what must be live for the row to stand. A prop's terms and predicate are
+// checked as a prop; a group may hold deleted props (Delete leaves them in).
 const QHash<QString, QList<QPair<QString, QString>>> &references()
 {
     static const QHash<QString, QList<QPair<QString, QString>>> map = [] {
@@ -212,9 +214,9 @@ const QHash<QString, QList<QPair<QString, QString>>> &references()
         };
         QHash<QString, QList<QPair<QString, QString>>> m;
         m[L("PredicateTerms")] = {{L("TermID"), L("Terms")}};
-        m[L("PropGroups")] = {{L("GroupID"), L("Groups")}, {L("PropID"), L("Props")}};
         m[L("RuleVariables")] = {{L("VarTermID"), L("Terms")}};
         m[L("RuleStatements")] = {{L("PredicateID"), L("Predicates")}, {L("TermID"), L("Terms")}};
+        m[L("ScriptActions")] = {}; // a rule or a script, by RuleOrScript
         m[L("ScriptActionTerms")] = {{L("TermID"), L("Terms")}};
         m[L("ScriptConditions")] = {{L("FactID"), L("Props")}};
         m[L("TaskGroups")] = {{L("GroupID"), L("Groups")}};
@@ -251,39 +253,79 @@ QString nameClash(const Database &db, const NetRow &row)
              other.value(0).toString());
 }
 
-// The same once every row is written: the elements it names are live (the
-// revert may have brought them back too). Empty when they are.
-QString deadReference(const Model &m, const Database &db, const NetRow &row)
+// The same once every row is written and the classification made again: the
+// elements a live row names are live (the revert may have brought them back
+// too), unless its owner is not (a deleted rule's statements name what they
+// like). Empty when they are.
+QString
+deadReference(const Model &m, const Database &db, const schema::Table &t, const QVariantList &row)
 {
-    const schema::Table &t = *row.table;
-    if (!isLive(t, row.before))
+    if (!isLive(t, row))
         return {};
+    const QString key = row.value(0).toString();
+    if (const auto owner = history::ownerOf(t.name))
+        if (!isLiveElement(db, owner->first,
+                           row.value(t.columns.indexOf(owner->second)).toLongLong()))
+            return {};
     QList<QPair<QString, QString>> refs = references().value(t.name);
     if (t.name == QLatin1String("ScriptActions"))
         refs << qMakePair(QStringLiteral("RuleOrScriptID"),
-                          row.before[t.columns.indexOf(QLatin1String("RuleOrScript"))].toInt() == 0
+                          row[t.columns.indexOf(QLatin1String("RuleOrScript"))].toInt() == 0
                               ? QStringLiteral("Rules")
                               : QStringLiteral("Scripts"));
     for (const auto &[column, table] : std::as_const(refs)) {
-        const QVariant value = row.before.value(t.columns.indexOf(column));
+        const QVariant value = row.value(t.columns.indexOf(column));
         if (value.isNull() || value.toLongLong() == 0)
             continue; // a variable's slot, not a term
         if (!isLiveElement(db, table, value.toLongLong()))
             return Model::tr("%1 %2 names %3 %4, which has been deleted since")
-                .arg(t.name, row.key.value(0).toString(), table, value.toString());
+                .arg(t.name, key, table, value.toString());
     }
-    if (t.name == QLatin1String("Props") &&
-        row.before.value(t.columns.indexOf(QLatin1String("TermNo"))).toInt() == 1) {
-        const Id id = row.key.value(0).toLongLong();
-        const std::optional<Prop> p = m.prop(id);
-        if (!p)
-            return {};
-        if (Status s = m.checkPropTerms(p->predicateId, p->terms); !s)
-            return Model::tr("prop %1: %2").arg(QString::number(id), s.error());
-        if (const std::optional<Id> other = m.findProp(p->predicateId, p->terms);
-            other && *other != id)
+    if (t.name != QLatin1String("Props") ||
+        row.value(t.columns.indexOf(QLatin1String("TermNo"))).toInt() != 1)
+        return {};
+    const Id id = row.value(0).toLongLong();
+    const std::optional<Prop> p = m.prop(id);
+    if (!p || p->terms.isEmpty())
+        return {};
+    if (Status s = m.checkPropTerms(p->predicateId, p->terms); !s)
+        return Model::tr("prop %1: %2").arg(key, s.error());
+    QSqlQuery same =
+        runQuery(db,
+                 QStringLiteral("SELECT ID FROM Props WHERE PredicateID = ? AND TermNo "
+                                "= 1 AND TermID = ? AND Deleted = 0 AND ID <> ?"),
+                 {p->predicateId, p->terms.first(), id});
+    while (same.next())
+        if (const std::optional<Prop> other = m.prop(same.value(0).toLongLong());
+            other && other->terms == p->terms)
             return Model::tr("%1 would be there twice (prop %2 is now)")
-                .arg(m.propText(p->predicateId, p->terms), QString::number(*other));
+                .arg(m.propText(p->predicateId, p->terms), same.value(0).toString());
+    return {};
+}
+
+// The body of an element the revert brings back (a rule's statements, a task's
+// goals), which the revert may not have written: what it names must be live.
+QString deadReferenceInBody(const Model &m, const Database &db, const QString &table, Id id)
+{
+    for (const schema::Table &body : schema::tables()) {
+        const auto owner = history::ownerOf(body.name);
+        if (!owner || owner->first != table || !references().contains(body.name))
+            continue;
+        QStringList columns;
+        for (const QString &c : body.columns)
+            columns << schema::sqlName(c);
+        QSqlQuery q =
+            runQuery(db,
+                     QStringLiteral("SELECT %1 FROM %2 WHERE %3 = ?")
+                         .arg(columns.join(QStringLiteral(", ")), body.name, owner->second),
+                     {id});
+        while (q.next()) {
+            QVariantList row;
+            for (int i = 0; i < body.columns.size(); ++i)
+                row << q.value(i);
+            if (const QString why = deadReference(m, db, body, row); !why.isEmpty())
+                return why;
+        }
     }
     return {};
 }
@@ -330,6 +372,7 @@ Result<Edit> Model::revertChange(qint64 historyId)
         [&](Writer &w) -> Result<Id> {
             QSet<Id> children; // terms whose superclasses change: TermTypes is made again below
             QList<QPair<QString, Id>> retired; // elements the revert takes out of the model
+            QList<QPair<QString, Id>> revived; // elements it brings back
             QList<const NetRow *> written;     // rows written back, checked once all are
             // Latest row first, as an undo does. Each must still hold what the change
             // left (whoever wrote it since); what is written is the row as it was,
@@ -355,6 +398,8 @@ Result<Edit> Model::revertChange(qint64 historyId)
                 const bool element = isElementTable(t.name);
                 if (element && isLive(t, it->after) && !isLive(t, it->before))
                     retired.append({t.name, it->key.value(0).toLongLong()});
+                if (element && !isLive(t, it->after) && isLive(t, it->before))
+                    revived.append({t.name, it->key.value(0).toLongLong()});
                 if (!it->before.isEmpty()) {
                     if (const QString why = nameClash(m_db, *it); !why.isEmpty())
                         return refusal(why);
@@ -382,9 +427,6 @@ Result<Edit> Model::revertChange(qint64 historyId)
                 if (const QStringList uses = liveUses(m_db, table, id); !uses.isEmpty())
                     return refusal(tr("it would delete %1 %2, which %3 still use")
                                        .arg(table, QString::number(id), usesText(uses)));
-            for (const NetRow *row : std::as_const(written))
-                if (const QString why = deadReference(*this, m_db, *row); !why.isEmpty())
-                    return refusal(why);
             // The rebuild adds what the restored edges imply and finds cycles; the
             // subtree recomputation then drops what the removed edges implied.
             if (Status s = closureRebuild(w, children); !s)
@@ -392,6 +434,15 @@ Result<Edit> Model::revertChange(qint64 historyId)
             for (Id child : std::as_const(children))
                 if (Status s = closureRemoveEdge(w, child); !s)
                     return Error{s.error()};
+            // Checked in the model as the revert leaves it: a restored fact's
+            // slots fit by the classification made again just above.
+            for (const NetRow *row : std::as_const(written))
+                if (const QString why = deadReference(*this, m_db, *row->table, row->before);
+                    !why.isEmpty())
+                    return refusal(why);
+            for (const auto &[table, id] : std::as_const(revived))
+                if (const QString why = deadReferenceInBody(*this, m_db, table, id); !why.isEmpty())
+                    return refusal(why);
             return Id(0);
         },
         true, history::Kind::Revert, historyId);

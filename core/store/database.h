@@ -235,6 +235,9 @@ private:
     Status beginOnServer();
     Status commitOnServer();
     qint64 serverDataVersion();
+    Status followUpgradeUnderLock();
+    // Reads the schema again when the model's version differs from the one last seen.
+    void followServerVersion(int userVersion);
     // The session settings of a server connection (search path, read-only, …).
     Status configureSession();
     // A connection the server has dropped (a restart, an idle timeout), opened
@@ -262,7 +265,8 @@ private:
     Mode m_mode;
     Flavour m_flavour = Flavour::Sema;
     int m_schemaVersion = schema::Version;
-    QHash<QString, QStringList> m_columns; // table (the schema's spelling) -> columns
+    int m_seenServerVersion = schema::Version; // sema_meta's user_version, as last read
+    QHash<QString, QStringList> m_columns;     // table (the schema's spelling) -> columns
     QStringList m_storedTables;
     QStringList m_planted;
     bool m_inTransaction = false;

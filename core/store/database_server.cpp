@@ -263,6 +263,7 @@ Status Database::readServerSchema()
         else if (q.value(0).toString() == QLatin1String("user_version"))
             version = q.value(1).toInt();
     }
+    m_seenServerVersion = version;
     return checkFlavour(appId, version);
 }
 
@@ -343,7 +344,7 @@ Status Database::beginOnServer()
     if (!q.exec() || !q.next())
         return fail(sqlError(m_path, q.lastError()));
     if (q.value(0).toBool())
-        return {};
+        return followUpgradeUnderLock();
     {
         std::function<void(const QString &)> notice = waitNoticeFunction();
         if (notice)
@@ -359,7 +360,35 @@ Status Database::beginOnServer()
                                   .arg(m_path)});
         return fail(sqlError(m_path, e));
     }
+    return followUpgradeUnderLock();
+}
+
+Status Database::followUpgradeUnderLock()
+{
+    // Only a client that read the model as older asks: another client may have
+    // upgraded it while this one waited, and its new tables (the history) are
+    // this edit's too.
+    if (!isOlderSema())
+        return {};
+    QSqlQuery v(sql());
+    if (!v.exec(QStringLiteral("SELECT value FROM %1 WHERE key = 'user_version'")
+                    .arg(QString::fromLatin1(MetaTable))) ||
+        !v.next()) {
+        Error e = sqlError(m_path, v.lastError());
+        rollback();
+        return e;
+    }
+    followServerVersion(v.value(0).toInt());
     return {};
+}
+
+void Database::followServerVersion(int userVersion)
+{
+    if (userVersion == m_seenServerVersion)
+        return;
+    m_seenServerVersion = userVersion; // once per version: a newer Sema's stays refused
+    if (Status s = readServerSchema(); !s)
+        qWarning("sema: %s", qPrintable(s.error()));
 }
 
 Status Database::commitOnServer()
@@ -401,8 +430,8 @@ qint64 Database::serverDataVersion()
             q.next()) {
             const qint64 revision = q.value(1).toLongLong();
             // Another client upgraded the model: its new tables are this one's too.
-            if (q.next() && q.value(1).toInt() != m_schemaVersion && !m_inTransaction)
-                readServerSchema();
+            if (q.next() && !m_inTransaction)
+                followServerVersion(q.value(1).toInt());
             return revision - m_ownCommits;
         }
         if (!reconnectServer())

@@ -33,6 +33,8 @@ private Q_SLOTS:
     void revertedCreationKeepsItsBody();
     void undoneCreationsIdIsNotReused();
     void oneEditOfManyElementsIndexesEach();
+    void revertOfADeleteChecksWhatItBringsBack();
+    void aTextBasisNamesTheChangeSince();
     void cliShowsTheHistoryOfADeletedTerm();
     void olderSemaModelIsMigrated();
 };
@@ -439,6 +441,109 @@ void TestHistory::oneEditOfManyElementsIndexesEach()
                        .arg(macro->historyId)) &&
             q.next());
     QCOMPARE(q.value(0).toInt(), 450);
+}
+
+// Reverting a delete brings back what the delete took: a term with a fact typed
+// by its superclass (the classification is made again before the fact is
+// judged); a fact made again since is not brought back twice; a rule whose
+// predicate was deleted since is not brought back naming it.
+void TestHistory::revertOfADeleteChecksWhatItBringsBack()
+{
+    test::Fixture f;
+    const auto term = [&](const char *name) {
+        return f.model->createTerm(QString::fromUtf8(name))->id;
+    };
+    const Id furniture = term("Мебель"), wardrobe = term("Шкаф"), room = term("Помещение"),
+             bedroom = term("Спальня");
+    QVERIFY(f.model->addSuperclass(wardrobe, furniture));
+    QVERIFY(f.model->addSuperclass(bedroom, room));
+    Predicate standsIn;
+    standsIn.name = QStringLiteral("СТОИТ-В");
+    standsIn.typeId = int(PredicateType::Position);
+    standsIn.slots = {furniture, room};
+    const Id predicate = f.model->createPredicate(standsIn)->id;
+    const Id fact = f.model->createProp(predicate, {wardrobe, bedroom})->id;
+
+    Result<Edit> gone = f.model->deleteTerm(wardrobe);
+    QVERIFY2(gone, qPrintable(gone.error()));
+    Result<Edit> back = f.model->revertChange(gone->historyId);
+    QVERIFY2(back, qPrintable(back.error()));
+    QVERIFY(f.model->fits(wardrobe, furniture));
+    QVERIFY(!f.model->prop(fact)->deleted);
+
+    Result<Edit> removed = f.model->deleteProp(fact);
+    QVERIFY(removed);
+    Result<Edit> again = f.model->createProp(predicate, {wardrobe, bedroom});
+    QVERIFY(again && again->id != fact);
+    QString before = test::snapshot(*f.db);
+    Result<Edit> refused = f.model->revertChange(removed->historyId);
+    QVERIFY(!refused);
+    QVERIFY2(refused.error().contains(QStringLiteral("would be there twice")),
+             qPrintable(refused.error()));
+    QCOMPARE(test::snapshot(*f.db), before);
+
+    Predicate near;
+    near.name = QStringLiteral("ОКОЛО");
+    near.typeId = int(PredicateType::Position);
+    near.slots = {furniture, furniture};
+    const Id nearId = f.model->createPredicate(near)->id;
+    Rule r;
+    r.name = QStringLiteral("Подойти");
+    r.params = {{furniture, QStringLiteral("?м")}};
+    Statement st;
+    st.predicateId = nearId;
+    st.args = {{true, QStringLiteral("?м"), furniture}, {false, {}, wardrobe}};
+    r.section(Section::Precondition) << st;
+    const Id rule = f.model->createRule(r)->id;
+    Result<Edit> ruleGone = f.model->deleteRule(rule);
+    QVERIFY(ruleGone);
+    QVERIFY2(f.model->deletePredicate(nearId), "no live rule names it");
+    before = test::snapshot(*f.db);
+    refused = f.model->revertChange(ruleGone->historyId);
+    QVERIFY(!refused);
+    QVERIFY2(refused.error().contains(QStringLiteral("RuleStatements")) &&
+                 refused.error().contains(QStringLiteral("which has been deleted since")),
+             qPrintable(refused.error()));
+    QCOMPARE(test::snapshot(*f.db), before);
+}
+
+// The notation pane's basis: an edit is refused when the element's text has
+// changed since, naming the change from the history; only that refusal counts
+// as stale (the pane then takes the element as it reads now).
+void TestHistory::aTextBasisNamesTheChangeSince()
+{
+    test::Fixture f;
+    const Id chair = f.model->createTerm(QStringLiteral("Стул"))->id;
+    Model::Basis basis = f.model->basisOf(QStringLiteral("Terms"), chair);
+    QString text = QStringLiteral("Стул");
+    basis.text = text;
+    basis.textNow = [&] {
+        return text;
+    };
+    Model maria(*f.db, QStringLiteral("Мария"));
+    QVERIFY(maria.describeTerm(chair, QStringLiteral("Стул на кухне")));
+    text = QStringLiteral("Стул \"Стул на кухне\"");
+    f.model->expectBasis(basis);
+    Result<Edit> refused = f.model->renameTerm(chair, QStringLiteral("Табурет"));
+    QVERIFY(!refused);
+    QVERIFY(f.model->refusedAsStale());
+    QVERIFY2(refused.error().contains(QStringLiteral("Мария changed the element at ")) &&
+                 refused.error().contains(QStringLiteral("(“Describe term Стул”)")) &&
+                 refused.error().contains(QStringLiteral("so “Rename term Стул to Табурет” was "
+                                                         "not made")),
+             qPrintable(refused.error()));
+    QCOMPARE(f.model->term(chair)->name, QStringLiteral("Стул"));
+    // Held, the edit goes on to its own checks; their refusal is not a stale one.
+    basis = f.model->basisOf(QStringLiteral("Terms"), chair);
+    basis.text = text;
+    basis.textNow = [&] {
+        return text;
+    };
+    f.model->expectBasis(basis);
+    QVERIFY(!f.model->renameTerm(chair, QString()));
+    QVERIFY(!f.model->refusedAsStale());
+    f.model->expectBasis(basis);
+    QVERIFY(f.model->renameTerm(chair, QStringLiteral("Табурет")));
 }
 
 // Who deleted Стул? The history of an element asked for by name finds it deleted too.
